@@ -1,0 +1,434 @@
+//! Reading a ray map: parts, row groups, chosen columns, whole rays, and verification.
+
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use arrow_array::RecordBatch;
+use parquet::arrow::ProjectionMask;
+use parquet::arrow::arrow_reader::{
+    ArrowReaderMetadata, ArrowReaderOptions, ParquetRecordBatchReaderBuilder,
+};
+use parquet::file::statistics::Statistics;
+
+use crate::error::{Error, Result};
+use crate::manifest::Manifest;
+use crate::record::{ChunkBatches, RayRecord, decode_rays};
+use crate::schema::{Table, detector_results_schema};
+use crate::writer::{DETECTOR_RESULTS_DIR, list_names, parse_part_file_name};
+use crate::FORMAT_MAJOR;
+
+/// How to treat damaged parts when opening.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct OpenOptions {
+    /// Leave damaged parts out (listed by [`RayMap::damaged`]) instead of failing.
+    pub skip_damaged: bool,
+}
+
+/// One table file of a part.
+#[derive(Debug, Clone)]
+pub struct TableFile {
+    pub path: PathBuf,
+    /// Size on disk in bytes.
+    pub bytes: u64,
+    /// Row groups in file order, with the ray-id range each covers.
+    pub row_groups: Vec<RowGroup>,
+    meta: ArrowReaderMetadata,
+}
+
+/// A row group (a chunk of rays, or its rows in one table).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RowGroup {
+    pub first_ray: u64,
+    pub last_ray: u64,
+    pub rows: u64,
+}
+
+/// A committed part: one file per table.
+#[derive(Debug, Clone)]
+pub struct Part {
+    pub run: u32,
+    pub index: u32,
+    pub files: BTreeMap<Table, TableFile>,
+}
+
+impl Part {
+    /// The part's file of `table`.
+    pub fn file(&self, table: Table) -> &TableFile {
+        // Every table is present: `open_part` refuses a part that lacks one.
+        &self.files[&table]
+    }
+
+    /// Rays in the part.
+    pub fn rays(&self) -> u64 {
+        self.file(Table::Rays).row_groups.iter().map(|g| g.rows).sum()
+    }
+}
+
+/// A chunk of rays: row group `row_group` of part `part`'s `rays` file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ChunkRef {
+    pub part: usize,
+    pub row_group: usize,
+    pub first_ray: u64,
+    pub last_ray: u64,
+}
+
+/// An open ray map.
+#[derive(Debug)]
+pub struct RayMap {
+    root: PathBuf,
+    manifest: Manifest,
+    parts: Vec<Part>,
+    chunks: Vec<ChunkRef>,
+    damaged: Vec<Error>,
+    uncommitted: Vec<PathBuf>,
+}
+
+impl RayMap {
+    /// Open the map at `root`, failing on the first damaged part.
+    pub fn open(root: impl AsRef<Path>) -> Result<Self> {
+        Self::open_with(root, OpenOptions::default())
+    }
+
+    /// Open the map at `root`. Only committed parts are read (see [`crate::writer`]).
+    pub fn open_with(root: impl AsRef<Path>, options: OpenOptions) -> Result<Self> {
+        let root = root.as_ref().to_path_buf();
+        let manifest = Manifest::read(&root)?;
+        let rays_dir = root.join(Table::Rays.name());
+        if !rays_dir.is_dir() {
+            return Err(Error::MissingFile { path: rays_dir, table: Table::Rays.name() });
+        }
+        let committed: Vec<(u32, u32, String)> = list_names(&rays_dir)?
+            .into_iter()
+            .filter_map(|n| parse_part_file_name(&n).map(|(r, i)| (r, i, n)))
+            .collect();
+        let mut uncommitted = Vec::new();
+        for t in [Table::Segments, Table::Colours, Table::Hits] {
+            let dir = root.join(t.name());
+            for n in list_names(&dir)? {
+                if parse_part_file_name(&n).is_some() && !committed.iter().any(|c| c.2 == n) {
+                    uncommitted.push(dir.join(n));
+                }
+            }
+        }
+        let mut parts = Vec::new();
+        let mut damaged = Vec::new();
+        for (run, index, name) in committed {
+            match open_part(&root, run, index, &name, &manifest) {
+                Ok(p) => parts.push(p),
+                Err(e) if options.skip_damaged => damaged.push(e),
+                Err(e) => return Err(e),
+            }
+        }
+        let mut chunks: Vec<ChunkRef> = parts
+            .iter()
+            .enumerate()
+            .flat_map(|(pi, p)| {
+                p.file(Table::Rays).row_groups.iter().enumerate().map(move |(gi, g)| ChunkRef {
+                    part: pi,
+                    row_group: gi,
+                    first_ray: g.first_ray,
+                    last_ray: g.last_ray,
+                })
+            })
+            .collect();
+        chunks.sort_by_key(|c| c.first_ray);
+        if let Some(w) = chunks.windows(2).find(|w| w[1].first_ray <= w[0].last_ray) {
+            let a = &parts[w[0].part].file(Table::Rays).path;
+            let b = &parts[w[1].part].file(Table::Rays).path;
+            return Err(Error::corrupt(b, format!("ray ids overlap those of {}", a.display())));
+        }
+        Ok(RayMap { root, manifest, parts, chunks, damaged, uncommitted })
+    }
+
+    /// The map's directory.
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+
+    pub fn manifest(&self) -> &Manifest {
+        &self.manifest
+    }
+
+    /// Committed, readable parts, ordered by (run, index).
+    pub fn parts(&self) -> &[Part] {
+        &self.parts
+    }
+
+    /// All chunks in ray-id order.
+    pub fn chunks(&self) -> &[ChunkRef] {
+        &self.chunks
+    }
+
+    /// Parts left out because they are damaged (only with `skip_damaged`).
+    pub fn damaged(&self) -> &[Error] {
+        &self.damaged
+    }
+
+    /// Table files of parts that were never committed (a writer was killed); readers ignore
+    /// them and the next append removes them.
+    pub fn uncommitted(&self) -> &[PathBuf] {
+        &self.uncommitted
+    }
+
+    /// Saved rays in the map.
+    pub fn ray_count(&self) -> u64 {
+        self.parts.iter().map(Part::rays).sum()
+    }
+
+    /// Rows in `table`.
+    pub fn row_count(&self, table: Table) -> u64 {
+        self.parts.iter().map(|p| p.file(table).row_groups.iter().map(|g| g.rows).sum::<u64>()).sum()
+    }
+
+    /// Read `columns` (all when `None`) of row groups `row_groups` (all when `None`) of
+    /// `table` in `part`.
+    pub fn read(
+        &self,
+        table: Table,
+        part: &Part,
+        row_groups: Option<Vec<usize>>,
+        columns: Option<&[&str]>,
+    ) -> Result<Vec<RecordBatch>> {
+        let file = part.file(table);
+        let f = File::open(&file.path).map_err(|e| Error::io(&file.path, e))?;
+        let mut b = ParquetRecordBatchReaderBuilder::new_with_metadata(f, file.meta.clone())
+            .with_batch_size(64 * 1024);
+        if let Some(rg) = row_groups {
+            if let Some(bad) = rg.iter().find(|&&g| g >= file.row_groups.len()) {
+                return Err(Error::invalid(format!(
+                    "{}: no row group {bad} (it has {})",
+                    file.path.display(),
+                    file.row_groups.len()
+                )));
+            }
+            b = b.with_row_groups(rg);
+        }
+        let mut order: Option<Vec<usize>> = None;
+        if let Some(cols) = columns {
+            let schema = file.meta.schema();
+            let mut idx = Vec::new();
+            for c in cols {
+                let i = schema.index_of(c).map_err(|_| {
+                    Error::invalid(format!(
+                        "table {} has no column `{c}`; it has: {}",
+                        table.name(),
+                        schema.fields().iter().map(|f| f.name().as_str()).collect::<Vec<_>>().join(", ")
+                    ))
+                })?;
+                idx.push(i);
+            }
+            // The projection yields columns in file order; give them back in the order asked.
+            let mut sorted = idx.clone();
+            sorted.sort_unstable();
+            sorted.dedup();
+            order = Some(idx.iter().filter_map(|i| sorted.iter().position(|s| s == i)).collect());
+            let mask = ProjectionMask::roots(file.meta.parquet_schema(), sorted);
+            b = b.with_projection(mask);
+        }
+        let reader = b.build().map_err(|e| Error::corrupt(&file.path, e.to_string()))?;
+        reader
+            .map(|r| {
+                let batch = r.map_err(|e| Error::corrupt(&file.path, e.to_string()))?;
+                match &order {
+                    Some(o) => batch.project(o).map_err(|e| Error::corrupt(&file.path, e.to_string())),
+                    None => Ok(batch),
+                }
+            })
+            .collect()
+    }
+
+    /// All four tables' rows of one chunk.
+    pub fn read_chunk(&self, chunk: &ChunkRef) -> Result<ChunkBatches> {
+        let part = &self.parts[chunk.part];
+        let mut out = Vec::with_capacity(4);
+        for t in Table::ALL {
+            let groups: Vec<usize> = part
+                .file(t)
+                .row_groups
+                .iter()
+                .enumerate()
+                .filter(|(_, g)| g.first_ray <= chunk.last_ray && g.last_ray >= chunk.first_ray)
+                .map(|(i, _)| i)
+                .collect();
+            let batches = if groups.is_empty() {
+                Vec::new()
+            } else {
+                self.read(t, part, Some(groups), None)?
+            };
+            let schema = t.schema();
+            let all = arrow_select_concat(&schema, &batches, &part.file(t).path)?;
+            out.push(all);
+        }
+        let rays = out.pop().unwrap_or_else(|| RecordBatch::new_empty(Table::Rays.schema()));
+        let hits = out.pop().unwrap_or_else(|| RecordBatch::new_empty(Table::Hits.schema()));
+        let colours = out.pop().unwrap_or_else(|| RecordBatch::new_empty(Table::Colours.schema()));
+        let segments = out.pop().unwrap_or_else(|| RecordBatch::new_empty(Table::Segments.schema()));
+        Ok(ChunkBatches { segments, colours, hits, rays })
+    }
+
+    /// Whole rays of one chunk, in id order.
+    pub fn chunk_rays(&self, chunk: &ChunkRef) -> Result<Vec<RayRecord>> {
+        let b = self.read_chunk(chunk)?;
+        decode_rays(&b, &self.parts[chunk.part].file(Table::Rays).path)
+    }
+
+    /// The ray with id `id`, if it was saved.
+    pub fn ray(&self, id: u64) -> Result<Option<RayRecord>> {
+        let Some(chunk) = self.chunks.iter().find(|c| c.first_ray <= id && id <= c.last_ray) else {
+            return Ok(None);
+        };
+        Ok(self.chunk_rays(chunk)?.into_iter().find(|r| r.id == id))
+    }
+
+    /// Every saved ray, chunk by chunk in id order; memory holds one chunk at a time.
+    pub fn rays(&self) -> impl Iterator<Item = Result<RayRecord>> + '_ {
+        self.chunks.iter().flat_map(move |c| match self.chunk_rays(c) {
+            Ok(rays) => rays.into_iter().map(Ok).collect::<Vec<_>>(),
+            Err(e) => vec![Err(e)],
+        })
+    }
+
+    /// Detector results of every run that finished, one batch per run file.
+    pub fn detector_results(&self) -> Result<Vec<RecordBatch>> {
+        let dir = self.root.join(DETECTOR_RESULTS_DIR);
+        let mut out = Vec::new();
+        for name in list_names(&dir)? {
+            if !(name.starts_with("run-") && name.ends_with(".parquet")) {
+                continue;
+            }
+            let path = dir.join(&name);
+            let f = File::open(&path).map_err(|e| Error::io(&path, e))?;
+            let reader = ParquetRecordBatchReaderBuilder::try_new(f)
+                .and_then(|b| b.with_batch_size(1 << 20).build())
+                .map_err(|e| Error::corrupt(&path, e.to_string()))?;
+            for b in reader {
+                let b = b.map_err(|e| Error::corrupt(&path, e.to_string()))?;
+                if b.schema().fields() != detector_results_schema().fields() {
+                    return Err(Error::corrupt(&path, "detector results with an unexpected schema"));
+                }
+                out.push(b);
+            }
+        }
+        Ok(out)
+    }
+
+    /// Read every row of every part and rebuild every ray: the check `raymap verify` runs.
+    /// Returns the problems found (one per damaged part) and the rays that decoded.
+    pub fn verify(&self) -> (Vec<Error>, u64) {
+        let mut problems: Vec<Error> = Vec::new();
+        let mut rays = 0;
+        let mut bad_parts = std::collections::HashSet::new();
+        for c in &self.chunks {
+            if bad_parts.contains(&c.part) {
+                continue;
+            }
+            match self.chunk_rays(c) {
+                Ok(r) => rays += r.len() as u64,
+                Err(e) => {
+                    bad_parts.insert(c.part);
+                    problems.push(e);
+                }
+            }
+        }
+        (problems, rays)
+    }
+}
+
+fn arrow_select_concat(
+    schema: &arrow_schema::SchemaRef,
+    batches: &[RecordBatch],
+    path: &Path,
+) -> Result<RecordBatch> {
+    match batches {
+        [] => Ok(RecordBatch::new_empty(schema.clone())),
+        [one] => Ok(one.clone()),
+        many => arrow_select::concat::concat_batches(schema, many)
+            .map_err(|e| Error::corrupt(path, e.to_string())),
+    }
+}
+
+fn open_part(root: &Path, run: u32, index: u32, name: &str, manifest: &Manifest) -> Result<Part> {
+    if manifest.runs.get(run as usize).is_none() {
+        return Err(Error::corrupt(
+            &root.join(Table::Rays.name()).join(name),
+            format!("part of run {run}, but the manifest lists {} runs", manifest.runs.len()),
+        ));
+    }
+    let mut files = BTreeMap::new();
+    for t in Table::ALL {
+        let path = root.join(t.name()).join(name);
+        if !path.exists() {
+            return Err(Error::MissingFile { path, table: t.name() });
+        }
+        files.insert(t, open_table_file(&path, t)?);
+    }
+    Ok(Part { run, index, files })
+}
+
+fn open_table_file(path: &Path, table: Table) -> Result<TableFile> {
+    let f = File::open(path).map_err(|e| Error::io(path, e))?;
+    let bytes = f.metadata().map_err(|e| Error::io(path, e))?.len();
+    let meta = ArrowReaderMetadata::load(&f, ArrowReaderOptions::new())
+        .map_err(|e| Error::corrupt(path, format!("unreadable Parquet footer ({e}); the file is truncated or not Parquet")))?;
+    let kv = meta.metadata().file_metadata().key_value_metadata();
+    let get = |k: &str| kv.and_then(|kv| kv.iter().find(|e| e.key == k)).and_then(|e| e.value.clone());
+    let version = get("raymap.version")
+        .ok_or_else(|| Error::corrupt(path, "no raymap.version in its metadata: not a ray map file"))?;
+    let major: u32 = version
+        .split('.')
+        .next()
+        .and_then(|m| m.parse().ok())
+        .ok_or_else(|| Error::corrupt(path, format!("bad raymap.version `{version}`")))?;
+    if major > FORMAT_MAJOR {
+        return Err(Error::NewerVersion { path: path.to_path_buf(), found: major, supported: FORMAT_MAJOR });
+    }
+    if get("raymap.table").as_deref() != Some(table.name()) {
+        return Err(Error::corrupt(path, format!("not a `{}` table file", table.name())));
+    }
+    let expected = table.schema();
+    let schema = meta.schema();
+    for field in expected.fields() {
+        match schema.field_with_name(field.name()) {
+            Ok(f) if f.data_type() == field.data_type() => {}
+            Ok(f) => {
+                return Err(Error::corrupt(path, format!(
+                    "column `{}` is {}, expected {}",
+                    field.name(),
+                    f.data_type(),
+                    field.data_type()
+                )));
+            }
+            Err(_) => return Err(Error::corrupt(path, format!("column `{}` missing", field.name()))),
+        }
+    }
+    let id_col = schema
+        .index_of("ray_id")
+        .map_err(|_| Error::corrupt(path, "column `ray_id` missing"))?;
+    let mut row_groups = Vec::new();
+    for (i, rg) in meta.metadata().row_groups().iter().enumerate() {
+        let (first_ray, last_ray) = match rg.column(id_col).statistics() {
+            Some(Statistics::Int64(s)) => match (s.min_opt(), s.max_opt()) {
+                // u64 ids are stored in Parquet INT64 with an unsigned logical type.
+                (Some(&lo), Some(&hi)) => (lo as u64, hi as u64),
+                _ => return Err(Error::corrupt(path, format!("row group {i}: no ray_id range"))),
+            },
+            _ => return Err(Error::corrupt(path, format!("row group {i}: no ray_id statistics"))),
+        };
+        if first_ray > last_ray {
+            return Err(Error::corrupt(path, format!("row group {i}: ray_id range {first_ray}..{last_ray} reversed")));
+        }
+        row_groups.push(RowGroup { first_ray, last_ray, rows: rg.num_rows() as u64 });
+    }
+    Ok(TableFile { path: path.to_path_buf(), bytes, row_groups, meta })
+}
+
+/// Shared metadata handle (for crates that run their own Parquet readers over a map).
+impl TableFile {
+    /// The file's Parquet + Arrow metadata.
+    pub fn metadata(&self) -> &Arc<parquet::file::metadata::ParquetMetaData> {
+        self.meta.metadata()
+    }
+}

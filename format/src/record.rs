@@ -1,0 +1,530 @@
+//! One ray's history as the writer takes it and the reader gives it back, and the columnar
+//! builder that turns a chunk of rays into the four tables' record batches.
+
+use std::sync::Arc;
+
+use arrow_array::builder::{
+    Float32Builder, Int16Builder, ListBuilder, UInt16Builder, UInt32Builder, UInt64Builder,
+};
+use arrow_array::{Array, ArrayRef, RecordBatch};
+
+use crate::error::{Error, Result};
+use crate::events::Event;
+use crate::schema::Table;
+
+/// One vertex of a ray: row `seg` of the `segments` table. Vertex `k` is the start of
+/// segment `k`; the last vertex is the terminal one (the paper's extra segment).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Vertex {
+    /// Object hit at this vertex; `None` for the emission point of a point source, a bulk
+    /// event inside a medium, or the exit point on the scene's bounding sphere.
+    pub object: Option<u16>,
+    /// Face of `object`.
+    pub face: Option<u16>,
+    /// Triangle of the face (meshes) or analytic sub-surface index.
+    pub triangle: Option<u32>,
+    /// World position, in the scene unit.
+    pub position: [f32; 3],
+    /// Quantized surface normal (see [`crate::quant`]); `None` where it equals the face's
+    /// flat normal in the dictionary or there is no surface. On a `LeftScene` vertex it is
+    /// the exit direction.
+    pub normal: Option<[i16; 3]>,
+    /// Event bit set at this vertex (see [`Event`]).
+    pub events: u32,
+    /// Medium that the segment starting here travels in.
+    pub medium: u16,
+    /// Flux weight (W) the ray carries after the events of this vertex.
+    pub flux: f32,
+}
+
+/// A colour change: from vertex `seg` on, the ray has these normalized, quantized channels.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ColourChange {
+    pub seg: u16,
+    pub channels: Vec<u16>,
+}
+
+/// A detector registration (the paper's detector-hit descriptor).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hit {
+    /// Segment (row index) on which the detector was met.
+    pub seg: u16,
+    pub detector: u16,
+    /// Cell of the detector grid, `[u, v]`.
+    pub cell: [u16; 2],
+    /// |cos| between the ray and the detector normal, quantized to `u16` over `[0, 1]`.
+    pub cos: u16,
+    /// Relative position on the detector, each quantized to `u16` over `[0, 1]`.
+    pub uv: [u16; 2],
+    /// Flux (W) registered.
+    pub flux: f32,
+}
+
+/// A whole ray.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RayRecord {
+    pub id: u64,
+    pub source: u16,
+    /// Flux (W) at emission.
+    pub flux_emitted: f32,
+    pub vertices: Vec<Vertex>,
+    /// Colour changes, the first at seg 0. Consecutive equal colours are dropped on write.
+    pub colours: Vec<ColourChange>,
+    /// Hits in segment order.
+    pub hits: Vec<Hit>,
+}
+
+impl RayRecord {
+    /// Empty the record for reuse without giving back its allocations.
+    pub fn clear(&mut self) {
+        self.vertices.clear();
+        self.colours.clear();
+        self.hits.clear();
+    }
+
+    /// The summary row of this ray, as the `rays` table stores it.
+    pub fn summary(&self) -> RaySummary {
+        let mut s = RaySummary {
+            id: self.id,
+            source: self.source,
+            segments: self.vertices.len() as u16,
+            events: 0,
+            terminal: self.vertices.last().map_or(0, |v| v.events),
+            flux_emitted: self.flux_emitted,
+            flux_final: self.vertices.last().map_or(0.0, |v| v.flux),
+            hits: self.hits.len() as u32,
+            objects: 0,
+            detectors: 0,
+        };
+        for v in &self.vertices {
+            s.events |= v.events;
+            if let Some(o) = v.object {
+                s.objects |= id_bit(o);
+            }
+        }
+        for h in &self.hits {
+            s.detectors |= id_bit(h.detector);
+        }
+        s
+    }
+}
+
+/// Bit of id `i` in a 64-bit membership mask: ids 0..=62 have their own bit, ids from 63 on
+/// share bit 63 ("some id >= 63"), so a clear bit is always a sure "no".
+pub fn id_bit(i: u16) -> u64 {
+    1u64 << u64::from(i.min(63))
+}
+
+/// A `rays` table row.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RaySummary {
+    pub id: u64,
+    pub source: u16,
+    /// Vertex rows in `segments` (real segments + 1).
+    pub segments: u16,
+    /// Union of all vertices' event bits.
+    pub events: u32,
+    /// Event bits of the terminal vertex.
+    pub terminal: u32,
+    pub flux_emitted: f32,
+    pub flux_final: f32,
+    pub hits: u32,
+    /// [`id_bit`] mask of the objects met.
+    pub objects: u64,
+    /// [`id_bit`] mask of the detectors registered on.
+    pub detectors: u64,
+}
+
+/// Columns of one chunk of rays, filled ray by ray, then turned into four record batches.
+#[derive(Debug)]
+pub struct ChunkBuilder {
+    channels: usize,
+    rays: usize,
+    last_id: Option<u64>,
+    seg: SegmentColumns,
+    col: (UInt64Builder, UInt16Builder, ListBuilder<UInt16Builder>),
+    hit: HitColumns,
+    ray: RayColumns,
+}
+
+#[derive(Debug, Default)]
+struct SegmentColumns {
+    ray_id: UInt64Builder,
+    seg: UInt16Builder,
+    source: UInt16Builder,
+    object: UInt16Builder,
+    face: UInt16Builder,
+    triangle: UInt32Builder,
+    x: Float32Builder,
+    y: Float32Builder,
+    z: Float32Builder,
+    nx: Int16Builder,
+    ny: Int16Builder,
+    nz: Int16Builder,
+    events: UInt32Builder,
+    medium: UInt16Builder,
+    flux: Float32Builder,
+    hits: UInt16Builder,
+}
+
+#[derive(Debug, Default)]
+struct HitColumns {
+    ray_id: UInt64Builder,
+    seg: UInt16Builder,
+    detector: UInt16Builder,
+    cell_x: UInt16Builder,
+    cell_y: UInt16Builder,
+    cos: UInt16Builder,
+    u: UInt16Builder,
+    v: UInt16Builder,
+    flux: Float32Builder,
+}
+
+#[derive(Debug, Default)]
+struct RayColumns {
+    ray_id: UInt64Builder,
+    source: UInt16Builder,
+    segments: UInt16Builder,
+    events: UInt32Builder,
+    terminal: UInt32Builder,
+    flux_emitted: Float32Builder,
+    flux_final: Float32Builder,
+    hits: UInt32Builder,
+    objects: UInt64Builder,
+    detectors: UInt64Builder,
+}
+
+/// The four record batches of one chunk, in [`Table::ALL`] order.
+#[derive(Debug, Clone)]
+pub struct ChunkBatches {
+    pub segments: RecordBatch,
+    pub colours: RecordBatch,
+    pub hits: RecordBatch,
+    pub rays: RecordBatch,
+}
+
+impl ChunkBatches {
+    /// The batch of `table`.
+    pub fn get(&self, table: Table) -> &RecordBatch {
+        match table {
+            Table::Segments => &self.segments,
+            Table::Colours => &self.colours,
+            Table::Hits => &self.hits,
+            Table::Rays => &self.rays,
+        }
+    }
+}
+
+impl ChunkBuilder {
+    /// A builder for colours of `channels` channels (3 for RGB, wavelengths for spectral).
+    pub fn new(channels: usize) -> Self {
+        ChunkBuilder {
+            channels,
+            rays: 0,
+            last_id: None,
+            seg: SegmentColumns::default(),
+            col: (
+                UInt64Builder::new(),
+                UInt16Builder::new(),
+                ListBuilder::new(UInt16Builder::new())
+                    .with_field(Arc::new(arrow_schema::Field::new("item", arrow_schema::DataType::UInt16, false))),
+            ),
+            hit: HitColumns::default(),
+            ray: RayColumns::default(),
+        }
+    }
+
+    /// Rays pushed since the last [`ChunkBuilder::finish`].
+    pub fn len(&self) -> usize {
+        self.rays
+    }
+
+    /// No ray pushed since the last finish.
+    pub fn is_empty(&self) -> bool {
+        self.rays == 0
+    }
+
+    /// Append one ray. Ids must increase within a chunk; a ray needs at least one vertex,
+    /// at most 65,535, colours of the builder's channel count, and hits on existing segments.
+    pub fn push(&mut self, ray: &RayRecord) -> Result<()> {
+        if let Some(last) = self.last_id {
+            if ray.id <= last {
+                return Err(Error::invalid(format!(
+                    "ray {} pushed after ray {last}: ids must increase within a chunk",
+                    ray.id
+                )));
+            }
+        }
+        let n = ray.vertices.len();
+        if n == 0 || n > usize::from(u16::MAX) {
+            return Err(Error::invalid(format!("ray {} has {n} vertices (1..=65535 allowed)", ray.id)));
+        }
+        if let Some(c) = ray.colours.iter().find(|c| c.channels.len() != self.channels) {
+            return Err(Error::invalid(format!(
+                "ray {}: colour with {} channels in a {}-channel chunk",
+                ray.id,
+                c.channels.len(),
+                self.channels
+            )));
+        }
+        if let Some(h) = ray.hits.iter().find(|h| usize::from(h.seg) >= n) {
+            return Err(Error::invalid(format!("ray {}: hit on segment {} of {n}", ray.id, h.seg)));
+        }
+        if ray.hits.windows(2).any(|w| w[0].seg > w[1].seg) {
+            return Err(Error::invalid(format!("ray {}: hits not in segment order", ray.id)));
+        }
+        if ray.colours.windows(2).any(|w| w[0].seg >= w[1].seg) {
+            return Err(Error::invalid(format!("ray {}: colour changes not in segment order", ray.id)));
+        }
+        self.last_id = Some(ray.id);
+        self.rays += 1;
+
+        let s = &mut self.seg;
+        let mut hit_idx = 0;
+        for (k, v) in ray.vertices.iter().enumerate() {
+            s.ray_id.append_value(ray.id);
+            s.seg.append_value(k as u16);
+            s.source.append_value(ray.source);
+            s.object.append_option(v.object);
+            s.face.append_option(v.face);
+            s.triangle.append_option(v.triangle);
+            s.x.append_value(v.position[0]);
+            s.y.append_value(v.position[1]);
+            s.z.append_value(v.position[2]);
+            s.nx.append_option(v.normal.map(|n| n[0]));
+            s.ny.append_option(v.normal.map(|n| n[1]));
+            s.nz.append_option(v.normal.map(|n| n[2]));
+            s.events.append_value(v.events);
+            s.medium.append_value(v.medium);
+            s.flux.append_value(v.flux);
+            let start = hit_idx;
+            while hit_idx < ray.hits.len() && usize::from(ray.hits[hit_idx].seg) == k {
+                hit_idx += 1;
+            }
+            s.hits.append_value((hit_idx - start).min(usize::from(u16::MAX)) as u16);
+        }
+
+        let mut previous: Option<&[u16]> = None;
+        for c in &ray.colours {
+            if previous == Some(c.channels.as_slice()) {
+                continue; // store nothing twice: an unchanged colour is implied
+            }
+            self.col.0.append_value(ray.id);
+            self.col.1.append_value(c.seg);
+            self.col.2.values().append_slice(&c.channels);
+            self.col.2.append(true);
+            previous = Some(&c.channels);
+        }
+
+        let h = &mut self.hit;
+        for hit in &ray.hits {
+            h.ray_id.append_value(ray.id);
+            h.seg.append_value(hit.seg);
+            h.detector.append_value(hit.detector);
+            h.cell_x.append_value(hit.cell[0]);
+            h.cell_y.append_value(hit.cell[1]);
+            h.cos.append_value(hit.cos);
+            h.u.append_value(hit.uv[0]);
+            h.v.append_value(hit.uv[1]);
+            h.flux.append_value(hit.flux);
+        }
+
+        let sum = ray.summary();
+        let r = &mut self.ray;
+        r.ray_id.append_value(sum.id);
+        r.source.append_value(sum.source);
+        r.segments.append_value(sum.segments);
+        r.events.append_value(sum.events);
+        r.terminal.append_value(sum.terminal);
+        r.flux_emitted.append_value(sum.flux_emitted);
+        r.flux_final.append_value(sum.flux_final);
+        r.hits.append_value(sum.hits);
+        r.objects.append_value(sum.objects);
+        r.detectors.append_value(sum.detectors);
+        Ok(())
+    }
+
+    /// The chunk's record batches; the builder is empty afterwards and can be reused.
+    pub fn finish(&mut self) -> Result<ChunkBatches> {
+        self.rays = 0;
+        self.last_id = None;
+        let s = &mut self.seg;
+        let segments = batch(Table::Segments, vec![
+            Arc::new(s.ray_id.finish()),
+            Arc::new(s.seg.finish()),
+            Arc::new(s.source.finish()),
+            Arc::new(s.object.finish()),
+            Arc::new(s.face.finish()),
+            Arc::new(s.triangle.finish()),
+            Arc::new(s.x.finish()),
+            Arc::new(s.y.finish()),
+            Arc::new(s.z.finish()),
+            Arc::new(s.nx.finish()),
+            Arc::new(s.ny.finish()),
+            Arc::new(s.nz.finish()),
+            Arc::new(s.events.finish()),
+            Arc::new(s.medium.finish()),
+            Arc::new(s.flux.finish()),
+            Arc::new(s.hits.finish()),
+        ])?;
+        let colours = batch(Table::Colours, vec![
+            Arc::new(self.col.0.finish()),
+            Arc::new(self.col.1.finish()),
+            Arc::new(self.col.2.finish()),
+        ])?;
+        let h = &mut self.hit;
+        let hits = batch(Table::Hits, vec![
+            Arc::new(h.ray_id.finish()),
+            Arc::new(h.seg.finish()),
+            Arc::new(h.detector.finish()),
+            Arc::new(h.cell_x.finish()),
+            Arc::new(h.cell_y.finish()),
+            Arc::new(h.cos.finish()),
+            Arc::new(h.u.finish()),
+            Arc::new(h.v.finish()),
+            Arc::new(h.flux.finish()),
+        ])?;
+        let r = &mut self.ray;
+        let rays = batch(Table::Rays, vec![
+            Arc::new(r.ray_id.finish()),
+            Arc::new(r.source.finish()),
+            Arc::new(r.segments.finish()),
+            Arc::new(r.events.finish()),
+            Arc::new(r.terminal.finish()),
+            Arc::new(r.flux_emitted.finish()),
+            Arc::new(r.flux_final.finish()),
+            Arc::new(r.hits.finish()),
+            Arc::new(r.objects.finish()),
+            Arc::new(r.detectors.finish()),
+        ])?;
+        Ok(ChunkBatches { segments, colours, hits, rays })
+    }
+}
+
+fn batch(table: Table, columns: Vec<ArrayRef>) -> Result<RecordBatch> {
+    RecordBatch::try_new(table.schema(), columns)
+        .map_err(|e| Error::invalid(format!("internal: {} batch does not match its schema: {e}", table.name())))
+}
+
+/// Typed access to a column of a batch read from `path`, or a corruption error naming it.
+pub(crate) fn column<'a, T: 'static>(
+    batch: &'a RecordBatch,
+    name: &str,
+    path: &std::path::Path,
+) -> Result<&'a T> {
+    batch
+        .column_by_name(name)
+        .and_then(|c| c.as_any().downcast_ref::<T>())
+        .ok_or_else(|| Error::corrupt(path, format!("column `{name}` missing or of the wrong type")))
+}
+
+/// Rebuild whole rays from the batches of one chunk (all columns of each table).
+pub fn decode_rays(
+    batches: &ChunkBatches,
+    path: &std::path::Path,
+) -> Result<Vec<RayRecord>> {
+    use arrow_array::{Float32Array, Int16Array, ListArray, UInt16Array, UInt32Array, UInt64Array};
+    let r = &batches.rays;
+    let r_id = column::<UInt64Array>(r, "ray_id", path)?;
+    let r_source = column::<UInt16Array>(r, "source", path)?;
+    let r_flux = column::<Float32Array>(r, "flux_emitted", path)?;
+    let r_segments = column::<UInt16Array>(r, "segments", path)?;
+
+    let s = &batches.segments;
+    let s_id = column::<UInt64Array>(s, "ray_id", path)?;
+    let s_seg = column::<UInt16Array>(s, "seg", path)?;
+    let object = column::<UInt16Array>(s, "object", path)?;
+    let face = column::<UInt16Array>(s, "face", path)?;
+    let triangle = column::<UInt32Array>(s, "triangle", path)?;
+    let x = column::<Float32Array>(s, "x", path)?;
+    let y = column::<Float32Array>(s, "y", path)?;
+    let z = column::<Float32Array>(s, "z", path)?;
+    let nx = column::<Int16Array>(s, "nx", path)?;
+    let ny = column::<Int16Array>(s, "ny", path)?;
+    let nz = column::<Int16Array>(s, "nz", path)?;
+    let events = column::<UInt32Array>(s, "events", path)?;
+    let medium = column::<UInt16Array>(s, "medium", path)?;
+    let flux = column::<Float32Array>(s, "flux", path)?;
+
+    let c = &batches.colours;
+    let c_id = column::<UInt64Array>(c, "ray_id", path)?;
+    let c_seg = column::<UInt16Array>(c, "seg", path)?;
+    let c_ch = column::<ListArray>(c, "channels", path)?;
+
+    let h = &batches.hits;
+    let h_id = column::<UInt64Array>(h, "ray_id", path)?;
+    let h_seg = column::<UInt16Array>(h, "seg", path)?;
+    let h_det = column::<UInt16Array>(h, "detector", path)?;
+    let h_cx = column::<UInt16Array>(h, "cell_x", path)?;
+    let h_cy = column::<UInt16Array>(h, "cell_y", path)?;
+    let h_cos = column::<UInt16Array>(h, "cos", path)?;
+    let h_u = column::<UInt16Array>(h, "u", path)?;
+    let h_v = column::<UInt16Array>(h, "v", path)?;
+    let h_flux = column::<Float32Array>(h, "flux", path)?;
+
+    let opt16 = |a: &UInt16Array, i: usize| if a.is_null(i) { None } else { Some(a.value(i)) };
+    let (mut si, mut ci, mut hi) = (0, 0, 0);
+    let mut out = Vec::with_capacity(r.num_rows());
+    for i in 0..r.num_rows() {
+        let id = r_id.value(i);
+        let mut ray = RayRecord { id, source: r_source.value(i), flux_emitted: r_flux.value(i), ..Default::default() };
+        while si < s.num_rows() && s_id.value(si) == id {
+            if usize::from(s_seg.value(si)) != ray.vertices.len() {
+                return Err(Error::corrupt(path, format!("ray {id}: segment rows out of order")));
+            }
+            let normal = if nx.is_null(si) || ny.is_null(si) || nz.is_null(si) {
+                None
+            } else {
+                Some([nx.value(si), ny.value(si), nz.value(si)])
+            };
+            ray.vertices.push(Vertex {
+                object: opt16(object, si),
+                face: opt16(face, si),
+                triangle: if triangle.is_null(si) { None } else { Some(triangle.value(si)) },
+                position: [x.value(si), y.value(si), z.value(si)],
+                normal,
+                events: events.value(si),
+                medium: medium.value(si),
+                flux: flux.value(si),
+            });
+            si += 1;
+        }
+        if ray.vertices.len() != usize::from(r_segments.value(i)) {
+            return Err(Error::corrupt(path, format!(
+                "ray {id}: the rays table says {} segment rows, the segments table has {}",
+                r_segments.value(i),
+                ray.vertices.len()
+            )));
+        }
+        while ci < c.num_rows() && c_id.value(ci) == id {
+            let list = c_ch.value(ci);
+            let values = list
+                .as_any()
+                .downcast_ref::<UInt16Array>()
+                .ok_or_else(|| Error::corrupt(path, "colours.channels is not a list of u16"))?;
+            ray.colours.push(ColourChange { seg: c_seg.value(ci), channels: values.values().to_vec() });
+            ci += 1;
+        }
+        while hi < h.num_rows() && h_id.value(hi) == id {
+            ray.hits.push(Hit {
+                seg: h_seg.value(hi),
+                detector: h_det.value(hi),
+                cell: [h_cx.value(hi), h_cy.value(hi)],
+                cos: h_cos.value(hi),
+                uv: [h_u.value(hi), h_v.value(hi)],
+                flux: h_flux.value(hi),
+            });
+            hi += 1;
+        }
+        out.push(ray);
+    }
+    if si != s.num_rows() || ci != c.num_rows() || hi != h.num_rows() {
+        return Err(Error::corrupt(path, "rows of rays that the rays table does not list"));
+    }
+    Ok(out)
+}
+
+/// `true` when `events` contains `event`.
+pub fn has(events: u32, event: Event) -> bool {
+    events & event.bit() != 0
+}

@@ -1,0 +1,311 @@
+//! Writing a ray map: the manifest, part files of chunks, per-run detector results.
+//!
+//! Crash safety comes from two rules. A file is written under a hidden temporary name
+//! (`.NAME.tmp`) and renamed when complete and synced, so a reader never opens a half file.
+//! A part's `rays` file is renamed last, so its presence commits the part: a reader takes a
+//! part only when its `rays` file exists. A killed writer therefore loses at most the parts
+//! it had open; [`MapWriter::append`] removes what such a writer left behind.
+//!
+//! Each [`PartWriter`] owns its files, so any number of them (one per tracing thread) can
+//! encode and compress at once; nothing is shared but the directory.
+
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+use arrow_array::RecordBatch;
+use parquet::arrow::ArrowWriter;
+
+use crate::error::{Error, Result};
+use crate::manifest::{Manifest, RunInfo};
+use crate::record::ChunkBatches;
+use crate::schema::{Table, detector_results_properties, writer_properties};
+
+/// Directory of the per-run detector results.
+pub const DETECTOR_RESULTS_DIR: &str = "detector_results";
+
+/// The file name of part `index` of run `run` (the same in every table directory).
+pub fn part_file_name(run: u32, index: u32) -> String {
+    format!("part-{run:04}-{index:06}.parquet")
+}
+
+/// Parse a [`part_file_name`] back to `(run, index)`.
+pub fn parse_part_file_name(name: &str) -> Option<(u32, u32)> {
+    let rest = name.strip_prefix("part-")?.strip_suffix(".parquet")?;
+    let (run, index) = rest.split_once('-')?;
+    if run.len() != 4 || index.len() != 6 {
+        return None;
+    }
+    Some((run.parse().ok()?, index.parse().ok()?))
+}
+
+fn tmp_name(name: &str) -> String {
+    format!(".{name}.tmp")
+}
+
+pub(crate) fn write_synced(path: &Path, bytes: &[u8]) -> Result<()> {
+    let mut f = File::create(path).map_err(|e| Error::io(path, e))?;
+    f.write_all(bytes).map_err(|e| Error::io(path, e))?;
+    f.sync_all().map_err(|e| Error::io(path, e))
+}
+
+pub(crate) fn sync_dir(dir: &Path) -> Result<()> {
+    // Make renames durable. Opening a directory for sync is not supported everywhere;
+    // where it is not, the rename is still atomic, only its durability is the OS's.
+    if let Ok(d) = File::open(dir) {
+        let _ = d.sync_all();
+    }
+    Ok(())
+}
+
+/// Writes one run into a ray map.
+#[derive(Debug)]
+pub struct MapWriter {
+    root: PathBuf,
+    manifest: Manifest,
+    run: u32,
+}
+
+impl MapWriter {
+    /// Create a new ray map at `root` (which must not exist or be an empty directory) and
+    /// start `run` in it. `run.run` and `run.first_ray_id` are set here.
+    pub fn create(root: &Path, manifest: Manifest, run: RunInfo) -> Result<Self> {
+        if root.exists() {
+            let empty = root.is_dir()
+                && std::fs::read_dir(root).map_err(|e| Error::io(root, e))?.next().is_none();
+            if !empty {
+                return Err(Error::AlreadyExists { path: root.to_path_buf() });
+            }
+        }
+        std::fs::create_dir_all(root).map_err(|e| Error::io(root, e))?;
+        for t in Table::ALL {
+            let d = root.join(t.name());
+            std::fs::create_dir_all(&d).map_err(|e| Error::io(&d, e))?;
+        }
+        let d = root.join(DETECTOR_RESULTS_DIR);
+        std::fs::create_dir_all(&d).map_err(|e| Error::io(&d, e))?;
+        let mut manifest = Manifest { runs: Vec::new(), ..manifest };
+        Self::start(root, &mut manifest, run)?;
+        Ok(MapWriter { root: root.to_path_buf(), run: manifest.runs.len() as u32 - 1, manifest })
+    }
+
+    /// Open the existing map at `root` and start a new run in it, with ray ids after every
+    /// earlier run's. Files left by a killed writer (temporary files, parts without their
+    /// commit marker) are removed first. `check` sees the existing manifest and may refuse
+    /// the run (for example when the scene differs).
+    pub fn append(
+        root: &Path,
+        run: RunInfo,
+        check: impl FnOnce(&Manifest) -> Result<()>,
+    ) -> Result<Self> {
+        let mut manifest = Manifest::read(root)?;
+        check(&manifest)?;
+        remove_leftovers(root)?;
+        Self::start(root, &mut manifest, run)?;
+        Ok(MapWriter { root: root.to_path_buf(), run: manifest.runs.len() as u32 - 1, manifest })
+    }
+
+    fn start(root: &Path, manifest: &mut Manifest, mut run: RunInfo) -> Result<()> {
+        if run.chunk_rays == 0 || run.part_chunks == 0 {
+            return Err(Error::invalid("chunk_rays and part_chunks must be at least 1"));
+        }
+        if run.colour.channels() == 0 {
+            return Err(Error::invalid("a colour space needs at least one channel"));
+        }
+        run.run = u32::try_from(manifest.runs.len())
+            .map_err(|_| Error::invalid("too many runs in one map"))?;
+        run.first_ray_id = manifest.next_ray_id();
+        run.complete = false;
+        run.rays_traced = None;
+        manifest.runs.push(run);
+        manifest.write(root)
+    }
+
+    /// The map's directory.
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+
+    /// The manifest as it now stands (with this run last).
+    pub fn manifest(&self) -> &Manifest {
+        &self.manifest
+    }
+
+    /// This writer's run.
+    pub fn run(&self) -> &RunInfo {
+        &self.manifest.runs[self.run as usize]
+    }
+
+    /// A writer of part `index` of this run. Distinct indices may be written concurrently.
+    pub fn part(&self, index: u32) -> Result<PartWriter> {
+        PartWriter::new(&self.root, self.run().clone(), index)
+    }
+
+    /// Write this run's accumulated detector results (schema
+    /// [`crate::schema::detector_results_schema`]), atomically.
+    pub fn write_detector_results(&self, batch: &RecordBatch) -> Result<()> {
+        let dir = self.root.join(DETECTOR_RESULTS_DIR);
+        let name = format!("run-{:04}.parquet", self.run);
+        let tmp = dir.join(tmp_name(&name));
+        let file = File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
+        let props = detector_results_properties();
+        let mut w = ArrowWriter::try_new(BufWriter::new(file), batch.schema(), Some(props))
+            .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
+        w.write(batch).map_err(|e| parquet_io(&tmp, e))?;
+        close_synced(w, &tmp)?;
+        let path = dir.join(name);
+        std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))?;
+        sync_dir(&dir)
+    }
+
+    /// Mark the run finished with `rays_traced` rays (fewer than requested when a time limit
+    /// stopped it) and any settings learnt while tracing.
+    pub fn finish(mut self, rays_traced: u64, params: crate::manifest::Params) -> Result<Manifest> {
+        let run = &mut self.manifest.runs[self.run as usize];
+        run.rays_traced = Some(rays_traced);
+        run.complete = true;
+        run.params.extend(params);
+        self.manifest.write(&self.root)?;
+        Ok(self.manifest)
+    }
+}
+
+fn parquet_io(path: &Path, e: parquet::errors::ParquetError) -> Error {
+    match e {
+        parquet::errors::ParquetError::External(inner) => match inner.downcast::<std::io::Error>() {
+            Ok(io) => Error::io(path, *io),
+            Err(other) => Error::Io { path: path.to_path_buf(), source: std::io::Error::other(other) },
+        },
+        other => Error::Io { path: path.to_path_buf(), source: std::io::Error::other(other) },
+    }
+}
+
+fn close_synced(w: ArrowWriter<BufWriter<File>>, path: &Path) -> Result<()> {
+    let buf = w.into_inner().map_err(|e| parquet_io(path, e))?;
+    let file = buf.into_inner().map_err(|e| Error::io(path, e.into_error()))?;
+    file.sync_all().map_err(|e| Error::io(path, e))
+}
+
+/// Remove temporary files and uncommitted parts (no `rays` file) left by a killed writer.
+fn remove_leftovers(root: &Path) -> Result<()> {
+    let committed: std::collections::HashSet<String> = list_names(&root.join(Table::Rays.name()))?
+        .into_iter()
+        .filter(|n| parse_part_file_name(n).is_some())
+        .collect();
+    for t in Table::ALL {
+        let dir = root.join(t.name());
+        for name in list_names(&dir)? {
+            let stale = (name.starts_with('.') && name.ends_with(".tmp"))
+                || (parse_part_file_name(&name).is_some() && !committed.contains(&name));
+            if stale {
+                let p = dir.join(&name);
+                std::fs::remove_file(&p).map_err(|e| Error::io(&p, e))?;
+            }
+        }
+    }
+    let dir = root.join(DETECTOR_RESULTS_DIR);
+    for name in list_names(&dir)? {
+        if name.starts_with('.') && name.ends_with(".tmp") {
+            let p = dir.join(&name);
+            std::fs::remove_file(&p).map_err(|e| Error::io(&p, e))?;
+        }
+    }
+    Ok(())
+}
+
+pub(crate) fn list_names(dir: &Path) -> Result<Vec<String>> {
+    let rd = match std::fs::read_dir(dir) {
+        Ok(rd) => rd,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
+        Err(e) => return Err(Error::io(dir, e)),
+    };
+    let mut names = Vec::new();
+    for entry in rd {
+        let entry = entry.map_err(|e| Error::io(dir, e))?;
+        if let Ok(name) = entry.file_name().into_string() {
+            names.push(name);
+        }
+    }
+    names.sort();
+    Ok(names)
+}
+
+/// Writes the chunks of one part: one Parquet file per table, one row group per chunk.
+#[derive(Debug)]
+pub struct PartWriter {
+    files: Vec<(Table, PathBuf, PathBuf, ArrowWriter<BufWriter<File>>)>,
+    chunks: usize,
+    dirs: Vec<PathBuf>,
+}
+
+impl PartWriter {
+    fn new(root: &Path, run: RunInfo, index: u32) -> Result<Self> {
+        let name = part_file_name(run.run, index);
+        let mut files = Vec::new();
+        let mut dirs = Vec::new();
+        for t in Table::ALL {
+            let dir = root.join(t.name());
+            let tmp = dir.join(tmp_name(&name));
+            let path = dir.join(&name);
+            if path.exists() {
+                return Err(Error::AlreadyExists { path });
+            }
+            let file = File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
+            let schema = t.schema();
+            let meta = vec![
+                ("raymap.run".to_string(), run.run.to_string()),
+                ("raymap.part".to_string(), index.to_string()),
+                ("raymap.colour_space".to_string(), run.colour.name().to_string()),
+                ("raymap.colour_channels".to_string(), run.colour.channels().to_string()),
+            ];
+            let props = writer_properties(t, &schema, meta);
+            let w = ArrowWriter::try_new(BufWriter::with_capacity(1 << 20, file), schema, Some(props))
+                .map_err(|e| parquet_io(&tmp, e))?;
+            files.push((t, tmp, path, w));
+            dirs.push(dir);
+        }
+        Ok(PartWriter { files, chunks: 0, dirs })
+    }
+
+    /// Write one chunk: a row group in each table (none in a table where the chunk has no
+    /// rows, such as `hits` for a chunk without detector hits).
+    pub fn write_chunk(&mut self, chunk: &ChunkBatches) -> Result<()> {
+        for (table, tmp, _, w) in &mut self.files {
+            let batch = chunk.get(*table);
+            if batch.num_rows() == 0 {
+                continue;
+            }
+            w.write(batch).map_err(|e| parquet_io(tmp, e))?;
+            w.flush().map_err(|e| parquet_io(tmp, e))?;
+        }
+        self.chunks += 1;
+        Ok(())
+    }
+
+    /// Chunks written so far.
+    pub fn chunks(&self) -> usize {
+        self.chunks
+    }
+
+    /// Close and commit the part: footers written, files synced, renamed with `rays` last.
+    /// A part with no chunk leaves no file.
+    pub fn finish(self) -> Result<()> {
+        let empty = self.chunks == 0;
+        let mut renames = Vec::new();
+        for (_, tmp, path, w) in self.files {
+            close_synced(w, &tmp)?;
+            if empty {
+                std::fs::remove_file(&tmp).map_err(|e| Error::io(&tmp, e))?;
+            } else {
+                renames.push((tmp, path));
+            }
+        }
+        for (tmp, path) in renames {
+            std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))?;
+        }
+        for d in &self.dirs {
+            sync_dir(d)?;
+        }
+        Ok(())
+    }
+}
