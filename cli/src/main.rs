@@ -1,1 +1,154 @@
-fn main() {}
+//! `raymap`: trace scenes into ray maps and inspect them.
+//!
+//! A thin layer: arguments are parsed and validated here, the work is done by the
+//! `raymap-engine` and `raymap-format` libraries, and errors become exit codes
+//! (1: the input or the map is wrong, 2: bad command line, from clap).
+
+mod info;
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use clap::{Parser, Subcommand, ValueEnum};
+use raymap_engine::{ColourMode, Scene, TraceOptions};
+
+#[derive(Parser, Debug)]
+#[command(name = "raymap", version, about = "Trace light, save every ray, ask how it got there")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum Colour {
+    Rgb,
+    Spectral,
+    Auto,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Trace a scene by forward Monte Carlo and save the rays into a ray map.
+    Trace {
+        /// Scene file (TOML).
+        scene: PathBuf,
+        /// Ray map directory to create (or to append to, with --append).
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Rays to trace (default: the scene's [simulation] rays).
+        #[arg(long)]
+        rays: Option<u64>,
+        /// Save the histories of the first N rays only (detectors still see all rays).
+        #[arg(long)]
+        save: Option<u64>,
+        /// Stop starting new chunks after this many seconds.
+        #[arg(long)]
+        time_limit: Option<f64>,
+        /// Tracing threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        #[arg(long)]
+        seed: Option<u64>,
+        #[arg(long, value_enum)]
+        colour: Option<Colour>,
+        /// Continue an existing map of the same scene with new ray ids.
+        #[arg(long)]
+        append: bool,
+    },
+    /// Describe a ray map: rays, segments, parts, bytes per table and per segment, scene.
+    Info {
+        map: PathBuf,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Read every byte of a ray map and report damaged parts.
+    Verify { map: PathBuf },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<ExitCode> {
+    match cli.command {
+        Command::Trace { scene, output, rays, save, time_limit, threads, seed, colour, append } => {
+            let scene = Scene::load(&scene)?;
+            if threads == Some(0) {
+                anyhow::bail!("--threads must be at least 1");
+            }
+            if let Some(t) = time_limit {
+                if !(t.is_finite() && t > 0.0) {
+                    anyhow::bail!("--time-limit must be a positive number of seconds");
+                }
+            }
+            let opts = TraceOptions {
+                rays,
+                save,
+                seed,
+                threads,
+                colour: colour.map(|c| match c {
+                    Colour::Rgb => ColourMode::Rgb,
+                    Colour::Spectral => ColourMode::Spectral,
+                    Colour::Auto => ColourMode::Auto,
+                }),
+                time_limit_s: time_limit,
+                append,
+                no_save: false,
+                progress: std::io::stderr().is_terminal(),
+            };
+            let s = raymap_engine::trace(&scene, &output, &opts)
+                .with_context(|| format!("tracing {} into {}", scene.path.display(), output.display()))?;
+            let bytes = info::dir_bytes(&output);
+            println!(
+                "traced {} of {} rays ({}) in {:.2} s: {:.0} rays/s; saved {} rays, {} segment rows ({:.2} per ray), {} detector hits",
+                s.rays_traced,
+                s.rays_requested,
+                s.colour,
+                s.seconds,
+                s.rays_traced as f64 / s.seconds.max(1e-9),
+                s.rays_saved,
+                s.segment_rows,
+                s.segment_rows as f64 / s.rays_saved.max(1) as f64,
+                s.hits,
+            );
+            if s.segment_rows > 0 {
+                println!("ray map {}: {} bytes on disk, {:.2} bytes per segment row", output.display(), bytes, bytes as f64 / s.segment_rows as f64);
+            }
+            for (d, f) in scene.detectors.iter().zip(&s.detector_flux_w) {
+                println!("detector {}: {:.6e} W", d.name, f);
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Info { map, json } => {
+            info::info(&map, json)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Verify { map } => {
+            let m = raymap_format::RayMap::open_with(&map, raymap_format::OpenOptions { skip_damaged: true })?;
+            let (found, rays) = m.verify();
+            let problems: Vec<String> = m.damaged().iter().chain(&found).map(ToString::to_string).collect();
+            for u in m.uncommitted() {
+                println!("note: {} belongs to a part that was never committed (a killed writer); readers ignore it", u.display());
+            }
+            if problems.is_empty() {
+                println!("ok: {} parts, {rays} rays read back whole", m.parts().len());
+                Ok(ExitCode::SUCCESS)
+            } else {
+                for p in &problems {
+                    println!("damaged: {p}");
+                }
+                println!("{} damaged part(s); {rays} rays in the other parts read back whole", problems.len());
+                Ok(ExitCode::from(1))
+            }
+        }
+    }
+}

@@ -1,1 +1,32 @@
-//! engine
+//! The raymap engine: scene model and forward Monte Carlo tracer that saves every ray.
+//!
+//! - [`scene`]: the TOML scene file, resolved and validated into a [`Scene`] (errors point
+//!   at file, line and column);
+//! - [`shapes`]: exact analytic surfaces (sphere, convex polyhedra, lens elements, discs,
+//!   rectangles, tubes);
+//! - [`media`], [`optics`], [`sampling`]: refractive index models, Fresnel/Snell, and
+//!   sampling routines with their pdfs;
+//! - [`tracer`]: the run: chunks of rays traced in parallel, each from its own random
+//!   stream, each part of the ray map written by the thread that traced it;
+//! - [`dictionary`]: the scene as the ray map's dictionary and detector results.
+//!
+//! ```no_run
+//! let scene = raymap_engine::Scene::load("examples/prism.toml".as_ref())?;
+//! let summary = raymap_engine::trace(&scene, "prism.raymap".as_ref(), &Default::default())?;
+//! println!("{} rays traced", summary.rays_traced);
+//! # Ok::<(), raymap_engine::Error>(())
+//! ```
+
+pub mod dictionary;
+pub mod error;
+pub mod media;
+pub mod optics;
+pub mod rng;
+pub mod sampling;
+pub mod scene;
+pub mod shapes;
+pub mod tracer;
+
+pub use error::{Error, Result};
+pub use scene::{ColourMode, Scene};
+pub use tracer::{TraceOptions, TraceSummary, trace};

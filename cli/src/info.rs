@@ -1,0 +1,124 @@
+//! `raymap info`: what a ray map holds and what it costs on disk.
+
+use std::path::Path;
+
+use anyhow::Result;
+use raymap_format::{RayMap, Table};
+use serde_json::json;
+
+/// Bytes of all files under `dir`.
+pub fn dir_bytes(dir: &Path) -> u64 {
+    let mut total = 0;
+    if let Ok(rd) = std::fs::read_dir(dir) {
+        for e in rd.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                total += dir_bytes(&p);
+            } else if let Ok(m) = e.metadata() {
+                total += m.len();
+            }
+        }
+    }
+    total
+}
+
+pub fn info(path: &Path, as_json: bool) -> Result<()> {
+    let map = RayMap::open(path)?;
+    let m = map.manifest();
+    let rays = map.ray_count();
+    let segments = map.row_count(Table::Segments);
+    let chunks = map.chunks().len();
+    let mut tables = serde_json::Map::new();
+    let mut table_bytes = Vec::new();
+    for t in Table::ALL {
+        let bytes: u64 = map.parts().iter().map(|p| p.file(t).bytes).sum();
+        let rows = map.row_count(t);
+        // Compressed bytes per column, summed over row groups.
+        let mut cols: Vec<(String, i64)> = Vec::new();
+        for p in map.parts() {
+            let meta = p.file(t).metadata();
+            for rg in meta.row_groups() {
+                for c in rg.columns() {
+                    let name = c.column_path().string();
+                    match cols.iter_mut().find(|x| x.0 == name) {
+                        Some(x) => x.1 += c.compressed_size(),
+                        None => cols.push((name, c.compressed_size())),
+                    }
+                }
+            }
+        }
+        table_bytes.push((t, bytes, rows, cols.clone()));
+        tables.insert(
+            t.name().into(),
+            json!({
+                "rows": rows,
+                "bytes": bytes,
+                "bytes_per_segment": if segments > 0 { bytes as f64 / segments as f64 } else { 0.0 },
+                "columns": cols.iter().map(|(n, b)| json!({"name": n, "compressed_bytes": b})).collect::<Vec<_>>(),
+            }),
+        );
+    }
+    let total = super::info::dir_bytes(path);
+    let runs: Vec<_> = m
+        .runs
+        .iter()
+        .map(|r| {
+            json!({
+                "run": r.run, "first_ray_id": r.first_ray_id, "rays_requested": r.rays_requested,
+                "rays_traced": r.rays_traced, "save_limit": r.save_limit, "seed": r.seed,
+                "colour": r.colour, "chunk_rays": r.chunk_rays, "complete": r.complete,
+            })
+        })
+        .collect();
+    if as_json {
+        let v = json!({
+            "path": path, "format": m.format, "version": m.version, "created_by": m.created_by,
+            "rays": rays, "segments": segments, "chunks": chunks, "parts": map.parts().len(),
+            "bytes": total, "bytes_per_segment": if segments > 0 { total as f64 / segments as f64 } else { 0.0 },
+            "tables": tables, "runs": runs, "scene": m.scene,
+            "uncommitted_files": map.uncommitted(),
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
+    println!("ray map {} (format {} {}.{}, {})", path.display(), m.format, m.version.major, m.version.minor, m.created_by);
+    println!("scene `{}`: {} sources, {} objects, {} media, {} surfaces, {} detectors (unit {})",
+        m.scene.name, m.scene.sources.len(), m.scene.objects.len(), m.scene.media.len(), m.scene.surfaces.len(), m.scene.detectors.len(), m.scene.unit);
+    println!("{rays} rays, {segments} segment rows ({:.2} per ray), {chunks} chunks in {} parts", segments as f64 / rays.max(1) as f64, map.parts().len());
+    for r in &m.runs {
+        let colour = match &r.colour {
+            raymap_format::ColourSpace::Rgb => "rgb".to_string(),
+            raymap_format::ColourSpace::Spectral { wavelengths_nm } => format!("spectral, {} wavelengths {:?} nm", wavelengths_nm.len(), wavelengths_nm),
+        };
+        println!(
+            "run {}: ids {}..{}, {} requested, {} traced, {} saved at most, seed {}, {colour}{}",
+            r.run,
+            r.first_ray_id,
+            r.first_ray_id + r.rays_requested,
+            r.rays_requested,
+            r.rays_traced.map_or("?".into(), |n| n.to_string()),
+            r.save_limit,
+            r.seed,
+            if r.complete { "" } else { " (interrupted)" }
+        );
+    }
+    println!("{:<10} {:>12} {:>14} {:>10}", "table", "rows", "bytes", "B/segment");
+    for (t, bytes, rows, _) in &table_bytes {
+        println!("{:<10} {:>12} {:>14} {:>10.3}", t.name(), rows, bytes, *bytes as f64 / segments.max(1) as f64);
+    }
+    println!("{:<10} {:>12} {:>14} {:>10.3}", "all files", "", total, total as f64 / segments.max(1) as f64);
+    println!("bytes per segment by column (compressed):");
+    for (t, _, _, cols) in &table_bytes {
+        let line: Vec<String> = cols.iter().map(|(n, b)| format!("{n} {:.3}", *b as f64 / segments.max(1) as f64)).collect();
+        println!("  {}: {}", t.name(), line.join(", "));
+    }
+    let names = |v: Vec<&str>| v.join(", ");
+    println!("sources: {}", names(m.scene.sources.iter().map(|s| s.name.as_str()).collect()));
+    println!("objects: {}", m.scene.objects.iter().map(|o| format!("{} ({}: {})", o.name, o.kind, o.faces.iter().map(|f| f.name.as_str()).collect::<Vec<_>>().join("/"))).collect::<Vec<_>>().join(", "));
+    println!("media: {}", m.scene.media.iter().map(|x| format!("{} (n_d {:.6})", x.name, x.n_d)).collect::<Vec<_>>().join(", "));
+    println!("detectors: {}", m.scene.detectors.iter().map(|d| format!("{} ({}x{})", d.name, d.resolution[0], d.resolution[1])).collect::<Vec<_>>().join(", "));
+    if !map.uncommitted().is_empty() {
+        println!("note: {} file(s) of never-committed parts (a killed writer); ignored", map.uncommitted().len());
+    }
+    Ok(())
+}

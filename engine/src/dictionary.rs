@@ -1,0 +1,197 @@
+//! The scene as the ray map's dictionary, and detector grids as the detector results table.
+
+use std::sync::Arc;
+
+use arrow_array::builder::{Float64Builder, UInt16Builder, UInt32Builder, UInt64Builder};
+use arrow_array::{ArrayRef, RecordBatch};
+use raymap_format::{
+    Bounds, DetectorEntry, FaceEntry, MediumEntry, ObjectEntry, Params, SceneDictionary,
+    SourceEntry, SurfaceEntry, detector_results_schema,
+};
+use serde_json::json;
+
+use crate::error::{Error, Result};
+use crate::media::{D_LINE_NM, IndexModel};
+use crate::scene::{Aperture, Scene, SourceKind, SurfaceKind};
+use crate::shapes::Shape;
+use crate::tracer::DetectorGrids;
+
+fn v3(v: glam::DVec3) -> [f64; 3] {
+    v.to_array()
+}
+
+/// The dictionary of `scene`: ids are positions in the scene's lists.
+pub fn dictionary(scene: &Scene) -> SceneDictionary {
+    let (c, r) = scene.bounds();
+    SceneDictionary {
+        name: scene.name.clone(),
+        unit: "mm".into(),
+        sources: scene
+            .sources
+            .iter()
+            .map(|s| {
+                let mut p = Params::new();
+                let (kind, pos) = match &s.kind {
+                    SourceKind::Point { position } => ("point", *position),
+                    SourceKind::Spot { position, direction, cos_max } => {
+                        p.insert("direction".into(), json!(v3(*direction)));
+                        p.insert("half_angle_deg".into(), json!(cos_max.acos().to_degrees()));
+                        ("spot", *position)
+                    }
+                    SourceKind::Beam { position, direction, aperture, .. }
+                    | SourceKind::Lambertian { position, direction, aperture, .. } => {
+                        p.insert("direction".into(), json!(v3(*direction)));
+                        match aperture {
+                            Aperture::Circle { radius } => p.insert("radius".into(), json!(radius)),
+                            Aperture::Rect { half } => p.insert("size".into(), json!([half[0] * 2.0, half[1] * 2.0])),
+                        };
+                        (if matches!(s.kind, SourceKind::Beam { .. }) { "beam" } else { "lambertian" }, *position)
+                    }
+                };
+                p.insert("position".into(), json!(v3(pos)));
+                p.insert("rgb".into(), json!(s.rgb));
+                p.insert("spectrum".into(), json!(format!("{:?}", s.spectrum)));
+                SourceEntry { name: s.name.clone(), kind: kind.into(), power_w: s.power_w, params: p }
+            })
+            .collect(),
+        objects: scene
+            .objects
+            .iter()
+            .map(|o| ObjectEntry {
+                name: o.name.clone(),
+                kind: shape_kind(&o.shape).into(),
+                medium: o.medium,
+                faces: o
+                    .face_names
+                    .iter()
+                    .enumerate()
+                    .map(|(i, n)| FaceEntry {
+                        name: n.clone(),
+                        surface: o.face_surfaces[i],
+                        triangles: 0,
+                        normal: o.shape.flat_normal(i as u16).map(|n| {
+                            let w = o.rotation * n;
+                            [w.x as f32, w.y as f32, w.z as f32]
+                        }),
+                    })
+                    .collect(),
+            })
+            .collect(),
+        media: scene
+            .media
+            .iter()
+            .map(|m| {
+                let mut p = Params::new();
+                match &m.index {
+                    IndexModel::Constant(n) => p.insert("n".into(), json!(n)),
+                    IndexModel::Cauchy { a, b, c } => p.insert("cauchy".into(), json!([a, b, c])),
+                    IndexModel::Sellmeier { b, c } => {
+                        p.insert("sellmeier_b".into(), json!(b));
+                        p.insert("sellmeier_c".into(), json!(c))
+                    }
+                };
+                MediumEntry {
+                    name: m.name.clone(),
+                    model: m.index.name().into(),
+                    n_d: m.index.index(D_LINE_NM),
+                    absorption_per_mm: m.absorption_per_mm,
+                    params: p,
+                }
+            })
+            .collect(),
+        surfaces: scene
+            .surfaces
+            .iter()
+            .map(|s| {
+                let mut p = Params::new();
+                let kind = match s.kind {
+                    SurfaceKind::Fresnel => "fresnel",
+                    SurfaceKind::Mirror { reflectance } => {
+                        p.insert("reflectance".into(), json!(reflectance));
+                        "mirror"
+                    }
+                    SurfaceKind::Lambertian { reflectance } => {
+                        p.insert("reflectance".into(), json!(reflectance));
+                        "lambertian"
+                    }
+                    SurfaceKind::Absorber => "absorber",
+                    SurfaceKind::Transparent => "transparent",
+                    SurfaceKind::Mixture { specular, diffuse, transmit } => {
+                        p.insert("specular".into(), json!(specular));
+                        p.insert("diffuse".into(), json!(diffuse));
+                        p.insert("transmit".into(), json!(transmit));
+                        "mixture"
+                    }
+                };
+                SurfaceEntry { name: s.name.clone(), kind: kind.into(), params: p }
+            })
+            .collect(),
+        detectors: scene
+            .detectors
+            .iter()
+            .map(|d| DetectorEntry {
+                name: d.name.clone(),
+                origin: v3(d.origin),
+                u_axis: v3(d.u * d.size[0]),
+                v_axis: v3(d.v * d.size[1]),
+                resolution: d.resolution,
+                transparent: d.transparent,
+            })
+            .collect(),
+        bounds: Bounds { center: v3(c), radius: r },
+    }
+}
+
+fn shape_kind(s: &Shape) -> &'static str {
+    match s {
+        Shape::Sphere { .. } => "sphere",
+        Shape::Polyhedron { .. } => "polyhedron",
+        Shape::Lens { .. } => "lens",
+        Shape::Disc { .. } => "disc",
+        Shape::Rectangle { .. } => "rectangle",
+        Shape::Tube { .. } => "tube",
+    }
+}
+
+/// The detector results rows of one run. `scale` corrects the per-ray flux when a time limit
+/// traced fewer rays than requested. Irradiance is in W/m^2 (scene unit mm).
+pub fn detector_batch(scene: &Scene, grids: &DetectorGrids, run: u32, scale: f64) -> Result<RecordBatch> {
+    let mut runs = UInt32Builder::new();
+    let mut det = UInt16Builder::new();
+    let (mut cx, mut cy, mut ch) = (UInt16Builder::new(), UInt16Builder::new(), UInt16Builder::new());
+    let (mut flux, mut flux_sq, mut irr) = (Float64Builder::new(), Float64Builder::new(), Float64Builder::new());
+    let mut hits = UInt64Builder::new();
+    for (di, (d, g)) in scene.detectors.iter().zip(&grids.grids).enumerate() {
+        let [nx, ny] = g.resolution;
+        let cell_area_m2 = d.size[0] * d.size[1] / (f64::from(nx) * f64::from(ny)) * 1e-6;
+        for y in 0..ny {
+            for x in 0..nx {
+                for k in 0..grids.channels {
+                    let i = (usize::from(y) * usize::from(nx) + usize::from(x)) * grids.channels + k;
+                    runs.append_value(run);
+                    det.append_value(di as u16);
+                    cx.append_value(x);
+                    cy.append_value(y);
+                    ch.append_value(k as u16);
+                    flux.append_value(g.flux[i] * scale);
+                    flux_sq.append_value(g.flux_sq[i] * scale * scale);
+                    hits.append_value(g.hits[i]);
+                    irr.append_value(g.flux[i] * scale / cell_area_m2);
+                }
+            }
+        }
+    }
+    let cols: Vec<ArrayRef> = vec![
+        Arc::new(runs.finish()),
+        Arc::new(det.finish()),
+        Arc::new(cx.finish()),
+        Arc::new(cy.finish()),
+        Arc::new(ch.finish()),
+        Arc::new(flux.finish()),
+        Arc::new(flux_sq.finish()),
+        Arc::new(hits.finish()),
+        Arc::new(irr.finish()),
+    ];
+    RecordBatch::try_new(detector_results_schema(), cols)
+        .map_err(|e| Error::Settings { message: format!("internal: detector results batch: {e}") })
+}

@@ -1,0 +1,117 @@
+//! The engine's one error type.
+
+use std::path::{Path, PathBuf};
+
+/// Result alias of the engine.
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// What can go wrong loading a scene or tracing it.
+#[derive(Debug)]
+#[non_exhaustive]
+pub enum Error {
+    /// The scene file is wrong at `line`:`column` (1-based).
+    Scene { path: PathBuf, line: usize, column: usize, message: String },
+    /// A file the scene needs cannot be read.
+    Io { path: PathBuf, source: std::io::Error },
+    /// The ray map could not be written.
+    Format(raymap_format::Error),
+    /// A run setting is out of range (ray count, thread count, ...).
+    Settings { message: String },
+}
+
+impl Error {
+    pub(crate) fn scene(path: &Path, text: &str, span: Option<std::ops::Range<usize>>, message: impl Into<String>) -> Self {
+        let (line, column) = span.map_or((0, 0), |s| line_column(text, s.start));
+        Error::Scene { path: path.to_path_buf(), line, column, message: message.into() }
+    }
+}
+
+/// 1-based line and column of byte `offset` in `text`.
+pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
+    let offset = offset.min(text.len());
+    let before = &text[..offset];
+    let line = before.matches('\n').count() + 1;
+    let column = before.rfind('\n').map_or(before.chars().count(), |i| before[i + 1..].chars().count()) + 1;
+    (line, column)
+}
+
+impl std::fmt::Display for Error {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Error::Scene { path, line: 0, message, .. } => write!(f, "{}: {message}", path.display()),
+            Error::Scene { path, line, column, message } => {
+                write!(f, "{}:{line}:{column}: {message}", path.display())
+            }
+            Error::Io { path, source } => write!(f, "{}: {source}", path.display()),
+            Error::Format(e) => write!(f, "{e}"),
+            Error::Settings { message } => write!(f, "{message}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Error::Io { source, .. } => Some(source),
+            Error::Format(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl From<raymap_format::Error> for Error {
+    fn from(e: raymap_format::Error) -> Self {
+        Error::Format(e)
+    }
+}
+
+/// `name` is unknown among `candidates`: the message names the closest ones.
+pub(crate) fn unknown(kind: &str, name: &str, candidates: &[&str]) -> String {
+    let mut scored: Vec<(usize, &str)> =
+        candidates.iter().map(|c| (edit_distance(name, c), *c)).collect();
+    scored.sort();
+    let close: Vec<&str> = scored
+        .iter()
+        .filter(|(d, c)| *d <= 2.max(c.len() / 3))
+        .map(|(_, c)| *c)
+        .take(3)
+        .collect();
+    let mut msg = format!("unknown {kind} `{name}`");
+    if !close.is_empty() {
+        msg.push_str(&format!("; did you mean {}?", close.iter().map(|c| format!("`{c}`")).collect::<Vec<_>>().join(" or ")));
+    }
+    if candidates.is_empty() {
+        msg.push_str(&format!(" (the scene defines no {kind})"));
+    } else {
+        msg.push_str(&format!(" (known: {})", candidates.join(", ")));
+    }
+    msg
+}
+
+/// Levenshtein distance, for suggestions.
+pub fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut cur = vec![i + 1; b.len() + 1];
+        for (j, cb) in b.iter().enumerate() {
+            cur[j + 1] = (prev[j] + usize::from(ca != *cb)).min(prev[j + 1] + 1).min(cur[j] + 1);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn positions_and_suggestions() {
+        assert_eq!(line_column("ab\ncde\nf", 4), (2, 2));
+        assert_eq!(line_column("x", 0), (1, 1));
+        assert_eq!(edit_distance("N-BK7", "N-BK8"), 1);
+        let m = unknown("medium", "NBK7", &["N-BK7", "air"]);
+        assert!(m.contains("did you mean `N-BK7`"), "{m}");
+    }
+}

@@ -1,0 +1,112 @@
+//! Optical media: refractive index models, a small glass catalogue, bulk absorption.
+
+/// How a medium's refractive index depends on wavelength. Wavelengths in nanometres.
+#[derive(Debug, Clone, PartialEq)]
+pub enum IndexModel {
+    /// The same index at every wavelength (non-dispersive).
+    Constant(f64),
+    /// `n = a + b / l^2 + c / l^4`, `l` in micrometres.
+    Cauchy { a: f64, b: f64, c: f64 },
+    /// `n^2 = 1 + sum b_i l^2 / (l^2 - c_i)`, `l` in micrometres, `c_i` in um^2.
+    Sellmeier { b: [f64; 3], c: [f64; 3] },
+}
+
+/// Wavelength of the Fraunhofer d line (helium), nm: where catalogues quote n_d.
+pub const D_LINE_NM: f64 = 587.5618;
+
+impl IndexModel {
+    /// Refractive index at `nm` nanometres.
+    pub fn index(&self, nm: f64) -> f64 {
+        let l = nm * 1e-3;
+        let l2 = l * l;
+        match *self {
+            IndexModel::Constant(n) => n,
+            IndexModel::Cauchy { a, b, c } => a + b / l2 + c / (l2 * l2),
+            IndexModel::Sellmeier { b, c } => {
+                (1.0 + (0..3).map(|i| b[i] * l2 / (l2 - c[i])).sum::<f64>()).max(0.0).sqrt()
+            }
+        }
+    }
+
+    /// Whether the index changes with wavelength.
+    pub fn is_dispersive(&self) -> bool {
+        !matches!(self, IndexModel::Constant(_))
+    }
+
+    /// Model name, as stored in the scene dictionary.
+    pub fn name(&self) -> &'static str {
+        match self {
+            IndexModel::Constant(_) => "constant",
+            IndexModel::Cauchy { .. } => "cauchy",
+            IndexModel::Sellmeier { .. } => "sellmeier",
+        }
+    }
+}
+
+/// Built-in glasses and plastics, with the source of their coefficients.
+pub fn catalogue(name: &str) -> Option<IndexModel> {
+    Some(match name {
+        // SCHOTT optical glass data sheet, N-BK7 (Sellmeier, l in um).
+        "N-BK7" => IndexModel::Sellmeier {
+            b: [1.03961212, 0.231792344, 1.01046945],
+            c: [0.00600069867, 0.0200179144, 103.560653],
+        },
+        // SCHOTT data sheet, N-SF11.
+        "N-SF11" => IndexModel::Sellmeier {
+            b: [1.73759695, 0.313747346, 1.89878101],
+            c: [0.013188707, 0.0623068142, 155.23629],
+        },
+        // SCHOTT data sheet, N-SK16.
+        "N-SK16" => IndexModel::Sellmeier {
+            b: [1.34317774, 0.241144399, 0.994317969],
+            c: [0.00704687339, 0.0229005, 92.7508526],
+        },
+        // Fused silica: I. H. Malitson, JOSA 55, 1205 (1965).
+        "F_SILICA" => IndexModel::Sellmeier {
+            b: [0.6961663, 0.4079426, 0.8974794],
+            c: [0.0684043 * 0.0684043, 0.1162414 * 0.1162414, 9.896161 * 9.896161],
+        },
+        // PMMA: N. Sultanova et al., Acta Physica Polonica A 116, 585 (2009), one-term Sellmeier.
+        "PMMA" => IndexModel::Sellmeier { b: [1.1819, 0.0, 0.0], c: [0.011313, 0.0, 0.0] },
+        // Polycarbonate: Sultanova et al. (2009), one-term Sellmeier.
+        "PC" => IndexModel::Sellmeier { b: [1.4182, 0.0, 0.0], c: [0.021304, 0.0, 0.0] },
+        _ => return None,
+    })
+}
+
+/// Names accepted by [`catalogue`].
+pub const CATALOGUE: [&str; 6] = ["N-BK7", "N-SF11", "N-SK16", "F_SILICA", "PMMA", "PC"];
+
+/// A medium of the scene.
+#[derive(Debug, Clone)]
+pub struct Medium {
+    pub name: String,
+    pub index: IndexModel,
+    /// Bulk absorption coefficient, 1/mm (Beer-Lambert: transmittance exp(-a s)).
+    pub absorption_per_mm: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn n_bk7_at_the_fraunhofer_lines() {
+        // SCHOTT: n_F = 1.52238, n_d = 1.51680, n_C = 1.51432 (F 486.1327, C 656.2725 nm).
+        let g = catalogue("N-BK7").expect("built in");
+        assert!((g.index(486.1327) - 1.522376).abs() < 2e-6);
+        assert!((g.index(D_LINE_NM) - 1.516800).abs() < 2e-6);
+        assert!((g.index(656.2725) - 1.514322).abs() < 2e-6);
+    }
+
+    #[test]
+    fn catalogue_is_complete_and_plausible() {
+        for name in CATALOGUE {
+            let g = catalogue(name).expect("listed");
+            let n = g.index(D_LINE_NM);
+            assert!((1.4..2.0).contains(&n), "{name}: n_d = {n}");
+            assert!(g.index(450.0) > g.index(650.0), "{name}: normal dispersion");
+        }
+        assert!((catalogue("F_SILICA").expect("x").index(D_LINE_NM) - 1.458464).abs() < 5e-5);
+    }
+}

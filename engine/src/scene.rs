@@ -1,0 +1,878 @@
+//! The scene file (TOML) and the resolved scene the tracer runs on.
+//!
+//! Every name reference in the file is resolved here, so the tracer works with ids only and
+//! every mistake is reported with the file, line and column of the value that caused it.
+//! The format is documented with examples in `docs/scene.md`.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use glam::{DMat3, DQuat, DVec3};
+use serde::Deserialize;
+use toml::Spanned;
+
+use crate::error::{Error, Result, unknown};
+use crate::media::{CATALOGUE, D_LINE_NM, IndexModel, Medium, catalogue};
+use crate::shapes::{Shape, box_planes, prism_planes, sag_at};
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawScene {
+    name: Option<String>,
+    unit: Option<Spanned<String>>,
+    ambient: Option<Spanned<String>>,
+    #[serde(default)]
+    media: Vec<Spanned<RawMedium>>,
+    #[serde(default)]
+    surfaces: Vec<Spanned<RawSurface>>,
+    #[serde(default)]
+    objects: Vec<Spanned<RawObject>>,
+    #[serde(default)]
+    sources: Vec<Spanned<RawSource>>,
+    #[serde(default)]
+    detectors: Vec<Spanned<RawDetector>>,
+    simulation: Option<RawSimulation>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMedium {
+    name: Spanned<String>,
+    glass: Option<Spanned<String>>,
+    n: Option<Spanned<f64>>,
+    cauchy: Option<Spanned<[f64; 3]>>,
+    sellmeier_b: Option<Spanned<[f64; 3]>>,
+    sellmeier_c: Option<Spanned<[f64; 3]>>,
+    absorption_per_mm: Option<Spanned<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSurface {
+    name: Spanned<String>,
+    kind: Spanned<String>,
+    reflectance: Option<Spanned<f64>>,
+    specular: Option<f64>,
+    diffuse: Option<f64>,
+    transmit: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawObject {
+    name: Spanned<String>,
+    shape: Spanned<String>,
+    radius: Option<Spanned<f64>>,
+    size: Option<Spanned<Vec<f64>>>,
+    apex_deg: Option<Spanned<f64>>,
+    side: Option<Spanned<f64>>,
+    height: Option<Spanned<f64>>,
+    r1: Option<Spanned<f64>>,
+    r2: Option<Spanned<f64>>,
+    thickness: Option<Spanned<f64>>,
+    diameter: Option<Spanned<f64>>,
+    length: Option<Spanned<f64>>,
+    medium: Option<Spanned<String>>,
+    surface: Option<Spanned<String>>,
+    #[serde(default)]
+    faces: BTreeMap<Spanned<String>, Spanned<String>>,
+    position: Option<Spanned<[f64; 3]>>,
+    rotate_deg: Option<Spanned<[f64; 3]>>,
+    scale: Option<Spanned<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSource {
+    name: Spanned<String>,
+    kind: Spanned<String>,
+    position: Spanned<[f64; 3]>,
+    direction: Option<Spanned<[f64; 3]>>,
+    up: Option<Spanned<[f64; 3]>>,
+    half_angle_deg: Option<Spanned<f64>>,
+    radius: Option<Spanned<f64>>,
+    size: Option<Spanned<[f64; 2]>>,
+    power_w: Spanned<f64>,
+    rgb: Option<Spanned<[f64; 3]>>,
+    spectrum: Option<Spanned<RawSpectrum>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSpectrum {
+    kind: Spanned<String>,
+    temperature_k: Option<f64>,
+    nm: Option<Vec<f64>>,
+    values: Option<Vec<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawDetector {
+    name: Spanned<String>,
+    center: Spanned<[f64; 3]>,
+    normal: Spanned<[f64; 3]>,
+    up: Option<Spanned<[f64; 3]>>,
+    size: Spanned<[f64; 2]>,
+    resolution: Spanned<[i64; 2]>,
+    #[serde(default)]
+    transparent: bool,
+}
+
+#[derive(Debug, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct RawSimulation {
+    rays: Option<Spanned<u64>>,
+    save: Option<Spanned<u64>>,
+    seed: Option<u64>,
+    colour: Option<Spanned<String>>,
+    wavelengths_nm: Option<Spanned<Vec<f64>>>,
+    time_limit_s: Option<Spanned<f64>>,
+    sources: Option<Vec<Spanned<String>>>,
+    objects: Option<Vec<Spanned<String>>>,
+    detectors: Option<Vec<Spanned<String>>>,
+    max_vertices: Option<Spanned<u32>>,
+    chunk_rays: Option<Spanned<u32>>,
+    part_chunks: Option<Spanned<u32>>,
+}
+
+/// How a surface interacts with light.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SurfaceKind {
+    /// Uncoated dielectric interface between the media on its two sides (Fresnel, TIR).
+    Fresnel,
+    /// Specular reflector of the given reflectance; the rest is absorbed.
+    Mirror { reflectance: f64 },
+    /// Lambertian reflector of the given reflectance; the rest is absorbed.
+    Lambertian { reflectance: f64 },
+    /// Absorbs everything.
+    Absorber,
+    /// Lets light through unchanged (a virtual surface).
+    Transparent,
+    /// Probabilities of specular reflection, diffuse reflection and Fresnel transmission;
+    /// the remainder is absorbed.
+    Mixture { specular: f64, diffuse: f64, transmit: f64 },
+}
+
+/// A named surface property.
+#[derive(Debug, Clone)]
+pub struct Surface {
+    pub name: String,
+    pub kind: SurfaceKind,
+}
+
+/// An object placed in the scene.
+#[derive(Debug, Clone)]
+pub struct Object {
+    pub name: String,
+    pub shape: Shape,
+    /// Local-to-world rotation and translation (scale is already in the shape's sizes).
+    pub rotation: DMat3,
+    pub translation: DVec3,
+    /// Medium inside (solids only; the ambient medium for thin shapes).
+    pub medium: u16,
+    /// Surface of each face, by face index.
+    pub face_surfaces: Vec<u16>,
+    pub face_names: Vec<String>,
+}
+
+impl Object {
+    /// A world point in the object's frame.
+    pub fn to_local_point(&self, p: DVec3) -> DVec3 {
+        self.rotation.transpose() * (p - self.translation)
+    }
+
+    /// A world direction in the object's frame.
+    pub fn to_local_dir(&self, d: DVec3) -> DVec3 {
+        self.rotation.transpose() * d
+    }
+}
+
+/// Where emitted rays start and which way they go.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SourceKind {
+    /// Isotropic point source.
+    Point { position: DVec3 },
+    /// Uniform within a cone of half angle `acos(cos_max)`.
+    Spot { position: DVec3, direction: DVec3, cos_max: f64 },
+    /// Collimated beam through an aperture centred on `position`, perpendicular to
+    /// `direction`; `u`, `v` span the aperture plane.
+    Beam { position: DVec3, direction: DVec3, u: DVec3, v: DVec3, aperture: Aperture },
+    /// Lambertian emitter: a flat aperture radiating with the cosine law into the side of
+    /// `direction`.
+    Lambertian { position: DVec3, direction: DVec3, u: DVec3, v: DVec3, aperture: Aperture },
+}
+
+/// The shape of an emitting aperture.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Aperture {
+    Circle { radius: f64 },
+    Rect { half: [f64; 2] },
+}
+
+impl Aperture {
+    /// Area in square scene units.
+    pub fn area(&self) -> f64 {
+        match *self {
+            Aperture::Circle { radius } => std::f64::consts::PI * radius * radius,
+            Aperture::Rect { half } => 4.0 * half[0] * half[1],
+        }
+    }
+}
+
+/// Spectral power distribution of a source, relative.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Spectrum {
+    Flat,
+    Blackbody { kelvin: f64 },
+    Table { nm: Vec<f64>, values: Vec<f64> },
+}
+
+impl Spectrum {
+    /// Relative power at `nm`.
+    pub fn at(&self, nm: f64) -> f64 {
+        match self {
+            Spectrum::Flat => 1.0,
+            Spectrum::Blackbody { kelvin } => {
+                // Planck's law; constant factors dropped (relative).
+                let l = nm * 1e-9;
+                let c2 = 1.438_776_877e-2; // m K
+                1.0 / (l.powi(5) * ((c2 / (l * kelvin)).exp() - 1.0))
+            }
+            Spectrum::Table { nm: xs, values } => {
+                if xs.is_empty() {
+                    return 0.0;
+                }
+                if nm <= xs[0] {
+                    return values[0];
+                }
+                for i in 1..xs.len() {
+                    if nm <= xs[i] {
+                        let f = (nm - xs[i - 1]) / (xs[i] - xs[i - 1]);
+                        return values[i - 1] + f * (values[i] - values[i - 1]);
+                    }
+                }
+                values[values.len() - 1]
+            }
+        }
+    }
+}
+
+/// A light source.
+#[derive(Debug, Clone)]
+pub struct Source {
+    pub name: String,
+    pub kind: SourceKind,
+    pub power_w: f64,
+    pub rgb: [f64; 3],
+    pub spectrum: Spectrum,
+}
+
+/// A planar rectangular virtual detector.
+#[derive(Debug, Clone)]
+pub struct Detector {
+    pub name: String,
+    /// Corner at relative coordinates (0, 0).
+    pub origin: DVec3,
+    /// Unit vectors along the detector's width and height.
+    pub u: DVec3,
+    pub v: DVec3,
+    /// Unit normal `u x v`: the detector's direction.
+    pub normal: DVec3,
+    pub size: [f64; 2],
+    pub resolution: [u16; 2],
+    pub transparent: bool,
+}
+
+/// The colour mode of a simulation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ColourMode {
+    Rgb,
+    Spectral,
+    /// Spectral when a selected object's medium is dispersive, else RGB.
+    Auto,
+}
+
+impl ColourMode {
+    /// Parse `rgb`, `spectral` or `auto`.
+    pub fn parse(s: &str) -> Option<Self> {
+        match s {
+            "rgb" => Some(ColourMode::Rgb),
+            "spectral" => Some(ColourMode::Spectral),
+            "auto" => Some(ColourMode::Auto),
+            _ => None,
+        }
+    }
+}
+
+/// The simulation settings of the scene file (the paper's "simulation").
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    pub rays: u64,
+    /// Rays whose histories are saved (the first `save` ids).
+    pub save: u64,
+    pub seed: u64,
+    pub colour: ColourMode,
+    pub wavelengths_nm: Vec<f64>,
+    pub time_limit_s: Option<f64>,
+    pub sources: Vec<u16>,
+    pub objects: Vec<u16>,
+    pub detectors: Vec<u16>,
+    /// Path cap: a ray with this many vertices is ended with `PathLimit`.
+    pub max_vertices: u32,
+    pub chunk_rays: u32,
+    pub part_chunks: u32,
+}
+
+/// A loaded, validated scene.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    pub path: PathBuf,
+    pub name: String,
+    pub media: Vec<Medium>,
+    pub surfaces: Vec<Surface>,
+    pub objects: Vec<Object>,
+    pub sources: Vec<Source>,
+    pub detectors: Vec<Detector>,
+    /// Medium outside every object.
+    pub ambient: u16,
+    pub simulation: Simulation,
+}
+
+/// Default wavelengths of a spectral run: 10 from 420 to 690 nm.
+pub const DEFAULT_WAVELENGTHS_NM: [f64; 10] =
+    [420.0, 450.0, 480.0, 510.0, 540.0, 570.0, 600.0, 630.0, 660.0, 690.0];
+
+struct Ctx<'a> {
+    path: &'a Path,
+    text: &'a str,
+}
+
+impl Ctx<'_> {
+    fn err<T>(&self, span: std::ops::Range<usize>, msg: impl Into<String>) -> Result<T> {
+        Err(Error::scene(self.path, self.text, Some(span), msg))
+    }
+
+    fn finite<const N: usize>(&self, v: &Spanned<[f64; N]>, what: &str) -> Result<[f64; N]> {
+        if v.get_ref().iter().all(|x| x.is_finite()) {
+            Ok(*v.get_ref())
+        } else {
+            self.err(v.span(), format!("{what} must be finite numbers"))
+        }
+    }
+
+    fn positive(&self, v: Option<&Spanned<f64>>, what: &str, entry: std::ops::Range<usize>) -> Result<f64> {
+        match v {
+            None => self.err(entry, format!("missing `{what}`")),
+            Some(s) if s.get_ref().is_finite() && *s.get_ref() > 0.0 => Ok(*s.get_ref()),
+            Some(s) => self.err(s.span(), format!("`{what}` must be a positive finite number, not {}", s.get_ref())),
+        }
+    }
+
+    fn unit_vector(&self, v: &Spanned<[f64; 3]>, what: &str) -> Result<DVec3> {
+        let a = self.finite(v, what)?;
+        DVec3::from_array(a)
+            .try_normalize()
+            .map_or_else(|| self.err(v.span(), format!("{what} must not be the zero vector")), Ok)
+    }
+
+    fn fraction(&self, v: Option<&Spanned<f64>>, what: &str, entry: std::ops::Range<usize>) -> Result<f64> {
+        match v {
+            None => self.err(entry, format!("missing `{what}`")),
+            Some(s) if (0.0..=1.0).contains(s.get_ref()) => Ok(*s.get_ref()),
+            Some(s) => self.err(s.span(), format!("`{what}` must be between 0 and 1, not {}", s.get_ref())),
+        }
+    }
+}
+
+fn lookup(ctx: &Ctx, kind: &str, name: &Spanned<String>, names: &[&str]) -> Result<u16> {
+    match names.iter().position(|n| *n == name.get_ref().as_str()) {
+        Some(i) => Ok(i as u16),
+        None => ctx.err(name.span(), unknown(kind, name.get_ref(), names)),
+    }
+}
+
+fn unique<'a>(ctx: &Ctx, kind: &str, names: impl Iterator<Item = &'a Spanned<String>>) -> Result<()> {
+    let mut seen = std::collections::HashSet::new();
+    for n in names {
+        if n.get_ref().is_empty() {
+            return ctx.err(n.span(), format!("a {kind} needs a non-empty name"));
+        }
+        if !seen.insert(n.get_ref().clone()) {
+            return ctx.err(n.span(), format!("two {kind}s are named `{}`", n.get_ref()));
+        }
+    }
+    Ok(())
+}
+
+/// An orthonormal pair spanning the plane perpendicular to `n`, with `v` as close to `up` as
+/// possible (any `up` not parallel to `n`).
+fn plane_axes(ctx: &Ctx, n: DVec3, up: Option<&Spanned<[f64; 3]>>) -> Result<(DVec3, DVec3)> {
+    let upv = match up {
+        Some(u) => ctx.unit_vector(u, "up")?,
+        None if n.y.abs() < 0.9 => DVec3::Y,
+        None => DVec3::Z,
+    };
+    let Some(u) = upv.cross(n).try_normalize() else {
+        let span = up.map_or(0..0, |u| u.span());
+        return ctx.err(span, "`up` must not be parallel to the normal/direction");
+    };
+    Ok((u, n.cross(u)))
+}
+
+impl Scene {
+    /// Load and validate the scene file at `path`.
+    pub fn load(path: &Path) -> Result<Scene> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Io { path: path.to_path_buf(), source: e })?;
+        Self::parse(path, &text)
+    }
+
+    /// Parse scene `text` as if read from `path` (for messages and relative paths).
+    pub fn parse(path: &Path, text: &str) -> Result<Scene> {
+        let raw: RawScene = toml::from_str(text).map_err(|e| {
+            let msg = e.message().to_string();
+            Error::scene(path, text, e.span(), msg)
+        })?;
+        let ctx = Ctx { path, text };
+        if let Some(u) = &raw.unit {
+            if u.get_ref() != "mm" {
+                return ctx.err(u.span(), format!("unit `{}` is not supported; scenes are in `mm`", u.get_ref()));
+            }
+        }
+
+        // Media: the ambient air first (id 0) unless the scene names its own.
+        unique(&ctx, "medium", raw.media.iter().map(|m| &m.get_ref().name))?;
+        let mut media = vec![Medium { name: "air".into(), index: IndexModel::Constant(1.0), absorption_per_mm: 0.0 }];
+        for m in &raw.media {
+            let span = m.span();
+            let m = m.get_ref();
+            if m.name.get_ref() == "air" {
+                return ctx.err(m.name.span(), "`air` is built in (n = 1); give your medium another name");
+            }
+            let models = [m.glass.is_some(), m.n.is_some(), m.cauchy.is_some(), m.sellmeier_b.is_some()];
+            if models.iter().filter(|x| **x).count() != 1 {
+                return ctx.err(span, "a medium needs exactly one of `glass`, `n`, `cauchy`, `sellmeier_b` (with `sellmeier_c`)");
+            }
+            let index = if let Some(g) = &m.glass {
+                match catalogue(g.get_ref()) {
+                    Some(model) => model,
+                    None => return ctx.err(g.span(), unknown("glass", g.get_ref(), &CATALOGUE)),
+                }
+            } else if let Some(n) = &m.n {
+                if !(n.get_ref().is_finite() && *n.get_ref() >= 1.0) {
+                    return ctx.err(n.span(), format!("refractive index must be finite and >= 1, not {}", n.get_ref()));
+                }
+                IndexModel::Constant(*n.get_ref())
+            } else if let Some(c) = &m.cauchy {
+                let [a, b, c3] = ctx.finite(c, "cauchy coefficients")?;
+                IndexModel::Cauchy { a, b, c: c3 }
+            } else {
+                let b = m.sellmeier_b.as_ref().map(|b| ctx.finite(b, "sellmeier_b")).transpose()?.unwrap_or_default();
+                let Some(c) = &m.sellmeier_c else {
+                    return ctx.err(span, "`sellmeier_b` needs `sellmeier_c` (um^2)");
+                };
+                IndexModel::Sellmeier { b, c: ctx.finite(c, "sellmeier_c")? }
+            };
+            let nd = index.index(D_LINE_NM);
+            if !(nd.is_finite() && nd >= 1.0) {
+                return ctx.err(span, format!("this model gives n = {nd} at 587.6 nm"));
+            }
+            let absorption_per_mm = match &m.absorption_per_mm {
+                None => 0.0,
+                Some(a) if a.get_ref().is_finite() && *a.get_ref() >= 0.0 => *a.get_ref(),
+                Some(a) => return ctx.err(a.span(), "`absorption_per_mm` must be >= 0 and finite"),
+            };
+            media.push(Medium { name: m.name.get_ref().clone(), index, absorption_per_mm });
+        }
+        let medium_names: Vec<String> = media.iter().map(|m| m.name.clone()).collect();
+        let medium_refs: Vec<&str> = medium_names.iter().map(String::as_str).collect();
+        let ambient = match &raw.ambient {
+            Some(a) => lookup(&ctx, "medium", a, &medium_refs)?,
+            None => 0,
+        };
+
+        // Surfaces: `fresnel` built in (id 0), the default of solids.
+        unique(&ctx, "surface", raw.surfaces.iter().map(|s| &s.get_ref().name))?;
+        let mut surfaces = vec![Surface { name: "fresnel".into(), kind: SurfaceKind::Fresnel }];
+        for s in &raw.surfaces {
+            let span = s.span();
+            let s = s.get_ref();
+            if s.name.get_ref() == "fresnel" {
+                return ctx.err(s.name.span(), "`fresnel` is built in; give your surface another name");
+            }
+            let kind = match s.kind.get_ref().as_str() {
+                "fresnel" => SurfaceKind::Fresnel,
+                "mirror" => SurfaceKind::Mirror { reflectance: ctx.fraction(s.reflectance.as_ref(), "reflectance", span)? },
+                "lambertian" => SurfaceKind::Lambertian { reflectance: ctx.fraction(s.reflectance.as_ref(), "reflectance", span)? },
+                "absorber" => SurfaceKind::Absorber,
+                "transparent" => SurfaceKind::Transparent,
+                "mixture" => {
+                    let (sp, di, tr) = (s.specular.unwrap_or(0.0), s.diffuse.unwrap_or(0.0), s.transmit.unwrap_or(0.0));
+                    if [sp, di, tr].iter().any(|x| !(0.0..=1.0).contains(x)) || sp + di + tr > 1.0 + 1e-12 {
+                        return ctx.err(span, "mixture probabilities `specular`, `diffuse`, `transmit` must each be in [0, 1] and sum to at most 1 (the rest is absorbed)");
+                    }
+                    SurfaceKind::Mixture { specular: sp, diffuse: di, transmit: tr }
+                }
+                other => {
+                    return ctx.err(s.kind.span(), unknown("surface kind", other, &["fresnel", "mirror", "lambertian", "absorber", "transparent", "mixture"]));
+                }
+            };
+            surfaces.push(Surface { name: s.name.get_ref().clone(), kind });
+        }
+        let surface_names: Vec<String> = surfaces.iter().map(|s| s.name.clone()).collect();
+        let surface_refs: Vec<&str> = surface_names.iter().map(String::as_str).collect();
+
+        unique(&ctx, "object", raw.objects.iter().map(|o| &o.get_ref().name))?;
+        let mut objects = Vec::new();
+        for o in &raw.objects {
+            objects.push(resolve_object(&ctx, o, &medium_refs, &surface_refs, &surfaces, ambient)?);
+        }
+
+        unique(&ctx, "source", raw.sources.iter().map(|s| &s.get_ref().name))?;
+        let mut sources = Vec::new();
+        for s in &raw.sources {
+            sources.push(resolve_source(&ctx, s)?);
+        }
+
+        unique(&ctx, "detector", raw.detectors.iter().map(|d| &d.get_ref().name))?;
+        let mut detectors = Vec::new();
+        for d in &raw.detectors {
+            let span = d.span();
+            let d = d.get_ref();
+            let normal = ctx.unit_vector(&d.normal, "normal")?;
+            let (u, v) = plane_axes(&ctx, normal, d.up.as_ref())?;
+            let size = ctx.finite(&d.size, "size")?;
+            if size.iter().any(|s| *s <= 0.0) {
+                return ctx.err(d.size.span(), "detector size must be positive");
+            }
+            let res = d.resolution.get_ref();
+            if res.iter().any(|r| !(1..=65535).contains(r)) {
+                return ctx.err(d.resolution.span(), "resolution must be 1..=65535 cells each way");
+            }
+            let center = DVec3::from_array(ctx.finite(&d.center, "center")?);
+            let _ = span;
+            detectors.push(Detector {
+                name: d.name.get_ref().clone(),
+                origin: center - u * size[0] / 2.0 - v * size[1] / 2.0,
+                u,
+                v,
+                normal: u.cross(v),
+                size,
+                resolution: [res[0] as u16, res[1] as u16],
+                transparent: d.transparent,
+            });
+        }
+
+        let sim = raw.simulation.unwrap_or_default();
+        let names = |v: &[String]| v.to_vec();
+        let object_names = names(&objects.iter().map(|o: &Object| o.name.clone()).collect::<Vec<_>>());
+        let source_names = names(&sources.iter().map(|s: &Source| s.name.clone()).collect::<Vec<_>>());
+        let detector_names = names(&detectors.iter().map(|d: &Detector| d.name.clone()).collect::<Vec<_>>());
+        let select = |kind: &str, list: &Option<Vec<Spanned<String>>>, all: &[String]| -> Result<Vec<u16>> {
+            let refs: Vec<&str> = all.iter().map(String::as_str).collect();
+            match list {
+                None => Ok((0..all.len() as u16).collect()),
+                Some(l) => l.iter().map(|n| lookup(&ctx, kind, n, &refs)).collect(),
+            }
+        };
+        let sel_sources = select("source", &sim.sources, &source_names)?;
+        let sel_objects = select("object", &sim.objects, &object_names)?;
+        let sel_detectors = select("detector", &sim.detectors, &detector_names)?;
+        let colour = match &sim.colour {
+            None => ColourMode::Auto,
+            Some(c) => match ColourMode::parse(c.get_ref()) {
+                Some(m) => m,
+                None => return ctx.err(c.span(), unknown("colour mode", c.get_ref(), &["rgb", "spectral", "auto"])),
+            },
+        };
+        let wavelengths_nm = match &sim.wavelengths_nm {
+            None => DEFAULT_WAVELENGTHS_NM.to_vec(),
+            Some(w) => {
+                let v = w.get_ref();
+                if v.is_empty() || v.len() > 4096 || v.iter().any(|x| !(x.is_finite() && *x > 100.0 && *x < 20_000.0)) {
+                    return ctx.err(w.span(), "wavelengths_nm: 1 to 4096 wavelengths, each in (100, 20000) nm");
+                }
+                if v.windows(2).any(|p| p[0] >= p[1]) {
+                    return ctx.err(w.span(), "wavelengths_nm must increase");
+                }
+                v.clone()
+            }
+        };
+        let rays = sim.rays.as_ref().map_or(100_000, |r| *r.get_ref());
+        let time_limit_s = match &sim.time_limit_s {
+            None => None,
+            Some(t) if t.get_ref().is_finite() && *t.get_ref() > 0.0 => Some(*t.get_ref()),
+            Some(t) => return ctx.err(t.span(), "time_limit_s must be a positive number of seconds"),
+        };
+        let positive_u32 = |v: &Option<Spanned<u32>>, default: u32, what: &str| -> Result<u32> {
+            match v {
+                None => Ok(default),
+                Some(s) if *s.get_ref() >= 1 => Ok(*s.get_ref()),
+                Some(s) => ctx.err(s.span(), format!("{what} must be at least 1")),
+            }
+        };
+        let max_vertices = positive_u32(&sim.max_vertices, 1000, "max_vertices")?.min(65_535);
+        let simulation = Simulation {
+            rays,
+            save: sim.save.as_ref().map_or(rays, |s| *s.get_ref()).min(rays),
+            seed: sim.seed.unwrap_or(1),
+            colour,
+            wavelengths_nm,
+            time_limit_s,
+            sources: sel_sources,
+            objects: sel_objects,
+            detectors: sel_detectors,
+            max_vertices: max_vertices.max(2),
+            chunk_rays: positive_u32(&sim.chunk_rays, 8192, "chunk_rays")?,
+            part_chunks: positive_u32(&sim.part_chunks, 8, "part_chunks")?,
+        };
+        let name = raw.name.clone().unwrap_or_else(|| {
+            path.file_stem().map_or_else(|| "scene".into(), |s| s.to_string_lossy().into_owned())
+        });
+        Ok(Scene { path: path.to_path_buf(), name, media, surfaces, objects, sources, detectors, ambient, simulation })
+    }
+
+    /// Centre and radius of a sphere around every object, source and detector, with margin:
+    /// escaping rays end on it.
+    pub fn bounds(&self) -> (DVec3, f64) {
+        let mut pts: Vec<(DVec3, f64)> = Vec::new();
+        for o in &self.objects {
+            pts.push((o.translation, o.shape.bounding_radius()));
+        }
+        for s in &self.sources {
+            let p = match &s.kind {
+                SourceKind::Point { position }
+                | SourceKind::Spot { position, .. }
+                | SourceKind::Beam { position, .. }
+                | SourceKind::Lambertian { position, .. } => *position,
+            };
+            let r = match &s.kind {
+                SourceKind::Beam { aperture, .. } | SourceKind::Lambertian { aperture, .. } => match *aperture {
+                    Aperture::Circle { radius } => radius,
+                    Aperture::Rect { half } => half[0].hypot(half[1]),
+                },
+                _ => 0.0,
+            };
+            pts.push((p, r));
+        }
+        for d in &self.detectors {
+            pts.push((d.origin + d.u * d.size[0] / 2.0 + d.v * d.size[1] / 2.0, d.size[0].hypot(d.size[1]) / 2.0));
+        }
+        if pts.is_empty() {
+            return (DVec3::ZERO, 1.0);
+        }
+        let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
+        for (p, r) in &pts {
+            lo = lo.min(*p - DVec3::splat(*r));
+            hi = hi.max(*p + DVec3::splat(*r));
+        }
+        let c = (lo + hi) / 2.0;
+        let r = pts.iter().map(|(p, r)| (*p - c).length() + r).fold(0.0, f64::max);
+        (c, (r * 1.1).max(1e-3))
+    }
+}
+
+fn resolve_object(
+    ctx: &Ctx,
+    o: &Spanned<RawObject>,
+    media: &[&str],
+    surface_names: &[&str],
+    surfaces: &[Surface],
+    ambient: u16,
+) -> Result<Object> {
+    let span = o.span();
+    let o = o.get_ref();
+    let scale = match &o.scale {
+        None => 1.0,
+        Some(s) if s.get_ref().is_finite() && *s.get_ref() > 0.0 => *s.get_ref(),
+        Some(s) => return ctx.err(s.span(), "scale must be a positive number"),
+    };
+    let len = |v: Option<&Spanned<f64>>, what: &str| ctx.positive(v, what, span.clone()).map(|x| x * scale);
+    let mut poly_names: Vec<String> = Vec::new();
+    let shape = match o.shape.get_ref().as_str() {
+        "sphere" => Shape::Sphere { radius: len(o.radius.as_ref(), "radius")? },
+        "disc" => Shape::Disc { radius: len(o.radius.as_ref(), "radius")? },
+        "tube" => Shape::Tube { radius: len(o.radius.as_ref(), "radius")?, length: len(o.length.as_ref(), "length")? },
+        "rectangle" | "box" => {
+            let want = if o.shape.get_ref() == "box" { 3 } else { 2 };
+            let Some(size) = &o.size else { return ctx.err(span, "missing `size`") };
+            let v = size.get_ref();
+            if v.len() != want || v.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
+                return ctx.err(size.span(), format!("`size` must be {want} positive numbers"));
+            }
+            if want == 2 {
+                Shape::Rectangle { half: [v[0] * scale / 2.0, v[1] * scale / 2.0] }
+            } else {
+                poly_names = ["-x", "+x", "-y", "+y", "-z", "+z"].map(String::from).to_vec();
+                Shape::Polyhedron { planes: box_planes(DVec3::new(v[0], v[1], v[2]) * scale / 2.0) }
+            }
+        }
+        "prism" => {
+            let apex = ctx.positive(o.apex_deg.as_ref(), "apex_deg", span.clone())?;
+            if apex >= 180.0 {
+                return ctx.err(o.apex_deg.as_ref().map_or(span.clone(), |a| a.span()), "apex_deg must be below 180");
+            }
+            poly_names = ["entry", "exit", "base", "back", "front"].map(String::from).to_vec();
+            Shape::Polyhedron { planes: prism_planes(apex.to_radians(), len(o.side.as_ref(), "side")?, len(o.height.as_ref(), "height")?) }
+        }
+        "lens" => {
+            let radius = |r: &Option<Spanned<f64>>, what: &str| -> Result<Option<f64>> {
+                match r {
+                    None => ctx.err(span.clone(), format!("missing `{what}` (use `inf` for a flat surface)")),
+                    Some(v) if v.get_ref().is_infinite() => Ok(None),
+                    Some(v) if v.get_ref().is_finite() && *v.get_ref() != 0.0 => Ok(Some(*v.get_ref() * scale)),
+                    Some(v) => ctx.err(v.span(), format!("`{what}` must be a non-zero radius in mm or `inf`")),
+                }
+            };
+            let r1 = radius(&o.r1, "r1")?;
+            let r2 = radius(&o.r2, "r2")?;
+            let thickness = len(o.thickness.as_ref(), "thickness")?;
+            let aperture = len(o.diameter.as_ref(), "diameter")? / 2.0;
+            for (r, s) in [(r1, &o.r1), (r2, &o.r2)] {
+                if let Some(r) = r {
+                    if r.abs() <= aperture {
+                        let sp = s.as_ref().map_or(span.clone(), |s| s.span());
+                        return ctx.err(sp, format!("radius {r} mm is not larger than the semi-diameter {aperture} mm"));
+                    }
+                }
+            }
+            let edge = thickness + sag_at(r2, aperture) - sag_at(r1, aperture);
+            if edge <= 0.0 {
+                return ctx.err(span, format!("the lens's edge thickness is {edge:.4} mm: its surfaces cross inside the diameter"));
+            }
+            Shape::Lens { r1, r2, thickness, aperture }
+        }
+        other => {
+            return ctx.err(o.shape.span(), unknown("shape", other, &["sphere", "box", "prism", "lens", "disc", "rectangle", "tube"]));
+        }
+    };
+    let medium = match &o.medium {
+        Some(m) if shape.is_solid() => lookup(ctx, "medium", m, media)?,
+        Some(m) => return ctx.err(m.span(), format!("a {} is a thin surface and has no inside medium", o.shape.get_ref())),
+        None => ambient,
+    };
+    let default_surface = match &o.surface {
+        Some(s) => lookup(ctx, "surface", s, surface_names)?,
+        None if shape.is_solid() => 0,
+        None => return ctx.err(span, format!("a {} is a thin surface: give it a `surface` (mirror, lambertian, absorber, ...)", o.shape.get_ref())),
+    };
+    let face_names = shape.face_names(&poly_names);
+    let mut face_surfaces = vec![default_surface; face_names.len()];
+    for (face, surface) in &o.faces {
+        let refs: Vec<&str> = face_names.iter().map(String::as_str).collect();
+        let fi = lookup(ctx, &format!("face of this {}", o.shape.get_ref()), face, &refs)?;
+        face_surfaces[usize::from(fi)] = lookup(ctx, "surface", surface, surface_names)?;
+    }
+    if !shape.is_solid() {
+        for (fi, &s) in face_surfaces.iter().enumerate() {
+            if surfaces[usize::from(s)].kind == SurfaceKind::Fresnel {
+                return ctx.err(span, format!(
+                    "face `{}` of the thin {} has the refracting `fresnel` surface, which needs a solid (sphere, box, prism, lens)",
+                    face_names[fi],
+                    o.shape.get_ref()
+                ));
+            }
+        }
+    }
+    let rot = o.rotate_deg.as_ref().map(|r| ctx.finite(r, "rotate_deg")).transpose()?.unwrap_or([0.0; 3]);
+    let q = DQuat::from_rotation_z(rot[2].to_radians())
+        * DQuat::from_rotation_y(rot[1].to_radians())
+        * DQuat::from_rotation_x(rot[0].to_radians());
+    let translation = DVec3::from_array(o.position.as_ref().map(|p| ctx.finite(p, "position")).transpose()?.unwrap_or([0.0; 3]));
+    Ok(Object {
+        name: o.name.get_ref().clone(),
+        shape,
+        rotation: DMat3::from_quat(q),
+        translation,
+        medium,
+        face_surfaces,
+        face_names,
+    })
+}
+
+fn resolve_source(ctx: &Ctx, s: &Spanned<RawSource>) -> Result<Source> {
+    let span = s.span();
+    let s = s.get_ref();
+    let position = DVec3::from_array(ctx.finite(&s.position, "position")?);
+    let direction = || -> Result<DVec3> {
+        match &s.direction {
+            Some(d) => ctx.unit_vector(d, "direction"),
+            None => ctx.err(span.clone(), "missing `direction`"),
+        }
+    };
+    let aperture = || -> Result<Aperture> {
+        match (&s.radius, &s.size) {
+            (Some(_), None) => Ok(Aperture::Circle { radius: ctx.positive(s.radius.as_ref(), "radius", span.clone())? }),
+            (None, Some(sz)) => {
+                let v = ctx.finite(sz, "size")?;
+                if v.iter().any(|x| *x <= 0.0) {
+                    return ctx.err(sz.span(), "aperture size must be positive");
+                }
+                Ok(Aperture::Rect { half: [v[0] / 2.0, v[1] / 2.0] })
+            }
+            _ => ctx.err(span.clone(), "give the aperture either `radius` (circle) or `size` (rectangle)"),
+        }
+    };
+    let kind = match s.kind.get_ref().as_str() {
+        "point" => SourceKind::Point { position },
+        "spot" => {
+            let half = ctx.positive(s.half_angle_deg.as_ref(), "half_angle_deg", span.clone())?;
+            if half > 180.0 {
+                return ctx.err(s.half_angle_deg.as_ref().map_or(span.clone(), |h| h.span()), "half_angle_deg must be at most 180");
+            }
+            SourceKind::Spot { position, direction: direction()?, cos_max: half.to_radians().cos() }
+        }
+        "beam" | "lambertian" => {
+            let d = direction()?;
+            let (u, v) = plane_axes(ctx, d, s.up.as_ref())?;
+            let aperture = aperture()?;
+            if s.kind.get_ref() == "beam" {
+                SourceKind::Beam { position, direction: d, u, v, aperture }
+            } else {
+                SourceKind::Lambertian { position, direction: d, u, v, aperture }
+            }
+        }
+        other => return ctx.err(s.kind.span(), unknown("source kind", other, &["point", "spot", "beam", "lambertian"])),
+    };
+    let power_w = *s.power_w.get_ref();
+    if !(power_w.is_finite() && power_w > 0.0) {
+        return ctx.err(s.power_w.span(), format!("power_w must be a positive number of watts, not {power_w}"));
+    }
+    let rgb = match &s.rgb {
+        None => [1.0; 3],
+        Some(c) => {
+            let v = ctx.finite(c, "rgb")?;
+            if v.iter().any(|x| *x < 0.0) || v.iter().sum::<f64>() <= 0.0 {
+                return ctx.err(c.span(), "rgb must be non-negative and not all zero");
+            }
+            v
+        }
+    };
+    let spectrum = match &s.spectrum {
+        None => Spectrum::Flat,
+        Some(sp) => {
+            let sspan = sp.span();
+            let sp = sp.get_ref();
+            match sp.kind.get_ref().as_str() {
+                "flat" => Spectrum::Flat,
+                "blackbody" => match sp.temperature_k {
+                    Some(t) if t.is_finite() && t > 0.0 => Spectrum::Blackbody { kelvin: t },
+                    _ => return ctx.err(sspan, "a blackbody spectrum needs a positive `temperature_k`"),
+                },
+                "table" => match (&sp.nm, &sp.values) {
+                    (Some(nm), Some(values))
+                        if nm.len() == values.len()
+                            && !nm.is_empty()
+                            && nm.windows(2).all(|w| w[0] < w[1])
+                            && values.iter().all(|v| v.is_finite() && *v >= 0.0) =>
+                    {
+                        Spectrum::Table { nm: nm.clone(), values: values.clone() }
+                    }
+                    _ => return ctx.err(sspan, "a table spectrum needs `nm` (increasing) and `values` (>= 0) of the same length"),
+                },
+                other => return ctx.err(sp.kind.span(), unknown("spectrum kind", other, &["flat", "blackbody", "table"])),
+            }
+        }
+    };
+    Ok(Source { name: s.name.get_ref().clone(), kind, power_w, rgb, spectrum })
+}

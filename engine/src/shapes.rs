@@ -1,0 +1,323 @@
+//! Analytic shapes, intersected exactly in f64 in their local frame.
+//!
+//! Why f64: positions are stored as f32 (7 digits), but the tracer must find the right side
+//! of a surface after thousands of bounces and resolve sagittas of a few micrometres on a
+//! 50 mm lens; f64 with a fixed `t_min` of 1e-7 mm keeps the false-hit rate at zero in the
+//! stability tests at a small cost (the intersection is a few dozen flops either way).
+//!
+//! Solids (sphere, convex polyhedron, lens) bound a medium and report outward normals;
+//! thin surfaces (disc, rectangle, tube) have no inside and report their local +z (or radial)
+//! normal, used from either side.
+
+use glam::DVec3;
+
+/// A shape in its local frame.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape {
+    /// Solid sphere centred at the origin.
+    Sphere { radius: f64 },
+    /// Convex solid: `n . x <= d` for every plane `(n, d)`; face `i` is plane `i`.
+    Polyhedron { planes: Vec<(DVec3, f64)> },
+    /// Lens element on the +z axis: front vertex at z = 0, back vertex at z = `thickness`;
+    /// signed radii of curvature (positive: centre on +z side; `None`: flat), semi-diameter
+    /// `aperture`. Faces: 0 front, 1 back, 2 edge cylinder.
+    Lens { r1: Option<f64>, r2: Option<f64>, thickness: f64, aperture: f64 },
+    /// Thin disc in the z = 0 plane.
+    Disc { radius: f64 },
+    /// Thin rectangle in the z = 0 plane, half sizes along x and y.
+    Rectangle { half: [f64; 2] },
+    /// Thin open cylinder around the z axis from z = 0 to z = `length`.
+    Tube { radius: f64, length: f64 },
+}
+
+/// A local-frame intersection.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LocalHit {
+    pub t: f64,
+    /// Unit normal: outward for solids, the surface's fixed orientation for thin shapes.
+    pub normal: DVec3,
+    pub face: u16,
+}
+
+impl Shape {
+    /// Whether the shape bounds a volume (and so a medium).
+    pub fn is_solid(&self) -> bool {
+        matches!(self, Shape::Sphere { .. } | Shape::Polyhedron { .. } | Shape::Lens { .. })
+    }
+
+    /// Names of the faces, by face index.
+    pub fn face_names(&self, polyhedron_names: &[String]) -> Vec<String> {
+        match self {
+            Shape::Sphere { .. } | Shape::Disc { .. } | Shape::Rectangle { .. } => vec!["surface".into()],
+            Shape::Tube { .. } => vec!["wall".into()],
+            Shape::Lens { .. } => vec!["front".into(), "back".into(), "edge".into()],
+            Shape::Polyhedron { planes } => (0..planes.len())
+                .map(|i| polyhedron_names.get(i).cloned().unwrap_or_else(|| format!("face{i}")))
+                .collect(),
+        }
+    }
+
+    /// The local normal of `face` when the face is flat.
+    pub fn flat_normal(&self, face: u16) -> Option<DVec3> {
+        match self {
+            Shape::Polyhedron { planes } => planes.get(usize::from(face)).map(|p| p.0),
+            Shape::Disc { .. } | Shape::Rectangle { .. } => Some(DVec3::Z),
+            Shape::Lens { r1: None, .. } if face == 0 => Some(-DVec3::Z),
+            Shape::Lens { r2: None, .. } if face == 1 => Some(DVec3::Z),
+            _ => None,
+        }
+    }
+
+    /// A radius around the local origin that contains the shape.
+    pub fn bounding_radius(&self) -> f64 {
+        match *self {
+            Shape::Sphere { radius } | Shape::Disc { radius } => radius,
+            Shape::Rectangle { half } => half[0].hypot(half[1]),
+            Shape::Tube { radius, length } => radius.hypot(length),
+            Shape::Lens { thickness, aperture, r1, r2 } => {
+                let sag = |r: Option<f64>| r.map_or(0.0, |r| r.abs());
+                aperture.hypot(thickness + sag(r1).min(aperture) + sag(r2).min(aperture))
+            }
+            Shape::Polyhedron { ref planes } => planes.iter().map(|p| p.1.abs()).sum::<f64>().max(1.0) * 2.0,
+        }
+    }
+
+    /// The nearest intersection with `t` in `(t_min, t_max)` of the ray `o + t d`.
+    pub fn intersect(&self, o: DVec3, d: DVec3, t_min: f64, t_max: f64) -> Option<LocalHit> {
+        match *self {
+            Shape::Sphere { radius } => {
+                let [t0, t1] = sphere_roots(o, d, DVec3::ZERO, radius)?;
+                let t = if t0 > t_min { t0 } else { t1 };
+                (t > t_min && t < t_max).then(|| LocalHit { t, normal: (o + t * d) / radius, face: 0 })
+            }
+            Shape::Polyhedron { ref planes } => intersect_convex(planes, o, d, t_min, t_max),
+            Shape::Lens { r1, r2, thickness, aperture } => {
+                let mut best: Option<LocalHit> = None;
+                let mut keep = |h: Option<LocalHit>| {
+                    if let Some(h) = h {
+                        if best.is_none_or(|b| h.t < b.t) {
+                            best = Some(h);
+                        }
+                    }
+                };
+                keep(cap(o, d, 0.0, r1, aperture, t_min, t_max, false).map(|(t, n)| LocalHit { t, normal: n, face: 0 }));
+                keep(cap(o, d, thickness, r2, aperture, t_min, t_max, true).map(|(t, n)| LocalHit { t, normal: n, face: 1 }));
+                let z0 = sag_at(r1, aperture);
+                let z1 = thickness + sag_at(r2, aperture);
+                keep(cylinder(o, d, aperture, z0, z1, t_min, t_max).map(|(t, n)| LocalHit { t, normal: n, face: 2 }));
+                best
+            }
+            Shape::Disc { radius } => {
+                let t = plane_t(o, d)?;
+                let p = o + t * d;
+                (t > t_min && t < t_max && p.x * p.x + p.y * p.y <= radius * radius)
+                    .then_some(LocalHit { t, normal: DVec3::Z, face: 0 })
+            }
+            Shape::Rectangle { half } => {
+                let t = plane_t(o, d)?;
+                let p = o + t * d;
+                (t > t_min && t < t_max && p.x.abs() <= half[0] && p.y.abs() <= half[1])
+                    .then_some(LocalHit { t, normal: DVec3::Z, face: 0 })
+            }
+            Shape::Tube { radius, length } => cylinder(o, d, radius, 0.0, length, t_min, t_max)
+                .map(|(t, n)| LocalHit { t, normal: n, face: 0 }),
+        }
+    }
+}
+
+/// z of a cap's rim relative to its vertex, for signed radius `r` and semi-aperture `a`.
+pub fn sag_at(r: Option<f64>, a: f64) -> f64 {
+    match r {
+        None => 0.0,
+        Some(r) => r - r.signum() * (r * r - a * a).max(0.0).sqrt(),
+    }
+}
+
+fn plane_t(o: DVec3, d: DVec3) -> Option<f64> {
+    (d.z != 0.0).then(|| -o.z / d.z)
+}
+
+fn sphere_roots(o: DVec3, d: DVec3, c: DVec3, r: f64) -> Option<[f64; 2]> {
+    let oc = o - c;
+    let b = oc.dot(d);
+    let cc = oc.dot(oc) - r * r;
+    let disc = b * b - cc;
+    if disc < 0.0 {
+        return None;
+    }
+    let s = disc.sqrt();
+    // The numerically stable pair: q = -(b + sign(b) s), roots cc/q and q.
+    let q = -(b + b.signum() * s);
+    let (t0, t1) = if q == 0.0 { (0.0, 0.0) } else { (cc / q, q) };
+    Some(if t0 < t1 { [t0, t1] } else { [t1, t0] })
+}
+
+/// A lens cap with vertex at `z = zv`. `back` selects the outward direction (+z for the back
+/// cap). Returns `t` and the outward normal.
+#[allow(clippy::too_many_arguments)] // the cap's geometry is exactly these numbers
+fn cap(o: DVec3, d: DVec3, zv: f64, r: Option<f64>, a: f64, t_min: f64, t_max: f64, back: bool) -> Option<(f64, DVec3)> {
+    let out = if back { DVec3::Z } else { -DVec3::Z };
+    match r {
+        None => {
+            if d.z == 0.0 {
+                return None;
+            }
+            let t = (zv - o.z) / d.z;
+            let p = o + t * d;
+            (t > t_min && t < t_max && p.x * p.x + p.y * p.y <= a * a).then_some((t, out))
+        }
+        Some(r) => {
+            let c = DVec3::new(0.0, 0.0, zv + r);
+            let roots = sphere_roots(o, d, c, r.abs())?;
+            for t in roots {
+                if t <= t_min || t >= t_max {
+                    continue;
+                }
+                let p = o + t * d;
+                // On the vertex-side hemisphere and inside the aperture.
+                if p.x * p.x + p.y * p.y <= a * a && (p.z - c.z) * r < 0.0 {
+                    let n = (p - c) / r;
+                    return Some((t, if back { -n } else { n }));
+                }
+            }
+            None
+        }
+    }
+}
+
+fn cylinder(o: DVec3, d: DVec3, a: f64, z0: f64, z1: f64, t_min: f64, t_max: f64) -> Option<(f64, DVec3)> {
+    let qa = d.x * d.x + d.y * d.y;
+    if qa == 0.0 {
+        return None;
+    }
+    let qb = o.x * d.x + o.y * d.y;
+    let qc = o.x * o.x + o.y * o.y - a * a;
+    let disc = qb * qb - qa * qc;
+    if disc < 0.0 {
+        return None;
+    }
+    let s = disc.sqrt();
+    for t in [(-qb - s) / qa, (-qb + s) / qa] {
+        if t <= t_min || t >= t_max {
+            continue;
+        }
+        let p = o + t * d;
+        if p.z >= z0.min(z1) && p.z <= z0.max(z1) {
+            return Some((t, DVec3::new(p.x / a, p.y / a, 0.0)));
+        }
+    }
+    None
+}
+
+fn intersect_convex(planes: &[(DVec3, f64)], o: DVec3, d: DVec3, t_min: f64, t_max: f64) -> Option<LocalHit> {
+    let (mut t_near, mut t_far) = (f64::NEG_INFINITY, f64::INFINITY);
+    let (mut f_near, mut f_far) = (0u16, 0u16);
+    for (i, &(n, dist)) in planes.iter().enumerate() {
+        let denom = n.dot(d);
+        let gap = dist - n.dot(o);
+        if denom == 0.0 {
+            if gap < 0.0 {
+                return None;
+            }
+            continue;
+        }
+        let t = gap / denom;
+        if denom < 0.0 {
+            if t > t_near {
+                t_near = t;
+                f_near = i as u16;
+            }
+        } else if t < t_far {
+            t_far = t;
+            f_far = i as u16;
+        }
+    }
+    if t_near > t_far {
+        return None;
+    }
+    if t_near > t_min && t_near < t_max {
+        Some(LocalHit { t: t_near, normal: planes[usize::from(f_near)].0, face: f_near })
+    } else if t_far > t_min && t_far < t_max {
+        Some(LocalHit { t: t_far, normal: planes[usize::from(f_far)].0, face: f_far })
+    } else {
+        None
+    }
+}
+
+/// Planes of an axis-aligned box of half sizes `h`, faces -x, +x, -y, +y, -z, +z.
+pub fn box_planes(h: DVec3) -> Vec<(DVec3, f64)> {
+    vec![
+        (-DVec3::X, h.x),
+        (DVec3::X, h.x),
+        (-DVec3::Y, h.y),
+        (DVec3::Y, h.y),
+        (-DVec3::Z, h.z),
+        (DVec3::Z, h.z),
+    ]
+}
+
+/// Planes of a triangular prism: apex angle `apex` (radians) at the top (+y), side faces of
+/// length `side`, extruded over `height` along z and centred on the origin. Faces: entry
+/// (left side), exit (right side), base (bottom, -y), back (-z), front (+z).
+pub fn prism_planes(apex: f64, side: f64, height: f64) -> Vec<(DVec3, f64)> {
+    let half = apex / 2.0;
+    // Apex at (0, ya); base at y = yb; centroid-free placement: apex height over base.
+    let tall = side * half.cos();
+    let ya = tall / 2.0;
+    let yb = -tall / 2.0;
+    let nl = DVec3::new(-half.cos(), half.sin(), 0.0);
+    let nr = DVec3::new(half.cos(), half.sin(), 0.0);
+    let apex_p = DVec3::new(0.0, ya, 0.0);
+    vec![
+        (nl, nl.dot(apex_p)),
+        (nr, nr.dot(apex_p)),
+        (-DVec3::Y, -yb),
+        (-DVec3::Z, height / 2.0),
+        (DVec3::Z, height / 2.0),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sphere_from_outside_and_inside() {
+        let s = Shape::Sphere { radius: 2.0 };
+        let h = s.intersect(DVec3::new(0.0, 0.0, -5.0), DVec3::Z, 1e-7, f64::INFINITY).expect("hit");
+        assert!((h.t - 3.0).abs() < 1e-12 && (h.normal + DVec3::Z).length() < 1e-12);
+        let h = s.intersect(DVec3::ZERO, DVec3::X, 1e-7, f64::INFINITY).expect("hit");
+        assert!((h.t - 2.0).abs() < 1e-12 && (h.normal - DVec3::X).length() < 1e-12);
+    }
+
+    #[test]
+    fn lens_faces_and_thickness() {
+        let l = Shape::Lens { r1: Some(50.0), r2: Some(-50.0), thickness: 5.0, aperture: 10.0 };
+        let front = l.intersect(DVec3::new(0.0, 0.0, -10.0), DVec3::Z, 1e-7, f64::INFINITY).expect("front");
+        assert_eq!(front.face, 0);
+        assert!((front.t - 10.0).abs() < 1e-12 && (front.normal + DVec3::Z).length() < 1e-12);
+        let back = l.intersect(DVec3::new(0.0, 0.0, 0.0), DVec3::Z, 1e-7, f64::INFINITY).expect("back");
+        assert_eq!(back.face, 1);
+        assert!((back.t - 5.0).abs() < 1e-12 && (back.normal - DVec3::Z).length() < 1e-12);
+        // Off axis at height 8 the front surface is at its sagitta.
+        let h = l.intersect(DVec3::new(0.0, 8.0, -10.0), DVec3::Z, 1e-7, f64::INFINITY).expect("off axis");
+        assert!((h.t - 10.0 - sag_at(Some(50.0), 8.0)).abs() < 1e-9);
+        // A ray through the edge cylinder from inside.
+        let e = l.intersect(DVec3::new(0.0, 0.0, 2.5), DVec3::Y, 1e-7, f64::INFINITY).expect("edge");
+        assert_eq!(e.face, 2);
+        assert!((e.t - 10.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn prism_apex_angle() {
+        let planes = prism_planes(60f64.to_radians(), 30.0, 20.0);
+        let angle = planes[0].0.dot(planes[1].0).clamp(-1.0, 1.0).acos().to_degrees();
+        // Angle between the side normals is 180 - apex.
+        assert!((angle - 120.0).abs() < 1e-9);
+        let p = Shape::Polyhedron { planes };
+        let h = p.intersect(DVec3::new(-50.0, 0.0, 0.0), DVec3::X, 1e-7, f64::INFINITY).expect("hit");
+        assert_eq!(h.face, 0);
+        let out = p.intersect(DVec3::new(0.0, 0.0, 0.0), DVec3::X, 1e-7, f64::INFINITY).expect("exit");
+        assert_eq!(out.face, 1);
+    }
+}

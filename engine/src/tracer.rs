@@ -1,0 +1,733 @@
+//! The forward Monte Carlo tracer and the run that streams its rays into a ray map.
+//!
+//! Estimator: every ray starts with flux `P / N` (total power of the selected sources over
+//! the rays traced), the source is chosen with probability proportional to its power, and
+//! every event is chosen with its physical probability (Fresnel reflect or refract, mirror
+//! reflect or absorb, ...), so weights never change and no Russian roulette is needed: the
+//! estimator is unbiased and a detector cell's flux is a plain sum of hit weights. Only the
+//! channels of a multi-wavelength ray are re-weighted where reflectance depends on
+//! wavelength (by `R_k / mean R`, which keeps each channel's expectation).
+
+use std::path::Path;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::time::Instant;
+
+use glam::DVec3;
+use rayon::prelude::*;
+use raymap_format::quant::{quantize_colour, quantize_normal, quantize_unit};
+use raymap_format::{
+    ChunkBuilder, ColourChange, ColourSpace, Event, Hit, Manifest, MapWriter, RayRecord, RunInfo,
+    Vertex,
+};
+
+use crate::dictionary::dictionary;
+use crate::error::{Error, Result};
+use crate::media::D_LINE_NM;
+use crate::optics::{fresnel_dielectric, reflect, refract};
+use crate::rng::Rng;
+use crate::sampling::{
+    sample_concentric_disc, sample_cosine_hemisphere, sample_uniform_cone, sample_uniform_sphere,
+    to_world,
+};
+use crate::scene::{Aperture, ColourMode, Scene, SourceKind, SurfaceKind};
+
+/// Smallest distance along a ray at which a surface counts as hit, in mm: keeps a ray from
+/// re-hitting the surface it leaves (f64 roots of that surface are ~1e-12 mm from 0).
+pub const T_MIN: f64 = 1e-6;
+
+/// Settings of one trace run; `None` takes the scene's `[simulation]` value.
+#[derive(Debug, Clone, Default)]
+pub struct TraceOptions {
+    pub rays: Option<u64>,
+    pub save: Option<u64>,
+    pub seed: Option<u64>,
+    pub threads: Option<usize>,
+    pub colour: Option<ColourMode>,
+    pub time_limit_s: Option<f64>,
+    /// Add a run to an existing map instead of creating one.
+    pub append: bool,
+    /// Do not write a map at all (detectors only): the "saving off" baseline.
+    pub no_save: bool,
+    /// Print progress on stderr.
+    pub progress: bool,
+}
+
+/// What a run did.
+#[derive(Debug, Clone, Default)]
+pub struct TraceSummary {
+    pub rays_requested: u64,
+    pub rays_traced: u64,
+    pub rays_saved: u64,
+    /// Vertex rows written to `segments`.
+    pub segment_rows: u64,
+    pub hits: u64,
+    pub seconds: f64,
+    /// First ray id of this run.
+    pub first_ray_id: u64,
+    pub colour: String,
+    /// Total detector flux per detector id, W (all traced rays).
+    pub detector_flux_w: Vec<f64>,
+}
+
+/// Accumulated detector grids: `[detector][cell_y][cell_x][channel]`.
+#[derive(Debug, Clone)]
+pub struct DetectorGrids {
+    pub channels: usize,
+    pub grids: Vec<Grid>,
+}
+
+/// One detector's sums.
+#[derive(Debug, Clone)]
+pub struct Grid {
+    pub resolution: [u16; 2],
+    pub flux: Vec<f64>,
+    pub flux_sq: Vec<f64>,
+    pub hits: Vec<u64>,
+}
+
+impl DetectorGrids {
+    fn new(scene: &Scene, channels: usize) -> Self {
+        let grids = scene
+            .detectors
+            .iter()
+            .map(|d| {
+                let n = usize::from(d.resolution[0]) * usize::from(d.resolution[1]) * channels;
+                Grid { resolution: d.resolution, flux: vec![0.0; n], flux_sq: vec![0.0; n], hits: vec![0; n] }
+            })
+            .collect();
+        DetectorGrids { channels, grids }
+    }
+
+    fn add(&mut self, other: &DetectorGrids) {
+        for (a, b) in self.grids.iter_mut().zip(&other.grids) {
+            for i in 0..a.flux.len() {
+                a.flux[i] += b.flux[i];
+                a.flux_sq[i] += b.flux_sq[i];
+                a.hits[i] += b.hits[i];
+            }
+        }
+    }
+}
+
+/// Precomputed per-run tables.
+struct Setup<'a> {
+    scene: &'a Scene,
+    /// Refractive index per medium per channel (RGB: n_d in every channel).
+    index: Vec<Vec<f64>>,
+    dispersive: Vec<bool>,
+    channels: usize,
+    /// Initial normalized colour of each source.
+    source_colour: Vec<Vec<f64>>,
+    /// Cumulative power of the selected sources, for choosing one.
+    source_cdf: Vec<(u16, f64)>,
+    flux_per_ray: f64,
+    bounds: (DVec3, f64),
+    max_vertices: usize,
+}
+
+/// Effective settings of a run after the options override the scene's.
+#[derive(Debug, Clone)]
+pub struct RunPlan {
+    pub rays: u64,
+    pub save: u64,
+    pub seed: u64,
+    pub colour: ColourSpace,
+    pub time_limit_s: Option<f64>,
+    pub chunk_rays: u32,
+    pub part_chunks: u32,
+}
+
+/// Work out the run's settings.
+pub fn plan(scene: &Scene, opts: &TraceOptions) -> Result<RunPlan> {
+    let sim = &scene.simulation;
+    let rays = opts.rays.unwrap_or(sim.rays);
+    if rays == 0 {
+        return Err(Error::Settings { message: "--rays must be at least 1".into() });
+    }
+    if sim.sources.is_empty() {
+        return Err(Error::Settings { message: format!("{}: the simulation selects no light source", scene.path.display()) });
+    }
+    let save = if opts.no_save { 0 } else { opts.save.unwrap_or(sim.save).min(rays) };
+    let mode = opts.colour.unwrap_or(sim.colour);
+    let spectral = match mode {
+        ColourMode::Rgb => false,
+        ColourMode::Spectral => true,
+        ColourMode::Auto => sim.objects.iter().any(|&o| {
+            let obj = &scene.objects[usize::from(o)];
+            scene.media[usize::from(obj.medium)].index.is_dispersive()
+        }) || scene.media[usize::from(scene.ambient)].index.is_dispersive(),
+    };
+    let colour = if spectral {
+        ColourSpace::Spectral { wavelengths_nm: sim.wavelengths_nm.iter().map(|&w| w as f32).collect() }
+    } else {
+        ColourSpace::Rgb
+    };
+    Ok(RunPlan {
+        rays,
+        save,
+        seed: opts.seed.unwrap_or(sim.seed),
+        colour,
+        time_limit_s: opts.time_limit_s.or(sim.time_limit_s),
+        chunk_rays: sim.chunk_rays,
+        part_chunks: sim.part_chunks,
+    })
+}
+
+impl<'a> Setup<'a> {
+    fn new(scene: &'a Scene, plan: &RunPlan) -> Self {
+        let spectral = matches!(plan.colour, ColourSpace::Spectral { .. });
+        let wl: Vec<f64> = if spectral { scene.simulation.wavelengths_nm.clone() } else { vec![D_LINE_NM; 3] };
+        let index = scene.media.iter().map(|m| wl.iter().map(|&w| m.index.index(w)).collect()).collect();
+        let dispersive = scene.media.iter().map(|m| spectral && m.index.is_dispersive()).collect();
+        let source_colour = scene
+            .sources
+            .iter()
+            .map(|s| {
+                let raw: Vec<f64> = if spectral { wl.iter().map(|&w| s.spectrum.at(w)).collect() } else { s.rgb.to_vec() };
+                let sum: f64 = raw.iter().sum();
+                if sum > 0.0 { raw.iter().map(|c| c / sum).collect() } else { vec![1.0 / raw.len() as f64; raw.len()] }
+            })
+            .collect();
+        let mut acc = 0.0;
+        let source_cdf = scene
+            .simulation
+            .sources
+            .iter()
+            .map(|&s| {
+                acc += scene.sources[usize::from(s)].power_w;
+                (s, acc)
+            })
+            .collect();
+        Setup {
+            scene,
+            index,
+            dispersive,
+            channels: wl.len(),
+            source_colour,
+            source_cdf,
+            flux_per_ray: acc / plan.rays as f64,
+            bounds: scene.bounds(),
+            max_vertices: scene.simulation.max_vertices as usize,
+        }
+    }
+}
+
+/// Per-thread tracing state, reused from ray to ray.
+struct RayState {
+    colour: Vec<f64>,
+    single: Option<usize>,
+    stack: Vec<u16>,
+    quantized: Vec<u16>,
+}
+
+/// What the nearest interaction along a segment is.
+enum Next {
+    Object { t: f64, object: u16, face: u16, normal: DVec3 },
+    Detector { t: f64, detector: u16 },
+    Nothing,
+}
+
+fn to_f32(p: DVec3) -> [f32; 3] {
+    [p.x as f32, p.y as f32, p.z as f32]
+}
+
+impl Setup<'_> {
+    fn sample_source(&self, rng: &mut Rng) -> (u16, DVec3, DVec3) {
+        let total = self.source_cdf.last().map_or(0.0, |c| c.1);
+        let x = rng.uniform() * total;
+        let s = self.source_cdf.iter().find(|c| x < c.1).or(self.source_cdf.last()).map_or(0, |c| c.0);
+        let src = &self.scene.sources[usize::from(s)];
+        let aperture_point = |rng: &mut Rng, a: &Aperture, u: DVec3, v: DVec3| match *a {
+            Aperture::Circle { radius } => {
+                let d = sample_concentric_disc(rng.uniform2());
+                u * d[0] * radius + v * d[1] * radius
+            }
+            Aperture::Rect { half } => {
+                let [a, b] = rng.uniform2();
+                u * (2.0 * a - 1.0) * half[0] + v * (2.0 * b - 1.0) * half[1]
+            }
+        };
+        let (p, d) = match &src.kind {
+            SourceKind::Point { position } => (*position, sample_uniform_sphere(rng.uniform2())),
+            SourceKind::Spot { position, direction, cos_max } => {
+                (*position, to_world(sample_uniform_cone(rng.uniform2(), *cos_max), *direction))
+            }
+            SourceKind::Beam { position, direction, u, v, aperture } => {
+                (*position + aperture_point(rng, aperture, *u, *v), *direction)
+            }
+            SourceKind::Lambertian { position, direction, u, v, aperture } => {
+                let p = *position + aperture_point(rng, aperture, *u, *v);
+                (p, to_world(sample_cosine_hemisphere(rng.uniform2()), *direction))
+            }
+        };
+        (s, p, d)
+    }
+
+    fn nearest(&self, o: DVec3, d: DVec3, t_max: f64) -> Next {
+        let mut best = Next::Nothing;
+        let mut best_t = t_max;
+        for &oi in &self.scene.simulation.objects {
+            let obj = &self.scene.objects[usize::from(oi)];
+            let lo = obj.to_local_point(o);
+            let ld = obj.to_local_dir(d);
+            if let Some(h) = obj.shape.intersect(lo, ld, T_MIN, best_t) {
+                best_t = h.t;
+                best = Next::Object { t: h.t, object: oi, face: h.face, normal: obj.rotation * h.normal };
+            }
+        }
+        for &di in &self.scene.simulation.detectors {
+            let det = &self.scene.detectors[usize::from(di)];
+            if let Some((t, _, _)) = self.detector_crossing(di, o, d) {
+                if t < best_t && !det.transparent {
+                    best_t = t;
+                    best = Next::Detector { t, detector: di };
+                }
+            }
+        }
+        best
+    }
+
+    /// Where the ray crosses detector `di`: `(t, u, v)` with `u, v` in `[0, 1]`.
+    fn detector_crossing(&self, di: u16, o: DVec3, d: DVec3) -> Option<(f64, f64, f64)> {
+        let det = &self.scene.detectors[usize::from(di)];
+        let denom = d.dot(det.normal);
+        if denom == 0.0 {
+            return None;
+        }
+        let t = (det.origin - o).dot(det.normal) / denom;
+        if t <= T_MIN {
+            return None;
+        }
+        let rel = o + t * d - det.origin;
+        let u = rel.dot(det.u) / det.size[0];
+        let v = rel.dot(det.v) / det.size[1];
+        ((0.0..=1.0).contains(&u) && (0.0..=1.0).contains(&v)).then_some((t, u, v))
+    }
+
+    #[allow(clippy::too_many_arguments)] // one registration's data
+    fn register(
+        &self,
+        di: u16,
+        d: DVec3,
+        u: f64,
+        v: f64,
+        flux: f64,
+        st: &RayState,
+        seg: usize,
+        rec: &mut RayRecord,
+        grids: &mut DetectorGrids,
+    ) {
+        let det = &self.scene.detectors[usize::from(di)];
+        let cx = ((u * f64::from(det.resolution[0])) as u16).min(det.resolution[0] - 1);
+        let cy = ((v * f64::from(det.resolution[1])) as u16).min(det.resolution[1] - 1);
+        rec.hits.push(Hit {
+            seg: seg as u16,
+            detector: di,
+            cell: [cx, cy],
+            cos: quantize_unit(d.dot(det.normal).abs() as f32),
+            uv: [quantize_unit(u as f32), quantize_unit(v as f32)],
+            flux: flux as f32,
+        });
+        let g = &mut grids.grids[usize::from(di)];
+        let base = (usize::from(cy) * usize::from(det.resolution[0]) + usize::from(cx)) * self.channels;
+        for (k, c) in st.colour.iter().enumerate() {
+            let f = flux * c;
+            g.flux[base + k] += f;
+            g.flux_sq[base + k] += f * f;
+            if *c > 0.0 {
+                g.hits[base + k] += 1;
+            }
+        }
+    }
+
+    /// Trace one ray into `rec` and the detector grids.
+    fn trace_ray(&self, id: u64, rng: &mut Rng, st: &mut RayState, rec: &mut RayRecord, grids: &mut DetectorGrids) {
+        rec.clear();
+        let (source, mut pos, mut dir) = self.sample_source(rng);
+        let flux = self.flux_per_ray;
+        rec.id = id;
+        rec.source = source;
+        rec.flux_emitted = flux as f32;
+        st.colour.clear();
+        st.colour.extend_from_slice(&self.source_colour[usize::from(source)]);
+        st.single = None;
+        st.stack.clear();
+        st.stack.push(self.scene.ambient);
+        let vertex = |object: Option<u16>, face: Option<u16>, p: DVec3, normal: Option<[i16; 3]>, events: u32, medium: u16| Vertex {
+            object,
+            face,
+            triangle: None,
+            position: to_f32(p),
+            normal,
+            events,
+            medium,
+            flux: flux as f32,
+        };
+        rec.vertices.push(vertex(None, None, pos, None, Event::Emitted.bit(), self.scene.ambient));
+        self.push_colour(0, st, rec);
+
+        loop {
+            let seg = rec.vertices.len() - 1;
+            let medium = *st.stack.last().unwrap_or(&self.scene.ambient);
+            let next = self.nearest(pos, dir, f64::INFINITY);
+            let mut t_end = match next {
+                Next::Object { t, .. } | Next::Detector { t, .. } => t,
+                Next::Nothing => f64::INFINITY,
+            };
+            // Bulk absorption: free path ~ exp(-a s).
+            let alpha = self.scene.media[usize::from(medium)].absorption_per_mm;
+            let mut absorbed_at = None;
+            if alpha > 0.0 {
+                let s = -(1.0 - rng.uniform()).ln() / alpha;
+                if s < t_end {
+                    t_end = s;
+                    absorbed_at = Some(s);
+                }
+            }
+            // Transparent detectors crossed on the way register on this segment.
+            for &di in &self.scene.simulation.detectors {
+                if !self.scene.detectors[usize::from(di)].transparent {
+                    continue;
+                }
+                if let Some((t, u, v)) = self.detector_crossing(di, pos, dir) {
+                    if t < t_end {
+                        self.register(di, dir, u, v, flux, st, seg, rec, grids);
+                        rec.vertices[seg].events |= Event::Detected.bit();
+                    }
+                }
+            }
+            if let Some(s) = absorbed_at {
+                let p = pos + s * dir;
+                rec.vertices.push(vertex(None, None, p, None, Event::BulkAbsorption.bit(), medium));
+                return;
+            }
+            match next {
+                Next::Nothing => {
+                    let (c, r) = self.bounds;
+                    let oc = pos - c;
+                    let b = oc.dot(dir);
+                    let t = -b + (b * b - (oc.dot(oc) - r * r)).max(0.0).sqrt();
+                    let q = quantize_normal([dir.x as f32, dir.y as f32, dir.z as f32]);
+                    rec.vertices.push(vertex(None, None, pos + t.max(0.0) * dir, Some(q), Event::LeftScene.bit(), medium));
+                    return;
+                }
+                Next::Detector { t, detector } => {
+                    let p = pos + t * dir;
+                    if let Some((_, u, v)) = self.detector_crossing(detector, pos, dir) {
+                        self.register(detector, dir, u, v, flux, st, seg, rec, grids);
+                    }
+                    rec.vertices[seg].events |= Event::Detected.bit();
+                    let ev = Event::Detected.bit() | Event::SurfaceAbsorption.bit();
+                    rec.vertices.push(vertex(None, None, p, None, ev, medium));
+                    return;
+                }
+                Next::Object { t, object, face, normal } => {
+                    pos += t * dir;
+                    let (events, new_dir) = self.interact(object, face, normal, dir, rng, st);
+                    let obj = &self.scene.objects[usize::from(object)];
+                    let stored_normal = if obj.shape.flat_normal(face).is_some() {
+                        None
+                    } else {
+                        Some(quantize_normal([normal.x as f32, normal.y as f32, normal.z as f32]))
+                    };
+                    let medium_after = *st.stack.last().unwrap_or(&self.scene.ambient);
+                    let mut events = events;
+                    let ended = new_dir.is_none();
+                    if !ended && rec.vertices.len() + 1 >= self.max_vertices {
+                        events |= Event::PathLimit.bit();
+                    }
+                    rec.vertices.push(vertex(Some(object), Some(face), pos, stored_normal, events, medium_after));
+                    if events & Event::Dispersion.bit() != 0 {
+                        let k = rec.vertices.len() - 1;
+                        self.push_colour(k, st, rec);
+                    }
+                    match new_dir {
+                        Some(d) if events & Event::PathLimit.bit() == 0 => dir = d,
+                        _ => return,
+                    }
+                }
+            }
+        }
+    }
+
+    fn push_colour(&self, seg: usize, st: &mut RayState, rec: &mut RayRecord) {
+        let c32: Vec<f32> = st.colour.iter().map(|&c| c as f32).collect();
+        quantize_colour(&c32, &mut st.quantized);
+        if rec.colours.last().is_some_and(|c| c.channels == st.quantized) {
+            return;
+        }
+        rec.colours.push(ColourChange { seg: seg as u16, channels: st.quantized.clone() });
+    }
+
+    /// The event at a surface and the new direction (`None`: the ray ends).
+    fn interact(&self, object: u16, face: u16, n_out: DVec3, dir: DVec3, rng: &mut Rng, st: &mut RayState) -> (u32, Option<DVec3>) {
+        let obj = &self.scene.objects[usize::from(object)];
+        let surface = &self.scene.surfaces[usize::from(obj.face_surfaces[usize::from(face)])];
+        // Normal facing the incident side.
+        let n_in = if dir.dot(n_out) < 0.0 { n_out } else { -n_out };
+        let diffuse = |rng: &mut Rng| to_world(sample_cosine_hemisphere(rng.uniform2()), n_in);
+        let u = rng.uniform();
+        match surface.kind {
+            SurfaceKind::Absorber => (Event::SurfaceAbsorption.bit(), None),
+            SurfaceKind::Transparent => {
+                if obj.shape.is_solid() {
+                    self.cross(obj.medium, dir.dot(n_out) < 0.0, st);
+                }
+                (Event::PassedThrough.bit(), Some(dir))
+            }
+            SurfaceKind::Mirror { reflectance } => {
+                if u < reflectance {
+                    (Event::SpecularReflection.bit(), Some(reflect(dir, n_in)))
+                } else {
+                    (Event::SurfaceAbsorption.bit(), None)
+                }
+            }
+            SurfaceKind::Lambertian { reflectance } => {
+                if u < reflectance {
+                    (Event::DiffuseReflection.bit(), Some(diffuse(rng)))
+                } else {
+                    (Event::SurfaceAbsorption.bit(), None)
+                }
+            }
+            SurfaceKind::Mixture { specular, diffuse: pd, transmit } => {
+                if u < specular {
+                    (Event::SpecularReflection.bit(), Some(reflect(dir, n_in)))
+                } else if u < specular + pd {
+                    (Event::DiffuseReflection.bit(), Some(diffuse(rng)))
+                } else if u < specular + pd + transmit {
+                    if obj.shape.is_solid() {
+                        self.fresnel(obj.medium, n_out, dir, rng, st)
+                    } else {
+                        (Event::PassedThrough.bit(), Some(dir))
+                    }
+                } else {
+                    (Event::SurfaceAbsorption.bit(), None)
+                }
+            }
+            SurfaceKind::Fresnel => self.fresnel(obj.medium, n_out, dir, rng, st),
+        }
+    }
+
+    /// Enter (`entering`) or leave the solid of medium `inside`.
+    fn cross(&self, inside: u16, entering: bool, st: &mut RayState) {
+        if entering {
+            st.stack.push(inside);
+        } else if st.stack.len() > 1 {
+            st.stack.pop();
+        }
+    }
+
+    fn fresnel(&self, inside: u16, n_out: DVec3, dir: DVec3, rng: &mut Rng, st: &mut RayState) -> (u32, Option<DVec3>) {
+        let entering = dir.dot(n_out) < 0.0;
+        let here = *st.stack.last().unwrap_or(&self.scene.ambient);
+        let there = if entering {
+            inside
+        } else if st.stack.len() >= 2 {
+            st.stack[st.stack.len() - 2]
+        } else {
+            self.scene.ambient
+        };
+        let mut events = 0;
+        if st.single.is_none() && (self.dispersive[usize::from(here)] || self.dispersive[usize::from(there)]) {
+            // The paper's dispersion: continue with one wavelength, chosen with probability
+            // equal to its share of the ray's energy.
+            let x = rng.uniform();
+            let mut acc = 0.0;
+            let mut k = st.colour.len() - 1;
+            for (i, c) in st.colour.iter().enumerate() {
+                acc += c;
+                if x < acc {
+                    k = i;
+                    break;
+                }
+            }
+            st.colour.iter_mut().enumerate().for_each(|(i, c)| *c = if i == k { 1.0 } else { 0.0 });
+            st.single = Some(k);
+            events |= Event::Dispersion.bit();
+        }
+        let ch = st.single.unwrap_or(0);
+        let (n1, n2) = (self.index[usize::from(here)][ch], self.index[usize::from(there)][ch]);
+        let n_in = if entering { n_out } else { -n_out };
+        let cos_i = -dir.dot(n_in);
+        let r = fresnel_dielectric(cos_i, n1, n2);
+        match refract(dir, n_in, n1, n2) {
+            None => (events | Event::TotalInternalReflection.bit(), Some(reflect(dir, n_in))),
+            Some(t) => {
+                if rng.uniform() < r {
+                    (events | Event::SpecularReflection.bit(), Some(reflect(dir, n_in)))
+                } else {
+                    self.cross(inside, entering, st);
+                    (events | Event::Refraction.bit(), Some(t))
+                }
+            }
+        }
+    }
+}
+
+/// Result of one part: its detector sums and counts.
+struct PartResult {
+    grids: DetectorGrids,
+    traced: u64,
+    saved: u64,
+    rows: u64,
+    hits: u64,
+}
+
+/// Trace `scene` into the ray map at `out` (created, or appended to with `opts.append`).
+pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSummary> {
+    let plan = plan(scene, opts)?;
+    let setup = Setup::new(scene, &plan);
+    let dict = dictionary(scene);
+    let mut run = RunInfo::new(plan.colour.clone(), plan.seed, plan.rays);
+    run.save_limit = plan.save;
+    run.chunk_rays = plan.chunk_rays;
+    run.part_chunks = plan.part_chunks;
+    run.time_limit_s = plan.time_limit_s;
+    run.sources = scene.simulation.sources.clone();
+    run.objects = scene.simulation.objects.clone();
+    run.detectors = scene.simulation.detectors.clone();
+    run.params.insert("max_vertices".into(), serde_json::json!(scene.simulation.max_vertices));
+    run.params.insert("t_min_mm".into(), serde_json::json!(T_MIN));
+    run.params.insert("flux_per_ray_w".into(), serde_json::json!(setup.flux_per_ray));
+    let created_by = format!("raymap {}", env!("CARGO_PKG_VERSION"));
+    let writer = if opts.no_save {
+        None
+    } else if opts.append {
+        Some(MapWriter::append(out, run, |m| {
+            if m.scene != dict {
+                Err(raymap_format::Error::InvalidInput {
+                    detail: format!(
+                        "{}: traced from a different scene than {} (names, geometry or materials differ); append only continues the same scene",
+                        out.display(),
+                        scene.path.display()
+                    ),
+                })
+            } else {
+                Ok(())
+            }
+        })?)
+    } else {
+        Some(MapWriter::create(out, Manifest::new(dict.clone(), created_by), run)?)
+    };
+    let first_id = writer.as_ref().map_or(0, |w| w.run().first_ray_id);
+
+    let chunk_rays = u64::from(plan.chunk_rays);
+    let chunks = plan.rays.div_ceil(chunk_rays);
+    let parts = chunks.div_ceil(u64::from(plan.part_chunks));
+    let start = Instant::now();
+    let done = AtomicU64::new(0);
+    let stop = AtomicBool::new(false);
+    let finished = AtomicBool::new(false);
+
+    let work = |p: u64| -> Result<PartResult> {
+        let mut res = PartResult { grids: DetectorGrids::new(scene, setup.channels), traced: 0, saved: 0, rows: 0, hits: 0 };
+        let first_chunk = p * u64::from(plan.part_chunks);
+        let last_chunk = (first_chunk + u64::from(plan.part_chunks)).min(chunks);
+        let saves = first_chunk * chunk_rays < plan.save;
+        let mut part = match (&writer, saves) {
+            (Some(w), true) => Some(w.part(p as u32)?),
+            _ => None,
+        };
+        let mut builder = ChunkBuilder::new(setup.channels);
+        let mut st = RayState { colour: Vec::new(), single: None, stack: Vec::new(), quantized: Vec::new() };
+        let mut rec = RayRecord::default();
+        for c in first_chunk..last_chunk {
+            if stop.load(Ordering::Relaxed) {
+                break;
+            }
+            if let Some(limit) = plan.time_limit_s {
+                if start.elapsed().as_secs_f64() > limit {
+                    stop.store(true, Ordering::Relaxed);
+                    break;
+                }
+            }
+            let mut rng = Rng::for_chunk(plan.seed, c);
+            let lo = c * chunk_rays;
+            let hi = (lo + chunk_rays).min(plan.rays);
+            for i in lo..hi {
+                setup.trace_ray(first_id + i, &mut rng, &mut st, &mut rec, &mut res.grids);
+                if i < plan.save && part.is_some() {
+                    builder.push(&rec)?;
+                    res.saved += 1;
+                    res.rows += rec.vertices.len() as u64;
+                    res.hits += rec.hits.len() as u64;
+                }
+            }
+            res.traced += hi - lo;
+            done.fetch_add(hi - lo, Ordering::Relaxed);
+            if let Some(part) = part.as_mut() {
+                if !builder.is_empty() {
+                    part.write_chunk(&builder.finish()?)?;
+                }
+            }
+        }
+        if let Some(part) = part {
+            part.finish()?;
+        }
+        Ok(res)
+    };
+
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.threads.unwrap_or(0))
+        .thread_name(|i| format!("raymap-trace-{i}"))
+        .build()
+        .map_err(|e| Error::Settings { message: format!("cannot start tracing threads: {e}") })?;
+    let results: Vec<Result<PartResult>> = std::thread::scope(|scope| {
+        if opts.progress {
+            let _ = std::thread::Builder::new().name("raymap-progress".into()).spawn_scoped(scope, || {
+                progress_loop(&done, &finished, plan.rays, start);
+            });
+        }
+        let r = pool.install(|| (0..parts).into_par_iter().map(work).collect());
+        finished.store(true, Ordering::Relaxed);
+        r
+    });
+    let mut grids = DetectorGrids::new(scene, setup.channels);
+    let mut summary = TraceSummary {
+        rays_requested: plan.rays,
+        first_ray_id: first_id,
+        colour: plan.colour.name().to_string(),
+        ..Default::default()
+    };
+    for r in results {
+        let r = r?;
+        grids.add(&r.grids);
+        summary.rays_traced += r.traced;
+        summary.rays_saved += r.saved;
+        summary.segment_rows += r.rows;
+        summary.hits += r.hits;
+    }
+    summary.seconds = start.elapsed().as_secs_f64();
+    // Rays were weighted P / requested; a time limit traced fewer, so rescale.
+    let scale = if summary.rays_traced > 0 { plan.rays as f64 / summary.rays_traced as f64 } else { 0.0 };
+    summary.detector_flux_w = grids.grids.iter().map(|g| g.flux.iter().sum::<f64>() * scale).collect();
+    if let Some(w) = writer {
+        let batch = crate::dictionary::detector_batch(scene, &grids, w.run().run, scale)?;
+        w.write_detector_results(&batch)?;
+        let mut params = raymap_format::Params::new();
+        params.insert("seconds".into(), serde_json::json!(summary.seconds));
+        params.insert("threads".into(), serde_json::json!(pool.current_num_threads()));
+        w.finish(summary.rays_traced, params)?;
+    }
+    Ok(summary)
+}
+
+fn progress_loop(done: &AtomicU64, finished: &AtomicBool, total: u64, start: Instant) {
+    use std::io::Write;
+    let mut last = Instant::now();
+    while !finished.load(Ordering::Relaxed) {
+        std::thread::sleep(std::time::Duration::from_millis(50));
+        if last.elapsed().as_millis() < 250 {
+            continue;
+        }
+        last = Instant::now();
+        let n = done.load(Ordering::Relaxed);
+        let secs = start.elapsed().as_secs_f64();
+        let rate = n as f64 / secs.max(1e-9);
+        let eta = if rate > 0.0 { (total - n.min(total)) as f64 / rate } else { 0.0 };
+        let mut err = std::io::stderr().lock();
+        let _ = write!(err, "\r{:5.1}%  {n} / {total} rays  {:.0} rays/s  ETA {eta:.0} s   ", 100.0 * n as f64 / total as f64, rate);
+        let _ = err.flush();
+    }
+    let _ = write!(std::io::stderr(), "\r{:70}\r", "");
+}
