@@ -81,14 +81,37 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
-    println!("ray map {} (format {} {}.{}, {})", path.display(), m.format, m.version.major, m.version.minor, m.created_by);
-    println!("scene `{}`: {} sources, {} objects, {} media, {} surfaces, {} detectors (unit {})",
-        m.scene.name, m.scene.sources.len(), m.scene.objects.len(), m.scene.media.len(), m.scene.surfaces.len(), m.scene.detectors.len(), m.scene.unit);
-    println!("{rays} rays, {segments} segment rows ({:.2} per ray), {chunks} chunks in {} parts", segments as f64 / rays.max(1) as f64, map.parts().len());
+    println!(
+        "ray map {} (format {} {}.{}, {})",
+        path.display(),
+        m.format,
+        m.version.major,
+        m.version.minor,
+        m.created_by
+    );
+    println!(
+        "scene `{}`: {} sources, {} objects, {} media, {} surfaces, {} detectors (unit {})",
+        m.scene.name,
+        m.scene.sources.len(),
+        m.scene.objects.len(),
+        m.scene.media.len(),
+        m.scene.surfaces.len(),
+        m.scene.detectors.len(),
+        m.scene.unit
+    );
+    println!(
+        "{rays} rays, {segments} segment rows ({:.2} per ray), {chunks} chunks in {} parts",
+        segments as f64 / rays.max(1) as f64,
+        map.parts().len()
+    );
     for r in &m.runs {
         let colour = match &r.colour {
             raymap_format::ColourSpace::Rgb => "rgb".to_string(),
-            raymap_format::ColourSpace::Spectral { wavelengths_nm } => format!("spectral, {} wavelengths {:?} nm", wavelengths_nm.len(), wavelengths_nm),
+            raymap_format::ColourSpace::Spectral { wavelengths_nm } => format!(
+                "spectral, {} wavelengths {:?} nm",
+                wavelengths_nm.len(),
+                wavelengths_nm
+            ),
         };
         println!(
             "run {}: ids {}..{}, {} requested, {} traced, {} saved at most, seed {}, {colour}{}",
@@ -102,23 +125,80 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
             if r.complete { "" } else { " (interrupted)" }
         );
     }
-    println!("{:<10} {:>12} {:>14} {:>10}", "table", "rows", "bytes", "B/segment");
+    println!(
+        "{:<10} {:>12} {:>14} {:>10}",
+        "table", "rows", "bytes", "B/segment"
+    );
     for (t, bytes, rows, _) in &table_bytes {
-        println!("{:<10} {:>12} {:>14} {:>10.3}", t.name(), rows, bytes, *bytes as f64 / segments.max(1) as f64);
+        println!(
+            "{:<10} {:>12} {:>14} {:>10.3}",
+            t.name(),
+            rows,
+            bytes,
+            *bytes as f64 / segments.max(1) as f64
+        );
     }
-    println!("{:<10} {:>12} {:>14} {:>10.3}", "all files", "", total, total as f64 / segments.max(1) as f64);
+    println!(
+        "{:<10} {:>12} {:>14} {:>10.3}",
+        "all files",
+        "",
+        total,
+        total as f64 / segments.max(1) as f64
+    );
     println!("bytes per segment by column (compressed):");
     for (t, _, _, cols) in &table_bytes {
-        let line: Vec<String> = cols.iter().map(|(n, b)| format!("{n} {:.3}", *b as f64 / segments.max(1) as f64)).collect();
+        let line: Vec<String> = cols
+            .iter()
+            .map(|(n, b)| format!("{n} {:.3}", *b as f64 / segments.max(1) as f64))
+            .collect();
         println!("  {}: {}", t.name(), line.join(", "));
     }
     let names = |v: Vec<&str>| v.join(", ");
-    println!("sources: {}", names(m.scene.sources.iter().map(|s| s.name.as_str()).collect()));
-    println!("objects: {}", m.scene.objects.iter().map(|o| format!("{} ({}: {})", o.name, o.kind, o.faces.iter().map(|f| f.name.as_str()).collect::<Vec<_>>().join("/"))).collect::<Vec<_>>().join(", "));
-    println!("media: {}", m.scene.media.iter().map(|x| format!("{} (n_d {:.6})", x.name, x.n_d)).collect::<Vec<_>>().join(", "));
-    println!("detectors: {}", m.scene.detectors.iter().map(|d| format!("{} ({}x{})", d.name, d.resolution[0], d.resolution[1])).collect::<Vec<_>>().join(", "));
+    println!(
+        "sources: {}",
+        names(m.scene.sources.iter().map(|s| s.name.as_str()).collect())
+    );
+    println!(
+        "objects: {}",
+        m.scene
+            .objects
+            .iter()
+            .map(|o| format!(
+                "{} ({}: {})",
+                o.name,
+                o.kind,
+                o.faces
+                    .iter()
+                    .map(|f| f.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join("/")
+            ))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    println!(
+        "media: {}",
+        m.scene
+            .media
+            .iter()
+            .map(|x| format!("{} (n_d {:.6})", x.name, x.n_d))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    println!(
+        "detectors: {}",
+        m.scene
+            .detectors
+            .iter()
+            .map(|d| format!("{} ({}x{})", d.name, d.resolution[0], d.resolution[1]))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
     if !map.uncommitted().is_empty() {
-        println!("note: {} file(s) of never-committed parts (a killed writer); ignored", map.uncommitted().len());
+        println!(
+            "note: {} file(s) of never-committed parts (a killed writer); ignored",
+            map.uncommitted().len()
+        );
     }
     Ok(())
 }

@@ -15,7 +15,11 @@ use clap::{Parser, Subcommand, ValueEnum};
 use raymap_engine::{ColourMode, Scene, TraceOptions};
 
 #[derive(Parser, Debug)]
-#[command(name = "raymap", version, about = "Trace light, save every ray, ask how it got there")]
+#[command(
+    name = "raymap",
+    version,
+    about = "Trace light, save every ray, ask how it got there"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -80,15 +84,25 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<ExitCode> {
     match cli.command {
-        Command::Trace { scene, output, rays, save, time_limit, threads, seed, colour, append } => {
+        Command::Trace {
+            scene,
+            output,
+            rays,
+            save,
+            time_limit,
+            threads,
+            seed,
+            colour,
+            append,
+        } => {
             let scene = Scene::load(&scene)?;
             if threads == Some(0) {
                 anyhow::bail!("--threads must be at least 1");
             }
-            if let Some(t) = time_limit {
-                if !(t.is_finite() && t > 0.0) {
-                    anyhow::bail!("--time-limit must be a positive number of seconds");
-                }
+            if let Some(t) = time_limit
+                && !(t.is_finite() && t > 0.0)
+            {
+                anyhow::bail!("--time-limit must be a positive number of seconds");
             }
             let opts = TraceOptions {
                 rays,
@@ -105,8 +119,9 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 no_save: false,
                 progress: std::io::stderr().is_terminal(),
             };
-            let s = raymap_engine::trace(&scene, &output, &opts)
-                .with_context(|| format!("tracing {} into {}", scene.path.display(), output.display()))?;
+            let s = raymap_engine::trace(&scene, &output, &opts).with_context(|| {
+                format!("tracing {} into {}", scene.path.display(), output.display())
+            })?;
             let bytes = info::dir_bytes(&output);
             println!(
                 "traced {} of {} rays ({}) in {:.2} s: {:.0} rays/s; saved {} rays, {} segment rows ({:.2} per ray), {} detector hits",
@@ -121,7 +136,12 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 s.hits,
             );
             if s.segment_rows > 0 {
-                println!("ray map {}: {} bytes on disk, {:.2} bytes per segment row", output.display(), bytes, bytes as f64 / s.segment_rows as f64);
+                println!(
+                    "ray map {}: {} bytes on disk, {:.2} bytes per segment row",
+                    output.display(),
+                    bytes,
+                    bytes as f64 / s.segment_rows as f64
+                );
             }
             for (d, f) in scene.detectors.iter().zip(&s.detector_flux_w) {
                 println!("detector {}: {:.6e} W", d.name, f);
@@ -133,11 +153,22 @@ fn run(cli: Cli) -> Result<ExitCode> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Verify { map } => {
-            let m = raymap_format::RayMap::open_with(&map, raymap_format::OpenOptions { skip_damaged: true })?;
+            let m = raymap_format::RayMap::open_with(
+                &map,
+                raymap_format::OpenOptions { skip_damaged: true },
+            )?;
             let (found, rays) = m.verify();
-            let problems: Vec<String> = m.damaged().iter().chain(&found).map(ToString::to_string).collect();
+            let problems: Vec<String> = m
+                .damaged()
+                .iter()
+                .chain(&found)
+                .map(ToString::to_string)
+                .collect();
             for u in m.uncommitted() {
-                println!("note: {} belongs to a part that was never committed (a killed writer); readers ignore it", u.display());
+                println!(
+                    "note: {} belongs to a part that was never committed (a killed writer); readers ignore it",
+                    u.display()
+                );
             }
             if problems.is_empty() {
                 println!("ok: {} parts, {rays} rays read back whole", m.parts().len());
@@ -146,7 +177,10 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 for p in &problems {
                     println!("damaged: {p}");
                 }
-                println!("{} damaged part(s); {rays} rays in the other parts read back whole", problems.len());
+                println!(
+                    "{} damaged part(s); {rays} rays in the other parts read back whole",
+                    problems.len()
+                );
                 Ok(ExitCode::from(1))
             }
         }

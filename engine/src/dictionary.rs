@@ -5,15 +5,15 @@ use std::sync::Arc;
 use arrow_array::builder::{Float64Builder, UInt16Builder, UInt32Builder, UInt64Builder};
 use arrow_array::{ArrayRef, RecordBatch};
 use raymap_format::{
-    Bounds, DetectorEntry, FaceEntry, MediumEntry, ObjectEntry, Params, SceneDictionary,
-    SourceEntry, SurfaceEntry, detector_results_schema,
+    Bounds, DetectorEntry, FaceEntry, FaceGeometry, MediumEntry, ObjectEntry, Params,
+    SceneDictionary, SourceEntry, SurfaceEntry, detector_results_schema,
 };
 use serde_json::json;
 
 use crate::error::{Error, Result};
 use crate::media::{D_LINE_NM, IndexModel};
 use crate::scene::{Aperture, Scene, SourceKind, SurfaceKind};
-use crate::shapes::Shape;
+use crate::shapes::{LocalGeometry, Shape};
 use crate::tracer::DetectorGrids;
 
 fn v3(v: glam::DVec3) -> [f64; 3] {
@@ -33,25 +33,53 @@ pub fn dictionary(scene: &Scene) -> SceneDictionary {
                 let mut p = Params::new();
                 let (kind, pos) = match &s.kind {
                     SourceKind::Point { position } => ("point", *position),
-                    SourceKind::Spot { position, direction, cos_max } => {
+                    SourceKind::Spot {
+                        position,
+                        direction,
+                        cos_max,
+                    } => {
                         p.insert("direction".into(), json!(v3(*direction)));
                         p.insert("half_angle_deg".into(), json!(cos_max.acos().to_degrees()));
                         ("spot", *position)
                     }
-                    SourceKind::Beam { position, direction, aperture, .. }
-                    | SourceKind::Lambertian { position, direction, aperture, .. } => {
+                    SourceKind::Beam {
+                        position,
+                        direction,
+                        aperture,
+                        ..
+                    }
+                    | SourceKind::Lambertian {
+                        position,
+                        direction,
+                        aperture,
+                        ..
+                    } => {
                         p.insert("direction".into(), json!(v3(*direction)));
                         match aperture {
                             Aperture::Circle { radius } => p.insert("radius".into(), json!(radius)),
-                            Aperture::Rect { half } => p.insert("size".into(), json!([half[0] * 2.0, half[1] * 2.0])),
+                            Aperture::Rect { half } => {
+                                p.insert("size".into(), json!([half[0] * 2.0, half[1] * 2.0]))
+                            }
                         };
-                        (if matches!(s.kind, SourceKind::Beam { .. }) { "beam" } else { "lambertian" }, *position)
+                        (
+                            if matches!(s.kind, SourceKind::Beam { .. }) {
+                                "beam"
+                            } else {
+                                "lambertian"
+                            },
+                            *position,
+                        )
                     }
                 };
                 p.insert("position".into(), json!(v3(pos)));
                 p.insert("rgb".into(), json!(s.rgb));
                 p.insert("spectrum".into(), json!(format!("{:?}", s.spectrum)));
-                SourceEntry { name: s.name.clone(), kind: kind.into(), power_w: s.power_w, params: p }
+                SourceEntry {
+                    name: s.name.clone(),
+                    kind: kind.into(),
+                    power_w: s.power_w,
+                    params: p,
+                }
             })
             .collect(),
         objects: scene
@@ -69,9 +97,18 @@ pub fn dictionary(scene: &Scene) -> SceneDictionary {
                         name: n.clone(),
                         surface: o.face_surfaces[i],
                         triangles: 0,
-                        normal: o.shape.flat_normal(i as u16).map(|n| {
-                            let w = o.rotation * n;
-                            [w.x as f32, w.y as f32, w.z as f32]
+                        geometry: Some(match o.shape.face_geometry(i as u16) {
+                            LocalGeometry::Plane { normal } => FaceGeometry::Plane {
+                                normal: v3(o.rotation * normal),
+                            },
+                            LocalGeometry::Sphere { center, radius } => FaceGeometry::Sphere {
+                                center: v3(o.rotation * center + o.translation),
+                                radius,
+                            },
+                            LocalGeometry::Cylinder => FaceGeometry::Cylinder {
+                                origin: v3(o.translation),
+                                axis: v3(o.rotation * glam::DVec3::Z),
+                            },
                         }),
                     })
                     .collect(),
@@ -116,14 +153,22 @@ pub fn dictionary(scene: &Scene) -> SceneDictionary {
                     }
                     SurfaceKind::Absorber => "absorber",
                     SurfaceKind::Transparent => "transparent",
-                    SurfaceKind::Mixture { specular, diffuse, transmit } => {
+                    SurfaceKind::Mixture {
+                        specular,
+                        diffuse,
+                        transmit,
+                    } => {
                         p.insert("specular".into(), json!(specular));
                         p.insert("diffuse".into(), json!(diffuse));
                         p.insert("transmit".into(), json!(transmit));
                         "mixture"
                     }
                 };
-                SurfaceEntry { name: s.name.clone(), kind: kind.into(), params: p }
+                SurfaceEntry {
+                    name: s.name.clone(),
+                    kind: kind.into(),
+                    params: p,
+                }
             })
             .collect(),
         detectors: scene
@@ -138,7 +183,10 @@ pub fn dictionary(scene: &Scene) -> SceneDictionary {
                 transparent: d.transparent,
             })
             .collect(),
-        bounds: Bounds { center: v3(c), radius: r },
+        bounds: Bounds {
+            center: v3(c),
+            radius: r,
+        },
     }
 }
 
@@ -155,11 +203,24 @@ fn shape_kind(s: &Shape) -> &'static str {
 
 /// The detector results rows of one run. `scale` corrects the per-ray flux when a time limit
 /// traced fewer rays than requested. Irradiance is in W/m^2 (scene unit mm).
-pub fn detector_batch(scene: &Scene, grids: &DetectorGrids, run: u32, scale: f64) -> Result<RecordBatch> {
+pub fn detector_batch(
+    scene: &Scene,
+    grids: &DetectorGrids,
+    run: u32,
+    scale: f64,
+) -> Result<RecordBatch> {
     let mut runs = UInt32Builder::new();
     let mut det = UInt16Builder::new();
-    let (mut cx, mut cy, mut ch) = (UInt16Builder::new(), UInt16Builder::new(), UInt16Builder::new());
-    let (mut flux, mut flux_sq, mut irr) = (Float64Builder::new(), Float64Builder::new(), Float64Builder::new());
+    let (mut cx, mut cy, mut ch) = (
+        UInt16Builder::new(),
+        UInt16Builder::new(),
+        UInt16Builder::new(),
+    );
+    let (mut flux, mut flux_sq, mut irr) = (
+        Float64Builder::new(),
+        Float64Builder::new(),
+        Float64Builder::new(),
+    );
     let mut hits = UInt64Builder::new();
     for (di, (d, g)) in scene.detectors.iter().zip(&grids.grids).enumerate() {
         let [nx, ny] = g.resolution;
@@ -167,7 +228,8 @@ pub fn detector_batch(scene: &Scene, grids: &DetectorGrids, run: u32, scale: f64
         for y in 0..ny {
             for x in 0..nx {
                 for k in 0..grids.channels {
-                    let i = (usize::from(y) * usize::from(nx) + usize::from(x)) * grids.channels + k;
+                    let i =
+                        (usize::from(y) * usize::from(nx) + usize::from(x)) * grids.channels + k;
                     runs.append_value(run);
                     det.append_value(di as u16);
                     cx.append_value(x);
@@ -192,6 +254,7 @@ pub fn detector_batch(scene: &Scene, grids: &DetectorGrids, run: u32, scale: f64
         Arc::new(hits.finish()),
         Arc::new(irr.finish()),
     ];
-    RecordBatch::try_new(detector_results_schema(), cols)
-        .map_err(|e| Error::Settings { message: format!("internal: detector results batch: {e}") })
+    RecordBatch::try_new(detector_results_schema(), cols).map_err(|e| Error::Settings {
+        message: format!("internal: detector results batch: {e}"),
+    })
 }

@@ -10,9 +10,17 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 #[non_exhaustive]
 pub enum Error {
     /// The scene file is wrong at `line`:`column` (1-based).
-    Scene { path: PathBuf, line: usize, column: usize, message: String },
+    Scene {
+        path: PathBuf,
+        line: usize,
+        column: usize,
+        message: String,
+    },
     /// A file the scene needs cannot be read.
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     /// The ray map could not be written.
     Format(raymap_format::Error),
     /// A run setting is out of range (ray count, thread count, ...).
@@ -20,9 +28,19 @@ pub enum Error {
 }
 
 impl Error {
-    pub(crate) fn scene(path: &Path, text: &str, span: Option<std::ops::Range<usize>>, message: impl Into<String>) -> Self {
+    pub(crate) fn scene(
+        path: &Path,
+        text: &str,
+        span: Option<std::ops::Range<usize>>,
+        message: impl Into<String>,
+    ) -> Self {
         let (line, column) = span.map_or((0, 0), |s| line_column(text, s.start));
-        Error::Scene { path: path.to_path_buf(), line, column, message: message.into() }
+        Error::Scene {
+            path: path.to_path_buf(),
+            line,
+            column,
+            message: message.into(),
+        }
     }
 }
 
@@ -31,15 +49,28 @@ pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
     let offset = offset.min(text.len());
     let before = &text[..offset];
     let line = before.matches('\n').count() + 1;
-    let column = before.rfind('\n').map_or(before.chars().count(), |i| before[i + 1..].chars().count()) + 1;
+    let column = before
+        .rfind('\n')
+        .map_or(before.chars().count(), |i| before[i + 1..].chars().count())
+        + 1;
     (line, column)
 }
 
 impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Error::Scene { path, line: 0, message, .. } => write!(f, "{}: {message}", path.display()),
-            Error::Scene { path, line, column, message } => {
+            Error::Scene {
+                path,
+                line: 0,
+                message,
+                ..
+            } => write!(f, "{}: {message}", path.display()),
+            Error::Scene {
+                path,
+                line,
+                column,
+                message,
+            } => {
                 write!(f, "{}:{line}:{column}: {message}", path.display())
             }
             Error::Io { path, source } => write!(f, "{}: {source}", path.display()),
@@ -67,8 +98,10 @@ impl From<raymap_format::Error> for Error {
 
 /// `name` is unknown among `candidates`: the message names the closest ones.
 pub(crate) fn unknown(kind: &str, name: &str, candidates: &[&str]) -> String {
-    let mut scored: Vec<(usize, &str)> =
-        candidates.iter().map(|c| (edit_distance(name, c), *c)).collect();
+    let mut scored: Vec<(usize, &str)> = candidates
+        .iter()
+        .map(|c| (edit_distance(name, c), *c))
+        .collect();
     scored.sort();
     let close: Vec<&str> = scored
         .iter()
@@ -78,7 +111,14 @@ pub(crate) fn unknown(kind: &str, name: &str, candidates: &[&str]) -> String {
         .collect();
     let mut msg = format!("unknown {kind} `{name}`");
     if !close.is_empty() {
-        msg.push_str(&format!("; did you mean {}?", close.iter().map(|c| format!("`{c}`")).collect::<Vec<_>>().join(" or ")));
+        msg.push_str(&format!(
+            "; did you mean {}?",
+            close
+                .iter()
+                .map(|c| format!("`{c}`"))
+                .collect::<Vec<_>>()
+                .join(" or ")
+        ));
     }
     if candidates.is_empty() {
         msg.push_str(&format!(" (the scene defines no {kind})"));
@@ -95,7 +135,9 @@ pub fn edit_distance(a: &str, b: &str) -> usize {
     for (i, ca) in a.chars().enumerate() {
         let mut cur = vec![i + 1; b.len() + 1];
         for (j, cb) in b.iter().enumerate() {
-            cur[j + 1] = (prev[j] + usize::from(ca != *cb)).min(prev[j + 1] + 1).min(cur[j] + 1);
+            cur[j + 1] = (prev[j] + usize::from(ca != *cb))
+                .min(prev[j + 1] + 1)
+                .min(cur[j] + 1);
         }
         prev = cur;
     }

@@ -22,9 +22,10 @@ impl IndexModel {
         match *self {
             IndexModel::Constant(n) => n,
             IndexModel::Cauchy { a, b, c } => a + b / l2 + c / (l2 * l2),
-            IndexModel::Sellmeier { b, c } => {
-                (1.0 + (0..3).map(|i| b[i] * l2 / (l2 - c[i])).sum::<f64>()).max(0.0).sqrt()
-            }
+            IndexModel::Sellmeier { b, c } => (1.0
+                + (0..3).map(|i| b[i] * l2 / (l2 - c[i])).sum::<f64>())
+            .max(0.0)
+            .sqrt(),
         }
     }
 
@@ -64,12 +65,22 @@ pub fn catalogue(name: &str) -> Option<IndexModel> {
         // Fused silica: I. H. Malitson, JOSA 55, 1205 (1965).
         "F_SILICA" => IndexModel::Sellmeier {
             b: [0.6961663, 0.4079426, 0.8974794],
-            c: [0.0684043 * 0.0684043, 0.1162414 * 0.1162414, 9.896161 * 9.896161],
+            c: [
+                0.0684043 * 0.0684043,
+                0.1162414 * 0.1162414,
+                9.896161 * 9.896161,
+            ],
         },
         // PMMA: N. Sultanova et al., Acta Physica Polonica A 116, 585 (2009), one-term Sellmeier.
-        "PMMA" => IndexModel::Sellmeier { b: [1.1819, 0.0, 0.0], c: [0.011313, 0.0, 0.0] },
+        "PMMA" => IndexModel::Sellmeier {
+            b: [1.1819, 0.0, 0.0],
+            c: [0.011313, 0.0, 0.0],
+        },
         // Polycarbonate: Sultanova et al. (2009), one-term Sellmeier.
-        "PC" => IndexModel::Sellmeier { b: [1.4182, 0.0, 0.0], c: [0.021304, 0.0, 0.0] },
+        "PC" => IndexModel::Sellmeier {
+            b: [1.4182, 0.0, 0.0],
+            c: [0.021304, 0.0, 0.0],
+        },
         _ => return None,
     })
 }

@@ -60,7 +60,10 @@ mod tests {
             let d = DVec3::new(th.sin(), 0.0, -th.cos());
             let t = refract(d, n, 1.0, 1.5).expect("no TIR into the denser medium");
             assert!((t.length() - 1.0).abs() < 1e-12);
-            assert!((t.x - th.sin() / 1.5).abs() < 1e-12, "Snell: sin t = sin i / n");
+            assert!(
+                (t.x - th.sin() / 1.5).abs() < 1e-12,
+                "Snell: sin t = sin i / n"
+            );
         }
         let critical = (1.0f64 / 1.5).asin();
         let at = |th: f64| DVec3::new(th.sin(), 0.0, -th.cos());

@@ -22,7 +22,10 @@ fn splitmix(mut x: u64) -> u64 {
 impl Rng {
     /// The stream of chunk `chunk` of a run seeded with `seed`.
     pub fn for_chunk(seed: u64, chunk: u64) -> Self {
-        let mut r = Rng { state: 0, inc: (splitmix(chunk ^ 0xA076_1D64_78BD_642F) << 1) | 1 };
+        let mut r = Rng {
+            state: 0,
+            inc: (splitmix(chunk ^ 0xA076_1D64_78BD_642F) << 1) | 1,
+        };
         r.next_u32();
         r.state = r.state.wrapping_add(splitmix(seed));
         r.next_u32();
@@ -56,10 +59,30 @@ mod tests {
 
     #[test]
     fn streams_are_reproducible_and_distinct() {
-        let a: Vec<u32> = (0..4).map({ let mut r = Rng::for_chunk(1, 0); move |_| r.next_u32() }).collect();
-        let b: Vec<u32> = (0..4).map({ let mut r = Rng::for_chunk(1, 0); move |_| r.next_u32() }).collect();
-        let c: Vec<u32> = (0..4).map({ let mut r = Rng::for_chunk(1, 1); move |_| r.next_u32() }).collect();
-        let d: Vec<u32> = (0..4).map({ let mut r = Rng::for_chunk(2, 0); move |_| r.next_u32() }).collect();
+        let a: Vec<u32> = (0..4)
+            .map({
+                let mut r = Rng::for_chunk(1, 0);
+                move |_| r.next_u32()
+            })
+            .collect();
+        let b: Vec<u32> = (0..4)
+            .map({
+                let mut r = Rng::for_chunk(1, 0);
+                move |_| r.next_u32()
+            })
+            .collect();
+        let c: Vec<u32> = (0..4)
+            .map({
+                let mut r = Rng::for_chunk(1, 1);
+                move |_| r.next_u32()
+            })
+            .collect();
+        let d: Vec<u32> = (0..4)
+            .map({
+                let mut r = Rng::for_chunk(2, 0);
+                move |_| r.next_u32()
+            })
+            .collect();
         assert_eq!(a, b);
         assert_ne!(a, c);
         assert_ne!(a, d);

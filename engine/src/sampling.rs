@@ -34,7 +34,11 @@ pub fn uniform_cone_pdf(cos_max: f64) -> f64 {
 /// Cosine-weighted direction on the hemisphere around +z (Malley: a disc point lifted).
 pub fn sample_cosine_hemisphere(u: [f64; 2]) -> DVec3 {
     let d = sample_concentric_disc(u);
-    DVec3::new(d[0], d[1], (1.0 - d[0] * d[0] - d[1] * d[1]).max(0.0).sqrt())
+    DVec3::new(
+        d[0],
+        d[1],
+        (1.0 - d[0] * d[0] - d[1] * d[1]).max(0.0).sqrt(),
+    )
 }
 
 /// Pdf of [`sample_cosine_hemisphere`] for a direction with `cos_theta` to +z.
@@ -128,18 +132,26 @@ mod tests {
                 let mut acc = 0.0;
                 for a in 0..sub_z {
                     for b in 0..sub_phi {
-                        let z = -1.0 + 2.0 * (i as f64 + (a as f64 + 0.5) / sub_z as f64) / nt as f64;
-                        let phi = 2.0 * PI * (j as f64 + (b as f64 + 0.5) / sub_phi as f64) / np as f64;
+                        let z =
+                            -1.0 + 2.0 * (i as f64 + (a as f64 + 0.5) / sub_z as f64) / nt as f64;
+                        let phi =
+                            2.0 * PI * (j as f64 + (b as f64 + 0.5) / sub_phi as f64) / np as f64;
                         let r = (1.0 - z * z).sqrt();
                         acc += pdf(DVec3::new(r * phi.cos(), r * phi.sin(), z));
                     }
                 }
                 // Solid angle of a bin: (2/nt) * (2 pi/np).
-                expected[i * np + j] = acc / (sub_z * sub_phi) as f64 * (2.0 / nt as f64) * (2.0 * PI / np as f64) * n as f64;
+                expected[i * np + j] = acc / (sub_z * sub_phi) as f64
+                    * (2.0 / nt as f64)
+                    * (2.0 * PI / np as f64)
+                    * n as f64;
             }
         }
         let (chi, dof) = chi_square(&counts, &expected);
-        assert!(chi < chi_square_limit(dof), "chi-square {chi} with {dof} dof");
+        assert!(
+            chi < chi_square_limit(dof),
+            "chi-square {chi} with {dof} dof"
+        );
     }
 
     #[test]
@@ -152,7 +164,13 @@ mod tests {
         let cos_max = (30f64).to_radians().cos();
         check_directions(
             |u| sample_uniform_cone(u, cos_max),
-            |d| if d.z >= cos_max { uniform_cone_pdf(cos_max) } else { 0.0 },
+            |d| {
+                if d.z >= cos_max {
+                    uniform_cone_pdf(cos_max)
+                } else {
+                    0.0
+                }
+            },
         );
     }
 

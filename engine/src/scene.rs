@@ -151,7 +151,11 @@ pub enum SurfaceKind {
     Transparent,
     /// Probabilities of specular reflection, diffuse reflection and Fresnel transmission;
     /// the remainder is absorbed.
-    Mixture { specular: f64, diffuse: f64, transmit: f64 },
+    Mixture {
+        specular: f64,
+        diffuse: f64,
+        transmit: f64,
+    },
 }
 
 /// A named surface property.
@@ -194,13 +198,29 @@ pub enum SourceKind {
     /// Isotropic point source.
     Point { position: DVec3 },
     /// Uniform within a cone of half angle `acos(cos_max)`.
-    Spot { position: DVec3, direction: DVec3, cos_max: f64 },
+    Spot {
+        position: DVec3,
+        direction: DVec3,
+        cos_max: f64,
+    },
     /// Collimated beam through an aperture centred on `position`, perpendicular to
     /// `direction`; `u`, `v` span the aperture plane.
-    Beam { position: DVec3, direction: DVec3, u: DVec3, v: DVec3, aperture: Aperture },
+    Beam {
+        position: DVec3,
+        direction: DVec3,
+        u: DVec3,
+        v: DVec3,
+        aperture: Aperture,
+    },
     /// Lambertian emitter: a flat aperture radiating with the cosine law into the side of
     /// `direction`.
-    Lambertian { position: DVec3, direction: DVec3, u: DVec3, v: DVec3, aperture: Aperture },
+    Lambertian {
+        position: DVec3,
+        direction: DVec3,
+        u: DVec3,
+        v: DVec3,
+        aperture: Aperture,
+    },
 }
 
 /// The shape of an emitting aperture.
@@ -340,8 +360,9 @@ pub struct Scene {
 }
 
 /// Default wavelengths of a spectral run: 10 from 420 to 690 nm.
-pub const DEFAULT_WAVELENGTHS_NM: [f64; 10] =
-    [420.0, 450.0, 480.0, 510.0, 540.0, 570.0, 600.0, 630.0, 660.0, 690.0];
+pub const DEFAULT_WAVELENGTHS_NM: [f64; 10] = [
+    420.0, 450.0, 480.0, 510.0, 540.0, 570.0, 600.0, 630.0, 660.0, 690.0,
+];
 
 struct Ctx<'a> {
     path: &'a Path,
@@ -361,26 +382,46 @@ impl Ctx<'_> {
         }
     }
 
-    fn positive(&self, v: Option<&Spanned<f64>>, what: &str, entry: std::ops::Range<usize>) -> Result<f64> {
+    fn positive(
+        &self,
+        v: Option<&Spanned<f64>>,
+        what: &str,
+        entry: std::ops::Range<usize>,
+    ) -> Result<f64> {
         match v {
             None => self.err(entry, format!("missing `{what}`")),
             Some(s) if s.get_ref().is_finite() && *s.get_ref() > 0.0 => Ok(*s.get_ref()),
-            Some(s) => self.err(s.span(), format!("`{what}` must be a positive finite number, not {}", s.get_ref())),
+            Some(s) => self.err(
+                s.span(),
+                format!(
+                    "`{what}` must be a positive finite number, not {}",
+                    s.get_ref()
+                ),
+            ),
         }
     }
 
     fn unit_vector(&self, v: &Spanned<[f64; 3]>, what: &str) -> Result<DVec3> {
         let a = self.finite(v, what)?;
-        DVec3::from_array(a)
-            .try_normalize()
-            .map_or_else(|| self.err(v.span(), format!("{what} must not be the zero vector")), Ok)
+        DVec3::from_array(a).try_normalize().map_or_else(
+            || self.err(v.span(), format!("{what} must not be the zero vector")),
+            Ok,
+        )
     }
 
-    fn fraction(&self, v: Option<&Spanned<f64>>, what: &str, entry: std::ops::Range<usize>) -> Result<f64> {
+    fn fraction(
+        &self,
+        v: Option<&Spanned<f64>>,
+        what: &str,
+        entry: std::ops::Range<usize>,
+    ) -> Result<f64> {
         match v {
             None => self.err(entry, format!("missing `{what}`")),
             Some(s) if (0.0..=1.0).contains(s.get_ref()) => Ok(*s.get_ref()),
-            Some(s) => self.err(s.span(), format!("`{what}` must be between 0 and 1, not {}", s.get_ref())),
+            Some(s) => self.err(
+                s.span(),
+                format!("`{what}` must be between 0 and 1, not {}", s.get_ref()),
+            ),
         }
     }
 }
@@ -392,7 +433,11 @@ fn lookup(ctx: &Ctx, kind: &str, name: &Spanned<String>, names: &[&str]) -> Resu
     }
 }
 
-fn unique<'a>(ctx: &Ctx, kind: &str, names: impl Iterator<Item = &'a Spanned<String>>) -> Result<()> {
+fn unique<'a>(
+    ctx: &Ctx,
+    kind: &str,
+    names: impl Iterator<Item = &'a Spanned<String>>,
+) -> Result<()> {
     let mut seen = std::collections::HashSet::new();
     for n in names {
         if n.get_ref().is_empty() {
@@ -423,7 +468,10 @@ fn plane_axes(ctx: &Ctx, n: DVec3, up: Option<&Spanned<[f64; 3]>>) -> Result<(DV
 impl Scene {
     /// Load and validate the scene file at `path`.
     pub fn load(path: &Path) -> Result<Scene> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Io { path: path.to_path_buf(), source: e })?;
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
+            path: path.to_path_buf(),
+            source: e,
+        })?;
         Self::parse(path, &text)
     }
 
@@ -434,22 +482,40 @@ impl Scene {
             Error::scene(path, text, e.span(), msg)
         })?;
         let ctx = Ctx { path, text };
-        if let Some(u) = &raw.unit {
-            if u.get_ref() != "mm" {
-                return ctx.err(u.span(), format!("unit `{}` is not supported; scenes are in `mm`", u.get_ref()));
-            }
+        if let Some(u) = &raw.unit
+            && u.get_ref() != "mm"
+        {
+            return ctx.err(
+                u.span(),
+                format!(
+                    "unit `{}` is not supported; scenes are in `mm`",
+                    u.get_ref()
+                ),
+            );
         }
 
         // Media: the ambient air first (id 0) unless the scene names its own.
         unique(&ctx, "medium", raw.media.iter().map(|m| &m.get_ref().name))?;
-        let mut media = vec![Medium { name: "air".into(), index: IndexModel::Constant(1.0), absorption_per_mm: 0.0 }];
+        let mut media = vec![Medium {
+            name: "air".into(),
+            index: IndexModel::Constant(1.0),
+            absorption_per_mm: 0.0,
+        }];
         for m in &raw.media {
             let span = m.span();
             let m = m.get_ref();
             if m.name.get_ref() == "air" {
-                return ctx.err(m.name.span(), "`air` is built in (n = 1); give your medium another name");
+                return ctx.err(
+                    m.name.span(),
+                    "`air` is built in (n = 1); give your medium another name",
+                );
             }
-            let models = [m.glass.is_some(), m.n.is_some(), m.cauchy.is_some(), m.sellmeier_b.is_some()];
+            let models = [
+                m.glass.is_some(),
+                m.n.is_some(),
+                m.cauchy.is_some(),
+                m.sellmeier_b.is_some(),
+            ];
             if models.iter().filter(|x| **x).count() != 1 {
                 return ctx.err(span, "a medium needs exactly one of `glass`, `n`, `cauchy`, `sellmeier_b` (with `sellmeier_c`)");
             }
@@ -460,18 +526,32 @@ impl Scene {
                 }
             } else if let Some(n) = &m.n {
                 if !(n.get_ref().is_finite() && *n.get_ref() >= 1.0) {
-                    return ctx.err(n.span(), format!("refractive index must be finite and >= 1, not {}", n.get_ref()));
+                    return ctx.err(
+                        n.span(),
+                        format!(
+                            "refractive index must be finite and >= 1, not {}",
+                            n.get_ref()
+                        ),
+                    );
                 }
                 IndexModel::Constant(*n.get_ref())
             } else if let Some(c) = &m.cauchy {
                 let [a, b, c3] = ctx.finite(c, "cauchy coefficients")?;
                 IndexModel::Cauchy { a, b, c: c3 }
             } else {
-                let b = m.sellmeier_b.as_ref().map(|b| ctx.finite(b, "sellmeier_b")).transpose()?.unwrap_or_default();
+                let b = m
+                    .sellmeier_b
+                    .as_ref()
+                    .map(|b| ctx.finite(b, "sellmeier_b"))
+                    .transpose()?
+                    .unwrap_or_default();
                 let Some(c) = &m.sellmeier_c else {
                     return ctx.err(span, "`sellmeier_b` needs `sellmeier_c` (um^2)");
                 };
-                IndexModel::Sellmeier { b, c: ctx.finite(c, "sellmeier_c")? }
+                IndexModel::Sellmeier {
+                    b,
+                    c: ctx.finite(c, "sellmeier_c")?,
+                }
             };
             let nd = index.index(D_LINE_NM);
             if !(nd.is_finite() && nd >= 1.0) {
@@ -482,7 +562,11 @@ impl Scene {
                 Some(a) if a.get_ref().is_finite() && *a.get_ref() >= 0.0 => *a.get_ref(),
                 Some(a) => return ctx.err(a.span(), "`absorption_per_mm` must be >= 0 and finite"),
             };
-            media.push(Medium { name: m.name.get_ref().clone(), index, absorption_per_mm });
+            media.push(Medium {
+                name: m.name.get_ref().clone(),
+                index,
+                absorption_per_mm,
+            });
         }
         let medium_names: Vec<String> = media.iter().map(|m| m.name.clone()).collect();
         let medium_refs: Vec<&str> = medium_names.iter().map(String::as_str).collect();
@@ -492,49 +576,109 @@ impl Scene {
         };
 
         // Surfaces: `fresnel` built in (id 0), the default of solids.
-        unique(&ctx, "surface", raw.surfaces.iter().map(|s| &s.get_ref().name))?;
-        let mut surfaces = vec![Surface { name: "fresnel".into(), kind: SurfaceKind::Fresnel }];
+        unique(
+            &ctx,
+            "surface",
+            raw.surfaces.iter().map(|s| &s.get_ref().name),
+        )?;
+        let mut surfaces = vec![Surface {
+            name: "fresnel".into(),
+            kind: SurfaceKind::Fresnel,
+        }];
         for s in &raw.surfaces {
             let span = s.span();
             let s = s.get_ref();
             if s.name.get_ref() == "fresnel" {
-                return ctx.err(s.name.span(), "`fresnel` is built in; give your surface another name");
+                return ctx.err(
+                    s.name.span(),
+                    "`fresnel` is built in; give your surface another name",
+                );
             }
             let kind = match s.kind.get_ref().as_str() {
                 "fresnel" => SurfaceKind::Fresnel,
-                "mirror" => SurfaceKind::Mirror { reflectance: ctx.fraction(s.reflectance.as_ref(), "reflectance", span)? },
-                "lambertian" => SurfaceKind::Lambertian { reflectance: ctx.fraction(s.reflectance.as_ref(), "reflectance", span)? },
+                "mirror" => SurfaceKind::Mirror {
+                    reflectance: ctx.fraction(s.reflectance.as_ref(), "reflectance", span)?,
+                },
+                "lambertian" => SurfaceKind::Lambertian {
+                    reflectance: ctx.fraction(s.reflectance.as_ref(), "reflectance", span)?,
+                },
                 "absorber" => SurfaceKind::Absorber,
                 "transparent" => SurfaceKind::Transparent,
                 "mixture" => {
-                    let (sp, di, tr) = (s.specular.unwrap_or(0.0), s.diffuse.unwrap_or(0.0), s.transmit.unwrap_or(0.0));
-                    if [sp, di, tr].iter().any(|x| !(0.0..=1.0).contains(x)) || sp + di + tr > 1.0 + 1e-12 {
+                    let (sp, di, tr) = (
+                        s.specular.unwrap_or(0.0),
+                        s.diffuse.unwrap_or(0.0),
+                        s.transmit.unwrap_or(0.0),
+                    );
+                    if [sp, di, tr].iter().any(|x| !(0.0..=1.0).contains(x))
+                        || sp + di + tr > 1.0 + 1e-12
+                    {
                         return ctx.err(span, "mixture probabilities `specular`, `diffuse`, `transmit` must each be in [0, 1] and sum to at most 1 (the rest is absorbed)");
                     }
-                    SurfaceKind::Mixture { specular: sp, diffuse: di, transmit: tr }
+                    SurfaceKind::Mixture {
+                        specular: sp,
+                        diffuse: di,
+                        transmit: tr,
+                    }
                 }
                 other => {
-                    return ctx.err(s.kind.span(), unknown("surface kind", other, &["fresnel", "mirror", "lambertian", "absorber", "transparent", "mixture"]));
+                    return ctx.err(
+                        s.kind.span(),
+                        unknown(
+                            "surface kind",
+                            other,
+                            &[
+                                "fresnel",
+                                "mirror",
+                                "lambertian",
+                                "absorber",
+                                "transparent",
+                                "mixture",
+                            ],
+                        ),
+                    );
                 }
             };
-            surfaces.push(Surface { name: s.name.get_ref().clone(), kind });
+            surfaces.push(Surface {
+                name: s.name.get_ref().clone(),
+                kind,
+            });
         }
         let surface_names: Vec<String> = surfaces.iter().map(|s| s.name.clone()).collect();
         let surface_refs: Vec<&str> = surface_names.iter().map(String::as_str).collect();
 
-        unique(&ctx, "object", raw.objects.iter().map(|o| &o.get_ref().name))?;
+        unique(
+            &ctx,
+            "object",
+            raw.objects.iter().map(|o| &o.get_ref().name),
+        )?;
         let mut objects = Vec::new();
         for o in &raw.objects {
-            objects.push(resolve_object(&ctx, o, &medium_refs, &surface_refs, &surfaces, ambient)?);
+            objects.push(resolve_object(
+                &ctx,
+                o,
+                &medium_refs,
+                &surface_refs,
+                &surfaces,
+                ambient,
+            )?);
         }
 
-        unique(&ctx, "source", raw.sources.iter().map(|s| &s.get_ref().name))?;
+        unique(
+            &ctx,
+            "source",
+            raw.sources.iter().map(|s| &s.get_ref().name),
+        )?;
         let mut sources = Vec::new();
         for s in &raw.sources {
             sources.push(resolve_source(&ctx, s)?);
         }
 
-        unique(&ctx, "detector", raw.detectors.iter().map(|d| &d.get_ref().name))?;
+        unique(
+            &ctx,
+            "detector",
+            raw.detectors.iter().map(|d| &d.get_ref().name),
+        )?;
         let mut detectors = Vec::new();
         for d in &raw.detectors {
             let span = d.span();
@@ -547,7 +691,10 @@ impl Scene {
             }
             let res = d.resolution.get_ref();
             if res.iter().any(|r| !(1..=65535).contains(r)) {
-                return ctx.err(d.resolution.span(), "resolution must be 1..=65535 cells each way");
+                return ctx.err(
+                    d.resolution.span(),
+                    "resolution must be 1..=65535 cells each way",
+                );
             }
             let center = DVec3::from_array(ctx.finite(&d.center, "center")?);
             let _ = span;
@@ -565,16 +712,32 @@ impl Scene {
 
         let sim = raw.simulation.unwrap_or_default();
         let names = |v: &[String]| v.to_vec();
-        let object_names = names(&objects.iter().map(|o: &Object| o.name.clone()).collect::<Vec<_>>());
-        let source_names = names(&sources.iter().map(|s: &Source| s.name.clone()).collect::<Vec<_>>());
-        let detector_names = names(&detectors.iter().map(|d: &Detector| d.name.clone()).collect::<Vec<_>>());
-        let select = |kind: &str, list: &Option<Vec<Spanned<String>>>, all: &[String]| -> Result<Vec<u16>> {
-            let refs: Vec<&str> = all.iter().map(String::as_str).collect();
-            match list {
-                None => Ok((0..all.len() as u16).collect()),
-                Some(l) => l.iter().map(|n| lookup(&ctx, kind, n, &refs)).collect(),
-            }
-        };
+        let object_names = names(
+            &objects
+                .iter()
+                .map(|o: &Object| o.name.clone())
+                .collect::<Vec<_>>(),
+        );
+        let source_names = names(
+            &sources
+                .iter()
+                .map(|s: &Source| s.name.clone())
+                .collect::<Vec<_>>(),
+        );
+        let detector_names = names(
+            &detectors
+                .iter()
+                .map(|d: &Detector| d.name.clone())
+                .collect::<Vec<_>>(),
+        );
+        let select =
+            |kind: &str, list: &Option<Vec<Spanned<String>>>, all: &[String]| -> Result<Vec<u16>> {
+                let refs: Vec<&str> = all.iter().map(String::as_str).collect();
+                match list {
+                    None => Ok((0..all.len() as u16).collect()),
+                    Some(l) => l.iter().map(|n| lookup(&ctx, kind, n, &refs)).collect(),
+                }
+            };
         let sel_sources = select("source", &sim.sources, &source_names)?;
         let sel_objects = select("object", &sim.objects, &object_names)?;
         let sel_detectors = select("detector", &sim.detectors, &detector_names)?;
@@ -582,15 +745,27 @@ impl Scene {
             None => ColourMode::Auto,
             Some(c) => match ColourMode::parse(c.get_ref()) {
                 Some(m) => m,
-                None => return ctx.err(c.span(), unknown("colour mode", c.get_ref(), &["rgb", "spectral", "auto"])),
+                None => {
+                    return ctx.err(
+                        c.span(),
+                        unknown("colour mode", c.get_ref(), &["rgb", "spectral", "auto"]),
+                    );
+                }
             },
         };
         let wavelengths_nm = match &sim.wavelengths_nm {
             None => DEFAULT_WAVELENGTHS_NM.to_vec(),
             Some(w) => {
                 let v = w.get_ref();
-                if v.is_empty() || v.len() > 4096 || v.iter().any(|x| !(x.is_finite() && *x > 100.0 && *x < 20_000.0)) {
-                    return ctx.err(w.span(), "wavelengths_nm: 1 to 4096 wavelengths, each in (100, 20000) nm");
+                if v.is_empty()
+                    || v.len() > 4096
+                    || v.iter()
+                        .any(|x| !(x.is_finite() && *x > 100.0 && *x < 20_000.0))
+                {
+                    return ctx.err(
+                        w.span(),
+                        "wavelengths_nm: 1 to 4096 wavelengths, each in (100, 20000) nm",
+                    );
                 }
                 if v.windows(2).any(|p| p[0] >= p[1]) {
                     return ctx.err(w.span(), "wavelengths_nm must increase");
@@ -602,7 +777,12 @@ impl Scene {
         let time_limit_s = match &sim.time_limit_s {
             None => None,
             Some(t) if t.get_ref().is_finite() && *t.get_ref() > 0.0 => Some(*t.get_ref()),
-            Some(t) => return ctx.err(t.span(), "time_limit_s must be a positive number of seconds"),
+            Some(t) => {
+                return ctx.err(
+                    t.span(),
+                    "time_limit_s must be a positive number of seconds",
+                );
+            }
         };
         let positive_u32 = |v: &Option<Spanned<u32>>, default: u32, what: &str| -> Result<u32> {
             match v {
@@ -627,9 +807,20 @@ impl Scene {
             part_chunks: positive_u32(&sim.part_chunks, 8, "part_chunks")?,
         };
         let name = raw.name.clone().unwrap_or_else(|| {
-            path.file_stem().map_or_else(|| "scene".into(), |s| s.to_string_lossy().into_owned())
+            path.file_stem()
+                .map_or_else(|| "scene".into(), |s| s.to_string_lossy().into_owned())
         });
-        Ok(Scene { path: path.to_path_buf(), name, media, surfaces, objects, sources, detectors, ambient, simulation })
+        Ok(Scene {
+            path: path.to_path_buf(),
+            name,
+            media,
+            surfaces,
+            objects,
+            sources,
+            detectors,
+            ambient,
+            simulation,
+        })
     }
 
     /// Centre and radius of a sphere around every object, source and detector, with margin:
@@ -647,16 +838,21 @@ impl Scene {
                 | SourceKind::Lambertian { position, .. } => *position,
             };
             let r = match &s.kind {
-                SourceKind::Beam { aperture, .. } | SourceKind::Lambertian { aperture, .. } => match *aperture {
-                    Aperture::Circle { radius } => radius,
-                    Aperture::Rect { half } => half[0].hypot(half[1]),
-                },
+                SourceKind::Beam { aperture, .. } | SourceKind::Lambertian { aperture, .. } => {
+                    match *aperture {
+                        Aperture::Circle { radius } => radius,
+                        Aperture::Rect { half } => half[0].hypot(half[1]),
+                    }
+                }
                 _ => 0.0,
             };
             pts.push((p, r));
         }
         for d in &self.detectors {
-            pts.push((d.origin + d.u * d.size[0] / 2.0 + d.v * d.size[1] / 2.0, d.size[0].hypot(d.size[1]) / 2.0));
+            pts.push((
+                d.origin + d.u * d.size[0] / 2.0 + d.v * d.size[1] / 2.0,
+                d.size[0].hypot(d.size[1]) / 2.0,
+            ));
         }
         if pts.is_empty() {
             return (DVec3::ZERO, 1.0);
@@ -667,7 +863,10 @@ impl Scene {
             hi = hi.max(*p + DVec3::splat(*r));
         }
         let c = (lo + hi) / 2.0;
-        let r = pts.iter().map(|(p, r)| (*p - c).length() + r).fold(0.0, f64::max);
+        let r = pts
+            .iter()
+            .map(|(p, r)| (*p - c).length() + r)
+            .fold(0.0, f64::max);
         (c, (r * 1.1).max(1e-3))
     }
 }
@@ -687,41 +886,80 @@ fn resolve_object(
         Some(s) if s.get_ref().is_finite() && *s.get_ref() > 0.0 => *s.get_ref(),
         Some(s) => return ctx.err(s.span(), "scale must be a positive number"),
     };
-    let len = |v: Option<&Spanned<f64>>, what: &str| ctx.positive(v, what, span.clone()).map(|x| x * scale);
+    let len = |v: Option<&Spanned<f64>>, what: &str| {
+        ctx.positive(v, what, span.clone()).map(|x| x * scale)
+    };
     let mut poly_names: Vec<String> = Vec::new();
     let shape = match o.shape.get_ref().as_str() {
-        "sphere" => Shape::Sphere { radius: len(o.radius.as_ref(), "radius")? },
-        "disc" => Shape::Disc { radius: len(o.radius.as_ref(), "radius")? },
-        "tube" => Shape::Tube { radius: len(o.radius.as_ref(), "radius")?, length: len(o.length.as_ref(), "length")? },
+        "sphere" => Shape::Sphere {
+            radius: len(o.radius.as_ref(), "radius")?,
+        },
+        "disc" => Shape::Disc {
+            radius: len(o.radius.as_ref(), "radius")?,
+        },
+        "tube" => Shape::Tube {
+            radius: len(o.radius.as_ref(), "radius")?,
+            length: len(o.length.as_ref(), "length")?,
+        },
         "rectangle" | "box" => {
             let want = if o.shape.get_ref() == "box" { 3 } else { 2 };
-            let Some(size) = &o.size else { return ctx.err(span, "missing `size`") };
+            let Some(size) = &o.size else {
+                return ctx.err(span, "missing `size`");
+            };
             let v = size.get_ref();
             if v.len() != want || v.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
-                return ctx.err(size.span(), format!("`size` must be {want} positive numbers"));
+                return ctx.err(
+                    size.span(),
+                    format!("`size` must be {want} positive numbers"),
+                );
             }
             if want == 2 {
-                Shape::Rectangle { half: [v[0] * scale / 2.0, v[1] * scale / 2.0] }
+                Shape::Rectangle {
+                    half: [v[0] * scale / 2.0, v[1] * scale / 2.0],
+                }
             } else {
-                poly_names = ["-x", "+x", "-y", "+y", "-z", "+z"].map(String::from).to_vec();
-                Shape::Polyhedron { planes: box_planes(DVec3::new(v[0], v[1], v[2]) * scale / 2.0) }
+                poly_names = ["-x", "+x", "-y", "+y", "-z", "+z"]
+                    .map(String::from)
+                    .to_vec();
+                Shape::Polyhedron {
+                    planes: box_planes(DVec3::new(v[0], v[1], v[2]) * scale / 2.0),
+                }
             }
         }
         "prism" => {
             let apex = ctx.positive(o.apex_deg.as_ref(), "apex_deg", span.clone())?;
             if apex >= 180.0 {
-                return ctx.err(o.apex_deg.as_ref().map_or(span.clone(), |a| a.span()), "apex_deg must be below 180");
+                return ctx.err(
+                    o.apex_deg.as_ref().map_or(span.clone(), |a| a.span()),
+                    "apex_deg must be below 180",
+                );
             }
-            poly_names = ["entry", "exit", "base", "back", "front"].map(String::from).to_vec();
-            Shape::Polyhedron { planes: prism_planes(apex.to_radians(), len(o.side.as_ref(), "side")?, len(o.height.as_ref(), "height")?) }
+            poly_names = ["entry", "exit", "base", "back", "front"]
+                .map(String::from)
+                .to_vec();
+            Shape::Polyhedron {
+                planes: prism_planes(
+                    apex.to_radians(),
+                    len(o.side.as_ref(), "side")?,
+                    len(o.height.as_ref(), "height")?,
+                ),
+            }
         }
         "lens" => {
             let radius = |r: &Option<Spanned<f64>>, what: &str| -> Result<Option<f64>> {
                 match r {
-                    None => ctx.err(span.clone(), format!("missing `{what}` (use `inf` for a flat surface)")),
+                    None => ctx.err(
+                        span.clone(),
+                        format!("missing `{what}` (use `inf` for a flat surface)"),
+                    ),
                     Some(v) if v.get_ref().is_infinite() => Ok(None),
-                    Some(v) if v.get_ref().is_finite() && *v.get_ref() != 0.0 => Ok(Some(*v.get_ref() * scale)),
-                    Some(v) => ctx.err(v.span(), format!("`{what}` must be a non-zero radius in mm or `inf`")),
+                    Some(v) if v.get_ref().is_finite() && *v.get_ref() != 0.0 => {
+                        Ok(Some(*v.get_ref() * scale))
+                    }
+                    Some(v) => ctx.err(
+                        v.span(),
+                        format!("`{what}` must be a non-zero radius in mm or `inf`"),
+                    ),
                 }
             };
             let r1 = radius(&o.r1, "r1")?;
@@ -729,38 +967,80 @@ fn resolve_object(
             let thickness = len(o.thickness.as_ref(), "thickness")?;
             let aperture = len(o.diameter.as_ref(), "diameter")? / 2.0;
             for (r, s) in [(r1, &o.r1), (r2, &o.r2)] {
-                if let Some(r) = r {
-                    if r.abs() <= aperture {
-                        let sp = s.as_ref().map_or(span.clone(), |s| s.span());
-                        return ctx.err(sp, format!("radius {r} mm is not larger than the semi-diameter {aperture} mm"));
-                    }
+                if let Some(r) = r
+                    && r.abs() <= aperture
+                {
+                    let sp = s.as_ref().map_or(span.clone(), |s| s.span());
+                    return ctx.err(
+                        sp,
+                        format!("radius {r} mm is not larger than the semi-diameter {aperture} mm"),
+                    );
                 }
             }
             let edge = thickness + sag_at(r2, aperture) - sag_at(r1, aperture);
             if edge <= 0.0 {
                 return ctx.err(span, format!("the lens's edge thickness is {edge:.4} mm: its surfaces cross inside the diameter"));
             }
-            Shape::Lens { r1, r2, thickness, aperture }
+            Shape::Lens {
+                r1,
+                r2,
+                thickness,
+                aperture,
+            }
         }
         other => {
-            return ctx.err(o.shape.span(), unknown("shape", other, &["sphere", "box", "prism", "lens", "disc", "rectangle", "tube"]));
+            return ctx.err(
+                o.shape.span(),
+                unknown(
+                    "shape",
+                    other,
+                    &[
+                        "sphere",
+                        "box",
+                        "prism",
+                        "lens",
+                        "disc",
+                        "rectangle",
+                        "tube",
+                    ],
+                ),
+            );
         }
     };
     let medium = match &o.medium {
         Some(m) if shape.is_solid() => lookup(ctx, "medium", m, media)?,
-        Some(m) => return ctx.err(m.span(), format!("a {} is a thin surface and has no inside medium", o.shape.get_ref())),
+        Some(m) => {
+            return ctx.err(
+                m.span(),
+                format!(
+                    "a {} is a thin surface and has no inside medium",
+                    o.shape.get_ref()
+                ),
+            );
+        }
         None => ambient,
     };
     let default_surface = match &o.surface {
         Some(s) => lookup(ctx, "surface", s, surface_names)?,
         None if shape.is_solid() => 0,
-        None => return ctx.err(span, format!("a {} is a thin surface: give it a `surface` (mirror, lambertian, absorber, ...)", o.shape.get_ref())),
+        None => return ctx.err(
+            span,
+            format!(
+                "a {} is a thin surface: give it a `surface` (mirror, lambertian, absorber, ...)",
+                o.shape.get_ref()
+            ),
+        ),
     };
     let face_names = shape.face_names(&poly_names);
     let mut face_surfaces = vec![default_surface; face_names.len()];
     for (face, surface) in &o.faces {
         let refs: Vec<&str> = face_names.iter().map(String::as_str).collect();
-        let fi = lookup(ctx, &format!("face of this {}", o.shape.get_ref()), face, &refs)?;
+        let fi = lookup(
+            ctx,
+            &format!("face of this {}", o.shape.get_ref()),
+            face,
+            &refs,
+        )?;
         face_surfaces[usize::from(fi)] = lookup(ctx, "surface", surface, surface_names)?;
     }
     if !shape.is_solid() {
@@ -774,11 +1054,22 @@ fn resolve_object(
             }
         }
     }
-    let rot = o.rotate_deg.as_ref().map(|r| ctx.finite(r, "rotate_deg")).transpose()?.unwrap_or([0.0; 3]);
+    let rot = o
+        .rotate_deg
+        .as_ref()
+        .map(|r| ctx.finite(r, "rotate_deg"))
+        .transpose()?
+        .unwrap_or([0.0; 3]);
     let q = DQuat::from_rotation_z(rot[2].to_radians())
         * DQuat::from_rotation_y(rot[1].to_radians())
         * DQuat::from_rotation_x(rot[0].to_radians());
-    let translation = DVec3::from_array(o.position.as_ref().map(|p| ctx.finite(p, "position")).transpose()?.unwrap_or([0.0; 3]));
+    let translation = DVec3::from_array(
+        o.position
+            .as_ref()
+            .map(|p| ctx.finite(p, "position"))
+            .transpose()?
+            .unwrap_or([0.0; 3]),
+    );
     Ok(Object {
         name: o.name.get_ref().clone(),
         shape,
@@ -802,15 +1093,22 @@ fn resolve_source(ctx: &Ctx, s: &Spanned<RawSource>) -> Result<Source> {
     };
     let aperture = || -> Result<Aperture> {
         match (&s.radius, &s.size) {
-            (Some(_), None) => Ok(Aperture::Circle { radius: ctx.positive(s.radius.as_ref(), "radius", span.clone())? }),
+            (Some(_), None) => Ok(Aperture::Circle {
+                radius: ctx.positive(s.radius.as_ref(), "radius", span.clone())?,
+            }),
             (None, Some(sz)) => {
                 let v = ctx.finite(sz, "size")?;
                 if v.iter().any(|x| *x <= 0.0) {
                     return ctx.err(sz.span(), "aperture size must be positive");
                 }
-                Ok(Aperture::Rect { half: [v[0] / 2.0, v[1] / 2.0] })
+                Ok(Aperture::Rect {
+                    half: [v[0] / 2.0, v[1] / 2.0],
+                })
             }
-            _ => ctx.err(span.clone(), "give the aperture either `radius` (circle) or `size` (rectangle)"),
+            _ => ctx.err(
+                span.clone(),
+                "give the aperture either `radius` (circle) or `size` (rectangle)",
+            ),
         }
     };
     let kind = match s.kind.get_ref().as_str() {
@@ -818,25 +1116,56 @@ fn resolve_source(ctx: &Ctx, s: &Spanned<RawSource>) -> Result<Source> {
         "spot" => {
             let half = ctx.positive(s.half_angle_deg.as_ref(), "half_angle_deg", span.clone())?;
             if half > 180.0 {
-                return ctx.err(s.half_angle_deg.as_ref().map_or(span.clone(), |h| h.span()), "half_angle_deg must be at most 180");
+                return ctx.err(
+                    s.half_angle_deg.as_ref().map_or(span.clone(), |h| h.span()),
+                    "half_angle_deg must be at most 180",
+                );
             }
-            SourceKind::Spot { position, direction: direction()?, cos_max: half.to_radians().cos() }
+            SourceKind::Spot {
+                position,
+                direction: direction()?,
+                cos_max: half.to_radians().cos(),
+            }
         }
         "beam" | "lambertian" => {
             let d = direction()?;
             let (u, v) = plane_axes(ctx, d, s.up.as_ref())?;
             let aperture = aperture()?;
             if s.kind.get_ref() == "beam" {
-                SourceKind::Beam { position, direction: d, u, v, aperture }
+                SourceKind::Beam {
+                    position,
+                    direction: d,
+                    u,
+                    v,
+                    aperture,
+                }
             } else {
-                SourceKind::Lambertian { position, direction: d, u, v, aperture }
+                SourceKind::Lambertian {
+                    position,
+                    direction: d,
+                    u,
+                    v,
+                    aperture,
+                }
             }
         }
-        other => return ctx.err(s.kind.span(), unknown("source kind", other, &["point", "spot", "beam", "lambertian"])),
+        other => {
+            return ctx.err(
+                s.kind.span(),
+                unknown(
+                    "source kind",
+                    other,
+                    &["point", "spot", "beam", "lambertian"],
+                ),
+            );
+        }
     };
     let power_w = *s.power_w.get_ref();
     if !(power_w.is_finite() && power_w > 0.0) {
-        return ctx.err(s.power_w.span(), format!("power_w must be a positive number of watts, not {power_w}"));
+        return ctx.err(
+            s.power_w.span(),
+            format!("power_w must be a positive number of watts, not {power_w}"),
+        );
     }
     let rgb = match &s.rgb {
         None => [1.0; 3],
@@ -874,5 +1203,11 @@ fn resolve_source(ctx: &Ctx, s: &Spanned<RawSource>) -> Result<Source> {
             }
         }
     };
-    Ok(Source { name: s.name.get_ref().clone(), kind, power_w, rgb, spectrum })
+    Ok(Source {
+        name: s.name.get_ref().clone(),
+        kind,
+        power_w,
+        rgb,
+        spectrum,
+    })
 }

@@ -21,13 +21,33 @@ pub enum Shape {
     /// Lens element on the +z axis: front vertex at z = 0, back vertex at z = `thickness`;
     /// signed radii of curvature (positive: centre on +z side; `None`: flat), semi-diameter
     /// `aperture`. Faces: 0 front, 1 back, 2 edge cylinder.
-    Lens { r1: Option<f64>, r2: Option<f64>, thickness: f64, aperture: f64 },
+    Lens {
+        r1: Option<f64>,
+        r2: Option<f64>,
+        thickness: f64,
+        aperture: f64,
+    },
     /// Thin disc in the z = 0 plane.
     Disc { radius: f64 },
     /// Thin rectangle in the z = 0 plane, half sizes along x and y.
     Rectangle { half: [f64; 2] },
     /// Thin open cylinder around the z axis from z = 0 to z = `length`.
     Tube { radius: f64, length: f64 },
+}
+
+/// The exact surface of a face in the shape's frame (see [`Shape::face_geometry`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LocalGeometry {
+    Plane {
+        normal: DVec3,
+    },
+    /// Normal `(p - center) / radius` (negative radius: pointing to the centre).
+    Sphere {
+        center: DVec3,
+        radius: f64,
+    },
+    /// Radial normal around the local z axis.
+    Cylinder,
 }
 
 /// A local-frame intersection.
@@ -42,17 +62,27 @@ pub struct LocalHit {
 impl Shape {
     /// Whether the shape bounds a volume (and so a medium).
     pub fn is_solid(&self) -> bool {
-        matches!(self, Shape::Sphere { .. } | Shape::Polyhedron { .. } | Shape::Lens { .. })
+        matches!(
+            self,
+            Shape::Sphere { .. } | Shape::Polyhedron { .. } | Shape::Lens { .. }
+        )
     }
 
     /// Names of the faces, by face index.
     pub fn face_names(&self, polyhedron_names: &[String]) -> Vec<String> {
         match self {
-            Shape::Sphere { .. } | Shape::Disc { .. } | Shape::Rectangle { .. } => vec!["surface".into()],
+            Shape::Sphere { .. } | Shape::Disc { .. } | Shape::Rectangle { .. } => {
+                vec!["surface".into()]
+            }
             Shape::Tube { .. } => vec!["wall".into()],
             Shape::Lens { .. } => vec!["front".into(), "back".into(), "edge".into()],
             Shape::Polyhedron { planes } => (0..planes.len())
-                .map(|i| polyhedron_names.get(i).cloned().unwrap_or_else(|| format!("face{i}")))
+                .map(|i| {
+                    polyhedron_names
+                        .get(i)
+                        .cloned()
+                        .unwrap_or_else(|| format!("face{i}"))
+                })
                 .collect(),
         }
     }
@@ -68,17 +98,58 @@ impl Shape {
         }
     }
 
+    /// The exact local surface of `face`, from which its normal follows at any point.
+    pub fn face_geometry(&self, face: u16) -> LocalGeometry {
+        match *self {
+            Shape::Sphere { radius } => LocalGeometry::Sphere {
+                center: DVec3::ZERO,
+                radius,
+            },
+            Shape::Polyhedron { ref planes } => LocalGeometry::Plane {
+                normal: planes.get(usize::from(face)).map_or(DVec3::Z, |p| p.0),
+            },
+            Shape::Disc { .. } | Shape::Rectangle { .. } => {
+                LocalGeometry::Plane { normal: DVec3::Z }
+            }
+            Shape::Tube { .. } => LocalGeometry::Cylinder,
+            Shape::Lens {
+                r1, r2, thickness, ..
+            } => match face {
+                0 => r1.map_or(LocalGeometry::Plane { normal: -DVec3::Z }, |r| {
+                    LocalGeometry::Sphere {
+                        center: DVec3::new(0.0, 0.0, r),
+                        radius: r,
+                    }
+                }),
+                1 => r2.map_or(LocalGeometry::Plane { normal: DVec3::Z }, |r| {
+                    LocalGeometry::Sphere {
+                        center: DVec3::new(0.0, 0.0, thickness + r),
+                        radius: -r,
+                    }
+                }),
+                _ => LocalGeometry::Cylinder,
+            },
+        }
+    }
+
     /// A radius around the local origin that contains the shape.
     pub fn bounding_radius(&self) -> f64 {
         match *self {
             Shape::Sphere { radius } | Shape::Disc { radius } => radius,
             Shape::Rectangle { half } => half[0].hypot(half[1]),
             Shape::Tube { radius, length } => radius.hypot(length),
-            Shape::Lens { thickness, aperture, r1, r2 } => {
+            Shape::Lens {
+                thickness,
+                aperture,
+                r1,
+                r2,
+            } => {
                 let sag = |r: Option<f64>| r.map_or(0.0, |r| r.abs());
                 aperture.hypot(thickness + sag(r1).min(aperture) + sag(r2).min(aperture))
             }
-            Shape::Polyhedron { ref planes } => planes.iter().map(|p| p.1.abs()).sum::<f64>().max(1.0) * 2.0,
+            Shape::Polyhedron { ref planes } => {
+                planes.iter().map(|p| p.1.abs()).sum::<f64>().max(1.0) * 2.0
+            }
         }
     }
 
@@ -88,39 +159,80 @@ impl Shape {
             Shape::Sphere { radius } => {
                 let [t0, t1] = sphere_roots(o, d, DVec3::ZERO, radius)?;
                 let t = if t0 > t_min { t0 } else { t1 };
-                (t > t_min && t < t_max).then(|| LocalHit { t, normal: (o + t * d) / radius, face: 0 })
+                (t > t_min && t < t_max).then(|| LocalHit {
+                    t,
+                    normal: (o + t * d) / radius,
+                    face: 0,
+                })
             }
             Shape::Polyhedron { ref planes } => intersect_convex(planes, o, d, t_min, t_max),
-            Shape::Lens { r1, r2, thickness, aperture } => {
+            Shape::Lens {
+                r1,
+                r2,
+                thickness,
+                aperture,
+            } => {
                 let mut best: Option<LocalHit> = None;
                 let mut keep = |h: Option<LocalHit>| {
-                    if let Some(h) = h {
-                        if best.is_none_or(|b| h.t < b.t) {
-                            best = Some(h);
-                        }
+                    if let Some(h) = h
+                        && best.is_none_or(|b| h.t < b.t)
+                    {
+                        best = Some(h);
                     }
                 };
-                keep(cap(o, d, 0.0, r1, aperture, t_min, t_max, false).map(|(t, n)| LocalHit { t, normal: n, face: 0 }));
-                keep(cap(o, d, thickness, r2, aperture, t_min, t_max, true).map(|(t, n)| LocalHit { t, normal: n, face: 1 }));
+                keep(
+                    cap(o, d, 0.0, r1, aperture, t_min, t_max, false).map(|(t, n)| LocalHit {
+                        t,
+                        normal: n,
+                        face: 0,
+                    }),
+                );
+                keep(
+                    cap(o, d, thickness, r2, aperture, t_min, t_max, true).map(|(t, n)| LocalHit {
+                        t,
+                        normal: n,
+                        face: 1,
+                    }),
+                );
                 let z0 = sag_at(r1, aperture);
                 let z1 = thickness + sag_at(r2, aperture);
-                keep(cylinder(o, d, aperture, z0, z1, t_min, t_max).map(|(t, n)| LocalHit { t, normal: n, face: 2 }));
+                keep(
+                    cylinder(o, d, aperture, z0, z1, t_min, t_max).map(|(t, n)| LocalHit {
+                        t,
+                        normal: n,
+                        face: 2,
+                    }),
+                );
                 best
             }
             Shape::Disc { radius } => {
                 let t = plane_t(o, d)?;
                 let p = o + t * d;
-                (t > t_min && t < t_max && p.x * p.x + p.y * p.y <= radius * radius)
-                    .then_some(LocalHit { t, normal: DVec3::Z, face: 0 })
+                (t > t_min && t < t_max && p.x * p.x + p.y * p.y <= radius * radius).then_some(
+                    LocalHit {
+                        t,
+                        normal: DVec3::Z,
+                        face: 0,
+                    },
+                )
             }
             Shape::Rectangle { half } => {
                 let t = plane_t(o, d)?;
                 let p = o + t * d;
-                (t > t_min && t < t_max && p.x.abs() <= half[0] && p.y.abs() <= half[1])
-                    .then_some(LocalHit { t, normal: DVec3::Z, face: 0 })
+                (t > t_min && t < t_max && p.x.abs() <= half[0] && p.y.abs() <= half[1]).then_some(
+                    LocalHit {
+                        t,
+                        normal: DVec3::Z,
+                        face: 0,
+                    },
+                )
             }
             Shape::Tube { radius, length } => cylinder(o, d, radius, 0.0, length, t_min, t_max)
-                .map(|(t, n)| LocalHit { t, normal: n, face: 0 }),
+                .map(|(t, n)| LocalHit {
+                    t,
+                    normal: n,
+                    face: 0,
+                }),
         }
     }
 }
@@ -155,7 +267,16 @@ fn sphere_roots(o: DVec3, d: DVec3, c: DVec3, r: f64) -> Option<[f64; 2]> {
 /// A lens cap with vertex at `z = zv`. `back` selects the outward direction (+z for the back
 /// cap). Returns `t` and the outward normal.
 #[allow(clippy::too_many_arguments)] // the cap's geometry is exactly these numbers
-fn cap(o: DVec3, d: DVec3, zv: f64, r: Option<f64>, a: f64, t_min: f64, t_max: f64, back: bool) -> Option<(f64, DVec3)> {
+fn cap(
+    o: DVec3,
+    d: DVec3,
+    zv: f64,
+    r: Option<f64>,
+    a: f64,
+    t_min: f64,
+    t_max: f64,
+    back: bool,
+) -> Option<(f64, DVec3)> {
     let out = if back { DVec3::Z } else { -DVec3::Z };
     match r {
         None => {
@@ -185,7 +306,15 @@ fn cap(o: DVec3, d: DVec3, zv: f64, r: Option<f64>, a: f64, t_min: f64, t_max: f
     }
 }
 
-fn cylinder(o: DVec3, d: DVec3, a: f64, z0: f64, z1: f64, t_min: f64, t_max: f64) -> Option<(f64, DVec3)> {
+fn cylinder(
+    o: DVec3,
+    d: DVec3,
+    a: f64,
+    z0: f64,
+    z1: f64,
+    t_min: f64,
+    t_max: f64,
+) -> Option<(f64, DVec3)> {
     let qa = d.x * d.x + d.y * d.y;
     if qa == 0.0 {
         return None;
@@ -209,7 +338,13 @@ fn cylinder(o: DVec3, d: DVec3, a: f64, z0: f64, z1: f64, t_min: f64, t_max: f64
     None
 }
 
-fn intersect_convex(planes: &[(DVec3, f64)], o: DVec3, d: DVec3, t_min: f64, t_max: f64) -> Option<LocalHit> {
+fn intersect_convex(
+    planes: &[(DVec3, f64)],
+    o: DVec3,
+    d: DVec3,
+    t_min: f64,
+    t_max: f64,
+) -> Option<LocalHit> {
     let (mut t_near, mut t_far) = (f64::NEG_INFINITY, f64::INFINITY);
     let (mut f_near, mut f_far) = (0u16, 0u16);
     for (i, &(n, dist)) in planes.iter().enumerate() {
@@ -236,9 +371,17 @@ fn intersect_convex(planes: &[(DVec3, f64)], o: DVec3, d: DVec3, t_min: f64, t_m
         return None;
     }
     if t_near > t_min && t_near < t_max {
-        Some(LocalHit { t: t_near, normal: planes[usize::from(f_near)].0, face: f_near })
+        Some(LocalHit {
+            t: t_near,
+            normal: planes[usize::from(f_near)].0,
+            face: f_near,
+        })
     } else if t_far > t_min && t_far < t_max {
-        Some(LocalHit { t: t_far, normal: planes[usize::from(f_far)].0, face: f_far })
+        Some(LocalHit {
+            t: t_far,
+            normal: planes[usize::from(f_far)].0,
+            face: f_far,
+        })
     } else {
         None
     }
@@ -284,40 +427,126 @@ mod tests {
     #[test]
     fn sphere_from_outside_and_inside() {
         let s = Shape::Sphere { radius: 2.0 };
-        let h = s.intersect(DVec3::new(0.0, 0.0, -5.0), DVec3::Z, 1e-7, f64::INFINITY).expect("hit");
+        let h = s
+            .intersect(DVec3::new(0.0, 0.0, -5.0), DVec3::Z, 1e-7, f64::INFINITY)
+            .expect("hit");
         assert!((h.t - 3.0).abs() < 1e-12 && (h.normal + DVec3::Z).length() < 1e-12);
-        let h = s.intersect(DVec3::ZERO, DVec3::X, 1e-7, f64::INFINITY).expect("hit");
+        let h = s
+            .intersect(DVec3::ZERO, DVec3::X, 1e-7, f64::INFINITY)
+            .expect("hit");
         assert!((h.t - 2.0).abs() < 1e-12 && (h.normal - DVec3::X).length() < 1e-12);
     }
 
     #[test]
     fn lens_faces_and_thickness() {
-        let l = Shape::Lens { r1: Some(50.0), r2: Some(-50.0), thickness: 5.0, aperture: 10.0 };
-        let front = l.intersect(DVec3::new(0.0, 0.0, -10.0), DVec3::Z, 1e-7, f64::INFINITY).expect("front");
+        let l = Shape::Lens {
+            r1: Some(50.0),
+            r2: Some(-50.0),
+            thickness: 5.0,
+            aperture: 10.0,
+        };
+        let front = l
+            .intersect(DVec3::new(0.0, 0.0, -10.0), DVec3::Z, 1e-7, f64::INFINITY)
+            .expect("front");
         assert_eq!(front.face, 0);
         assert!((front.t - 10.0).abs() < 1e-12 && (front.normal + DVec3::Z).length() < 1e-12);
-        let back = l.intersect(DVec3::new(0.0, 0.0, 0.0), DVec3::Z, 1e-7, f64::INFINITY).expect("back");
+        let back = l
+            .intersect(DVec3::new(0.0, 0.0, 0.0), DVec3::Z, 1e-7, f64::INFINITY)
+            .expect("back");
         assert_eq!(back.face, 1);
         assert!((back.t - 5.0).abs() < 1e-12 && (back.normal - DVec3::Z).length() < 1e-12);
         // Off axis at height 8 the front surface is at its sagitta.
-        let h = l.intersect(DVec3::new(0.0, 8.0, -10.0), DVec3::Z, 1e-7, f64::INFINITY).expect("off axis");
+        let h = l
+            .intersect(DVec3::new(0.0, 8.0, -10.0), DVec3::Z, 1e-7, f64::INFINITY)
+            .expect("off axis");
         assert!((h.t - 10.0 - sag_at(Some(50.0), 8.0)).abs() < 1e-9);
         // A ray through the edge cylinder from inside.
-        let e = l.intersect(DVec3::new(0.0, 0.0, 2.5), DVec3::Y, 1e-7, f64::INFINITY).expect("edge");
+        let e = l
+            .intersect(DVec3::new(0.0, 0.0, 2.5), DVec3::Y, 1e-7, f64::INFINITY)
+            .expect("edge");
         assert_eq!(e.face, 2);
         assert!((e.t - 10.0).abs() < 1e-12);
     }
 
+    /// The normal a hit reports is the one its face geometry gives at the hit point: the
+    /// ray map stores no normal for analytic faces and relies on this.
+    #[test]
+    fn face_geometry_reproduces_hit_normals() {
+        use crate::rng::Rng;
+        use crate::sampling::sample_uniform_sphere;
+        let shapes = [
+            Shape::Sphere { radius: 3.0 },
+            Shape::Lens {
+                r1: Some(20.0),
+                r2: Some(-30.0),
+                thickness: 4.0,
+                aperture: 6.0,
+            },
+            Shape::Lens {
+                r1: Some(-40.0),
+                r2: None,
+                thickness: 3.0,
+                aperture: 5.0,
+            },
+            Shape::Polyhedron {
+                planes: prism_planes(1.0, 10.0, 5.0),
+            },
+            Shape::Tube {
+                radius: 2.0,
+                length: 5.0,
+            },
+            Shape::Disc { radius: 2.0 },
+        ];
+        let mut rng = Rng::for_chunk(11, 0);
+        for shape in &shapes {
+            let mut hits = 0;
+            for _ in 0..2000 {
+                let o = sample_uniform_sphere(rng.uniform2()) * 15.0;
+                let target = sample_uniform_sphere(rng.uniform2()) * 2.0;
+                let Some(d) = (target - o).try_normalize() else {
+                    continue;
+                };
+                if let Some(h) = shape.intersect(o, d, T, f64::INFINITY) {
+                    hits += 1;
+                    let p = o + h.t * d;
+                    let n = match shape.face_geometry(h.face) {
+                        LocalGeometry::Plane { normal } => normal,
+                        LocalGeometry::Sphere { center, radius } => (p - center) / radius,
+                        LocalGeometry::Cylinder => DVec3::new(p.x, p.y, 0.0).normalize_or_zero(),
+                    };
+                    assert!(
+                        (n - h.normal).length() < 1e-9,
+                        "{shape:?} face {}: {n} vs {}",
+                        h.face,
+                        h.normal
+                    );
+                }
+            }
+            assert!(hits > 100, "{shape:?}: only {hits} hits");
+        }
+    }
+
+    const T: f64 = 1e-7;
+
     #[test]
     fn prism_apex_angle() {
         let planes = prism_planes(60f64.to_radians(), 30.0, 20.0);
-        let angle = planes[0].0.dot(planes[1].0).clamp(-1.0, 1.0).acos().to_degrees();
+        let angle = planes[0]
+            .0
+            .dot(planes[1].0)
+            .clamp(-1.0, 1.0)
+            .acos()
+            .to_degrees();
         // Angle between the side normals is 180 - apex.
         assert!((angle - 120.0).abs() < 1e-9);
         let p = Shape::Polyhedron { planes };
-        let h = p.intersect(DVec3::new(-50.0, 0.0, 0.0), DVec3::X, 1e-7, f64::INFINITY).expect("hit");
+        let h = p
+            .intersect(DVec3::new(-50.0, 0.0, 0.0), DVec3::X, 1e-7, f64::INFINITY)
+            .expect("hit");
         assert_eq!(h.face, 0);
-        let out = p.intersect(DVec3::new(0.0, 0.0, 0.0), DVec3::X, 1e-7, f64::INFINITY).expect("exit");
+        let out = p
+            .intersect(DVec3::new(0.0, 0.0, 0.0), DVec3::X, 1e-7, f64::INFINITY)
+            .expect("exit");
         assert_eq!(out.face, 1);
     }
 }

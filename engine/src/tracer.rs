@@ -13,12 +13,12 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::time::Instant;
 
 use glam::DVec3;
-use rayon::prelude::*;
 use raymap_format::quant::{quantize_colour, quantize_normal, quantize_unit};
 use raymap_format::{
     ChunkBuilder, ColourChange, ColourSpace, Event, Hit, Manifest, MapWriter, RayRecord, RunInfo,
     Vertex,
 };
+use rayon::prelude::*;
 
 use crate::dictionary::dictionary;
 use crate::error::{Error, Result};
@@ -92,7 +92,12 @@ impl DetectorGrids {
             .iter()
             .map(|d| {
                 let n = usize::from(d.resolution[0]) * usize::from(d.resolution[1]) * channels;
-                Grid { resolution: d.resolution, flux: vec![0.0; n], flux_sq: vec![0.0; n], hits: vec![0; n] }
+                Grid {
+                    resolution: d.resolution,
+                    flux: vec![0.0; n],
+                    flux_sq: vec![0.0; n],
+                    hits: vec![0; n],
+                }
             })
             .collect();
         DetectorGrids { channels, grids }
@@ -142,23 +147,40 @@ pub fn plan(scene: &Scene, opts: &TraceOptions) -> Result<RunPlan> {
     let sim = &scene.simulation;
     let rays = opts.rays.unwrap_or(sim.rays);
     if rays == 0 {
-        return Err(Error::Settings { message: "--rays must be at least 1".into() });
+        return Err(Error::Settings {
+            message: "--rays must be at least 1".into(),
+        });
     }
     if sim.sources.is_empty() {
-        return Err(Error::Settings { message: format!("{}: the simulation selects no light source", scene.path.display()) });
+        return Err(Error::Settings {
+            message: format!(
+                "{}: the simulation selects no light source",
+                scene.path.display()
+            ),
+        });
     }
-    let save = if opts.no_save { 0 } else { opts.save.unwrap_or(sim.save).min(rays) };
+    let save = if opts.no_save {
+        0
+    } else {
+        opts.save.unwrap_or(sim.save).min(rays)
+    };
     let mode = opts.colour.unwrap_or(sim.colour);
     let spectral = match mode {
         ColourMode::Rgb => false,
         ColourMode::Spectral => true,
-        ColourMode::Auto => sim.objects.iter().any(|&o| {
-            let obj = &scene.objects[usize::from(o)];
-            scene.media[usize::from(obj.medium)].index.is_dispersive()
-        }) || scene.media[usize::from(scene.ambient)].index.is_dispersive(),
+        ColourMode::Auto => {
+            sim.objects.iter().any(|&o| {
+                let obj = &scene.objects[usize::from(o)];
+                scene.media[usize::from(obj.medium)].index.is_dispersive()
+            }) || scene.media[usize::from(scene.ambient)]
+                .index
+                .is_dispersive()
+        }
     };
     let colour = if spectral {
-        ColourSpace::Spectral { wavelengths_nm: sim.wavelengths_nm.iter().map(|&w| w as f32).collect() }
+        ColourSpace::Spectral {
+            wavelengths_nm: sim.wavelengths_nm.iter().map(|&w| w as f32).collect(),
+        }
     } else {
         ColourSpace::Rgb
     };
@@ -176,16 +198,36 @@ pub fn plan(scene: &Scene, opts: &TraceOptions) -> Result<RunPlan> {
 impl<'a> Setup<'a> {
     fn new(scene: &'a Scene, plan: &RunPlan) -> Self {
         let spectral = matches!(plan.colour, ColourSpace::Spectral { .. });
-        let wl: Vec<f64> = if spectral { scene.simulation.wavelengths_nm.clone() } else { vec![D_LINE_NM; 3] };
-        let index = scene.media.iter().map(|m| wl.iter().map(|&w| m.index.index(w)).collect()).collect();
-        let dispersive = scene.media.iter().map(|m| spectral && m.index.is_dispersive()).collect();
+        let wl: Vec<f64> = if spectral {
+            scene.simulation.wavelengths_nm.clone()
+        } else {
+            vec![D_LINE_NM; 3]
+        };
+        let index = scene
+            .media
+            .iter()
+            .map(|m| wl.iter().map(|&w| m.index.index(w)).collect())
+            .collect();
+        let dispersive = scene
+            .media
+            .iter()
+            .map(|m| spectral && m.index.is_dispersive())
+            .collect();
         let source_colour = scene
             .sources
             .iter()
             .map(|s| {
-                let raw: Vec<f64> = if spectral { wl.iter().map(|&w| s.spectrum.at(w)).collect() } else { s.rgb.to_vec() };
+                let raw: Vec<f64> = if spectral {
+                    wl.iter().map(|&w| s.spectrum.at(w)).collect()
+                } else {
+                    s.rgb.to_vec()
+                };
                 let sum: f64 = raw.iter().sum();
-                if sum > 0.0 { raw.iter().map(|c| c / sum).collect() } else { vec![1.0 / raw.len() as f64; raw.len()] }
+                if sum > 0.0 {
+                    raw.iter().map(|c| c / sum).collect()
+                } else {
+                    vec![1.0 / raw.len() as f64; raw.len()]
+                }
             })
             .collect();
         let mut acc = 0.0;
@@ -222,8 +264,16 @@ struct RayState {
 
 /// What the nearest interaction along a segment is.
 enum Next {
-    Object { t: f64, object: u16, face: u16, normal: DVec3 },
-    Detector { t: f64, detector: u16 },
+    Object {
+        t: f64,
+        object: u16,
+        face: u16,
+        normal: DVec3,
+    },
+    Detector {
+        t: f64,
+        detector: u16,
+    },
     Nothing,
 }
 
@@ -235,7 +285,12 @@ impl Setup<'_> {
     fn sample_source(&self, rng: &mut Rng) -> (u16, DVec3, DVec3) {
         let total = self.source_cdf.last().map_or(0.0, |c| c.1);
         let x = rng.uniform() * total;
-        let s = self.source_cdf.iter().find(|c| x < c.1).or(self.source_cdf.last()).map_or(0, |c| c.0);
+        let s = self
+            .source_cdf
+            .iter()
+            .find(|c| x < c.1)
+            .or(self.source_cdf.last())
+            .map_or(0, |c| c.0);
         let src = &self.scene.sources[usize::from(s)];
         let aperture_point = |rng: &mut Rng, a: &Aperture, u: DVec3, v: DVec3| match *a {
             Aperture::Circle { radius } => {
@@ -249,15 +304,36 @@ impl Setup<'_> {
         };
         let (p, d) = match &src.kind {
             SourceKind::Point { position } => (*position, sample_uniform_sphere(rng.uniform2())),
-            SourceKind::Spot { position, direction, cos_max } => {
-                (*position, to_world(sample_uniform_cone(rng.uniform2(), *cos_max), *direction))
-            }
-            SourceKind::Beam { position, direction, u, v, aperture } => {
-                (*position + aperture_point(rng, aperture, *u, *v), *direction)
-            }
-            SourceKind::Lambertian { position, direction, u, v, aperture } => {
+            SourceKind::Spot {
+                position,
+                direction,
+                cos_max,
+            } => (
+                *position,
+                to_world(sample_uniform_cone(rng.uniform2(), *cos_max), *direction),
+            ),
+            SourceKind::Beam {
+                position,
+                direction,
+                u,
+                v,
+                aperture,
+            } => (
+                *position + aperture_point(rng, aperture, *u, *v),
+                *direction,
+            ),
+            SourceKind::Lambertian {
+                position,
+                direction,
+                u,
+                v,
+                aperture,
+            } => {
                 let p = *position + aperture_point(rng, aperture, *u, *v);
-                (p, to_world(sample_cosine_hemisphere(rng.uniform2()), *direction))
+                (
+                    p,
+                    to_world(sample_cosine_hemisphere(rng.uniform2()), *direction),
+                )
             }
         };
         (s, p, d)
@@ -272,16 +348,22 @@ impl Setup<'_> {
             let ld = obj.to_local_dir(d);
             if let Some(h) = obj.shape.intersect(lo, ld, T_MIN, best_t) {
                 best_t = h.t;
-                best = Next::Object { t: h.t, object: oi, face: h.face, normal: obj.rotation * h.normal };
+                best = Next::Object {
+                    t: h.t,
+                    object: oi,
+                    face: h.face,
+                    normal: obj.rotation * h.normal,
+                };
             }
         }
         for &di in &self.scene.simulation.detectors {
             let det = &self.scene.detectors[usize::from(di)];
-            if let Some((t, _, _)) = self.detector_crossing(di, o, d) {
-                if t < best_t && !det.transparent {
-                    best_t = t;
-                    best = Next::Detector { t, detector: di };
-                }
+            if let Some((t, _, _)) = self.detector_crossing(di, o, d)
+                && t < best_t
+                && !det.transparent
+            {
+                best_t = t;
+                best = Next::Detector { t, detector: di };
             }
         }
         best
@@ -329,7 +411,8 @@ impl Setup<'_> {
             flux: flux as f32,
         });
         let g = &mut grids.grids[usize::from(di)];
-        let base = (usize::from(cy) * usize::from(det.resolution[0]) + usize::from(cx)) * self.channels;
+        let base =
+            (usize::from(cy) * usize::from(det.resolution[0]) + usize::from(cx)) * self.channels;
         for (k, c) in st.colour.iter().enumerate() {
             let f = flux * c;
             g.flux[base + k] += f;
@@ -341,7 +424,14 @@ impl Setup<'_> {
     }
 
     /// Trace one ray into `rec` and the detector grids.
-    fn trace_ray(&self, id: u64, rng: &mut Rng, st: &mut RayState, rec: &mut RayRecord, grids: &mut DetectorGrids) {
+    fn trace_ray(
+        &self,
+        id: u64,
+        rng: &mut Rng,
+        st: &mut RayState,
+        rec: &mut RayRecord,
+        grids: &mut DetectorGrids,
+    ) {
         rec.clear();
         let (source, mut pos, mut dir) = self.sample_source(rng);
         let flux = self.flux_per_ray;
@@ -349,11 +439,17 @@ impl Setup<'_> {
         rec.source = source;
         rec.flux_emitted = flux as f32;
         st.colour.clear();
-        st.colour.extend_from_slice(&self.source_colour[usize::from(source)]);
+        st.colour
+            .extend_from_slice(&self.source_colour[usize::from(source)]);
         st.single = None;
         st.stack.clear();
         st.stack.push(self.scene.ambient);
-        let vertex = |object: Option<u16>, face: Option<u16>, p: DVec3, normal: Option<[i16; 3]>, events: u32, medium: u16| Vertex {
+        let vertex = |object: Option<u16>,
+                      face: Option<u16>,
+                      p: DVec3,
+                      normal: Option<[i16; 3]>,
+                      events: u32,
+                      medium: u16| Vertex {
             object,
             face,
             triangle: None,
@@ -363,7 +459,14 @@ impl Setup<'_> {
             medium,
             flux: flux as f32,
         };
-        rec.vertices.push(vertex(None, None, pos, None, Event::Emitted.bit(), self.scene.ambient));
+        rec.vertices.push(vertex(
+            None,
+            None,
+            pos,
+            None,
+            Event::Emitted.bit(),
+            self.scene.ambient,
+        ));
         self.push_colour(0, st, rec);
 
         loop {
@@ -389,16 +492,23 @@ impl Setup<'_> {
                 if !self.scene.detectors[usize::from(di)].transparent {
                     continue;
                 }
-                if let Some((t, u, v)) = self.detector_crossing(di, pos, dir) {
-                    if t < t_end {
-                        self.register(di, dir, u, v, flux, st, seg, rec, grids);
-                        rec.vertices[seg].events |= Event::Detected.bit();
-                    }
+                if let Some((t, u, v)) = self.detector_crossing(di, pos, dir)
+                    && t < t_end
+                {
+                    self.register(di, dir, u, v, flux, st, seg, rec, grids);
+                    rec.vertices[seg].events |= Event::Detected.bit();
                 }
             }
             if let Some(s) = absorbed_at {
                 let p = pos + s * dir;
-                rec.vertices.push(vertex(None, None, p, None, Event::BulkAbsorption.bit(), medium));
+                rec.vertices.push(vertex(
+                    None,
+                    None,
+                    p,
+                    None,
+                    Event::BulkAbsorption.bit(),
+                    medium,
+                ));
                 return;
             }
             match next {
@@ -408,7 +518,14 @@ impl Setup<'_> {
                     let b = oc.dot(dir);
                     let t = -b + (b * b - (oc.dot(oc) - r * r)).max(0.0).sqrt();
                     let q = quantize_normal([dir.x as f32, dir.y as f32, dir.z as f32]);
-                    rec.vertices.push(vertex(None, None, pos + t.max(0.0) * dir, Some(q), Event::LeftScene.bit(), medium));
+                    rec.vertices.push(vertex(
+                        None,
+                        None,
+                        pos + t.max(0.0) * dir,
+                        Some(q),
+                        Event::LeftScene.bit(),
+                        medium,
+                    ));
                     return;
                 }
                 Next::Detector { t, detector } => {
@@ -421,22 +538,33 @@ impl Setup<'_> {
                     rec.vertices.push(vertex(None, None, p, None, ev, medium));
                     return;
                 }
-                Next::Object { t, object, face, normal } => {
+                Next::Object {
+                    t,
+                    object,
+                    face,
+                    normal,
+                } => {
                     pos += t * dir;
                     let (events, new_dir) = self.interact(object, face, normal, dir, rng, st);
-                    let obj = &self.scene.objects[usize::from(object)];
-                    let stored_normal = if obj.shape.flat_normal(face).is_some() {
-                        None
-                    } else {
-                        Some(quantize_normal([normal.x as f32, normal.y as f32, normal.z as f32]))
-                    };
+                    // Analytic faces: the dictionary's face geometry gives the normal at the
+                    // stored position, so nothing is stored (mesh faces with interpolated
+                    // normals will store theirs).
+                    let _ = normal;
+                    let stored_normal = None;
                     let medium_after = *st.stack.last().unwrap_or(&self.scene.ambient);
                     let mut events = events;
                     let ended = new_dir.is_none();
                     if !ended && rec.vertices.len() + 1 >= self.max_vertices {
                         events |= Event::PathLimit.bit();
                     }
-                    rec.vertices.push(vertex(Some(object), Some(face), pos, stored_normal, events, medium_after));
+                    rec.vertices.push(vertex(
+                        Some(object),
+                        Some(face),
+                        pos,
+                        stored_normal,
+                        events,
+                        medium_after,
+                    ));
                     if events & Event::Dispersion.bit() != 0 {
                         let k = rec.vertices.len() - 1;
                         self.push_colour(k, st, rec);
@@ -453,14 +581,29 @@ impl Setup<'_> {
     fn push_colour(&self, seg: usize, st: &mut RayState, rec: &mut RayRecord) {
         let c32: Vec<f32> = st.colour.iter().map(|&c| c as f32).collect();
         quantize_colour(&c32, &mut st.quantized);
-        if rec.colours.last().is_some_and(|c| c.channels == st.quantized) {
+        if rec
+            .colours
+            .last()
+            .is_some_and(|c| c.channels == st.quantized)
+        {
             return;
         }
-        rec.colours.push(ColourChange { seg: seg as u16, channels: st.quantized.clone() });
+        rec.colours.push(ColourChange {
+            seg: seg as u16,
+            channels: st.quantized.clone(),
+        });
     }
 
     /// The event at a surface and the new direction (`None`: the ray ends).
-    fn interact(&self, object: u16, face: u16, n_out: DVec3, dir: DVec3, rng: &mut Rng, st: &mut RayState) -> (u32, Option<DVec3>) {
+    fn interact(
+        &self,
+        object: u16,
+        face: u16,
+        n_out: DVec3,
+        dir: DVec3,
+        rng: &mut Rng,
+        st: &mut RayState,
+    ) -> (u32, Option<DVec3>) {
         let obj = &self.scene.objects[usize::from(object)];
         let surface = &self.scene.surfaces[usize::from(obj.face_surfaces[usize::from(face)])];
         // Normal facing the incident side.
@@ -489,7 +632,11 @@ impl Setup<'_> {
                     (Event::SurfaceAbsorption.bit(), None)
                 }
             }
-            SurfaceKind::Mixture { specular, diffuse: pd, transmit } => {
+            SurfaceKind::Mixture {
+                specular,
+                diffuse: pd,
+                transmit,
+            } => {
                 if u < specular {
                     (Event::SpecularReflection.bit(), Some(reflect(dir, n_in)))
                 } else if u < specular + pd {
@@ -517,7 +664,14 @@ impl Setup<'_> {
         }
     }
 
-    fn fresnel(&self, inside: u16, n_out: DVec3, dir: DVec3, rng: &mut Rng, st: &mut RayState) -> (u32, Option<DVec3>) {
+    fn fresnel(
+        &self,
+        inside: u16,
+        n_out: DVec3,
+        dir: DVec3,
+        rng: &mut Rng,
+        st: &mut RayState,
+    ) -> (u32, Option<DVec3>) {
         let entering = dir.dot(n_out) < 0.0;
         let here = *st.stack.last().unwrap_or(&self.scene.ambient);
         let there = if entering {
@@ -528,7 +682,9 @@ impl Setup<'_> {
             self.scene.ambient
         };
         let mut events = 0;
-        if st.single.is_none() && (self.dispersive[usize::from(here)] || self.dispersive[usize::from(there)]) {
+        if st.single.is_none()
+            && (self.dispersive[usize::from(here)] || self.dispersive[usize::from(there)])
+        {
             // The paper's dispersion: continue with one wavelength, chosen with probability
             // equal to its share of the ray's energy.
             let x = rng.uniform();
@@ -541,20 +697,32 @@ impl Setup<'_> {
                     break;
                 }
             }
-            st.colour.iter_mut().enumerate().for_each(|(i, c)| *c = if i == k { 1.0 } else { 0.0 });
+            st.colour
+                .iter_mut()
+                .enumerate()
+                .for_each(|(i, c)| *c = if i == k { 1.0 } else { 0.0 });
             st.single = Some(k);
             events |= Event::Dispersion.bit();
         }
         let ch = st.single.unwrap_or(0);
-        let (n1, n2) = (self.index[usize::from(here)][ch], self.index[usize::from(there)][ch]);
+        let (n1, n2) = (
+            self.index[usize::from(here)][ch],
+            self.index[usize::from(there)][ch],
+        );
         let n_in = if entering { n_out } else { -n_out };
         let cos_i = -dir.dot(n_in);
         let r = fresnel_dielectric(cos_i, n1, n2);
         match refract(dir, n_in, n1, n2) {
-            None => (events | Event::TotalInternalReflection.bit(), Some(reflect(dir, n_in))),
+            None => (
+                events | Event::TotalInternalReflection.bit(),
+                Some(reflect(dir, n_in)),
+            ),
             Some(t) => {
                 if rng.uniform() < r {
-                    (events | Event::SpecularReflection.bit(), Some(reflect(dir, n_in)))
+                    (
+                        events | Event::SpecularReflection.bit(),
+                        Some(reflect(dir, n_in)),
+                    )
                 } else {
                     self.cross(inside, entering, st);
                     (events | Event::Refraction.bit(), Some(t))
@@ -586,9 +754,16 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
     run.sources = scene.simulation.sources.clone();
     run.objects = scene.simulation.objects.clone();
     run.detectors = scene.simulation.detectors.clone();
-    run.params.insert("max_vertices".into(), serde_json::json!(scene.simulation.max_vertices));
-    run.params.insert("t_min_mm".into(), serde_json::json!(T_MIN));
-    run.params.insert("flux_per_ray_w".into(), serde_json::json!(setup.flux_per_ray));
+    run.params.insert(
+        "max_vertices".into(),
+        serde_json::json!(scene.simulation.max_vertices),
+    );
+    run.params
+        .insert("t_min_mm".into(), serde_json::json!(T_MIN));
+    run.params.insert(
+        "flux_per_ray_w".into(),
+        serde_json::json!(setup.flux_per_ray),
+    );
     let created_by = format!("raymap {}", env!("CARGO_PKG_VERSION"));
     let writer = if opts.no_save {
         None
@@ -607,7 +782,11 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             }
         })?)
     } else {
-        Some(MapWriter::create(out, Manifest::new(dict.clone(), created_by), run)?)
+        Some(MapWriter::create(
+            out,
+            Manifest::new(dict.clone(), created_by),
+            run,
+        )?)
     };
     let first_id = writer.as_ref().map_or(0, |w| w.run().first_ray_id);
 
@@ -620,7 +799,13 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
     let finished = AtomicBool::new(false);
 
     let work = |p: u64| -> Result<PartResult> {
-        let mut res = PartResult { grids: DetectorGrids::new(scene, setup.channels), traced: 0, saved: 0, rows: 0, hits: 0 };
+        let mut res = PartResult {
+            grids: DetectorGrids::new(scene, setup.channels),
+            traced: 0,
+            saved: 0,
+            rows: 0,
+            hits: 0,
+        };
         let first_chunk = p * u64::from(plan.part_chunks);
         let last_chunk = (first_chunk + u64::from(plan.part_chunks)).min(chunks);
         let saves = first_chunk * chunk_rays < plan.save;
@@ -629,17 +814,22 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             _ => None,
         };
         let mut builder = ChunkBuilder::new(setup.channels);
-        let mut st = RayState { colour: Vec::new(), single: None, stack: Vec::new(), quantized: Vec::new() };
+        let mut st = RayState {
+            colour: Vec::new(),
+            single: None,
+            stack: Vec::new(),
+            quantized: Vec::new(),
+        };
         let mut rec = RayRecord::default();
         for c in first_chunk..last_chunk {
             if stop.load(Ordering::Relaxed) {
                 break;
             }
-            if let Some(limit) = plan.time_limit_s {
-                if start.elapsed().as_secs_f64() > limit {
-                    stop.store(true, Ordering::Relaxed);
-                    break;
-                }
+            if let Some(limit) = plan.time_limit_s
+                && start.elapsed().as_secs_f64() > limit
+            {
+                stop.store(true, Ordering::Relaxed);
+                break;
             }
             let mut rng = Rng::for_chunk(plan.seed, c);
             let lo = c * chunk_rays;
@@ -655,10 +845,10 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             }
             res.traced += hi - lo;
             done.fetch_add(hi - lo, Ordering::Relaxed);
-            if let Some(part) = part.as_mut() {
-                if !builder.is_empty() {
-                    part.write_chunk(&builder.finish()?)?;
-                }
+            if let Some(part) = part.as_mut()
+                && !builder.is_empty()
+            {
+                part.write_chunk(&builder.finish()?)?;
             }
         }
         if let Some(part) = part {
@@ -671,12 +861,16 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         .num_threads(opts.threads.unwrap_or(0))
         .thread_name(|i| format!("raymap-trace-{i}"))
         .build()
-        .map_err(|e| Error::Settings { message: format!("cannot start tracing threads: {e}") })?;
+        .map_err(|e| Error::Settings {
+            message: format!("cannot start tracing threads: {e}"),
+        })?;
     let results: Vec<Result<PartResult>> = std::thread::scope(|scope| {
         if opts.progress {
-            let _ = std::thread::Builder::new().name("raymap-progress".into()).spawn_scoped(scope, || {
-                progress_loop(&done, &finished, plan.rays, start);
-            });
+            let _ = std::thread::Builder::new()
+                .name("raymap-progress".into())
+                .spawn_scoped(scope, || {
+                    progress_loop(&done, &finished, plan.rays, start);
+                });
         }
         let r = pool.install(|| (0..parts).into_par_iter().map(work).collect());
         finished.store(true, Ordering::Relaxed);
@@ -699,14 +893,25 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
     }
     summary.seconds = start.elapsed().as_secs_f64();
     // Rays were weighted P / requested; a time limit traced fewer, so rescale.
-    let scale = if summary.rays_traced > 0 { plan.rays as f64 / summary.rays_traced as f64 } else { 0.0 };
-    summary.detector_flux_w = grids.grids.iter().map(|g| g.flux.iter().sum::<f64>() * scale).collect();
+    let scale = if summary.rays_traced > 0 {
+        plan.rays as f64 / summary.rays_traced as f64
+    } else {
+        0.0
+    };
+    summary.detector_flux_w = grids
+        .grids
+        .iter()
+        .map(|g| g.flux.iter().sum::<f64>() * scale)
+        .collect();
     if let Some(w) = writer {
         let batch = crate::dictionary::detector_batch(scene, &grids, w.run().run, scale)?;
         w.write_detector_results(&batch)?;
         let mut params = raymap_format::Params::new();
         params.insert("seconds".into(), serde_json::json!(summary.seconds));
-        params.insert("threads".into(), serde_json::json!(pool.current_num_threads()));
+        params.insert(
+            "threads".into(),
+            serde_json::json!(pool.current_num_threads()),
+        );
         w.finish(summary.rays_traced, params)?;
     }
     Ok(summary)
@@ -724,9 +929,18 @@ fn progress_loop(done: &AtomicU64, finished: &AtomicBool, total: u64, start: Ins
         let n = done.load(Ordering::Relaxed);
         let secs = start.elapsed().as_secs_f64();
         let rate = n as f64 / secs.max(1e-9);
-        let eta = if rate > 0.0 { (total - n.min(total)) as f64 / rate } else { 0.0 };
+        let eta = if rate > 0.0 {
+            (total - n.min(total)) as f64 / rate
+        } else {
+            0.0
+        };
         let mut err = std::io::stderr().lock();
-        let _ = write!(err, "\r{:5.1}%  {n} / {total} rays  {:.0} rays/s  ETA {eta:.0} s   ", 100.0 * n as f64 / total as f64, rate);
+        let _ = write!(
+            err,
+            "\r{:5.1}%  {n} / {total} rays  {:.0} rays/s  ETA {eta:.0} s   ",
+            100.0 * n as f64 / total as f64,
+            rate
+        );
         let _ = err.flush();
     }
     let _ = write!(std::io::stderr(), "\r{:70}\r", "");

@@ -16,11 +16,18 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 #[non_exhaustive]
 pub enum Error {
     /// An operating-system call on `path` failed (disk full, permission, ...).
-    Io { path: PathBuf, source: std::io::Error },
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
     /// `path` is not a ray map: its manifest is missing or is not a raymap manifest.
     NotARayMap { path: PathBuf, detail: String },
     /// The map was written by a newer major version of the format than this reader knows.
-    NewerVersion { path: PathBuf, found: u32, supported: u32 },
+    NewerVersion {
+        path: PathBuf,
+        found: u32,
+        supported: u32,
+    },
     /// A part of the map is complete by its commit marker but a table file of it is missing.
     MissingFile { path: PathBuf, table: &'static str },
     /// A file of the map is truncated, corrupted or does not have the expected layout.
@@ -33,15 +40,23 @@ pub enum Error {
 
 impl Error {
     pub(crate) fn io(path: &Path, source: std::io::Error) -> Self {
-        Error::Io { path: path.to_path_buf(), source }
+        Error::Io {
+            path: path.to_path_buf(),
+            source,
+        }
     }
 
     pub(crate) fn corrupt(path: &Path, detail: impl Into<String>) -> Self {
-        Error::Corrupt { path: path.to_path_buf(), detail: detail.into() }
+        Error::Corrupt {
+            path: path.to_path_buf(),
+            detail: detail.into(),
+        }
     }
 
     pub(crate) fn invalid(detail: impl Into<String>) -> Self {
-        Error::InvalidInput { detail: detail.into() }
+        Error::InvalidInput {
+            detail: detail.into(),
+        }
     }
 
     /// The file this error is about, when it is about one.
@@ -65,7 +80,11 @@ impl std::fmt::Display for Error {
             Error::NotARayMap { path, detail } => {
                 write!(f, "{} is not a ray map: {detail}", path.display())
             }
-            Error::NewerVersion { path, found, supported } => write!(
+            Error::NewerVersion {
+                path,
+                found,
+                supported,
+            } => write!(
                 f,
                 "{}: written by ray map format version {found}.x, this raymap reads up to {supported}.x; upgrade raymap",
                 path.display()

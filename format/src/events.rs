@@ -102,7 +102,11 @@ impl Event {
 
 /// Names of the events set in `bits`, in bit order.
 pub fn event_names(bits: u32) -> Vec<&'static str> {
-    Event::ALL.into_iter().filter(|e| bits & e.bit() != 0).map(Event::name).collect()
+    Event::ALL
+        .into_iter()
+        .filter(|e| bits & e.bit() != 0)
+        .map(Event::name)
+        .collect()
 }
 
 #[cfg(test)]
@@ -117,9 +121,9 @@ mod tests {
             seen |= e.bit();
             assert_eq!(Event::from_name(e.name()), Some(e));
         }
-        assert_eq!(event_names(Event::Refraction.bit() | Event::Detected.bit()), [
-            "refraction",
-            "detected"
-        ]);
+        assert_eq!(
+            event_names(Event::Refraction.bit() | Event::Detected.bit()),
+            ["refraction", "detected"]
+        );
     }
 }

@@ -55,11 +55,13 @@ pub mod writer;
 pub use error::{Error, Result};
 pub use events::{Event, event_names};
 pub use manifest::{
-    Bounds, ColourSpace, DetectorEntry, FaceEntry, Manifest, MediumEntry, ObjectEntry, Params,
-    RunInfo, SceneDictionary, SourceEntry, SurfaceEntry, Version,
+    Bounds, ColourSpace, DetectorEntry, FaceEntry, FaceGeometry, Manifest, MediumEntry,
+    ObjectEntry, Params, RunInfo, SceneDictionary, SourceEntry, SurfaceEntry, Version,
 };
 pub use reader::{ChunkRef, OpenOptions, Part, RayMap, RowGroup, TableFile};
-pub use record::{ChunkBatches, ChunkBuilder, ColourChange, Hit, RayRecord, RaySummary, Vertex, id_bit};
+pub use record::{
+    ChunkBatches, ChunkBuilder, ColourChange, Hit, RayRecord, RaySummary, Vertex, id_bit,
+};
 pub use schema::{Table, detector_results_schema};
 pub use writer::{MapWriter, PartWriter};
 

@@ -44,7 +44,10 @@ impl Manifest {
     pub fn new(scene: SceneDictionary, created_by: impl Into<String>) -> Self {
         Manifest {
             format: FORMAT_NAME.to_string(),
-            version: Version { major: FORMAT_MAJOR, minor: FORMAT_MINOR },
+            version: Version {
+                major: FORMAT_MAJOR,
+                minor: FORMAT_MINOR,
+            },
             created_by: created_by.into(),
             scene,
             runs: Vec::new(),
@@ -53,7 +56,11 @@ impl Manifest {
 
     /// The first ray id not used by any run.
     pub fn next_ray_id(&self) -> u64 {
-        self.runs.iter().map(|r| r.first_ray_id + r.rays_requested).max().unwrap_or(0)
+        self.runs
+            .iter()
+            .map(|r| r.first_ray_id + r.rays_requested)
+            .max()
+            .unwrap_or(0)
     }
 
     pub(crate) fn read(map: &Path) -> Result<Self> {
@@ -66,14 +73,20 @@ impl Manifest {
                 } else {
                     "no such directory".to_string()
                 };
-                return Err(Error::NotARayMap { path: map.to_path_buf(), detail });
+                return Err(Error::NotARayMap {
+                    path: map.to_path_buf(),
+                    detail,
+                });
             }
             Err(e) => return Err(Error::io(&path, e)),
         };
         // Check the version before the rest, so a newer map gets "upgrade" and not a
         // confusing field error.
         let probe: serde_json::Value = serde_json::from_str(&text).map_err(|e| {
-            Error::corrupt(&path, format!("not JSON at line {} column {}: {e}", e.line(), e.column()))
+            Error::corrupt(
+                &path,
+                format!("not JSON at line {} column {}: {e}", e.line(), e.column()),
+            )
         })?;
         if probe.get("format").and_then(|f| f.as_str()) != Some(FORMAT_NAME) {
             return Err(Error::NotARayMap {
@@ -207,10 +220,52 @@ pub struct FaceEntry {
     /// Triangles in the face; 0 for an analytic surface.
     #[serde(default)]
     pub triangles: u32,
-    /// The face's world-space unit normal when the face is flat. A segment row on this face
-    /// with a null normal has this normal.
+    /// The face's exact world-space surface, when it has one (analytic faces, flat mesh
+    /// faces). A segment row on this face with a null normal has the normal that this
+    /// geometry gives at the row's position ([`FaceGeometry::normal_at`]).
     #[serde(default)]
-    pub normal: Option<[f32; 3]>,
+    pub geometry: Option<FaceGeometry>,
+}
+
+/// The exact surface of a face, enough to recompute its outward normal at any point.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum FaceGeometry {
+    /// A plane with this unit normal.
+    Plane { normal: [f64; 3] },
+    /// A sphere: the normal at `p` is `(p - center) / radius`; a negative radius means the
+    /// normal points to the centre (a concave side).
+    Sphere { center: [f64; 3], radius: f64 },
+    /// A cylinder around the line through `origin` along unit `axis`: the normal is radial,
+    /// pointing away from the axis.
+    Cylinder { origin: [f64; 3], axis: [f64; 3] },
+}
+
+impl FaceGeometry {
+    /// Unit normal at world point `p` (on the surface).
+    pub fn normal_at(&self, p: [f64; 3]) -> [f64; 3] {
+        let sub = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+        let unit = |v: [f64; 3]| {
+            let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+            if l > 0.0 {
+                [v[0] / l, v[1] / l, v[2] / l]
+            } else {
+                [0.0; 3]
+            }
+        };
+        match *self {
+            FaceGeometry::Plane { normal } => normal,
+            FaceGeometry::Sphere { center, radius } => {
+                let d = sub(p, center);
+                unit(d.map(|c| c * radius.signum()))
+            }
+            FaceGeometry::Cylinder { origin, axis } => {
+                let d = sub(p, origin);
+                let along = d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2];
+                unit(sub(d, axis.map(|a| a * along)))
+            }
+        }
+    }
 }
 
 /// An optical medium.

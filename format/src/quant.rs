@@ -12,7 +12,11 @@ pub const UNIT_SCALE: f32 = 65535.0;
 /// A unit vector's components as `i16`. Non-finite components become 0.
 pub fn quantize_normal(n: [f32; 3]) -> [i16; 3] {
     n.map(|c| {
-        let c = if c.is_finite() { c.clamp(-1.0, 1.0) } else { 0.0 };
+        let c = if c.is_finite() {
+            c.clamp(-1.0, 1.0)
+        } else {
+            0.0
+        };
         // In range by the clamp: |c * 32767| <= 32767.
         (c * NORMAL_SCALE).round() as i16
     })
@@ -40,7 +44,11 @@ pub fn quantize_colour(channels: &[f32], out: &mut Vec<u16>) {
     out.clear();
     let sum: f32 = channels.iter().filter(|c| c.is_finite() && **c > 0.0).sum();
     if sum > 0.0 {
-        out.extend(channels.iter().map(|&c| quantize_unit(if c > 0.0 { c / sum } else { 0.0 })));
+        out.extend(
+            channels
+                .iter()
+                .map(|&c| quantize_unit(if c > 0.0 { c / sum } else { 0.0 })),
+        );
     } else {
         out.extend(channels.iter().map(|_| 0));
     }

@@ -12,12 +12,12 @@ use parquet::arrow::arrow_reader::{
 };
 use parquet::file::statistics::Statistics;
 
+use crate::FORMAT_MAJOR;
 use crate::error::{Error, Result};
 use crate::manifest::Manifest;
 use crate::record::{ChunkBatches, RayRecord, decode_rays};
 use crate::schema::{Table, detector_results_schema};
 use crate::writer::{DETECTOR_RESULTS_DIR, list_names, parse_part_file_name};
-use crate::FORMAT_MAJOR;
 
 /// How to treat damaged parts when opening.
 #[derive(Debug, Clone, Copy, Default)]
@@ -62,7 +62,11 @@ impl Part {
 
     /// Rays in the part.
     pub fn rays(&self) -> u64 {
-        self.file(Table::Rays).row_groups.iter().map(|g| g.rows).sum()
+        self.file(Table::Rays)
+            .row_groups
+            .iter()
+            .map(|g| g.rows)
+            .sum()
     }
 }
 
@@ -98,7 +102,10 @@ impl RayMap {
         let manifest = Manifest::read(&root)?;
         let rays_dir = root.join(Table::Rays.name());
         if !rays_dir.is_dir() {
-            return Err(Error::MissingFile { path: rays_dir, table: Table::Rays.name() });
+            return Err(Error::MissingFile {
+                path: rays_dir,
+                table: Table::Rays.name(),
+            });
         }
         let committed: Vec<(u32, u32, String)> = list_names(&rays_dir)?
             .into_iter()
@@ -126,21 +133,35 @@ impl RayMap {
             .iter()
             .enumerate()
             .flat_map(|(pi, p)| {
-                p.file(Table::Rays).row_groups.iter().enumerate().map(move |(gi, g)| ChunkRef {
-                    part: pi,
-                    row_group: gi,
-                    first_ray: g.first_ray,
-                    last_ray: g.last_ray,
-                })
+                p.file(Table::Rays)
+                    .row_groups
+                    .iter()
+                    .enumerate()
+                    .map(move |(gi, g)| ChunkRef {
+                        part: pi,
+                        row_group: gi,
+                        first_ray: g.first_ray,
+                        last_ray: g.last_ray,
+                    })
             })
             .collect();
         chunks.sort_by_key(|c| c.first_ray);
         if let Some(w) = chunks.windows(2).find(|w| w[1].first_ray <= w[0].last_ray) {
             let a = &parts[w[0].part].file(Table::Rays).path;
             let b = &parts[w[1].part].file(Table::Rays).path;
-            return Err(Error::corrupt(b, format!("ray ids overlap those of {}", a.display())));
+            return Err(Error::corrupt(
+                b,
+                format!("ray ids overlap those of {}", a.display()),
+            ));
         }
-        Ok(RayMap { root, manifest, parts, chunks, damaged, uncommitted })
+        Ok(RayMap {
+            root,
+            manifest,
+            parts,
+            chunks,
+            damaged,
+            uncommitted,
+        })
     }
 
     /// The map's directory.
@@ -180,7 +201,10 @@ impl RayMap {
 
     /// Rows in `table`.
     pub fn row_count(&self, table: Table) -> u64 {
-        self.parts.iter().map(|p| p.file(table).row_groups.iter().map(|g| g.rows).sum::<u64>()).sum()
+        self.parts
+            .iter()
+            .map(|p| p.file(table).row_groups.iter().map(|g| g.rows).sum::<u64>())
+            .sum()
     }
 
     /// Read `columns` (all when `None`) of row groups `row_groups` (all when `None`) of
@@ -215,7 +239,12 @@ impl RayMap {
                     Error::invalid(format!(
                         "table {} has no column `{c}`; it has: {}",
                         table.name(),
-                        schema.fields().iter().map(|f| f.name().as_str()).collect::<Vec<_>>().join(", ")
+                        schema
+                            .fields()
+                            .iter()
+                            .map(|f| f.name().as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
                     ))
                 })?;
                 idx.push(i);
@@ -224,16 +253,24 @@ impl RayMap {
             let mut sorted = idx.clone();
             sorted.sort_unstable();
             sorted.dedup();
-            order = Some(idx.iter().filter_map(|i| sorted.iter().position(|s| s == i)).collect());
+            order = Some(
+                idx.iter()
+                    .filter_map(|i| sorted.iter().position(|s| s == i))
+                    .collect(),
+            );
             let mask = ProjectionMask::roots(file.meta.parquet_schema(), sorted);
             b = b.with_projection(mask);
         }
-        let reader = b.build().map_err(|e| Error::corrupt(&file.path, e.to_string()))?;
+        let reader = b
+            .build()
+            .map_err(|e| Error::corrupt(&file.path, e.to_string()))?;
         reader
             .map(|r| {
                 let batch = r.map_err(|e| Error::corrupt(&file.path, e.to_string()))?;
                 match &order {
-                    Some(o) => batch.project(o).map_err(|e| Error::corrupt(&file.path, e.to_string())),
+                    Some(o) => batch
+                        .project(o)
+                        .map_err(|e| Error::corrupt(&file.path, e.to_string())),
                     None => Ok(batch),
                 }
             })
@@ -262,11 +299,24 @@ impl RayMap {
             let all = arrow_select_concat(&schema, &batches, &part.file(t).path)?;
             out.push(all);
         }
-        let rays = out.pop().unwrap_or_else(|| RecordBatch::new_empty(Table::Rays.schema()));
-        let hits = out.pop().unwrap_or_else(|| RecordBatch::new_empty(Table::Hits.schema()));
-        let colours = out.pop().unwrap_or_else(|| RecordBatch::new_empty(Table::Colours.schema()));
-        let segments = out.pop().unwrap_or_else(|| RecordBatch::new_empty(Table::Segments.schema()));
-        Ok(ChunkBatches { segments, colours, hits, rays })
+        let rays = out
+            .pop()
+            .unwrap_or_else(|| RecordBatch::new_empty(Table::Rays.schema()));
+        let hits = out
+            .pop()
+            .unwrap_or_else(|| RecordBatch::new_empty(Table::Hits.schema()));
+        let colours = out
+            .pop()
+            .unwrap_or_else(|| RecordBatch::new_empty(Table::Colours.schema()));
+        let segments = out
+            .pop()
+            .unwrap_or_else(|| RecordBatch::new_empty(Table::Segments.schema()));
+        Ok(ChunkBatches {
+            segments,
+            colours,
+            hits,
+            rays,
+        })
     }
 
     /// Whole rays of one chunk, in id order.
@@ -277,7 +327,11 @@ impl RayMap {
 
     /// The ray with id `id`, if it was saved.
     pub fn ray(&self, id: u64) -> Result<Option<RayRecord>> {
-        let Some(chunk) = self.chunks.iter().find(|c| c.first_ray <= id && id <= c.last_ray) else {
+        let Some(chunk) = self
+            .chunks
+            .iter()
+            .find(|c| c.first_ray <= id && id <= c.last_ray)
+        else {
             return Ok(None);
         };
         Ok(self.chunk_rays(chunk)?.into_iter().find(|r| r.id == id))
@@ -285,10 +339,12 @@ impl RayMap {
 
     /// Every saved ray, chunk by chunk in id order; memory holds one chunk at a time.
     pub fn rays(&self) -> impl Iterator<Item = Result<RayRecord>> + '_ {
-        self.chunks.iter().flat_map(move |c| match self.chunk_rays(c) {
-            Ok(rays) => rays.into_iter().map(Ok).collect::<Vec<_>>(),
-            Err(e) => vec![Err(e)],
-        })
+        self.chunks
+            .iter()
+            .flat_map(move |c| match self.chunk_rays(c) {
+                Ok(rays) => rays.into_iter().map(Ok).collect::<Vec<_>>(),
+                Err(e) => vec![Err(e)],
+            })
     }
 
     /// Detector results of every run that finished, one batch per run file.
@@ -307,7 +363,10 @@ impl RayMap {
             for b in reader {
                 let b = b.map_err(|e| Error::corrupt(&path, e.to_string()))?;
                 if b.schema().fields() != detector_results_schema().fields() {
-                    return Err(Error::corrupt(&path, "detector results with an unexpected schema"));
+                    return Err(Error::corrupt(
+                        &path,
+                        "detector results with an unexpected schema",
+                    ));
                 }
                 out.push(b);
             }
@@ -354,14 +413,20 @@ fn open_part(root: &Path, run: u32, index: u32, name: &str, manifest: &Manifest)
     if manifest.runs.get(run as usize).is_none() {
         return Err(Error::corrupt(
             &root.join(Table::Rays.name()).join(name),
-            format!("part of run {run}, but the manifest lists {} runs", manifest.runs.len()),
+            format!(
+                "part of run {run}, but the manifest lists {} runs",
+                manifest.runs.len()
+            ),
         ));
     }
     let mut files = BTreeMap::new();
     for t in Table::ALL {
         let path = root.join(t.name()).join(name);
         if !path.exists() {
-            return Err(Error::MissingFile { path, table: t.name() });
+            return Err(Error::MissingFile {
+                path,
+                table: t.name(),
+            });
         }
         files.insert(t, open_table_file(&path, t)?);
     }
@@ -371,22 +436,40 @@ fn open_part(root: &Path, run: u32, index: u32, name: &str, manifest: &Manifest)
 fn open_table_file(path: &Path, table: Table) -> Result<TableFile> {
     let f = File::open(path).map_err(|e| Error::io(path, e))?;
     let bytes = f.metadata().map_err(|e| Error::io(path, e))?.len();
-    let meta = ArrowReaderMetadata::load(&f, ArrowReaderOptions::new())
-        .map_err(|e| Error::corrupt(path, format!("unreadable Parquet footer ({e}); the file is truncated or not Parquet")))?;
+    let meta = ArrowReaderMetadata::load(&f, ArrowReaderOptions::new()).map_err(|e| {
+        Error::corrupt(
+            path,
+            format!("unreadable Parquet footer ({e}); the file is truncated or not Parquet"),
+        )
+    })?;
     let kv = meta.metadata().file_metadata().key_value_metadata();
-    let get = |k: &str| kv.and_then(|kv| kv.iter().find(|e| e.key == k)).and_then(|e| e.value.clone());
-    let version = get("raymap.version")
-        .ok_or_else(|| Error::corrupt(path, "no raymap.version in its metadata: not a ray map file"))?;
+    let get = |k: &str| {
+        kv.and_then(|kv| kv.iter().find(|e| e.key == k))
+            .and_then(|e| e.value.clone())
+    };
+    let version = get("raymap.version").ok_or_else(|| {
+        Error::corrupt(
+            path,
+            "no raymap.version in its metadata: not a ray map file",
+        )
+    })?;
     let major: u32 = version
         .split('.')
         .next()
         .and_then(|m| m.parse().ok())
         .ok_or_else(|| Error::corrupt(path, format!("bad raymap.version `{version}`")))?;
     if major > FORMAT_MAJOR {
-        return Err(Error::NewerVersion { path: path.to_path_buf(), found: major, supported: FORMAT_MAJOR });
+        return Err(Error::NewerVersion {
+            path: path.to_path_buf(),
+            found: major,
+            supported: FORMAT_MAJOR,
+        });
     }
     if get("raymap.table").as_deref() != Some(table.name()) {
-        return Err(Error::corrupt(path, format!("not a `{}` table file", table.name())));
+        return Err(Error::corrupt(
+            path,
+            format!("not a `{}` table file", table.name()),
+        ));
     }
     let expected = table.schema();
     let schema = meta.schema();
@@ -394,14 +477,22 @@ fn open_table_file(path: &Path, table: Table) -> Result<TableFile> {
         match schema.field_with_name(field.name()) {
             Ok(f) if f.data_type() == field.data_type() => {}
             Ok(f) => {
-                return Err(Error::corrupt(path, format!(
-                    "column `{}` is {}, expected {}",
-                    field.name(),
-                    f.data_type(),
-                    field.data_type()
-                )));
+                return Err(Error::corrupt(
+                    path,
+                    format!(
+                        "column `{}` is {}, expected {}",
+                        field.name(),
+                        f.data_type(),
+                        field.data_type()
+                    ),
+                ));
             }
-            Err(_) => return Err(Error::corrupt(path, format!("column `{}` missing", field.name()))),
+            Err(_) => {
+                return Err(Error::corrupt(
+                    path,
+                    format!("column `{}` missing", field.name()),
+                ));
+            }
         }
     }
     let id_col = schema
@@ -413,16 +504,38 @@ fn open_table_file(path: &Path, table: Table) -> Result<TableFile> {
             Some(Statistics::Int64(s)) => match (s.min_opt(), s.max_opt()) {
                 // u64 ids are stored in Parquet INT64 with an unsigned logical type.
                 (Some(&lo), Some(&hi)) => (lo as u64, hi as u64),
-                _ => return Err(Error::corrupt(path, format!("row group {i}: no ray_id range"))),
+                _ => {
+                    return Err(Error::corrupt(
+                        path,
+                        format!("row group {i}: no ray_id range"),
+                    ));
+                }
             },
-            _ => return Err(Error::corrupt(path, format!("row group {i}: no ray_id statistics"))),
+            _ => {
+                return Err(Error::corrupt(
+                    path,
+                    format!("row group {i}: no ray_id statistics"),
+                ));
+            }
         };
         if first_ray > last_ray {
-            return Err(Error::corrupt(path, format!("row group {i}: ray_id range {first_ray}..{last_ray} reversed")));
+            return Err(Error::corrupt(
+                path,
+                format!("row group {i}: ray_id range {first_ray}..{last_ray} reversed"),
+            ));
         }
-        row_groups.push(RowGroup { first_ray, last_ray, rows: rg.num_rows() as u64 });
+        row_groups.push(RowGroup {
+            first_ray,
+            last_ray,
+            rows: rg.num_rows() as u64,
+        });
     }
-    Ok(TableFile { path: path.to_path_buf(), bytes, row_groups, meta })
+    Ok(TableFile {
+        path: path.to_path_buf(),
+        bytes,
+        row_groups,
+        meta,
+    })
 }
 
 /// Shared metadata handle (for crates that run their own Parquet readers over a map).

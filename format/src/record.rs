@@ -139,6 +139,8 @@ pub struct RaySummary {
 #[derive(Debug)]
 pub struct ChunkBuilder {
     channels: usize,
+    /// Positions are snapped to multiples of this (a power of two), or stored as given.
+    position_quantum: Option<f32>,
     rays: usize,
     last_id: Option<u64>,
     seg: SegmentColumns,
@@ -220,18 +222,37 @@ impl ChunkBuilder {
     pub fn new(channels: usize) -> Self {
         ChunkBuilder {
             channels,
+            position_quantum: None,
             rays: 0,
             last_id: None,
             seg: SegmentColumns::default(),
             col: (
                 UInt64Builder::new(),
                 UInt16Builder::new(),
-                ListBuilder::new(UInt16Builder::new())
-                    .with_field(Arc::new(arrow_schema::Field::new("item", arrow_schema::DataType::UInt16, false))),
+                ListBuilder::new(UInt16Builder::new()).with_field(Arc::new(
+                    arrow_schema::Field::new("item", arrow_schema::DataType::UInt16, false),
+                )),
             ),
             hit: HitColumns::default(),
             ray: RayColumns::default(),
         }
+    }
+
+    /// Snap stored positions to multiples of `quantum` (scene units). The quantum is
+    /// rounded down to a power of two so that snapped values are exact in f32 (for
+    /// coordinates below 2^24 quanta) and their low mantissa bytes are zero, which zstd
+    /// then stores almost for free. The files stay plain f32 columns.
+    pub fn set_position_quantum(&mut self, quantum: Option<f32>) -> Result<Option<f32>> {
+        self.position_quantum = match quantum {
+            None => None,
+            Some(q) if q.is_finite() && q > 0.0 => Some(2f32.powi(q.log2().floor() as i32)),
+            Some(q) => {
+                return Err(Error::invalid(format!(
+                    "position quantum must be positive, not {q}"
+                )));
+            }
+        };
+        Ok(self.position_quantum)
     }
 
     /// Rays pushed since the last [`ChunkBuilder::finish`].
@@ -247,19 +268,26 @@ impl ChunkBuilder {
     /// Append one ray. Ids must increase within a chunk; a ray needs at least one vertex,
     /// at most 65,535, colours of the builder's channel count, and hits on existing segments.
     pub fn push(&mut self, ray: &RayRecord) -> Result<()> {
-        if let Some(last) = self.last_id {
-            if ray.id <= last {
-                return Err(Error::invalid(format!(
-                    "ray {} pushed after ray {last}: ids must increase within a chunk",
-                    ray.id
-                )));
-            }
+        if let Some(last) = self.last_id
+            && ray.id <= last
+        {
+            return Err(Error::invalid(format!(
+                "ray {} pushed after ray {last}: ids must increase within a chunk",
+                ray.id
+            )));
         }
         let n = ray.vertices.len();
         if n == 0 || n > usize::from(u16::MAX) {
-            return Err(Error::invalid(format!("ray {} has {n} vertices (1..=65535 allowed)", ray.id)));
+            return Err(Error::invalid(format!(
+                "ray {} has {n} vertices (1..=65535 allowed)",
+                ray.id
+            )));
         }
-        if let Some(c) = ray.colours.iter().find(|c| c.channels.len() != self.channels) {
+        if let Some(c) = ray
+            .colours
+            .iter()
+            .find(|c| c.channels.len() != self.channels)
+        {
             return Err(Error::invalid(format!(
                 "ray {}: colour with {} channels in a {}-channel chunk",
                 ray.id,
@@ -268,13 +296,22 @@ impl ChunkBuilder {
             )));
         }
         if let Some(h) = ray.hits.iter().find(|h| usize::from(h.seg) >= n) {
-            return Err(Error::invalid(format!("ray {}: hit on segment {} of {n}", ray.id, h.seg)));
+            return Err(Error::invalid(format!(
+                "ray {}: hit on segment {} of {n}",
+                ray.id, h.seg
+            )));
         }
         if ray.hits.windows(2).any(|w| w[0].seg > w[1].seg) {
-            return Err(Error::invalid(format!("ray {}: hits not in segment order", ray.id)));
+            return Err(Error::invalid(format!(
+                "ray {}: hits not in segment order",
+                ray.id
+            )));
         }
         if ray.colours.windows(2).any(|w| w[0].seg >= w[1].seg) {
-            return Err(Error::invalid(format!("ray {}: colour changes not in segment order", ray.id)));
+            return Err(Error::invalid(format!(
+                "ray {}: colour changes not in segment order",
+                ray.id
+            )));
         }
         self.last_id = Some(ray.id);
         self.rays += 1;
@@ -288,9 +325,13 @@ impl ChunkBuilder {
             s.object.append_option(v.object);
             s.face.append_option(v.face);
             s.triangle.append_option(v.triangle);
-            s.x.append_value(v.position[0]);
-            s.y.append_value(v.position[1]);
-            s.z.append_value(v.position[2]);
+            let p = match self.position_quantum {
+                None => v.position,
+                Some(q) => v.position.map(|c| (c / q).round() * q),
+            };
+            s.x.append_value(p[0]);
+            s.y.append_value(p[1]);
+            s.z.append_value(p[2]);
             s.nx.append_option(v.normal.map(|n| n[0]));
             s.ny.append_option(v.normal.map(|n| n[1]));
             s.nz.append_option(v.normal.map(|n| n[2]));
@@ -301,7 +342,8 @@ impl ChunkBuilder {
             while hit_idx < ray.hits.len() && usize::from(ray.hits[hit_idx].seg) == k {
                 hit_idx += 1;
             }
-            s.hits.append_value((hit_idx - start).min(usize::from(u16::MAX)) as u16);
+            s.hits
+                .append_value((hit_idx - start).min(usize::from(u16::MAX)) as u16);
         }
 
         let mut previous: Option<&[u16]> = None;
@@ -349,61 +391,82 @@ impl ChunkBuilder {
         self.rays = 0;
         self.last_id = None;
         let s = &mut self.seg;
-        let segments = batch(Table::Segments, vec![
-            Arc::new(s.ray_id.finish()),
-            Arc::new(s.seg.finish()),
-            Arc::new(s.source.finish()),
-            Arc::new(s.object.finish()),
-            Arc::new(s.face.finish()),
-            Arc::new(s.triangle.finish()),
-            Arc::new(s.x.finish()),
-            Arc::new(s.y.finish()),
-            Arc::new(s.z.finish()),
-            Arc::new(s.nx.finish()),
-            Arc::new(s.ny.finish()),
-            Arc::new(s.nz.finish()),
-            Arc::new(s.events.finish()),
-            Arc::new(s.medium.finish()),
-            Arc::new(s.flux.finish()),
-            Arc::new(s.hits.finish()),
-        ])?;
-        let colours = batch(Table::Colours, vec![
-            Arc::new(self.col.0.finish()),
-            Arc::new(self.col.1.finish()),
-            Arc::new(self.col.2.finish()),
-        ])?;
+        let segments = batch(
+            Table::Segments,
+            vec![
+                Arc::new(s.ray_id.finish()),
+                Arc::new(s.seg.finish()),
+                Arc::new(s.source.finish()),
+                Arc::new(s.object.finish()),
+                Arc::new(s.face.finish()),
+                Arc::new(s.triangle.finish()),
+                Arc::new(s.x.finish()),
+                Arc::new(s.y.finish()),
+                Arc::new(s.z.finish()),
+                Arc::new(s.nx.finish()),
+                Arc::new(s.ny.finish()),
+                Arc::new(s.nz.finish()),
+                Arc::new(s.events.finish()),
+                Arc::new(s.medium.finish()),
+                Arc::new(s.flux.finish()),
+                Arc::new(s.hits.finish()),
+            ],
+        )?;
+        let colours = batch(
+            Table::Colours,
+            vec![
+                Arc::new(self.col.0.finish()),
+                Arc::new(self.col.1.finish()),
+                Arc::new(self.col.2.finish()),
+            ],
+        )?;
         let h = &mut self.hit;
-        let hits = batch(Table::Hits, vec![
-            Arc::new(h.ray_id.finish()),
-            Arc::new(h.seg.finish()),
-            Arc::new(h.detector.finish()),
-            Arc::new(h.cell_x.finish()),
-            Arc::new(h.cell_y.finish()),
-            Arc::new(h.cos.finish()),
-            Arc::new(h.u.finish()),
-            Arc::new(h.v.finish()),
-            Arc::new(h.flux.finish()),
-        ])?;
+        let hits = batch(
+            Table::Hits,
+            vec![
+                Arc::new(h.ray_id.finish()),
+                Arc::new(h.seg.finish()),
+                Arc::new(h.detector.finish()),
+                Arc::new(h.cell_x.finish()),
+                Arc::new(h.cell_y.finish()),
+                Arc::new(h.cos.finish()),
+                Arc::new(h.u.finish()),
+                Arc::new(h.v.finish()),
+                Arc::new(h.flux.finish()),
+            ],
+        )?;
         let r = &mut self.ray;
-        let rays = batch(Table::Rays, vec![
-            Arc::new(r.ray_id.finish()),
-            Arc::new(r.source.finish()),
-            Arc::new(r.segments.finish()),
-            Arc::new(r.events.finish()),
-            Arc::new(r.terminal.finish()),
-            Arc::new(r.flux_emitted.finish()),
-            Arc::new(r.flux_final.finish()),
-            Arc::new(r.hits.finish()),
-            Arc::new(r.objects.finish()),
-            Arc::new(r.detectors.finish()),
-        ])?;
-        Ok(ChunkBatches { segments, colours, hits, rays })
+        let rays = batch(
+            Table::Rays,
+            vec![
+                Arc::new(r.ray_id.finish()),
+                Arc::new(r.source.finish()),
+                Arc::new(r.segments.finish()),
+                Arc::new(r.events.finish()),
+                Arc::new(r.terminal.finish()),
+                Arc::new(r.flux_emitted.finish()),
+                Arc::new(r.flux_final.finish()),
+                Arc::new(r.hits.finish()),
+                Arc::new(r.objects.finish()),
+                Arc::new(r.detectors.finish()),
+            ],
+        )?;
+        Ok(ChunkBatches {
+            segments,
+            colours,
+            hits,
+            rays,
+        })
     }
 }
 
 fn batch(table: Table, columns: Vec<ArrayRef>) -> Result<RecordBatch> {
-    RecordBatch::try_new(table.schema(), columns)
-        .map_err(|e| Error::invalid(format!("internal: {} batch does not match its schema: {e}", table.name())))
+    RecordBatch::try_new(table.schema(), columns).map_err(|e| {
+        Error::invalid(format!(
+            "internal: {} batch does not match its schema: {e}",
+            table.name()
+        ))
+    })
 }
 
 /// Typed access to a column of a batch read from `path`, or a corruption error naming it.
@@ -415,14 +478,16 @@ pub(crate) fn column<'a, T: 'static>(
     batch
         .column_by_name(name)
         .and_then(|c| c.as_any().downcast_ref::<T>())
-        .ok_or_else(|| Error::corrupt(path, format!("column `{name}` missing or of the wrong type")))
+        .ok_or_else(|| {
+            Error::corrupt(
+                path,
+                format!("column `{name}` missing or of the wrong type"),
+            )
+        })
 }
 
 /// Rebuild whole rays from the batches of one chunk (all columns of each table).
-pub fn decode_rays(
-    batches: &ChunkBatches,
-    path: &std::path::Path,
-) -> Result<Vec<RayRecord>> {
+pub fn decode_rays(batches: &ChunkBatches, path: &std::path::Path) -> Result<Vec<RayRecord>> {
     use arrow_array::{Float32Array, Int16Array, ListArray, UInt16Array, UInt32Array, UInt64Array};
     let r = &batches.rays;
     let r_id = column::<UInt64Array>(r, "ray_id", path)?;
@@ -467,10 +532,18 @@ pub fn decode_rays(
     let mut out = Vec::with_capacity(r.num_rows());
     for i in 0..r.num_rows() {
         let id = r_id.value(i);
-        let mut ray = RayRecord { id, source: r_source.value(i), flux_emitted: r_flux.value(i), ..Default::default() };
+        let mut ray = RayRecord {
+            id,
+            source: r_source.value(i),
+            flux_emitted: r_flux.value(i),
+            ..Default::default()
+        };
         while si < s.num_rows() && s_id.value(si) == id {
             if usize::from(s_seg.value(si)) != ray.vertices.len() {
-                return Err(Error::corrupt(path, format!("ray {id}: segment rows out of order")));
+                return Err(Error::corrupt(
+                    path,
+                    format!("ray {id}: segment rows out of order"),
+                ));
             }
             let normal = if nx.is_null(si) || ny.is_null(si) || nz.is_null(si) {
                 None
@@ -480,7 +553,11 @@ pub fn decode_rays(
             ray.vertices.push(Vertex {
                 object: opt16(object, si),
                 face: opt16(face, si),
-                triangle: if triangle.is_null(si) { None } else { Some(triangle.value(si)) },
+                triangle: if triangle.is_null(si) {
+                    None
+                } else {
+                    Some(triangle.value(si))
+                },
                 position: [x.value(si), y.value(si), z.value(si)],
                 normal,
                 events: events.value(si),
@@ -490,11 +567,14 @@ pub fn decode_rays(
             si += 1;
         }
         if ray.vertices.len() != usize::from(r_segments.value(i)) {
-            return Err(Error::corrupt(path, format!(
-                "ray {id}: the rays table says {} segment rows, the segments table has {}",
-                r_segments.value(i),
-                ray.vertices.len()
-            )));
+            return Err(Error::corrupt(
+                path,
+                format!(
+                    "ray {id}: the rays table says {} segment rows, the segments table has {}",
+                    r_segments.value(i),
+                    ray.vertices.len()
+                ),
+            ));
         }
         while ci < c.num_rows() && c_id.value(ci) == id {
             let list = c_ch.value(ci);
@@ -502,7 +582,10 @@ pub fn decode_rays(
                 .as_any()
                 .downcast_ref::<UInt16Array>()
                 .ok_or_else(|| Error::corrupt(path, "colours.channels is not a list of u16"))?;
-            ray.colours.push(ColourChange { seg: c_seg.value(ci), channels: values.values().to_vec() });
+            ray.colours.push(ColourChange {
+                seg: c_seg.value(ci),
+                channels: values.values().to_vec(),
+            });
             ci += 1;
         }
         while hi < h.num_rows() && h_id.value(hi) == id {
@@ -519,7 +602,10 @@ pub fn decode_rays(
         out.push(ray);
     }
     if si != s.num_rows() || ci != c.num_rows() || hi != h.num_rows() {
-        return Err(Error::corrupt(path, "rows of rays that the rays table does not list"));
+        return Err(Error::corrupt(
+            path,
+            "rows of rays that the rays table does not list",
+        ));
     }
     Ok(out)
 }

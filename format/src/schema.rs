@@ -6,8 +6,8 @@ use std::sync::Arc;
 
 use arrow_schema::{DataType, Field, Schema, SchemaRef};
 use parquet::basic::{Compression, Encoding, ZstdLevel};
-use parquet::file::properties::{EnabledStatistics, WriterProperties, WriterVersion};
 use parquet::file::metadata::{KeyValue, SortingColumn};
+use parquet::file::properties::{EnabledStatistics, WriterProperties, WriterVersion};
 use parquet::schema::types::ColumnPath;
 
 use crate::FORMAT_VERSION;
@@ -94,7 +94,11 @@ fn colours_schema() -> SchemaRef {
     Arc::new(Schema::new(vec![
         f("ray_id", UInt64, false),
         f("seg", UInt16, false),
-        f("channels", List(Arc::new(Field::new("item", UInt16, false))), false),
+        f(
+            "channels",
+            List(Arc::new(Field::new("item", UInt16, false))),
+            false,
+        ),
     ]))
 }
 
@@ -174,7 +178,11 @@ pub(crate) fn writer_properties(
         .sort_columns()
         .iter()
         .filter_map(|name| schema.index_of(name).ok())
-        .map(|i| SortingColumn { column_idx: i as i32, descending: false, nulls_first: false })
+        .map(|i| SortingColumn {
+            column_idx: i as i32,
+            descending: false,
+            nulls_first: false,
+        })
         .collect();
     let mut b = WriterProperties::builder()
         .set_writer_version(WriterVersion::PARQUET_2_0)
@@ -187,7 +195,10 @@ pub(crate) fn writer_properties(
         .set_created_by(format!("raymap-format {}", env!("CARGO_PKG_VERSION")))
         .set_key_value_metadata(Some(
             std::iter::once(("raymap.version".to_string(), FORMAT_VERSION.to_string()))
-                .chain(std::iter::once(("raymap.table".to_string(), table.name().to_string())))
+                .chain(std::iter::once((
+                    "raymap.table".to_string(),
+                    table.name().to_string(),
+                )))
                 .chain(metadata)
                 .map(|(k, v)| KeyValue::new(k, v))
                 .collect(),
@@ -195,7 +206,9 @@ pub(crate) fn writer_properties(
     for field in schema.fields() {
         if let Some(enc) = column_encoding(table, field.name()) {
             let path = ColumnPath::from(field.name().as_str());
-            b = b.set_column_dictionary_enabled(path.clone(), false).set_column_encoding(path, enc);
+            b = b
+                .set_column_dictionary_enabled(path.clone(), false)
+                .set_column_encoding(path, enc);
         }
     }
     b.build()

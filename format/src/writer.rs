@@ -72,9 +72,14 @@ impl MapWriter {
     pub fn create(root: &Path, manifest: Manifest, run: RunInfo) -> Result<Self> {
         if root.exists() {
             let empty = root.is_dir()
-                && std::fs::read_dir(root).map_err(|e| Error::io(root, e))?.next().is_none();
+                && std::fs::read_dir(root)
+                    .map_err(|e| Error::io(root, e))?
+                    .next()
+                    .is_none();
             if !empty {
-                return Err(Error::AlreadyExists { path: root.to_path_buf() });
+                return Err(Error::AlreadyExists {
+                    path: root.to_path_buf(),
+                });
             }
         }
         std::fs::create_dir_all(root).map_err(|e| Error::io(root, e))?;
@@ -84,9 +89,16 @@ impl MapWriter {
         }
         let d = root.join(DETECTOR_RESULTS_DIR);
         std::fs::create_dir_all(&d).map_err(|e| Error::io(&d, e))?;
-        let mut manifest = Manifest { runs: Vec::new(), ..manifest };
+        let mut manifest = Manifest {
+            runs: Vec::new(),
+            ..manifest
+        };
         Self::start(root, &mut manifest, run)?;
-        Ok(MapWriter { root: root.to_path_buf(), run: manifest.runs.len() as u32 - 1, manifest })
+        Ok(MapWriter {
+            root: root.to_path_buf(),
+            run: manifest.runs.len() as u32 - 1,
+            manifest,
+        })
     }
 
     /// Open the existing map at `root` and start a new run in it, with ray ids after every
@@ -102,12 +114,18 @@ impl MapWriter {
         check(&manifest)?;
         remove_leftovers(root)?;
         Self::start(root, &mut manifest, run)?;
-        Ok(MapWriter { root: root.to_path_buf(), run: manifest.runs.len() as u32 - 1, manifest })
+        Ok(MapWriter {
+            root: root.to_path_buf(),
+            run: manifest.runs.len() as u32 - 1,
+            manifest,
+        })
     }
 
     fn start(root: &Path, manifest: &mut Manifest, mut run: RunInfo) -> Result<()> {
         if run.chunk_rays == 0 || run.part_chunks == 0 {
-            return Err(Error::invalid("chunk_rays and part_chunks must be at least 1"));
+            return Err(Error::invalid(
+                "chunk_rays and part_chunks must be at least 1",
+            ));
         }
         if run.colour.channels() == 0 {
             return Err(Error::invalid("a colour space needs at least one channel"));
@@ -172,17 +190,27 @@ impl MapWriter {
 
 fn parquet_io(path: &Path, e: parquet::errors::ParquetError) -> Error {
     match e {
-        parquet::errors::ParquetError::External(inner) => match inner.downcast::<std::io::Error>() {
-            Ok(io) => Error::io(path, *io),
-            Err(other) => Error::Io { path: path.to_path_buf(), source: std::io::Error::other(other) },
+        parquet::errors::ParquetError::External(inner) => {
+            match inner.downcast::<std::io::Error>() {
+                Ok(io) => Error::io(path, *io),
+                Err(other) => Error::Io {
+                    path: path.to_path_buf(),
+                    source: std::io::Error::other(other),
+                },
+            }
+        }
+        other => Error::Io {
+            path: path.to_path_buf(),
+            source: std::io::Error::other(other),
         },
-        other => Error::Io { path: path.to_path_buf(), source: std::io::Error::other(other) },
     }
 }
 
 fn close_synced(w: ArrowWriter<BufWriter<File>>, path: &Path) -> Result<()> {
     let buf = w.into_inner().map_err(|e| parquet_io(path, e))?;
-    let file = buf.into_inner().map_err(|e| Error::io(path, e.into_error()))?;
+    let file = buf
+        .into_inner()
+        .map_err(|e| Error::io(path, e.into_error()))?;
     file.sync_all().map_err(|e| Error::io(path, e))
 }
 
@@ -255,16 +283,27 @@ impl PartWriter {
             let meta = vec![
                 ("raymap.run".to_string(), run.run.to_string()),
                 ("raymap.part".to_string(), index.to_string()),
-                ("raymap.colour_space".to_string(), run.colour.name().to_string()),
-                ("raymap.colour_channels".to_string(), run.colour.channels().to_string()),
+                (
+                    "raymap.colour_space".to_string(),
+                    run.colour.name().to_string(),
+                ),
+                (
+                    "raymap.colour_channels".to_string(),
+                    run.colour.channels().to_string(),
+                ),
             ];
             let props = writer_properties(t, &schema, meta);
-            let w = ArrowWriter::try_new(BufWriter::with_capacity(1 << 20, file), schema, Some(props))
-                .map_err(|e| parquet_io(&tmp, e))?;
+            let w =
+                ArrowWriter::try_new(BufWriter::with_capacity(1 << 20, file), schema, Some(props))
+                    .map_err(|e| parquet_io(&tmp, e))?;
             files.push((t, tmp, path, w));
             dirs.push(dir);
         }
-        Ok(PartWriter { files, chunks: 0, dirs })
+        Ok(PartWriter {
+            files,
+            chunks: 0,
+            dirs,
+        })
     }
 
     /// Write one chunk: a row group in each table (none in a table where the chunk has no

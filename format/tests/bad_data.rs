@@ -11,8 +11,12 @@ fn sample_map(dir: &Path) -> PathBuf {
     let mut info = RunInfo::new(ColourSpace::Rgb, 1, 30);
     info.chunk_rays = 5;
     info.part_chunks = 2;
-    let writer = MapWriter::create(&root, Manifest::new(SceneDictionary::default(), "test"), info)
-        .expect("create");
+    let writer = MapWriter::create(
+        &root,
+        Manifest::new(SceneDictionary::default(), "test"),
+        info,
+    )
+    .expect("create");
     let mut b = ChunkBuilder::new(3);
     for p in 0..3u32 {
         let mut part = writer.part(p).expect("part");
@@ -29,18 +33,32 @@ fn sample_map(dir: &Path) -> PathBuf {
                     medium: 0,
                     flux: 1.0,
                 };
-                let end = Vertex { events: Event::SurfaceAbsorption.bit(), ..v };
+                let end = Vertex {
+                    events: Event::SurfaceAbsorption.bit(),
+                    ..v
+                };
                 b.push(&RayRecord {
                     id,
                     source: 0,
                     flux_emitted: 1.0,
                     vertices: vec![v, end],
-                    colours: vec![ColourChange { seg: 0, channels: vec![21845, 21845, 21845] }],
-                    hits: vec![Hit { seg: 0, detector: 0, cell: [1, 1], cos: 65535, uv: [1, 2], flux: 1.0 }],
+                    colours: vec![ColourChange {
+                        seg: 0,
+                        channels: vec![21845, 21845, 21845],
+                    }],
+                    hits: vec![Hit {
+                        seg: 0,
+                        detector: 0,
+                        cell: [1, 1],
+                        cos: 65535,
+                        uv: [1, 2],
+                        flux: 1.0,
+                    }],
                 })
                 .expect("push");
             }
-            part.write_chunk(&b.finish().expect("finish")).expect("write");
+            part.write_chunk(&b.finish().expect("finish"))
+                .expect("write");
         }
         part.finish().expect("commit");
     }
@@ -49,7 +67,8 @@ fn sample_map(dir: &Path) -> PathBuf {
 }
 
 fn part_path(root: &Path, table: Table, index: u32) -> PathBuf {
-    root.join(table.name()).join(format!("part-0000-{index:06}.parquet"))
+    root.join(table.name())
+        .join(format!("part-0000-{index:06}.parquet"))
 }
 
 fn message(e: Error) -> String {
@@ -62,7 +81,10 @@ fn truncated_part_is_named_and_other_parts_stay_readable() {
     let root = sample_map(dir.path());
     let victim = part_path(&root, Table::Segments, 1);
     let len = std::fs::metadata(&victim).expect("meta").len();
-    let f = std::fs::OpenOptions::new().write(true).open(&victim).expect("open");
+    let f = std::fs::OpenOptions::new()
+        .write(true)
+        .open(&victim)
+        .expect("open");
     f.set_len(len / 2).expect("truncate");
 
     let err = message(RayMap::open(&root).expect_err("a truncated part must not open silently"));
@@ -91,7 +113,10 @@ fn corrupted_page_is_found_by_verify() {
     let (problems, rays) = map.verify();
     assert_eq!(problems.len(), 1, "{problems:?}");
     let msg = problems[0].to_string();
-    assert!(msg.contains("part-0000-000002.parquet") && msg.contains("damaged"), "{msg}");
+    assert!(
+        msg.contains("part-0000-000002.parquet") && msg.contains("damaged"),
+        "{msg}"
+    );
     assert_eq!(rays, 20, "the two intact parts decode");
 }
 
@@ -101,7 +126,10 @@ fn missing_table_file_of_a_committed_part() {
     let root = sample_map(dir.path());
     std::fs::remove_file(part_path(&root, Table::Hits, 0)).expect("rm");
     let err = message(RayMap::open(&root).expect_err("missing file"));
-    assert!(err.contains("hits") && err.contains("part-0000-000000.parquet") && err.contains("missing"), "{err}");
+    assert!(
+        err.contains("hits") && err.contains("part-0000-000000.parquet") && err.contains("missing"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -110,16 +138,30 @@ fn uncommitted_part_is_invisible_and_removed_by_append() {
     let root = sample_map(dir.path());
     // A killed writer: segments renamed, rays never committed.
     std::fs::remove_file(part_path(&root, Table::Rays, 2)).expect("rm");
-    std::fs::write(root.join("segments").join(".part-0000-000009.parquet.tmp"), b"half").expect("tmp");
+    std::fs::write(
+        root.join("segments").join(".part-0000-000009.parquet.tmp"),
+        b"half",
+    )
+    .expect("tmp");
     let map = RayMap::open(&root).expect("open");
     assert_eq!(map.ray_count(), 20);
     assert_eq!(map.uncommitted().len(), 3, "{:?}", map.uncommitted());
-    let w = MapWriter::append(&root, RunInfo::new(ColourSpace::Rgb, 2, 5), |_| Ok(())).expect("append");
-    assert_eq!(w.run().first_ray_id, 30, "new ids follow every id the manifest handed out");
+    let w =
+        MapWriter::append(&root, RunInfo::new(ColourSpace::Rgb, 2, 5), |_| Ok(())).expect("append");
+    assert_eq!(
+        w.run().first_ray_id,
+        30,
+        "new ids follow every id the manifest handed out"
+    );
     drop(w);
     let map = RayMap::open(&root).expect("open");
     assert!(map.uncommitted().is_empty());
-    assert!(!root.join("segments").join(".part-0000-000009.parquet.tmp").exists());
+    assert!(
+        !root
+            .join("segments")
+            .join(".part-0000-000009.parquet.tmp")
+            .exists()
+    );
 }
 
 #[test]
@@ -132,14 +174,20 @@ fn newer_major_version_is_refused() {
     v["version"]["major"] = serde_json::json!(FORMAT_MAJOR + 1);
     std::fs::write(&path, v.to_string()).expect("write");
     let err = message(RayMap::open(&root).expect_err("newer"));
-    assert!(err.contains("version 2.x") && err.contains("upgrade"), "{err}");
+    assert!(
+        err.contains("version 2.x") && err.contains("upgrade"),
+        "{err}"
+    );
 }
 
 #[test]
 fn not_a_ray_map() {
     let dir = tempfile::tempdir().expect("tmp");
     let err = message(RayMap::open(dir.path()).expect_err("empty dir"));
-    assert!(err.contains("is not a ray map") && err.contains("raymap.json"), "{err}");
+    assert!(
+        err.contains("is not a ray map") && err.contains("raymap.json"),
+        "{err}"
+    );
     let err = message(RayMap::open(dir.path().join("nope")).expect_err("no dir"));
     assert!(err.contains("no such directory"), "{err}");
     std::fs::write(dir.path().join("raymap.json"), "{\"format\": \"other\"}").expect("write");
@@ -155,7 +203,11 @@ fn foreign_parquet_file_in_a_table_directory() {
     let dir = tempfile::tempdir().expect("tmp");
     let root = sample_map(dir.path());
     // A rays file copied over a segments file: valid Parquet, wrong table.
-    std::fs::copy(part_path(&root, Table::Rays, 0), part_path(&root, Table::Segments, 0)).expect("cp");
+    std::fs::copy(
+        part_path(&root, Table::Rays, 0),
+        part_path(&root, Table::Segments, 0),
+    )
+    .expect("cp");
     let err = message(RayMap::open(&root).expect_err("wrong table"));
     assert!(err.contains("not a `segments` table file"), "{err}");
 }
@@ -165,8 +217,16 @@ fn create_refuses_an_existing_map() {
     let dir = tempfile::tempdir().expect("tmp");
     let root = sample_map(dir.path());
     let before = std::fs::read(root.join("raymap.json")).expect("read");
-    let err = MapWriter::create(&root, Manifest::new(SceneDictionary::default(), "t"), RunInfo::new(ColourSpace::Rgb, 1, 1))
-        .expect_err("exists");
+    let err = MapWriter::create(
+        &root,
+        Manifest::new(SceneDictionary::default(), "t"),
+        RunInfo::new(ColourSpace::Rgb, 1, 1),
+    )
+    .expect_err("exists");
     assert!(matches!(err, Error::AlreadyExists { .. }));
-    assert_eq!(std::fs::read(root.join("raymap.json")).expect("read"), before, "untouched");
+    assert_eq!(
+        std::fs::read(root.join("raymap.json")).expect("read"),
+        before,
+        "untouched"
+    );
 }

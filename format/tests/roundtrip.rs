@@ -33,7 +33,14 @@ fn ray(channels: usize) -> impl Strategy<Value = RayRecord> {
         prop::collection::vec(vertex(), 1..12),
         prop::collection::vec(prop::collection::vec(any::<u16>(), channels), 0..4),
         prop::collection::vec(
-            (0u16..12, 0u16..70, any::<[u16; 2]>(), any::<u16>(), any::<[u16; 2]>(), 0.0f32..1.0),
+            (
+                0u16..12,
+                0u16..70,
+                any::<[u16; 2]>(),
+                any::<u16>(),
+                any::<[u16; 2]>(),
+                0.0f32..1.0,
+            ),
             0..4,
         ),
     )
@@ -44,9 +51,12 @@ fn ray(channels: usize) -> impl Strategy<Value = RayRecord> {
                 .into_iter()
                 .enumerate()
                 .filter(|(i, _)| (*i as u16) < n)
-                .map(|(i, channels)| ColourChange { seg: i as u16, channels })
+                .map(|(i, channels)| ColourChange {
+                    seg: i as u16,
+                    channels,
+                })
                 .collect();
-            if colours.len() >= 2 && colours.len() % 2 == 0 {
+            if colours.len() >= 2 && colours.len().is_multiple_of(2) {
                 let c = colours[0].channels.clone();
                 colours[1].channels = c; // a repeated colour, which the writer must drop
             }
@@ -62,7 +72,14 @@ fn ray(channels: usize) -> impl Strategy<Value = RayRecord> {
                 })
                 .collect();
             hits.sort_by_key(|h| h.seg);
-            RayRecord { id: 0, source, flux_emitted, vertices, colours, hits }
+            RayRecord {
+                id: 0,
+                source,
+                flux_emitted,
+                vertices,
+                colours,
+                hits,
+            }
         })
 }
 
@@ -146,7 +163,9 @@ proptest! {
 
 #[test]
 fn summary_rows_match_the_records() -> Result<()> {
-    let dir = tempfile::tempdir().map_err(|e| Error::InvalidInput { detail: e.to_string() })?;
+    let dir = tempfile::tempdir().map_err(|e| Error::InvalidInput {
+        detail: e.to_string(),
+    })?;
     let root = dir.path().join("map");
     let v = Vertex {
         object: Some(2),
@@ -163,17 +182,40 @@ fn summary_rows_match_the_records() -> Result<()> {
         source: 1,
         flux_emitted: 1.0,
         vertices: vec![
-            Vertex { object: None, face: None, triangle: None, events: Event::Emitted.bit(), ..v },
+            Vertex {
+                object: None,
+                face: None,
+                triangle: None,
+                events: Event::Emitted.bit(),
+                ..v
+            },
             v,
-            Vertex { object: Some(70), events: Event::SurfaceAbsorption.bit(), flux: 0.25, ..v },
+            Vertex {
+                object: Some(70),
+                events: Event::SurfaceAbsorption.bit(),
+                flux: 0.25,
+                ..v
+            },
         ],
         colours: vec![],
-        hits: vec![Hit { seg: 1, detector: 3, cell: [1, 2], cos: 100, uv: [5, 6], flux: 0.5 }],
+        hits: vec![Hit {
+            seg: 1,
+            detector: 3,
+            cell: [1, 2],
+            cos: 100,
+            uv: [5, 6],
+            flux: 0.5,
+        }],
     }];
     write_run(&root, ColourSpace::Rgb, &mut rays, 4, 1, false)?;
     let map = RayMap::open(&root)?;
     let part = &map.parts()[0];
-    let batches = map.read(Table::Rays, part, None, Some(&["events", "terminal", "objects", "detectors", "flux_final"]))?;
+    let batches = map.read(
+        Table::Rays,
+        part,
+        None,
+        Some(&["events", "terminal", "objects", "detectors", "flux_final"]),
+    )?;
     let b = &batches[0];
     use arrow_array::cast::AsArray;
     use arrow_array::types::{Float32Type, UInt32Type, UInt64Type};
@@ -182,13 +224,23 @@ fn summary_rows_match_the_records() -> Result<()> {
         b.column(0).as_primitive::<UInt32Type>().value(0),
         Event::Emitted.bit() | Event::Refraction.bit() | Event::SurfaceAbsorption.bit()
     );
-    assert_eq!(b.column(1).as_primitive::<UInt32Type>().value(0), Event::SurfaceAbsorption.bit());
-    assert_eq!(b.column(2).as_primitive::<UInt64Type>().value(0), (1 << 2) | (1 << 63));
+    assert_eq!(
+        b.column(1).as_primitive::<UInt32Type>().value(0),
+        Event::SurfaceAbsorption.bit()
+    );
+    assert_eq!(
+        b.column(2).as_primitive::<UInt64Type>().value(0),
+        (1 << 2) | (1 << 63)
+    );
     assert_eq!(b.column(3).as_primitive::<UInt64Type>().value(0), 1 << 3);
     assert_eq!(b.column(4).as_primitive::<Float32Type>().value(0), 0.25);
     // Segment rows carry the hit count of their segment.
     let seg = map.read(Table::Segments, part, None, Some(&["hits"]))?;
-    let hits: Vec<u16> = seg[0].column(0).as_primitive::<arrow_array::types::UInt16Type>().values().to_vec();
+    let hits: Vec<u16> = seg[0]
+        .column(0)
+        .as_primitive::<arrow_array::types::UInt16Type>()
+        .values()
+        .to_vec();
     assert_eq!(hits, [0, 1, 0]);
     Ok(())
 }

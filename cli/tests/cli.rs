@@ -1,0 +1,235 @@
+//! The `raymap` binary end to end: what a user types and what they see.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn raymap(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_raymap"))
+        .args(args)
+        .output()
+        .expect("run raymap")
+}
+
+fn text(o: &Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    )
+}
+
+fn example(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../examples")
+        .join(name)
+}
+
+fn traced_prism(dir: &Path) -> PathBuf {
+    let map = dir.join("prism.raymap");
+    let o = raymap(&[
+        "trace",
+        example("prism.toml").to_str().expect("utf8"),
+        "-o",
+        map.to_str().expect("utf8"),
+        "--rays",
+        "20000",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(
+        text(&o).contains("traced 20000 of 20000 rays (spectral)"),
+        "{}",
+        text(&o)
+    );
+    map
+}
+
+#[test]
+fn trace_info_verify() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_prism(dir.path());
+    let m = map.to_str().expect("utf8");
+    let info = raymap(&["info", m]);
+    assert!(info.status.success(), "{}", text(&info));
+    let t = text(&info);
+    assert!(
+        t.contains("20000 rays") && t.contains("B/segment") && t.contains("N-BK7 (n_d 1.516800)"),
+        "{t}"
+    );
+    let json = raymap(&["info", m, "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).expect("json");
+    assert_eq!(v["rays"], 20000);
+    assert_eq!(v["runs"][0]["colour"]["kind"], "spectral");
+    assert!(v["bytes_per_segment"].as_f64().expect("number") > 0.0);
+    let ok = raymap(&["verify", m]);
+    assert!(
+        ok.status.success() && text(&ok).contains("ok:"),
+        "{}",
+        text(&ok)
+    );
+}
+
+#[test]
+fn existing_map_is_never_overwritten() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_prism(dir.path());
+    let before = std::fs::read(map.join("raymap.json")).expect("read");
+    let o = raymap(&[
+        "trace",
+        example("prism.toml").to_str().expect("utf8"),
+        "-o",
+        map.to_str().expect("utf8"),
+        "--rays",
+        "10",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o).contains("already exists; choose another output or append"),
+        "{}",
+        text(&o)
+    );
+    assert_eq!(
+        std::fs::read(map.join("raymap.json")).expect("read"),
+        before
+    );
+}
+
+#[test]
+fn verify_names_a_truncated_part() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_prism(dir.path());
+    let victim = map.join("hits/part-0000-000000.parquet");
+    let len = std::fs::metadata(&victim).expect("meta").len();
+    std::fs::OpenOptions::new()
+        .write(true)
+        .open(&victim)
+        .expect("open")
+        .set_len(len - 100)
+        .expect("truncate");
+    let o = raymap(&["verify", map.to_str().expect("utf8")]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    assert!(
+        text(&o).contains("hits/part-0000-000000.parquet") && text(&o).contains("damaged"),
+        "{}",
+        text(&o)
+    );
+    let info = raymap(&["info", map.to_str().expect("utf8")]);
+    assert_eq!(info.status.code(), Some(1));
+    assert!(
+        text(&info).contains("part-0000-000000.parquet"),
+        "{}",
+        text(&info)
+    );
+}
+
+#[test]
+fn scene_errors_point_at_line_and_column() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let cases = [
+        (
+            "[[media]]\nname = \"g\"\nglass = \"N-BK8\"\n",
+            "bad.toml:3:9",
+            "did you mean `N-BK7`",
+        ),
+        (
+            "[[objects]]\nname = \"o\"\nshape = \"sphere\"\nradius = 1.0\nmedium = \"glas\"\n[[media]]\nname = \"glass\"\nn = 1.5\n",
+            "bad.toml:5:10",
+            "did you mean `glass`",
+        ),
+        (
+            "name = \"x\"\nrays = 5\n",
+            "bad.toml:2:1",
+            "unknown field `rays`",
+        ),
+        (
+            "[[objects]]\nname = \"o\"\nshape = \"sphere\"\nradius = nan\n",
+            "bad.toml:4:10",
+            "positive finite",
+        ),
+        ("[simulation\n", "bad.toml:1:12", "unclosed table"),
+    ];
+    for (scene, at, what) in cases {
+        let path = dir.path().join("bad.toml");
+        std::fs::write(&path, scene).expect("write");
+        let o = raymap(&[
+            "trace",
+            path.to_str().expect("utf8"),
+            "-o",
+            dir.path().join("out").to_str().expect("utf8"),
+        ]);
+        assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+        let t = text(&o);
+        assert!(
+            t.contains(at) && t.contains(what),
+            "expected `{at}` and `{what}` in: {t}"
+        );
+        assert!(!t.contains("panicked"), "{t}");
+        assert!(
+            !dir.path().join("out").exists(),
+            "a failed load writes nothing"
+        );
+    }
+    let o = raymap(&[
+        "trace",
+        dir.path().join("missing.toml").to_str().expect("utf8"),
+        "-o",
+        "x",
+    ]);
+    assert!(
+        text(&o).contains("missing.toml") && text(&o).contains("No such file"),
+        "{}",
+        text(&o)
+    );
+}
+
+/// Other engines read the tables as they are: pyarrow opens every table directory as a
+/// dataset and sees the rows `raymap info` reports, the declared sort order and zstd.
+#[test]
+fn pyarrow_reads_every_table() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_prism(dir.path());
+    let json = raymap(&["info", map.to_str().expect("utf8"), "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).expect("json");
+    let script = r#"
+import json, sys
+import pyarrow.dataset as ds, pyarrow.parquet as pq
+root, expected = sys.argv[1], json.loads(sys.argv[2])
+out = {}
+for table in ["segments", "colours", "hits", "rays"]:
+    d = ds.dataset(f"{root}/{table}", format="parquet")
+    t = d.to_table()
+    out[table] = t.num_rows
+    f = pq.ParquetFile(d.files[0])
+    rg = f.metadata.row_group(0)
+    assert rg.column(0).compression == "ZSTD", rg.column(0).compression
+    assert rg.sorting_columns and rg.sorting_columns[0].column_index == 0, rg.sorting_columns
+seg = ds.dataset(f"{root}/segments", format="parquet").to_table(columns=["ray_id", "seg"])
+ids = seg.column("ray_id").to_pylist()
+assert ids == sorted(ids)
+det = pq.read_table(f"{root}/detector_results")
+out["detector_results"] = det.num_rows
+assert out == expected, (out, expected)
+print("pyarrow ok", out)
+"#;
+    let expected = serde_json::json!({
+        "segments": v["tables"]["segments"]["rows"],
+        "colours": v["tables"]["colours"]["rows"],
+        "hits": v["tables"]["hits"]["rows"],
+        "rays": v["tables"]["rays"]["rows"],
+        "detector_results": 120 * 40 * 7,
+    });
+    let o = Command::new("python3")
+        .args([
+            "-c",
+            script,
+            map.to_str().expect("utf8"),
+            &expected.to_string(),
+        ])
+        .output()
+        .expect("python3 must be installed (see README)");
+    assert!(
+        o.status.success(),
+        "pyarrow could not read the map (is pyarrow installed? see README): {}",
+        text(&o)
+    );
+    assert!(text(&o).contains("pyarrow ok"), "{}", text(&o));
+}

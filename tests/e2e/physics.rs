@@ -1,0 +1,148 @@
+//! First known answers through the whole pipeline (tracer -> ray map -> reader). The full
+//! known-answer suite is issue 6; these guard the pipeline's bookkeeping.
+
+use raymap_engine::{Scene, TraceOptions, trace};
+use raymap_format::{Event, RayMap, Table};
+
+fn scene(text: &str) -> Scene {
+    Scene::parse("inline.toml".as_ref(), text).expect("scene")
+}
+
+/// Every ray ends exactly once, with one terminal event, and flux is conserved: the flux that
+/// left + was absorbed + was detected-and-stopped equals the flux emitted, per ray and total.
+#[test]
+fn every_ray_ends_once_and_flux_balances() {
+    let s = scene(
+        r#"
+        [[media]]
+        name = "glass"
+        n = 1.5
+        absorption_per_mm = 0.02
+        [[surfaces]]
+        name = "grey"
+        kind = "lambertian"
+        reflectance = 0.5
+        [[objects]]
+        name = "ball"
+        shape = "sphere"
+        radius = 5.0
+        medium = "glass"
+        [[objects]]
+        name = "floor"
+        shape = "disc"
+        radius = 30.0
+        position = [0.0, 0.0, -10.0]
+        surface = "grey"
+        [[sources]]
+        name = "lamp"
+        kind = "point"
+        position = [0.0, 0.0, 8.0]
+        power_w = 2.0
+        [[detectors]]
+        name = "ceiling"
+        center = [0.0, 0.0, 20.0]
+        normal = [0.0, 0.0, -1.0]
+        size = [40.0, 40.0]
+        resolution = [8, 8]
+        [simulation]
+        rays = 20000
+        colour = "rgb"
+        "#,
+    );
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("m");
+    let summary = trace(&s, &out, &TraceOptions::default()).expect("trace");
+    let map = RayMap::open(&out).expect("open");
+    let mut ended = [0u64; 4];
+    let mut detected_flux = 0.0f64;
+    for r in map.rays() {
+        let r = r.expect("ray");
+        let last = r.vertices.last().expect("vertex");
+        assert_eq!(
+            (last.events & Event::TERMINAL).count_ones(),
+            1,
+            "ray {} terminal {:b}",
+            r.id,
+            last.events
+        );
+        for v in &r.vertices[..r.vertices.len() - 1] {
+            assert_eq!(
+                v.events & Event::TERMINAL,
+                0,
+                "ray {}: a terminal event before the end",
+                r.id
+            );
+        }
+        assert!(r.vertices[0].events & Event::Emitted.bit() != 0);
+        let i = [
+            Event::LeftScene,
+            Event::SurfaceAbsorption,
+            Event::BulkAbsorption,
+            Event::PathLimit,
+        ]
+        .iter()
+        .position(|e| last.events & e.bit() != 0)
+        .expect("a known terminal event");
+        ended[i] += 1;
+        // Weights are constant along a ray (analog estimator).
+        assert!(r.vertices.iter().all(|v| v.flux == r.flux_emitted));
+        detected_flux += r.hits.iter().map(|h| f64::from(h.flux)).sum::<f64>();
+    }
+    assert_eq!(ended.iter().sum::<u64>(), 20_000);
+    assert!(ended[0] > 0 && ended[1] > 0 && ended[2] > 0, "{ended:?}");
+    // The detector is opaque: its results equal the flux of the saved hits.
+    let results: f64 = summary.detector_flux_w.iter().sum();
+    assert!(
+        (results - detected_flux).abs() < 1e-6 * results.max(1.0),
+        "{results} vs {detected_flux}"
+    );
+    // Total flux emitted is the source power.
+    let emitted: f64 = map
+        .rays()
+        .map(|r| f64::from(r.expect("ray").flux_emitted))
+        .sum();
+    assert!((emitted - 2.0).abs() < 1e-4, "{emitted}");
+    assert_eq!(map.row_count(Table::Rays), 20_000);
+}
+
+/// A point source at the centre of a detector cube: the whole flux lands on the six faces,
+/// and each face gets 1/6 of it within the binomial standard error.
+#[test]
+fn point_source_in_a_detector_cube() {
+    let mut text = String::from(
+        "[[sources]]\nname = \"p\"\nkind = \"point\"\nposition = [0.0, 0.0, 0.0]\npower_w = 1.0\n[simulation]\nrays = 60000\ncolour = \"rgb\"\nsave = 0\n",
+    );
+    for (i, (n, up)) in [
+        ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
+        ([-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
+        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0]),
+        ([0.0, -1.0, 0.0], [0.0, 0.0, 1.0]),
+        ([0.0, 0.0, 1.0], [0.0, 1.0, 0.0]),
+        ([0.0, 0.0, -1.0], [0.0, 1.0, 0.0]),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let c = n.map(|x: f64| -x * 10.0);
+        text.push_str(&format!(
+            "[[detectors]]\nname = \"d{i}\"\ncenter = {c:?}\nnormal = {n:?}\nup = {up:?}\nsize = [20.0, 20.0]\nresolution = [4, 4]\n"
+        ));
+    }
+    let s = scene(&text);
+    let dir = tempfile::tempdir().expect("tmp");
+    let summary = trace(&s, &dir.path().join("m"), &TraceOptions::default()).expect("trace");
+    let total: f64 = summary.detector_flux_w.iter().sum();
+    assert!(
+        (total - 1.0).abs() < 1e-9,
+        "closed cube: all flux detected, got {total}"
+    );
+    let n: f64 = 60_000.0;
+    let p: f64 = 1.0 / 6.0;
+    let sigma = (p * (1.0 - p) / n).sqrt();
+    for f in &summary.detector_flux_w {
+        assert!(
+            (f - p).abs() < 4.0 * sigma,
+            "face flux {f} vs {p} +- {sigma}"
+        );
+    }
+}
