@@ -84,7 +84,8 @@ impl std::error::Error for Error {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             Error::Io { source, .. } => Some(source),
-            Error::Format(e) => Some(e),
+            // Display already shows the format error whole; chaining it would repeat it.
+            Error::Format(e) => e.source(),
             _ => None,
         }
     }

@@ -311,7 +311,13 @@ impl RayMap {
         let segments = out
             .pop()
             .unwrap_or_else(|| RecordBatch::new_empty(Table::Segments.schema()));
+        let channels = self
+            .manifest
+            .runs
+            .get(part.run as usize)
+            .map_or(0, |r| r.colour.channels());
         Ok(ChunkBatches {
+            channels,
             segments,
             colours,
             hits,

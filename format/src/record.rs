@@ -144,7 +144,12 @@ pub struct ChunkBuilder {
     rays: usize,
     last_id: Option<u64>,
     seg: SegmentColumns,
-    col: (UInt64Builder, UInt16Builder, ListBuilder<UInt16Builder>),
+    col: (
+        UInt64Builder,
+        UInt16Builder,
+        UInt16Builder,
+        ListBuilder<UInt16Builder>,
+    ),
     hit: HitColumns,
     ray: RayColumns,
 }
@@ -199,6 +204,8 @@ struct RayColumns {
 /// The four record batches of one chunk, in [`Table::ALL`] order.
 #[derive(Debug, Clone)]
 pub struct ChunkBatches {
+    /// Colour channels of the chunk's run.
+    pub channels: usize,
     pub segments: RecordBatch,
     pub colours: RecordBatch,
     pub hits: RecordBatch,
@@ -228,6 +235,7 @@ impl ChunkBuilder {
             seg: SegmentColumns::default(),
             col: (
                 UInt64Builder::new(),
+                UInt16Builder::new(),
                 UInt16Builder::new(),
                 ListBuilder::new(UInt16Builder::new()).with_field(Arc::new(
                     arrow_schema::Field::new("item", arrow_schema::DataType::UInt16, false),
@@ -353,8 +361,18 @@ impl ChunkBuilder {
             }
             self.col.0.append_value(ray.id);
             self.col.1.append_value(c.seg);
-            self.col.2.values().append_slice(&c.channels);
-            self.col.2.append(true);
+            match single_channel(&c.channels) {
+                // A single wavelength (or primary) is stored as its index alone.
+                Some(k) => {
+                    self.col.2.append_value(k);
+                    self.col.3.append_null();
+                }
+                None => {
+                    self.col.2.append_null();
+                    self.col.3.values().append_slice(&c.channels);
+                    self.col.3.append(true);
+                }
+            }
             previous = Some(&c.channels);
         }
 
@@ -418,6 +436,7 @@ impl ChunkBuilder {
                 Arc::new(self.col.0.finish()),
                 Arc::new(self.col.1.finish()),
                 Arc::new(self.col.2.finish()),
+                Arc::new(self.col.3.finish()),
             ],
         )?;
         let h = &mut self.hit;
@@ -452,6 +471,7 @@ impl ChunkBuilder {
             ],
         )?;
         Ok(ChunkBatches {
+            channels: self.channels,
             segments,
             colours,
             hits,
@@ -514,7 +534,9 @@ pub fn decode_rays(batches: &ChunkBatches, path: &std::path::Path) -> Result<Vec
     let c = &batches.colours;
     let c_id = column::<UInt64Array>(c, "ray_id", path)?;
     let c_seg = column::<UInt16Array>(c, "seg", path)?;
+    let c_single = column::<UInt16Array>(c, "channel", path)?;
     let c_ch = column::<ListArray>(c, "channels", path)?;
+    let channels = batches.channels;
 
     let h = &batches.hits;
     let h_id = column::<UInt64Array>(h, "ray_id", path)?;
@@ -577,14 +599,33 @@ pub fn decode_rays(batches: &ChunkBatches, path: &std::path::Path) -> Result<Vec
             ));
         }
         while ci < c.num_rows() && c_id.value(ci) == id {
-            let list = c_ch.value(ci);
-            let values = list
-                .as_any()
-                .downcast_ref::<UInt16Array>()
-                .ok_or_else(|| Error::corrupt(path, "colours.channels is not a list of u16"))?;
+            let channels = if c_single.is_valid(ci) {
+                let k = usize::from(c_single.value(ci));
+                if k >= channels {
+                    return Err(Error::corrupt(
+                        path,
+                        format!("ray {id}: colour channel {k} of {channels}"),
+                    ));
+                }
+                let mut v = vec![0u16; channels];
+                v[k] = u16::MAX;
+                v
+            } else if c_ch.is_valid(ci) {
+                let list = c_ch.value(ci);
+                let values = list
+                    .as_any()
+                    .downcast_ref::<UInt16Array>()
+                    .ok_or_else(|| Error::corrupt(path, "colours.channels is not a list of u16"))?;
+                values.values().to_vec()
+            } else {
+                return Err(Error::corrupt(
+                    path,
+                    format!("ray {id}: colour row with neither channel nor channels"),
+                ));
+            };
             ray.colours.push(ColourChange {
                 seg: c_seg.value(ci),
-                channels: values.values().to_vec(),
+                channels,
             });
             ci += 1;
         }
@@ -608,6 +649,19 @@ pub fn decode_rays(batches: &ChunkBatches, path: &std::path::Path) -> Result<Vec
         ));
     }
     Ok(out)
+}
+
+/// The index of the only non-zero channel when it holds everything (65535), else `None`.
+pub fn single_channel(channels: &[u16]) -> Option<u16> {
+    let mut found = None;
+    for (i, &c) in channels.iter().enumerate() {
+        match c {
+            0 => {}
+            u16::MAX if found.is_none() => found = Some(i as u16),
+            _ => return None,
+        }
+    }
+    found
 }
 
 /// `true` when `events` contains `event`.

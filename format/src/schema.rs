@@ -94,10 +94,11 @@ fn colours_schema() -> SchemaRef {
     Arc::new(Schema::new(vec![
         f("ray_id", UInt64, false),
         f("seg", UInt16, false),
+        f("channel", UInt16, true),
         f(
             "channels",
             List(Arc::new(Field::new("item", UInt16, false))),
-            false,
+            true,
         ),
     ]))
 }
@@ -185,12 +186,12 @@ pub(crate) fn writer_properties(
         })
         .collect();
     let mut b = WriterProperties::builder()
-        .set_writer_version(WriterVersion::PARQUET_2_0)
+        .set_writer_version(WriterVersion::PARQUET_1_0)
         .set_compression(Compression::ZSTD(level))
         // Row groups are cut by the writer at chunk boundaries, never by size.
         .set_max_row_group_row_count(None)
         .set_max_row_group_bytes(None)
-        .set_statistics_enabled(EnabledStatistics::Page)
+        .set_statistics_enabled(EnabledStatistics::Chunk)
         .set_sorting_columns(Some(sorting))
         .set_created_by(format!("raymap-format {}", env!("CARGO_PKG_VERSION")))
         .set_key_value_metadata(Some(

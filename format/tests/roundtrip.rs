@@ -60,6 +60,14 @@ fn ray(channels: usize) -> impl Strategy<Value = RayRecord> {
                 let c = colours[0].channels.clone();
                 colours[1].channels = c; // a repeated colour, which the writer must drop
             }
+            if let Some(last) = colours.last_mut() {
+                // A single-wavelength colour, stored in its compact form.
+                let k = usize::from(source) % last.channels.len();
+                last.channels
+                    .iter_mut()
+                    .enumerate()
+                    .for_each(|(i, c)| *c = if i == k { u16::MAX } else { 0 });
+            }
             let mut hits: Vec<Hit> = hits
                 .into_iter()
                 .map(|(seg, detector, cell, cos, uv, flux)| Hit {
