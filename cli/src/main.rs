@@ -60,6 +60,10 @@ enum Command {
         /// Continue an existing map of the same scene with new ray ids.
         #[arg(long)]
         append: bool,
+        /// Store positions snapped to this fraction of the scene's size (e.g. 1e-6), rounded
+        /// down to a power of two in mm; smaller maps, still plain f32 columns.
+        #[arg(long, value_name = "FRACTION")]
+        position_quantum: Option<f64>,
     },
     /// Describe a ray map: rays, segments, parts, bytes per table and per segment, scene.
     Info {
@@ -94,6 +98,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             seed,
             colour,
             append,
+            position_quantum,
         } => {
             let scene = Scene::load(&scene)?;
             if threads == Some(0) {
@@ -117,6 +122,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 time_limit_s: time_limit,
                 append,
                 no_save: false,
+                position_quantum,
                 progress: std::io::stderr().is_terminal(),
             };
             let s = raymap_engine::trace(&scene, &output, &opts).with_context(|| {

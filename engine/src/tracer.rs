@@ -50,6 +50,9 @@ pub struct TraceOptions {
     pub no_save: bool,
     /// Print progress on stderr.
     pub progress: bool,
+    /// Snap stored positions to this fraction of the scene's diameter (rounded down to a
+    /// power of two in mm); `None` stores exact f32 positions.
+    pub position_quantum: Option<f64>,
 }
 
 /// What a run did.
@@ -764,6 +767,23 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         "flux_per_ray_w".into(),
         serde_json::json!(setup.flux_per_ray),
     );
+    let quantum = match opts.position_quantum {
+        None => None,
+        Some(rel) if rel.is_finite() && rel > 0.0 => {
+            let q = rel * 2.0 * setup.bounds.1;
+            let q = 2f64.powi(q.log2().floor() as i32) as f32;
+            run.params
+                .insert("position_quantum_mm".into(), serde_json::json!(q));
+            Some(q)
+        }
+        Some(rel) => {
+            return Err(Error::Settings {
+                message: format!(
+                    "position quantum must be a positive fraction of the scene size, not {rel}"
+                ),
+            });
+        }
+    };
     let created_by = format!("raymap {}", env!("CARGO_PKG_VERSION"));
     let writer = if opts.no_save {
         None
@@ -814,6 +834,7 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             _ => None,
         };
         let mut builder = ChunkBuilder::new(setup.channels);
+        builder.set_position_quantum(quantum)?;
         let mut st = RayState {
             colour: Vec::new(),
             single: None,
