@@ -104,6 +104,11 @@ fn population(n: u64) -> Vec<RayRecord> {
 }
 
 fn write(root: &Path, rays: &[RayRecord], quantum: Option<f32>) {
+    write_threads(root, rays, quantum, 1)
+}
+
+/// Write the map with `threads` writers, each encoding and compressing its own parts.
+fn write_threads(root: &Path, rays: &[RayRecord], quantum: Option<f32>, threads: usize) {
     let _ = std::fs::remove_dir_all(root);
     let colour = ColourSpace::Spectral {
         wavelengths_nm: (0..WAVELENGTHS).map(|i| 420.0 + 30.0 * i as f32).collect(),
@@ -189,7 +194,7 @@ fn storage_report(rays: &[RayRecord]) {
 }
 
 fn benches(c: &mut Criterion) {
-    let rays = population(40_000);
+    let rays = population(80_000);
     let segments: u64 = rays.iter().map(|r| r.vertices.len() as u64).sum();
     let dir = tempfile::tempdir().expect("tmp");
     let mut g = c.benchmark_group("format");

@@ -101,6 +101,9 @@ fn run(cli: Cli) -> Result<ExitCode> {
             position_quantum,
         } => {
             let scene = Scene::load(&scene)?;
+            for w in &scene.warnings {
+                eprintln!("warning: {w}");
+            }
             if threads == Some(0) {
                 anyhow::bail!("--threads must be at least 1");
             }

@@ -96,8 +96,16 @@ pub fn dictionary(scene: &Scene) -> SceneDictionary {
                     .map(|(i, n)| FaceEntry {
                         name: n.clone(),
                         surface: o.face_surfaces[i],
-                        triangles: 0,
-                        geometry: Some(match o.shape.face_geometry(i as u16) {
+                        triangles: match &o.shape {
+                            Shape::Mesh { mesh, .. } => {
+                                mesh.face_of
+                                    .iter()
+                                    .filter(|f| usize::from(**f) == i)
+                                    .count() as u32
+                            }
+                            _ => 0,
+                        },
+                        geometry: o.shape.face_geometry(i as u16).map(|g| match g {
                             LocalGeometry::Plane { normal } => FaceGeometry::Plane {
                                 normal: v3(o.rotation * normal),
                             },
@@ -198,6 +206,7 @@ fn shape_kind(s: &Shape) -> &'static str {
         Shape::Disc { .. } => "disc",
         Shape::Rectangle { .. } => "rectangle",
         Shape::Tube { .. } => "tube",
+        Shape::Mesh { .. } => "mesh",
     }
 }
 

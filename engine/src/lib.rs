@@ -20,6 +20,7 @@
 pub mod dictionary;
 pub mod error;
 pub mod media;
+pub mod mesh;
 pub mod optics;
 pub mod rng;
 pub mod sampling;

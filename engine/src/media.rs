@@ -62,6 +62,11 @@ pub fn catalogue(name: &str) -> Option<IndexModel> {
             b: [1.34317774, 0.241144399, 0.994317969],
             c: [0.00704687339, 0.0229005, 92.7508526],
         },
+        // SCHOTT data sheet, F2.
+        "F2" => IndexModel::Sellmeier {
+            b: [1.34533359, 0.209073176, 0.937357162],
+            c: [0.00997743871, 0.0470450767, 111.886764],
+        },
         // Fused silica: I. H. Malitson, JOSA 55, 1205 (1965).
         "F_SILICA" => IndexModel::Sellmeier {
             b: [0.6961663, 0.4079426, 0.8974794],
@@ -86,7 +91,7 @@ pub fn catalogue(name: &str) -> Option<IndexModel> {
 }
 
 /// Names accepted by [`catalogue`].
-pub const CATALOGUE: [&str; 6] = ["N-BK7", "N-SF11", "N-SK16", "F_SILICA", "PMMA", "PC"];
+pub const CATALOGUE: [&str; 7] = ["N-BK7", "N-SF11", "N-SK16", "F2", "F_SILICA", "PMMA", "PC"];
 
 /// A medium of the scene.
 #[derive(Debug, Clone)]
@@ -118,6 +123,9 @@ mod tests {
             assert!((1.4..2.0).contains(&n), "{name}: n_d = {n}");
             assert!(g.index(450.0) > g.index(650.0), "{name}: normal dispersion");
         }
+        // Catalogue n_d: N-SK16 1.62041, F2 1.62004 (SCHOTT).
+        assert!((catalogue("N-SK16").expect("x").index(D_LINE_NM) - 1.62041).abs() < 2e-5);
+        assert!((catalogue("F2").expect("x").index(D_LINE_NM) - 1.62004).abs() < 2e-5);
         assert!((catalogue("F_SILICA").expect("x").index(D_LINE_NM) - 1.458464).abs() < 5e-5);
     }
 }

@@ -79,6 +79,10 @@ struct RawObject {
     position: Option<Spanned<[f64; 3]>>,
     rotate_deg: Option<Spanned<[f64; 3]>>,
     scale: Option<Spanned<f64>>,
+    /// Mesh file (OBJ or STL), relative to the scene file.
+    file: Option<Spanned<String>>,
+    /// A mesh bounds a medium (closed) unless `solid = false`.
+    solid: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -357,6 +361,8 @@ pub struct Scene {
     /// Medium outside every object.
     pub ambient: u16,
     pub simulation: Simulation,
+    /// Problems that were repaired while loading (dropped degenerate triangles, ...).
+    pub warnings: Vec<String>,
 }
 
 /// Default wavelengths of a spectral run: 10 from 420 to 690 nm.
@@ -653,6 +659,7 @@ impl Scene {
             raw.objects.iter().map(|o| &o.get_ref().name),
         )?;
         let mut objects = Vec::new();
+        let mut warnings = Vec::new();
         for o in &raw.objects {
             objects.push(resolve_object(
                 &ctx,
@@ -661,6 +668,7 @@ impl Scene {
                 &surface_refs,
                 &surfaces,
                 ambient,
+                &mut warnings,
             )?);
         }
 
@@ -820,6 +828,7 @@ impl Scene {
             detectors,
             ambient,
             simulation,
+            warnings,
         })
     }
 
@@ -871,6 +880,7 @@ impl Scene {
     }
 }
 
+#[allow(clippy::too_many_arguments)] // the lookup tables of the scene being resolved
 fn resolve_object(
     ctx: &Ctx,
     o: &Spanned<RawObject>,
@@ -878,6 +888,7 @@ fn resolve_object(
     surface_names: &[&str],
     surfaces: &[Surface],
     ambient: u16,
+    warnings: &mut Vec<String>,
 ) -> Result<Object> {
     let span = o.span();
     let o = o.get_ref();
@@ -924,6 +935,75 @@ fn resolve_object(
                 Shape::Polyhedron {
                     planes: box_planes(DVec3::new(v[0], v[1], v[2]) * scale / 2.0),
                 }
+            }
+        }
+        "mesh" => {
+            let Some(file) = &o.file else {
+                return ctx.err(
+                    span,
+                    "a mesh needs `file` (an .obj or .stl path, relative to the scene file)",
+                );
+            };
+            let path = ctx
+                .path
+                .parent()
+                .unwrap_or(Path::new("."))
+                .join(file.get_ref());
+            if !path.is_file() {
+                return ctx.err(
+                    file.span(),
+                    format!("mesh file {} not found", path.display()),
+                );
+            }
+            let raw = crate::mesh::load(&path).or_else(|e| ctx.err(file.span(), e))?;
+            if raw.dropped_degenerate > 0 {
+                warnings.push(format!(
+                    "{}: {} degenerate (zero-area or non-finite) triangles dropped from object `{}`",
+                    path.display(),
+                    raw.dropped_degenerate,
+                    o.name.get_ref()
+                ));
+            }
+            let mut tris: Vec<[DVec3; 3]> =
+                raw.triangles.iter().map(|t| t.map(|v| v * scale)).collect();
+            let solid = o.solid.unwrap_or(true);
+            if solid {
+                let (open, volume) = crate::mesh::closure(&tris);
+                if open > 0 {
+                    return ctx.err(file.span(), format!(
+                        "object `{}` is declared solid but its mesh is not closed: {open} edges are not shared by exactly two triangles (fix the mesh, or set `solid = false` for a thin surface)",
+                        o.name.get_ref()
+                    ));
+                }
+                if volume < 0.0 {
+                    // Inward winding: flip so that normals point out of the solid.
+                    for t in &mut tris {
+                        t.swap(1, 2);
+                    }
+                    warnings.push(format!(
+                        "{}: triangles wound inwards; flipped so normals point out",
+                        path.display()
+                    ));
+                }
+            }
+            let mesh = crate::mesh::Mesh::build(tris, raw.face_of.clone());
+            let planar = (0..raw.face_names.len())
+                .map(|f| {
+                    let mut ns = mesh
+                        .face_of
+                        .iter()
+                        .zip(&mesh.normals)
+                        .filter(|(g, _)| usize::from(**g) == f)
+                        .map(|(_, n)| *n);
+                    let first = ns.next()?;
+                    ns.all(|n| (n - first).length() < 1e-9).then_some(first)
+                })
+                .collect();
+            Shape::Mesh {
+                mesh: std::sync::Arc::new(mesh),
+                solid,
+                planar,
+                face_names: raw.face_names,
             }
         }
         "prism" => {
@@ -1002,6 +1082,7 @@ fn resolve_object(
                         "disc",
                         "rectangle",
                         "tube",
+                        "mesh",
                     ],
                 ),
             );

@@ -9,7 +9,11 @@
 //! thin surfaces (disc, rectangle, tube) have no inside and report their local +z (or radial)
 //! normal, used from either side.
 
+use std::sync::Arc;
+
 use glam::DVec3;
+
+use crate::mesh::Mesh;
 
 /// A shape in its local frame.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,6 +37,14 @@ pub enum Shape {
     Rectangle { half: [f64; 2] },
     /// Thin open cylinder around the z axis from z = 0 to z = `length`.
     Tube { radius: f64, length: f64 },
+    /// Triangle mesh (local coordinates). `solid`: closed, bounding a medium. `planar[f]`:
+    /// the normal of face `f` when all its triangles share it.
+    Mesh {
+        mesh: Arc<Mesh>,
+        solid: bool,
+        planar: Vec<Option<DVec3>>,
+        face_names: Vec<String>,
+    },
 }
 
 /// The exact surface of a face in the shape's frame (see [`Shape::face_geometry`]).
@@ -57,15 +69,18 @@ pub struct LocalHit {
     /// Unit normal: outward for solids, the surface's fixed orientation for thin shapes.
     pub normal: DVec3,
     pub face: u16,
+    /// Triangle within the face (meshes only).
+    pub triangle: Option<u32>,
 }
 
 impl Shape {
     /// Whether the shape bounds a volume (and so a medium).
     pub fn is_solid(&self) -> bool {
-        matches!(
-            self,
-            Shape::Sphere { .. } | Shape::Polyhedron { .. } | Shape::Lens { .. }
-        )
+        match self {
+            Shape::Sphere { .. } | Shape::Polyhedron { .. } | Shape::Lens { .. } => true,
+            Shape::Mesh { solid, .. } => *solid,
+            Shape::Disc { .. } | Shape::Rectangle { .. } | Shape::Tube { .. } => false,
+        }
     }
 
     /// Names of the faces, by face index.
@@ -76,6 +91,7 @@ impl Shape {
             }
             Shape::Tube { .. } => vec!["wall".into()],
             Shape::Lens { .. } => vec!["front".into(), "back".into(), "edge".into()],
+            Shape::Mesh { face_names, .. } => face_names.clone(),
             Shape::Polyhedron { planes } => (0..planes.len())
                 .map(|i| {
                     polyhedron_names
@@ -94,13 +110,21 @@ impl Shape {
             Shape::Disc { .. } | Shape::Rectangle { .. } => Some(DVec3::Z),
             Shape::Lens { r1: None, .. } if face == 0 => Some(-DVec3::Z),
             Shape::Lens { r2: None, .. } if face == 1 => Some(DVec3::Z),
+            Shape::Mesh { planar, .. } => planar.get(usize::from(face)).copied().flatten(),
             _ => None,
         }
     }
 
     /// The exact local surface of `face`, from which its normal follows at any point.
-    pub fn face_geometry(&self, face: u16) -> LocalGeometry {
-        match *self {
+    pub fn face_geometry(&self, face: u16) -> Option<LocalGeometry> {
+        Some(match *self {
+            Shape::Mesh { ref planar, .. } => {
+                return planar
+                    .get(usize::from(face))
+                    .copied()
+                    .flatten()
+                    .map(|normal| LocalGeometry::Plane { normal });
+            }
             Shape::Sphere { radius } => LocalGeometry::Sphere {
                 center: DVec3::ZERO,
                 radius,
@@ -129,12 +153,18 @@ impl Shape {
                 }),
                 _ => LocalGeometry::Cylinder,
             },
-        }
+        })
     }
 
     /// A radius around the local origin that contains the shape.
     pub fn bounding_radius(&self) -> f64 {
         match *self {
+            Shape::Mesh { ref mesh, .. } => mesh
+                .triangles
+                .iter()
+                .flatten()
+                .map(|v| v.length())
+                .fold(0.0, f64::max),
             Shape::Sphere { radius } | Shape::Disc { radius } => radius,
             Shape::Rectangle { half } => half[0].hypot(half[1]),
             Shape::Tube { radius, length } => radius.hypot(length),
@@ -163,6 +193,7 @@ impl Shape {
                     t,
                     normal: (o + t * d) / radius,
                     face: 0,
+                    triangle: None,
                 })
             }
             Shape::Polyhedron { ref planes } => intersect_convex(planes, o, d, t_min, t_max),
@@ -185,6 +216,7 @@ impl Shape {
                         t,
                         normal: n,
                         face: 0,
+                        triangle: None,
                     }),
                 );
                 keep(
@@ -192,6 +224,7 @@ impl Shape {
                         t,
                         normal: n,
                         face: 1,
+                        triangle: None,
                     }),
                 );
                 let z0 = sag_at(r1, aperture);
@@ -201,6 +234,7 @@ impl Shape {
                         t,
                         normal: n,
                         face: 2,
+                        triangle: None,
                     }),
                 );
                 best
@@ -213,6 +247,7 @@ impl Shape {
                         t,
                         normal: DVec3::Z,
                         face: 0,
+                        triangle: None,
                     },
                 )
             }
@@ -224,14 +259,24 @@ impl Shape {
                         t,
                         normal: DVec3::Z,
                         face: 0,
+                        triangle: None,
                     },
                 )
+            }
+            Shape::Mesh { ref mesh, .. } => {
+                mesh.intersect(o, d, t_min, t_max).map(|(t, tri)| LocalHit {
+                    t,
+                    normal: mesh.normals[tri],
+                    face: mesh.face_of[tri],
+                    triangle: Some(mesh.index_in_face[tri]),
+                })
             }
             Shape::Tube { radius, length } => cylinder(o, d, radius, 0.0, length, t_min, t_max)
                 .map(|(t, n)| LocalHit {
                     t,
                     normal: n,
                     face: 0,
+                    triangle: None,
                 }),
         }
     }
@@ -375,12 +420,14 @@ fn intersect_convex(
             t: t_near,
             normal: planes[usize::from(f_near)].0,
             face: f_near,
+            triangle: None,
         })
     } else if t_far > t_min && t_far < t_max {
         Some(LocalHit {
             t: t_far,
             normal: planes[usize::from(f_far)].0,
             face: f_far,
+            triangle: None,
         })
     } else {
         None
@@ -509,7 +556,7 @@ mod tests {
                 if let Some(h) = shape.intersect(o, d, T, f64::INFINITY) {
                     hits += 1;
                     let p = o + h.t * d;
-                    let n = match shape.face_geometry(h.face) {
+                    let n = match shape.face_geometry(h.face).expect("analytic") {
                         LocalGeometry::Plane { normal } => normal,
                         LocalGeometry::Sphere { center, radius } => (p - center) / radius,
                         LocalGeometry::Cylinder => DVec3::new(p.x, p.y, 0.0).normalize_or_zero(),

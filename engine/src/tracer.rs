@@ -272,6 +272,7 @@ enum Next {
         object: u16,
         face: u16,
         normal: DVec3,
+        triangle: Option<u32>,
     },
     Detector {
         t: f64,
@@ -356,6 +357,7 @@ impl Setup<'_> {
                     object: oi,
                     face: h.face,
                     normal: obj.rotation * h.normal,
+                    triangle: h.triangle,
                 };
             }
         }
@@ -546,28 +548,38 @@ impl Setup<'_> {
                     object,
                     face,
                     normal,
+                    triangle,
                 } => {
                     pos += t * dir;
                     let (events, new_dir) = self.interact(object, face, normal, dir, rng, st);
-                    // Analytic faces: the dictionary's face geometry gives the normal at the
-                    // stored position, so nothing is stored (mesh faces with interpolated
-                    // normals will store theirs).
-                    let _ = normal;
-                    let stored_normal = None;
+                    // Where the dictionary's face geometry gives the normal at the stored
+                    // position (analytic and planar faces) nothing is stored; on curved mesh
+                    // faces the triangle's normal is.
+                    let obj = &self.scene.objects[usize::from(object)];
+                    let stored_normal = match obj.shape.face_geometry(face) {
+                        Some(_) => None,
+                        None => Some(quantize_normal([
+                            normal.x as f32,
+                            normal.y as f32,
+                            normal.z as f32,
+                        ])),
+                    };
                     let medium_after = *st.stack.last().unwrap_or(&self.scene.ambient);
                     let mut events = events;
                     let ended = new_dir.is_none();
                     if !ended && rec.vertices.len() + 1 >= self.max_vertices {
                         events |= Event::PathLimit.bit();
                     }
-                    rec.vertices.push(vertex(
+                    let mut v = vertex(
                         Some(object),
                         Some(face),
                         pos,
                         stored_normal,
                         events,
                         medium_after,
-                    ));
+                    );
+                    v.triangle = triangle;
+                    rec.vertices.push(v);
                     if events & Event::Dispersion.bit() != 0 {
                         let k = rec.vertices.len() - 1;
                         self.push_colour(k, st, rec);

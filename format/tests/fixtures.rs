@@ -10,20 +10,54 @@ use std::path::{Path, PathBuf};
 use raymap_format::*;
 
 fn fixture_dir(version: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(version).join("small.raymap")
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(version)
+        .join("small.raymap")
 }
 
 /// The rays of the fixture: 12 RGB rays then 8 spectral rays (an appended run), with hits,
 /// colour changes, a single-wavelength colour, null and stored normals.
 fn fixture_rays(run: usize) -> Vec<RayRecord> {
-    let (n, channels, first) = if run == 0 { (12u64, 3usize, 0u64) } else { (8, 5, 12) };
+    let (n, channels, first) = if run == 0 {
+        (12u64, 3usize, 0u64)
+    } else {
+        (8, 5, 12)
+    };
     (0..n)
         .map(|i| {
             let id = first + i;
             let k = id as f32;
-            let v0 = Vertex { object: None, face: None, triangle: None, position: [k, 0.5, -1.0], normal: None, events: Event::Emitted.bit(), medium: 0, flux: 0.25 };
-            let v1 = Vertex { object: Some(1), face: Some(2), triangle: Some(id as u32), position: [k, 1.5, 2.0], normal: Some([0, -32767, 0]), events: Event::Refraction.bit() | Event::Dispersion.bit(), medium: 1, flux: 0.25 };
-            let v2 = Vertex { object: None, face: None, triangle: None, position: [k, 3.0, 50.0], normal: Some([0, 23170, 23170]), events: Event::LeftScene.bit(), medium: 0, flux: 0.25 };
+            let v0 = Vertex {
+                object: None,
+                face: None,
+                triangle: None,
+                position: [k, 0.5, -1.0],
+                normal: None,
+                events: Event::Emitted.bit(),
+                medium: 0,
+                flux: 0.25,
+            };
+            let v1 = Vertex {
+                object: Some(1),
+                face: Some(2),
+                triangle: Some(id as u32),
+                position: [k, 1.5, 2.0],
+                normal: Some([0, -32767, 0]),
+                events: Event::Refraction.bit() | Event::Dispersion.bit(),
+                medium: 1,
+                flux: 0.25,
+            };
+            let v2 = Vertex {
+                object: None,
+                face: None,
+                triangle: None,
+                position: [k, 3.0, 50.0],
+                normal: Some([0, 23170, 23170]),
+                events: Event::LeftScene.bit(),
+                medium: 0,
+                flux: 0.25,
+            };
             let mut white = vec![65535 / channels as u16; channels];
             white[0] += 1;
             let mut one = vec![0u16; channels];
@@ -33,9 +67,25 @@ fn fixture_rays(run: usize) -> Vec<RayRecord> {
                 source: (id % 2) as u16,
                 flux_emitted: 0.25,
                 vertices: vec![v0, v1, v2],
-                colours: vec![ColourChange { seg: 0, channels: white }, ColourChange { seg: 1, channels: one }],
+                colours: vec![
+                    ColourChange {
+                        seg: 0,
+                        channels: white,
+                    },
+                    ColourChange {
+                        seg: 1,
+                        channels: one,
+                    },
+                ],
                 hits: if id % 3 == 0 {
-                    vec![Hit { seg: 1, detector: 0, cell: [id as u16, 2], cos: 60000, uv: [1000, 2000], flux: 0.25 }]
+                    vec![Hit {
+                        seg: 1,
+                        detector: 0,
+                        cell: [id as u16, 2],
+                        cos: 60000,
+                        uv: [1000, 2000],
+                        flux: 0.25,
+                    }]
                 } else {
                     vec![]
                 },
@@ -49,19 +99,27 @@ fn fixture_rays(run: usize) -> Vec<RayRecord> {
 fn regenerate_fixture() -> Result<()> {
     let root = fixture_dir(FORMAT_VERSION);
     let _ = std::fs::remove_dir_all(&root);
-    std::fs::create_dir_all(root.parent().expect("parent")).map_err(|e| Error::InvalidInput { detail: e.to_string() })?;
+    std::fs::create_dir_all(root.parent().expect("parent")).map_err(|e| Error::InvalidInput {
+        detail: e.to_string(),
+    })?;
     for run in 0..2 {
         let rays = fixture_rays(run);
         let colour = if run == 0 {
             ColourSpace::Rgb
         } else {
-            ColourSpace::Spectral { wavelengths_nm: vec![450.0, 500.0, 550.0, 600.0, 650.0] }
+            ColourSpace::Spectral {
+                wavelengths_nm: vec![450.0, 500.0, 550.0, 600.0, 650.0],
+            }
         };
         let mut info = RunInfo::new(colour.clone(), 5, rays.len() as u64);
         info.chunk_rays = 4;
         info.part_chunks = 2;
         let w = if run == 0 {
-            MapWriter::create(&root, Manifest::new(SceneDictionary::default(), "fixture"), info)?
+            MapWriter::create(
+                &root,
+                Manifest::new(SceneDictionary::default(), "fixture"),
+                info,
+            )?
         } else {
             MapWriter::append(&root, info, |_| Ok(()))?
         };

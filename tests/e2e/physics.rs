@@ -146,3 +146,81 @@ fn point_source_in_a_detector_cube() {
         );
     }
 }
+
+/// The keypad's light-guide mesh is closed with outward normals, and the light guide does
+/// what it is for: light enters through the edge, is carried by total internal reflection
+/// and leaves at the printed dots, so the detectors over the keys receive flux and most
+/// detected rays met the dots.
+#[test]
+fn keypad_light_guide_guides_light_to_the_keys() {
+    let path = super::root().join("examples/keypad/keypad.toml");
+    let scene = Scene::load(&path).expect("scene");
+    assert!(scene.warnings.is_empty(), "{:?}", scene.warnings);
+    let guide = scene
+        .objects
+        .iter()
+        .find(|o| o.name == "light_guide")
+        .expect("guide");
+    let raymap_engine::shapes::Shape::Mesh { mesh, solid, .. } = &guide.shape else {
+        panic!("a mesh")
+    };
+    assert!(*solid);
+    let centre = glam::DVec3::new(0.0, 0.0, 0.5);
+    for (t, n) in mesh.triangles.iter().zip(&mesh.normals) {
+        let c = (t[0] + t[1] + t[2]) / 3.0;
+        assert!(n.dot(c - centre) > 0.0, "inward normal at {c}");
+    }
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("k");
+    let s = trace(
+        &scene,
+        &out,
+        &TraceOptions {
+            rays: Some(20_000),
+            ..Default::default()
+        },
+    )
+    .expect("trace");
+    assert!(
+        s.detector_flux_w.iter().all(|f| *f > 0.0),
+        "{:?}",
+        s.detector_flux_w
+    );
+    let map = RayMap::open(&out).expect("open");
+    let dots: Vec<u16> = map.manifest().scene.objects[0]
+        .faces
+        .iter()
+        .enumerate()
+        .filter(|(_, f)| f.name.starts_with("dots_"))
+        .map(|(i, _)| i as u16)
+        .collect();
+    let (mut detected, mut via_dots, mut tir) = (0, 0, 0);
+    for r in map.rays() {
+        let r = r.expect("ray");
+        if r.hits.is_empty() {
+            continue;
+        }
+        detected += 1;
+        if r.vertices
+            .iter()
+            .any(|v| v.object == Some(0) && v.face.is_some_and(|f| dots.contains(&f)))
+        {
+            via_dots += 1;
+        }
+        if r.vertices
+            .iter()
+            .any(|v| v.events & Event::TotalInternalReflection.bit() != 0)
+        {
+            tir += 1;
+        }
+    }
+    assert!(detected > 100, "{detected}");
+    assert!(
+        via_dots * 2 > detected,
+        "{via_dots} of {detected} detected rays met the dots"
+    );
+    assert!(
+        tir * 2 > detected,
+        "{tir} of {detected} detected rays were guided by TIR"
+    );
+}
