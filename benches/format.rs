@@ -121,19 +121,31 @@ fn write_threads(root: &Path, rays: &[RayRecord], quantum: Option<f32>, threads:
         info,
     )
     .expect("create");
-    let mut b = ChunkBuilder::new(WAVELENGTHS);
-    b.set_position_quantum(quantum).expect("quantum");
-    for (p, part_rays) in rays.chunks(chunk_rays * part_chunks).enumerate() {
-        let mut part = w.part(p as u32).expect("part");
-        for chunk in part_rays.chunks(chunk_rays) {
-            for r in chunk {
-                b.push(r).expect("push");
-            }
-            part.write_chunk(&b.finish().expect("finish"))
-                .expect("write");
+    let parts: Vec<&[RayRecord]> = rays.chunks(chunk_rays * part_chunks).collect();
+    std::thread::scope(|s| {
+        for t in 0..threads {
+            let (w, parts) = (&w, &parts);
+            std::thread::Builder::new()
+                .name(format!("bench-writer-{t}"))
+                .spawn_scoped(s, move || {
+                    let mut b = ChunkBuilder::new(WAVELENGTHS);
+                    b.set_position_quantum(quantum).expect("quantum");
+                    for (p, part_rays) in parts.iter().enumerate().filter(|(p, _)| p % threads == t)
+                    {
+                        let mut part = w.part(p as u32).expect("part");
+                        for chunk in part_rays.chunks(chunk_rays) {
+                            for r in chunk {
+                                b.push(r).expect("push");
+                            }
+                            part.write_chunk(&b.finish().expect("finish"))
+                                .expect("write");
+                        }
+                        part.finish().expect("commit");
+                    }
+                })
+                .expect("spawn");
         }
-        part.finish().expect("commit");
-    }
+    });
     w.finish(rays.len() as u64, Default::default())
         .expect("finish");
 }
@@ -214,6 +226,9 @@ fn benches(c: &mut Criterion) {
     let root = dir.path().join("w");
     g.bench_function("write_map_1_thread", |b| {
         b.iter(|| write(&root, &rays, None))
+    });
+    g.bench_function("write_map_2_threads", |b| {
+        b.iter(|| write_threads(&root, &rays, None, 2))
     });
     write(&root, &rays, None);
     g.bench_function("read_decode_all_rays", |b| {
