@@ -154,6 +154,35 @@ pub struct ChunkBuilder {
     ray: RayColumns,
 }
 
+/// `with_capacity(n)` for a struct of Arrow builders: every builder with room for `n` rows,
+/// so that filling a chunk does not regrow (and page-fault) its buffers.
+macro_rules! with_capacity {
+    ($name:ident { $($field:ident : $ty:ty),* $(,)? }) => {
+        impl $name {
+            fn with_capacity(n: usize) -> Self {
+                $name { $($field: <$ty>::with_capacity(n)),* }
+            }
+        }
+    };
+}
+
+with_capacity!(SegmentColumns {
+    ray_id: UInt64Builder, seg: UInt16Builder, source: UInt16Builder, object: UInt16Builder,
+    face: UInt16Builder, triangle: UInt32Builder, x: Float32Builder, y: Float32Builder,
+    z: Float32Builder, nx: Int16Builder, ny: Int16Builder, nz: Int16Builder,
+    events: UInt32Builder, medium: UInt16Builder, flux: Float32Builder, hits: UInt16Builder,
+});
+with_capacity!(HitColumns {
+    ray_id: UInt64Builder, seg: UInt16Builder, detector: UInt16Builder, cell_x: UInt16Builder,
+    cell_y: UInt16Builder, cos: UInt16Builder, u: UInt16Builder, v: UInt16Builder,
+    flux: Float32Builder,
+});
+with_capacity!(RayColumns {
+    ray_id: UInt64Builder, source: UInt16Builder, segments: UInt16Builder, events: UInt32Builder,
+    terminal: UInt32Builder, flux_emitted: Float32Builder, flux_final: Float32Builder,
+    hits: UInt32Builder, objects: UInt64Builder, detectors: UInt64Builder,
+});
+
 #[derive(Debug, Default)]
 struct SegmentColumns {
     ray_id: UInt64Builder,
@@ -470,6 +499,10 @@ impl ChunkBuilder {
                 Arc::new(r.detectors.finish()),
             ],
         )?;
+        // Room for a chunk like this one, so the next fills without regrowing.
+        self.seg = SegmentColumns::with_capacity(segments.num_rows() + segments.num_rows() / 8);
+        self.hit = HitColumns::with_capacity(hits.num_rows() + hits.num_rows() / 8);
+        self.ray = RayColumns::with_capacity(rays.num_rows());
         Ok(ChunkBatches {
             channels: self.channels,
             segments,
