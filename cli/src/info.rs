@@ -3,6 +3,8 @@
 use std::path::Path;
 
 use anyhow::Result;
+
+use crate::outln;
 use raymap_format::{RayMap, Table};
 use serde_json::json;
 
@@ -78,10 +80,10 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
             "tables": tables, "runs": runs, "scene": m.scene,
             "uncommitted_files": map.uncommitted(),
         });
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        outln!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
     }
-    println!(
+    outln!(
         "ray map {} (format {} {}.{}, {})",
         path.display(),
         m.format,
@@ -89,7 +91,7 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
         m.version.minor,
         m.created_by
     );
-    println!(
+    outln!(
         "scene `{}`: {} sources, {} objects, {} media, {} surfaces, {} detectors (unit {})",
         m.scene.name,
         m.scene.sources.len(),
@@ -99,7 +101,7 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
         m.scene.detectors.len(),
         m.scene.unit
     );
-    println!(
+    outln!(
         "{rays} rays, {segments} segment rows ({:.2} per ray), {chunks} chunks in {} parts",
         segments as f64 / rays.max(1) as f64,
         map.parts().len()
@@ -113,7 +115,7 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
                 wavelengths_nm
             ),
         };
-        println!(
+        outln!(
             "run {}: ids {}..{}, {} requested, {} traced, {} saved at most, seed {}, {colour}{}",
             r.run,
             r.first_ray_id,
@@ -125,12 +127,15 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
             if r.complete { "" } else { " (interrupted)" }
         );
     }
-    println!(
+    outln!(
         "{:<10} {:>12} {:>14} {:>10}",
-        "table", "rows", "bytes", "B/segment"
+        "table",
+        "rows",
+        "bytes",
+        "B/segment"
     );
     for (t, bytes, rows, _) in &table_bytes {
-        println!(
+        outln!(
             "{:<10} {:>12} {:>14} {:>10.3}",
             t.name(),
             rows,
@@ -138,27 +143,27 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
             *bytes as f64 / segments.max(1) as f64
         );
     }
-    println!(
+    outln!(
         "{:<10} {:>12} {:>14} {:>10.3}",
         "all files",
         "",
         total,
         total as f64 / segments.max(1) as f64
     );
-    println!("bytes per segment by column (compressed):");
+    outln!("bytes per segment by column (compressed):");
     for (t, _, _, cols) in &table_bytes {
         let line: Vec<String> = cols
             .iter()
             .map(|(n, b)| format!("{n} {:.3}", *b as f64 / segments.max(1) as f64))
             .collect();
-        println!("  {}: {}", t.name(), line.join(", "));
+        outln!("  {}: {}", t.name(), line.join(", "));
     }
     let names = |v: Vec<&str>| v.join(", ");
-    println!(
+    outln!(
         "sources: {}",
         names(m.scene.sources.iter().map(|s| s.name.as_str()).collect())
     );
-    println!(
+    outln!(
         "objects: {}",
         m.scene
             .objects
@@ -176,7 +181,7 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    println!(
+    outln!(
         "media: {}",
         m.scene
             .media
@@ -185,7 +190,7 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    println!(
+    outln!(
         "detectors: {}",
         m.scene
             .detectors
@@ -195,7 +200,7 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
             .join(", ")
     );
     if !map.uncommitted().is_empty() {
-        println!(
+        outln!(
             "note: {} file(s) of never-committed parts (a killed writer); ignored",
             map.uncommitted().len()
         );

@@ -60,6 +60,15 @@ enum Command {
         /// Continue an existing map of the same scene with new ray ids.
         #[arg(long)]
         append: bool,
+        /// Trace only these light sources (comma-separated names; default: the scene's choice).
+        #[arg(long, value_delimiter = ',')]
+        sources: Option<Vec<String>>,
+        /// Trace only these objects.
+        #[arg(long, value_delimiter = ',')]
+        objects: Option<Vec<String>>,
+        /// Register only on these detectors.
+        #[arg(long, value_delimiter = ',')]
+        detectors: Option<Vec<String>>,
         /// Store positions snapped to this fraction of the scene's size (e.g. 1e-6), rounded
         /// down to a power of two in mm; smaller maps, still plain f32 columns.
         #[arg(long, value_name = "FRACTION")]
@@ -74,6 +83,20 @@ enum Command {
     /// Read every byte of a ray map and report damaged parts.
     Verify { map: PathBuf },
 }
+
+/// `println!` that ends the program quietly when stdout is closed (`raymap info | head`).
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        if let Err(e) = writeln!(std::io::stdout(), $($arg)*) {
+            if e.kind() == std::io::ErrorKind::BrokenPipe {
+                std::process::exit(0);
+            }
+            return Err(e.into());
+        }
+    }};
+}
+pub(crate) use outln;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -99,8 +122,14 @@ fn run(cli: Cli) -> Result<ExitCode> {
             colour,
             append,
             position_quantum,
+            sources,
+            objects,
+            detectors,
         } => {
-            let scene = Scene::load(&scene)?;
+            let mut scene = Scene::load(&scene)?;
+            scene
+                .select(sources.as_deref(), objects.as_deref(), detectors.as_deref())
+                .with_context(|| format!("choosing what to trace in {}", scene.path.display()))?;
             for w in &scene.warnings {
                 eprintln!("warning: {w}");
             }
@@ -132,7 +161,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 format!("tracing {} into {}", scene.path.display(), output.display())
             })?;
             let bytes = info::dir_bytes(&output);
-            println!(
+            outln!(
                 "traced {} of {} rays ({}) in {:.2} s: {:.0} rays/s; saved {} rays, {} segment rows ({:.2} per ray), {} detector hits",
                 s.rays_traced,
                 s.rays_requested,
@@ -145,7 +174,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 s.hits,
             );
             if s.segment_rows > 0 {
-                println!(
+                outln!(
                     "ray map {}: {} bytes on disk, {:.2} bytes per segment row",
                     output.display(),
                     bytes,
@@ -153,7 +182,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 );
             }
             for (d, f) in scene.detectors.iter().zip(&s.detector_flux_w) {
-                println!("detector {}: {:.6e} W", d.name, f);
+                outln!("detector {}: {:.6e} W", d.name, f);
             }
             Ok(ExitCode::SUCCESS)
         }
@@ -174,19 +203,19 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 .map(ToString::to_string)
                 .collect();
             for u in m.uncommitted() {
-                println!(
+                outln!(
                     "note: {} belongs to a part that was never committed (a killed writer); readers ignore it",
                     u.display()
                 );
             }
             if problems.is_empty() {
-                println!("ok: {} parts, {rays} rays read back whole", m.parts().len());
+                outln!("ok: {} parts, {rays} rays read back whole", m.parts().len());
                 Ok(ExitCode::SUCCESS)
             } else {
                 for p in &problems {
-                    println!("damaged: {p}");
+                    outln!("damaged: {p}");
                 }
-                println!(
+                outln!(
                     "{} damaged part(s); {rays} rays in the other parts read back whole",
                     problems.len()
                 );

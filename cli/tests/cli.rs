@@ -233,3 +233,49 @@ print("pyarrow ok", out)
     );
     assert!(text(&o).contains("pyarrow ok"), "{}", text(&o));
 }
+
+#[test]
+fn selection_flags_name_unknown_sources() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("k.raymap");
+    let scene = example("keypad/keypad.toml");
+    let o = raymap(&[
+        "trace",
+        scene.to_str().expect("utf8"),
+        "-o",
+        out.to_str().expect("utf8"),
+        "--rays",
+        "100",
+        "--sources",
+        "led_bak",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o).contains("unknown source `led_bak`; did you mean `led_back`?"),
+        "{}",
+        text(&o)
+    );
+    assert!(!out.exists());
+    let o = raymap(&[
+        "trace",
+        scene.to_str().expect("utf8"),
+        "-o",
+        out.to_str().expect("utf8"),
+        "--rays",
+        "500",
+        "--sources",
+        "led_front",
+        "--detectors",
+        "over_key1",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let v: serde_json::Value =
+        serde_json::from_slice(&raymap(&["info", out.to_str().expect("utf8"), "--json"]).stdout)
+            .expect("json");
+    assert_eq!(v["runs"][0]["rays_requested"], 500);
+    let m: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("raymap.json")).expect("manifest"))
+            .expect("json");
+    assert_eq!(m["runs"][0]["sources"], serde_json::json!([0]));
+    assert_eq!(m["runs"][0]["detectors"], serde_json::json!([0]));
+}

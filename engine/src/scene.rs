@@ -472,6 +472,52 @@ fn plane_axes(ctx: &Ctx, n: DVec3, up: Option<&Spanned<[f64; 3]>>) -> Result<(DV
 }
 
 impl Scene {
+    /// Replace the simulation's choice of sources, objects or detectors by these names
+    /// (`None` keeps the scene's). An unknown name is an error that lists the close ones.
+    pub fn select(
+        &mut self,
+        sources: Option<&[String]>,
+        objects: Option<&[String]>,
+        detectors: Option<&[String]>,
+    ) -> Result<()> {
+        fn ids(kind: &str, wanted: &[String], names: Vec<&str>) -> Result<Vec<u16>> {
+            wanted
+                .iter()
+                .map(|w| {
+                    names
+                        .iter()
+                        .position(|n| n == w)
+                        .map(|i| i as u16)
+                        .ok_or_else(|| Error::Settings {
+                            message: unknown(kind, w, &names),
+                        })
+                })
+                .collect()
+        }
+        if let Some(w) = sources {
+            self.simulation.sources = ids(
+                "source",
+                w,
+                self.sources.iter().map(|s| s.name.as_str()).collect(),
+            )?;
+        }
+        if let Some(w) = objects {
+            self.simulation.objects = ids(
+                "object",
+                w,
+                self.objects.iter().map(|s| s.name.as_str()).collect(),
+            )?;
+        }
+        if let Some(w) = detectors {
+            self.simulation.detectors = ids(
+                "detector",
+                w,
+                self.detectors.iter().map(|s| s.name.as_str()).collect(),
+            )?;
+        }
+        Ok(())
+    }
+
     /// Load and validate the scene file at `path`.
     pub fn load(path: &Path) -> Result<Scene> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
@@ -812,7 +858,7 @@ impl Scene {
             detectors: sel_detectors,
             max_vertices: max_vertices.max(2),
             chunk_rays: positive_u32(&sim.chunk_rays, 8192, "chunk_rays")?,
-            part_chunks: positive_u32(&sim.part_chunks, 8, "part_chunks")?,
+            part_chunks: positive_u32(&sim.part_chunks, 4, "part_chunks")?,
         };
         let name = raw.name.clone().unwrap_or_else(|| {
             path.file_stem()

@@ -357,7 +357,7 @@ impl RunInfo {
             seed,
             colour,
             chunk_rays: 8192,
-            part_chunks: 8,
+            part_chunks: 4,
             time_limit_s: None,
             sources: Vec::new(),
             objects: Vec::new(),

@@ -167,20 +167,45 @@ macro_rules! with_capacity {
 }
 
 with_capacity!(SegmentColumns {
-    ray_id: UInt64Builder, seg: UInt16Builder, source: UInt16Builder, object: UInt16Builder,
-    face: UInt16Builder, triangle: UInt32Builder, x: Float32Builder, y: Float32Builder,
-    z: Float32Builder, nx: Int16Builder, ny: Int16Builder, nz: Int16Builder,
-    events: UInt32Builder, medium: UInt16Builder, flux: Float32Builder, hits: UInt16Builder,
+    ray_id: UInt64Builder,
+    seg: UInt16Builder,
+    source: UInt16Builder,
+    object: UInt16Builder,
+    face: UInt16Builder,
+    triangle: UInt32Builder,
+    x: Float32Builder,
+    y: Float32Builder,
+    z: Float32Builder,
+    nx: Int16Builder,
+    ny: Int16Builder,
+    nz: Int16Builder,
+    events: UInt32Builder,
+    medium: UInt16Builder,
+    flux: Float32Builder,
+    hits: UInt16Builder,
 });
 with_capacity!(HitColumns {
-    ray_id: UInt64Builder, seg: UInt16Builder, detector: UInt16Builder, cell_x: UInt16Builder,
-    cell_y: UInt16Builder, cos: UInt16Builder, u: UInt16Builder, v: UInt16Builder,
+    ray_id: UInt64Builder,
+    seg: UInt16Builder,
+    detector: UInt16Builder,
+    cell_x: UInt16Builder,
+    cell_y: UInt16Builder,
+    cos: UInt16Builder,
+    u: UInt16Builder,
+    v: UInt16Builder,
     flux: Float32Builder,
 });
 with_capacity!(RayColumns {
-    ray_id: UInt64Builder, source: UInt16Builder, segments: UInt16Builder, events: UInt32Builder,
-    terminal: UInt32Builder, flux_emitted: Float32Builder, flux_final: Float32Builder,
-    hits: UInt32Builder, objects: UInt64Builder, detectors: UInt64Builder,
+    ray_id: UInt64Builder,
+    source: UInt16Builder,
+    segments: UInt16Builder,
+    events: UInt32Builder,
+    terminal: UInt32Builder,
+    flux_emitted: Float32Builder,
+    flux_final: Float32Builder,
+    hits: UInt32Builder,
+    objects: UInt64Builder,
+    detectors: UInt64Builder,
 });
 
 #[derive(Debug, Default)]
