@@ -1,4 +1,5 @@
 mod determinism;
+mod layers;
 mod physics;
 
 use std::path::{Path, PathBuf};
