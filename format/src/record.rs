@@ -154,10 +154,15 @@ pub struct ChunkBuilder {
     ray: RayColumns,
 }
 
-/// `with_capacity(n)` for a struct of Arrow builders: every builder with room for `n` rows,
-/// so that filling a chunk does not regrow (and page-fault) its buffers.
-macro_rules! with_capacity {
+/// A struct of Arrow builders, one per column, with `with_capacity(n)`: every builder with
+/// room for `n` rows, so that filling a chunk does not regrow (and page-fault) its buffers.
+macro_rules! columns {
     ($name:ident { $($field:ident : $ty:ty),* $(,)? }) => {
+        #[derive(Debug, Default)]
+        struct $name {
+            $($field: $ty),*
+        }
+
         impl $name {
             fn with_capacity(n: usize) -> Self {
                 $name { $($field: <$ty>::with_capacity(n)),* }
@@ -166,7 +171,7 @@ macro_rules! with_capacity {
     };
 }
 
-with_capacity!(SegmentColumns {
+columns!(SegmentColumns {
     ray_id: UInt64Builder,
     seg: UInt16Builder,
     source: UInt16Builder,
@@ -184,7 +189,7 @@ with_capacity!(SegmentColumns {
     flux: Float32Builder,
     hits: UInt16Builder,
 });
-with_capacity!(HitColumns {
+columns!(HitColumns {
     ray_id: UInt64Builder,
     seg: UInt16Builder,
     detector: UInt16Builder,
@@ -195,7 +200,7 @@ with_capacity!(HitColumns {
     v: UInt16Builder,
     flux: Float32Builder,
 });
-with_capacity!(RayColumns {
+columns!(RayColumns {
     ray_id: UInt64Builder,
     source: UInt16Builder,
     segments: UInt16Builder,
@@ -207,53 +212,6 @@ with_capacity!(RayColumns {
     objects: UInt64Builder,
     detectors: UInt64Builder,
 });
-
-#[derive(Debug, Default)]
-struct SegmentColumns {
-    ray_id: UInt64Builder,
-    seg: UInt16Builder,
-    source: UInt16Builder,
-    object: UInt16Builder,
-    face: UInt16Builder,
-    triangle: UInt32Builder,
-    x: Float32Builder,
-    y: Float32Builder,
-    z: Float32Builder,
-    nx: Int16Builder,
-    ny: Int16Builder,
-    nz: Int16Builder,
-    events: UInt32Builder,
-    medium: UInt16Builder,
-    flux: Float32Builder,
-    hits: UInt16Builder,
-}
-
-#[derive(Debug, Default)]
-struct HitColumns {
-    ray_id: UInt64Builder,
-    seg: UInt16Builder,
-    detector: UInt16Builder,
-    cell_x: UInt16Builder,
-    cell_y: UInt16Builder,
-    cos: UInt16Builder,
-    u: UInt16Builder,
-    v: UInt16Builder,
-    flux: Float32Builder,
-}
-
-#[derive(Debug, Default)]
-struct RayColumns {
-    ray_id: UInt64Builder,
-    source: UInt16Builder,
-    segments: UInt16Builder,
-    events: UInt32Builder,
-    terminal: UInt32Builder,
-    flux_emitted: Float32Builder,
-    flux_final: Float32Builder,
-    hits: UInt32Builder,
-    objects: UInt64Builder,
-    detectors: UInt64Builder,
-}
 
 /// The four record batches of one chunk, in [`Table::ALL`] order.
 #[derive(Debug, Clone)]
