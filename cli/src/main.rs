@@ -181,6 +181,12 @@ fn run(cli: Cli) -> Result<ExitCode> {
                     bytes as f64 / s.segment_rows as f64
                 );
             }
+            let ends: Vec<String> = raymap_engine::tracer::TERMINALS
+                .iter()
+                .zip(s.ends)
+                .map(|(e, n)| format!("{} {n}", e.name()))
+                .collect();
+            outln!("rays ended: {}", ends.join(", "));
             for (d, f) in scene.detectors.iter().zip(&s.detector_flux_w) {
                 outln!("detector {}: {:.6e} W", d.name, f);
             }

@@ -136,6 +136,8 @@ struct RawSimulation {
     objects: Option<Vec<Spanned<String>>>,
     detectors: Option<Vec<Spanned<String>>>,
     max_vertices: Option<Spanned<u32>>,
+    roulette_after: Option<u32>,
+    roulette_survival: Option<Spanned<f64>>,
     chunk_rays: Option<Spanned<u32>>,
     part_chunks: Option<Spanned<u32>>,
 }
@@ -344,6 +346,10 @@ pub struct Simulation {
     pub detectors: Vec<u16>,
     /// Path cap: a ray with this many vertices is ended with `PathLimit`.
     pub max_vertices: u32,
+    /// Russian roulette from this many vertices on (0: never).
+    pub roulette_after: u32,
+    /// Probability of surviving each roulette (the survivor's weight is divided by it).
+    pub roulette_survival: f64,
     pub chunk_rays: u32,
     pub part_chunks: u32,
 }
@@ -857,6 +863,17 @@ impl Scene {
             objects: sel_objects,
             detectors: sel_detectors,
             max_vertices: max_vertices.max(2),
+            roulette_after: sim.roulette_after.unwrap_or(0),
+            roulette_survival: match &sim.roulette_survival {
+                None => 0.9,
+                Some(q) if *q.get_ref() > 0.0 && *q.get_ref() < 1.0 => *q.get_ref(),
+                Some(q) => {
+                    return ctx.err(
+                        q.span(),
+                        "roulette_survival must be strictly between 0 and 1",
+                    );
+                }
+            },
             chunk_rays: positive_u32(&sim.chunk_rays, 8192, "chunk_rays")?,
             part_chunks: positive_u32(&sim.part_chunks, 4, "part_chunks")?,
         };

@@ -55,6 +55,16 @@ pub struct TraceOptions {
     pub position_quantum: Option<f64>,
 }
 
+/// The terminal events counted in [`TraceSummary::ends`], in order.
+pub const TERMINALS: [Event; 6] = [
+    Event::LeftScene,
+    Event::SurfaceAbsorption,
+    Event::BulkAbsorption,
+    Event::PathLimit,
+    Event::Roulette,
+    Event::Detected,
+];
+
 /// What a run did.
 #[derive(Debug, Clone, Default)]
 pub struct TraceSummary {
@@ -70,6 +80,9 @@ pub struct TraceSummary {
     pub colour: String,
     /// Total detector flux per detector id, W (all traced rays).
     pub detector_flux_w: Vec<f64>,
+    /// Traced rays by how they ended, in [`TERMINALS`] order (`detected`: absorbed by an
+    /// opaque detector, counted apart from other surface absorption).
+    pub ends: [u64; TERMINALS.len()],
 }
 
 /// Accumulated detector grids: `[detector][cell_y][cell_x][channel]`.
@@ -131,6 +144,9 @@ struct Setup<'a> {
     flux_per_ray: f64,
     bounds: (DVec3, f64),
     max_vertices: usize,
+    /// Russian roulette from this vertex count on (0: off) with this survival probability.
+    roulette_after: usize,
+    roulette_survival: f64,
 }
 
 /// Effective settings of a run after the options override the scene's.
@@ -253,6 +269,8 @@ impl<'a> Setup<'a> {
             flux_per_ray: acc / plan.rays as f64,
             bounds: scene.bounds(),
             max_vertices: scene.simulation.max_vertices as usize,
+            roulette_after: scene.simulation.roulette_after as usize,
+            roulette_survival: scene.simulation.roulette_survival,
         }
     }
 }
@@ -440,6 +458,9 @@ impl Setup<'_> {
         rec.clear();
         let (source, mut pos, mut dir) = self.sample_source(rng);
         let flux = self.flux_per_ray;
+        // The ray's weight: constant under the analog events, raised only by surviving
+        // Russian roulette (when the scene enables it).
+        let weight = std::cell::Cell::new(flux);
         rec.id = id;
         rec.source = source;
         rec.flux_emitted = flux as f32;
@@ -462,7 +483,7 @@ impl Setup<'_> {
             normal,
             events,
             medium,
-            flux: flux as f32,
+            flux: weight.get() as f32,
         };
         rec.vertices.push(vertex(
             None,
@@ -500,7 +521,7 @@ impl Setup<'_> {
                 if let Some((t, u, v)) = self.detector_crossing(di, pos, dir)
                     && t < t_end
                 {
-                    self.register(di, dir, u, v, flux, st, seg, rec, grids);
+                    self.register(di, dir, u, v, weight.get(), st, seg, rec, grids);
                     rec.vertices[seg].events |= Event::Detected.bit();
                 }
             }
@@ -536,7 +557,7 @@ impl Setup<'_> {
                 Next::Detector { t, detector } => {
                     let p = pos + t * dir;
                     if let Some((_, u, v)) = self.detector_crossing(detector, pos, dir) {
-                        self.register(detector, dir, u, v, flux, st, seg, rec, grids);
+                        self.register(detector, dir, u, v, weight.get(), st, seg, rec, grids);
                     }
                     rec.vertices[seg].events |= Event::Detected.bit();
                     let ev = Event::Detected.bit() | Event::SurfaceAbsorption.bit();
@@ -587,6 +608,18 @@ impl Setup<'_> {
                     match new_dir {
                         Some(d) if events & Event::PathLimit.bit() == 0 => dir = d,
                         _ => return,
+                    }
+                    // Russian roulette on long paths: survive with probability q and carry
+                    // weight / q, so the estimate stays unbiased.
+                    if self.roulette_after > 0 && rec.vertices.len() >= self.roulette_after {
+                        let last = rec.vertices.len() - 1;
+                        if rng.uniform() >= self.roulette_survival {
+                            rec.vertices[last].events |= Event::Roulette.bit();
+                            return;
+                        }
+                        weight.set(weight.get() / self.roulette_survival);
+                        rec.vertices[last].events |= Event::RouletteSurvived.bit();
+                        rec.vertices[last].flux = weight.get() as f32;
                     }
                 }
             }
@@ -747,9 +780,22 @@ impl Setup<'_> {
     }
 }
 
+/// Where in [`TERMINALS`] a traced ray's end is counted.
+fn terminal_index(rec: &RayRecord) -> usize {
+    let ev = rec.vertices.last().map_or(0, |v| v.events);
+    if ev & Event::Detected.bit() != 0 && ev & Event::SurfaceAbsorption.bit() != 0 {
+        return TERMINALS.len() - 1;
+    }
+    TERMINALS
+        .iter()
+        .position(|e| ev & e.bit() != 0)
+        .unwrap_or(TERMINALS.len() - 1)
+}
+
 /// Result of one part: its detector sums and counts.
 struct PartResult {
     grids: DetectorGrids,
+    ends: [u64; TERMINALS.len()],
     traced: u64,
     saved: u64,
     rows: u64,
@@ -833,6 +879,7 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
     let work = |p: u64| -> Result<PartResult> {
         let mut res = PartResult {
             grids: DetectorGrids::new(scene, setup.channels),
+            ends: [0; TERMINALS.len()],
             traced: 0,
             saved: 0,
             rows: 0,
@@ -869,6 +916,7 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             let hi = (lo + chunk_rays).min(plan.rays);
             for i in lo..hi {
                 setup.trace_ray(first_id + i, &mut rng, &mut st, &mut rec, &mut res.grids);
+                res.ends[terminal_index(&rec)] += 1;
                 if i < plan.save && part.is_some() {
                     builder.push(&rec)?;
                     res.saved += 1;
@@ -923,6 +971,9 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         summary.rays_saved += r.saved;
         summary.segment_rows += r.rows;
         summary.hits += r.hits;
+        for (a, b) in summary.ends.iter_mut().zip(r.ends) {
+            *a += b;
+        }
     }
     summary.seconds = start.elapsed().as_secs_f64();
     // Rays were weighted P / requested; a time limit traced fewer, so rescale.

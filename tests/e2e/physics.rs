@@ -224,3 +224,83 @@ fn keypad_light_guide_guides_light_to_the_keys() {
         "{tir} of {detected} detected rays were guided by TIR"
     );
 }
+
+/// Russian roulette keeps the estimate unbiased: in a white diffuse box (long paths), the
+/// flux reaching a floor detector agrees between the analog trace and one with aggressive
+/// roulette, within 4 combined standard errors; roulette shortens the paths and every ray
+/// it ends is counted and marked.
+#[test]
+fn russian_roulette_is_unbiased_and_counted() {
+    let base = r#"
+        [[surfaces]]
+        name = "white"
+        kind = "lambertian"
+        reflectance = 0.9
+        [[objects]]
+        name = "room"
+        shape = "box"
+        size = [20.0, 20.0, 20.0]
+        surface = "white"
+        [[sources]]
+        name = "p"
+        kind = "point"
+        position = [0.0, 0.0, 5.0]
+        power_w = 1.0
+        [[detectors]]
+        name = "floor"
+        center = [0.0, 0.0, -9.0]
+        normal = [0.0, 0.0, 1.0]
+        size = [8.0, 8.0]
+        resolution = [1, 1]
+        [simulation]
+        rays = 20000
+        colour = "rgb"
+        "#;
+    let dir = tempfile::tempdir().expect("tmp");
+    let mut results = Vec::new();
+    for (k, extra) in ["", "roulette_after = 3\nroulette_survival = 0.6\n"]
+        .iter()
+        .enumerate()
+    {
+        let s = scene(&format!("{base}{extra}"));
+        let out = dir.path().join(format!("m{k}"));
+        let summary = trace(&s, &out, &TraceOptions::default()).expect("trace");
+        let map = RayMap::open(&out).expect("open");
+        let per_ray: Vec<f64> = map
+            .rays()
+            .map(|r| {
+                r.expect("ray")
+                    .hits
+                    .iter()
+                    .map(|h| f64::from(h.flux))
+                    .sum::<f64>()
+            })
+            .collect();
+        let n = per_ray.len() as f64;
+        let mean = per_ray.iter().sum::<f64>() / n;
+        let var = per_ray.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / (n - 1.0);
+        let rows = map.row_count(Table::Segments);
+        results.push((mean * n, (var * n).sqrt(), rows, summary));
+    }
+    let (analog, rr) = (&results[0], &results[1]);
+    let sigma = analog.1.hypot(rr.1);
+    assert!(
+        (analog.0 - rr.0).abs() < 4.0 * sigma,
+        "analog {} vs roulette {} (sigma {sigma})",
+        analog.0,
+        rr.0
+    );
+    assert!(
+        rr.2 * 2 < analog.2,
+        "roulette should shorten paths: {} vs {} rows",
+        rr.2,
+        analog.2
+    );
+    let roulette = raymap_engine::tracer::TERMINALS
+        .iter()
+        .position(|e| *e == Event::Roulette)
+        .expect("listed");
+    assert_eq!(analog.3.ends[roulette], 0);
+    assert!(rr.3.ends[roulette] > 1000, "{:?}", rr.3.ends);
+    assert_eq!(rr.3.ends.iter().sum::<u64>(), 20_000);
+}
