@@ -32,6 +32,17 @@ pub fn dictionary(scene: &Scene) -> SceneDictionary {
             .map(|s| {
                 let mut p = Params::new();
                 let (kind, pos) = match &s.kind {
+                    SourceKind::Surface {
+                        object,
+                        face,
+                        sampler,
+                    } => {
+                        p.insert("object".into(), json!(object));
+                        p.insert("face".into(), json!(face));
+                        p.insert("area_mm2".into(), json!(sampler.area()));
+                        let o = &scene.objects[usize::from(*object)];
+                        ("surface", o.translation)
+                    }
                     SourceKind::Point { position } => ("point", *position),
                     SourceKind::Spot {
                         position,

@@ -90,11 +90,14 @@ struct RawObject {
 struct RawSource {
     name: Spanned<String>,
     kind: Spanned<String>,
-    position: Spanned<[f64; 3]>,
+    position: Option<Spanned<[f64; 3]>>,
     direction: Option<Spanned<[f64; 3]>>,
     up: Option<Spanned<[f64; 3]>>,
     half_angle_deg: Option<Spanned<f64>>,
     radius: Option<Spanned<f64>>,
+    /// A `surface` source: the object and face that emit.
+    object: Option<Spanned<String>>,
+    face: Option<Spanned<String>>,
     size: Option<Spanned<[f64; 2]>>,
     power_w: Spanned<f64>,
     rgb: Option<Spanned<[f64; 3]>>,
@@ -218,6 +221,13 @@ pub enum SourceKind {
         v: DVec3,
         aperture: Aperture,
     },
+    /// Lambertian emitter on a face of an object (an LED die): uniform over the face's area,
+    /// cosine law about its outward normal.
+    Surface {
+        object: u16,
+        face: u16,
+        sampler: FaceSampler,
+    },
     /// Lambertian emitter: a flat aperture radiating with the cosine law into the side of
     /// `direction`.
     Lambertian {
@@ -227,6 +237,189 @@ pub enum SourceKind {
         v: DVec3,
         aperture: Aperture,
     },
+}
+
+/// Uniform points on an emitting face, in world coordinates.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FaceSampler {
+    /// Planar triangles (mesh faces, box and rectangle faces), chosen by area; `cdf` is the
+    /// running area, `triangle` the index within the face stored in the ray map.
+    Triangles {
+        tris: Vec<[DVec3; 3]>,
+        normals: Vec<DVec3>,
+        cdf: Vec<f64>,
+        triangle: Vec<Option<u32>>,
+    },
+    /// A disc of `radius` spanned by `u`, `v` with normal `n`.
+    Disc {
+        center: DVec3,
+        u: DVec3,
+        v: DVec3,
+        n: DVec3,
+        radius: f64,
+    },
+    /// A whole sphere.
+    Sphere { center: DVec3, radius: f64 },
+}
+
+impl FaceSampler {
+    /// A point, its outward normal, and its triangle.
+    pub fn sample(&self, rng: &mut crate::rng::Rng) -> (DVec3, DVec3, Option<u32>) {
+        match self {
+            FaceSampler::Triangles {
+                tris,
+                normals,
+                cdf,
+                triangle,
+            } => {
+                let total = cdf.last().copied().unwrap_or(0.0);
+                let x = rng.uniform() * total;
+                let i = cdf.partition_point(|c| *c <= x).min(tris.len() - 1);
+                // Uniform on a triangle: fold the unit square (area-preserving).
+                let [mut a, mut b] = rng.uniform2();
+                if a + b > 1.0 {
+                    a = 1.0 - a;
+                    b = 1.0 - b;
+                }
+                let t = &tris[i];
+                (
+                    t[0] + a * (t[1] - t[0]) + b * (t[2] - t[0]),
+                    normals[i],
+                    triangle[i],
+                )
+            }
+            FaceSampler::Disc {
+                center,
+                u,
+                v,
+                n,
+                radius,
+            } => {
+                let d = crate::sampling::sample_concentric_disc(rng.uniform2());
+                (
+                    *center + *u * d[0] * *radius + *v * d[1] * *radius,
+                    *n,
+                    None,
+                )
+            }
+            FaceSampler::Sphere { center, radius } => {
+                let n = crate::sampling::sample_uniform_sphere(rng.uniform2());
+                (*center + n * *radius, n, None)
+            }
+        }
+    }
+
+    /// The face's area, mm^2.
+    pub fn area(&self) -> f64 {
+        match self {
+            FaceSampler::Triangles { cdf, .. } => cdf.last().copied().unwrap_or(0.0),
+            FaceSampler::Disc { radius, .. } => std::f64::consts::PI * radius * radius,
+            FaceSampler::Sphere { radius, .. } => 4.0 * std::f64::consts::PI * radius * radius,
+        }
+    }
+}
+
+/// The sampler of `face` of `obj`, or why that face cannot emit.
+fn face_sampler(obj: &Object, face: u16) -> std::result::Result<FaceSampler, String> {
+    let world = |p: DVec3| obj.rotation * p + obj.translation;
+    let from_tris = |tris: Vec<[DVec3; 3]>, triangle: Vec<Option<u32>>| {
+        let tris: Vec<[DVec3; 3]> = tris.into_iter().map(|t| t.map(world)).collect();
+        let normals = tris
+            .iter()
+            .map(|t| (t[1] - t[0]).cross(t[2] - t[0]).normalize_or_zero())
+            .collect();
+        let mut acc = 0.0;
+        let cdf = tris
+            .iter()
+            .map(|t| {
+                acc += (t[1] - t[0]).cross(t[2] - t[0]).length() / 2.0;
+                acc
+            })
+            .collect();
+        FaceSampler::Triangles {
+            tris,
+            normals,
+            cdf,
+            triangle,
+        }
+    };
+    match &obj.shape {
+        Shape::Mesh { mesh, .. } => {
+            let (tris, idx): (Vec<_>, Vec<_>) = mesh
+                .triangles
+                .iter()
+                .zip(&mesh.face_of)
+                .zip(&mesh.index_in_face)
+                .filter(|((_, f), _)| **f == face)
+                .map(|((t, _), i)| (*t, Some(*i)))
+                .unzip();
+            Ok(from_tris(tris, idx))
+        }
+        Shape::Rectangle { half } => {
+            let c = |x: f64, y: f64| DVec3::new(x * half[0], y * half[1], 0.0);
+            Ok(from_tris(
+                vec![
+                    [c(-1., -1.), c(1., -1.), c(1., 1.)],
+                    [c(-1., -1.), c(1., 1.), c(-1., 1.)],
+                ],
+                vec![None, None],
+            ))
+        }
+        Shape::Polyhedron { planes }
+            if planes.len() == 6
+                && planes.iter().enumerate().all(|(i, p)| {
+                    p.0.abs().max_element() == 1.0 && (i % 2 == 1) == (p.0.max_element() > 0.0)
+                }) =>
+        {
+            // A box: face i is the side along axis i / 2, at -h (even i) or +h (odd i).
+            let h = DVec3::new(planes[1].1, planes[3].1, planes[5].1);
+            let axis = usize::from(face) / 2;
+            let sign = if face % 2 == 1 { 1.0 } else { -1.0 };
+            let (a1, a2) = ((axis + 1) % 3, (axis + 2) % 3);
+            let corner = |s1: f64, s2: f64| {
+                let mut p = DVec3::ZERO;
+                p[axis] = sign * h[axis];
+                p[a1] = s1 * h[a1];
+                p[a2] = s2 * h[a2];
+                p
+            };
+            let (p00, p10, p11, p01) = (
+                corner(-1., -1.),
+                corner(1., -1.),
+                corner(1., 1.),
+                corner(-1., 1.),
+            );
+            // Wind each triangle so that its normal points out.
+            let tris = if sign > 0.0 {
+                vec![[p00, p10, p11], [p00, p11, p01]]
+            } else {
+                vec![[p00, p11, p10], [p00, p01, p11]]
+            };
+            Ok(from_tris(tris, vec![None, None]))
+        }
+        Shape::Disc { radius } => {
+            let n = obj.rotation * DVec3::Z;
+            Ok(FaceSampler::Disc {
+                center: obj.translation,
+                u: obj.rotation * DVec3::X,
+                v: obj.rotation * DVec3::Y,
+                n,
+                radius: *radius,
+            })
+        }
+        Shape::Sphere { radius } => Ok(FaceSampler::Sphere {
+            center: obj.translation,
+            radius: *radius,
+        }),
+        other => Err(format!(
+            "faces of a {} cannot emit yet (emitting faces: mesh faces, box faces, rectangles, discs, spheres)",
+            match other {
+                Shape::Lens { .. } => "lens",
+                Shape::Tube { .. } => "tube",
+                _ => "prism",
+            }
+        )),
+    }
 }
 
 /// The shape of an emitting aperture.
@@ -731,7 +924,7 @@ impl Scene {
         )?;
         let mut sources = Vec::new();
         for s in &raw.sources {
-            sources.push(resolve_source(&ctx, s)?);
+            sources.push(resolve_source(&ctx, s, &objects)?);
         }
 
         unique(
@@ -904,6 +1097,10 @@ impl Scene {
         }
         for s in &self.sources {
             let p = match &s.kind {
+                // On an object, which is bounded already.
+                SourceKind::Surface { object, .. } => {
+                    self.objects[usize::from(*object)].translation
+                }
                 SourceKind::Point { position }
                 | SourceKind::Spot { position, .. }
                 | SourceKind::Beam { position, .. }
@@ -1225,10 +1422,14 @@ fn resolve_object(
     })
 }
 
-fn resolve_source(ctx: &Ctx, s: &Spanned<RawSource>) -> Result<Source> {
+fn resolve_source(ctx: &Ctx, s: &Spanned<RawSource>, objects: &[Object]) -> Result<Source> {
     let span = s.span();
     let s = s.get_ref();
-    let position = DVec3::from_array(ctx.finite(&s.position, "position")?);
+    let position = match &s.position {
+        Some(p) => DVec3::from_array(ctx.finite(p, "position")?),
+        None if s.kind.get_ref() == "surface" => DVec3::ZERO,
+        None => return ctx.err(span, "missing `position`"),
+    };
     let direction = || -> Result<DVec3> {
         match &s.direction {
             Some(d) => ctx.unit_vector(d, "direction"),
@@ -1256,6 +1457,40 @@ fn resolve_source(ctx: &Ctx, s: &Spanned<RawSource>) -> Result<Source> {
         }
     };
     let kind = match s.kind.get_ref().as_str() {
+        "surface" => {
+            let Some(o) = &s.object else {
+                return ctx.err(span, "a `surface` source needs `object` (and `face`)");
+            };
+            let names: Vec<&str> = objects.iter().map(|o| o.name.as_str()).collect();
+            let oi = lookup(ctx, "object", o, &names)?;
+            let obj = &objects[usize::from(oi)];
+            let fi = match &s.face {
+                Some(f) => {
+                    let faces: Vec<&str> = obj.face_names.iter().map(String::as_str).collect();
+                    lookup(ctx, &format!("face of object `{}`", obj.name), f, &faces)?
+                }
+                None if obj.face_names.len() == 1 => 0,
+                None => {
+                    return ctx.err(
+                        span,
+                        format!(
+                            "object `{}` has several faces ({}): name the emitting `face`",
+                            obj.name,
+                            obj.face_names.join(", ")
+                        ),
+                    );
+                }
+            };
+            let sampler = face_sampler(obj, fi).or_else(|e| ctx.err(span.clone(), e))?;
+            if sampler.area() <= 0.0 {
+                return ctx.err(span, "the emitting face has no area");
+            }
+            SourceKind::Surface {
+                object: oi,
+                face: fi,
+                sampler,
+            }
+        }
         "point" => SourceKind::Point { position },
         "spot" => {
             let half = ctx.positive(s.half_angle_deg.as_ref(), "half_angle_deg", span.clone())?;
@@ -1299,7 +1534,7 @@ fn resolve_source(ctx: &Ctx, s: &Spanned<RawSource>) -> Result<Source> {
                 unknown(
                     "source kind",
                     other,
-                    &["point", "spot", "beam", "lambertian"],
+                    &["point", "spot", "beam", "lambertian", "surface"],
                 ),
             );
         }

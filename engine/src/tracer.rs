@@ -283,6 +283,9 @@ struct RayState {
     quantized: Vec<u16>,
 }
 
+/// The (object, face, triangle) a ray was emitted from.
+type EmittingFace = (u16, u16, Option<u32>);
+
 /// What the nearest interaction along a segment is.
 enum Next {
     Object {
@@ -304,7 +307,9 @@ fn to_f32(p: DVec3) -> [f32; 3] {
 }
 
 impl Setup<'_> {
-    fn sample_source(&self, rng: &mut Rng) -> (u16, DVec3, DVec3) {
+    /// A source (chosen by power), the emission point and direction, and the emitting
+    /// (object, face, triangle) for a face emitter.
+    fn sample_source(&self, rng: &mut Rng) -> (u16, DVec3, DVec3, Option<EmittingFace>) {
         let total = self.source_cdf.last().map_or(0.0, |c| c.1);
         let x = rng.uniform() * total;
         let s = self
@@ -325,6 +330,15 @@ impl Setup<'_> {
             }
         };
         let (p, d) = match &src.kind {
+            SourceKind::Surface {
+                object,
+                face,
+                sampler,
+            } => {
+                let (p, n, tri) = sampler.sample(rng);
+                let d = to_world(sample_cosine_hemisphere(rng.uniform2()), n);
+                return (s, p, d, Some((*object, *face, tri)));
+            }
             SourceKind::Point { position } => (*position, sample_uniform_sphere(rng.uniform2())),
             SourceKind::Spot {
                 position,
@@ -358,7 +372,7 @@ impl Setup<'_> {
                 )
             }
         };
-        (s, p, d)
+        (s, p, d, None)
     }
 
     fn nearest(&self, o: DVec3, d: DVec3, t_max: f64) -> Next {
@@ -456,7 +470,7 @@ impl Setup<'_> {
         grids: &mut DetectorGrids,
     ) {
         rec.clear();
-        let (source, mut pos, mut dir) = self.sample_source(rng);
+        let (source, mut pos, mut dir, on_face) = self.sample_source(rng);
         let flux = self.flux_per_ray;
         // The ray's weight: constant under the analog events, raised only by surviving
         // Russian roulette (when the scene enables it).
@@ -485,14 +499,21 @@ impl Setup<'_> {
             medium,
             flux: weight.get() as f32,
         };
-        rec.vertices.push(vertex(
+        let mut first = vertex(
             None,
             None,
             pos,
             None,
             Event::Emitted.bit(),
             self.scene.ambient,
-        ));
+        );
+        if let Some((object, face, triangle)) = on_face {
+            // Emitted from an object's face: the vertex names it, so criteria can ask for it.
+            first.object = Some(object);
+            first.face = Some(face);
+            first.triangle = triangle;
+        }
+        rec.vertices.push(first);
         self.push_colour(0, st, rec);
 
         loop {

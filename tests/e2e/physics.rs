@@ -304,3 +304,79 @@ fn russian_roulette_is_unbiased_and_counted() {
     assert!(rr.3.ends[roulette] > 1000, "{:?}", rr.3.ends);
     assert_eq!(rr.3.ends.iter().sum::<u64>(), 20_000);
 }
+
+/// A Lambertian emitter on an object's face (an LED die's top): rays start on that face,
+/// named in the ray map, uniformly over its area, and leave with the cosine law: the share
+/// within a half angle of 30 degrees is sin^2(30 deg) = 1/4, within 4 binomial sigmas.
+#[test]
+fn lambertian_face_emitter_follows_the_cosine_law() {
+    let s = scene(
+        r#"
+        [[surfaces]]
+        name = "black"
+        kind = "absorber"
+        [[objects]]
+        name = "die"
+        shape = "box"
+        size = [2.0, 1.0, 0.5]
+        position = [1.0, 0.0, 0.0]
+        rotate_deg = [0.0, 90.0, 0.0]
+        surface = "black"
+        [[sources]]
+        name = "led"
+        kind = "surface"
+        object = "die"
+        face = "+z"
+        power_w = 1.0
+        [simulation]
+        rays = 40000
+        colour = "rgb"
+        "#,
+    );
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("m");
+    trace(&s, &out, &TraceOptions::default()).expect("trace");
+    let map = RayMap::open(&out).expect("open");
+    // rotate 90 deg about y: the die's +z face looks along +x, at x = 1 + 0.25.
+    let normal = [1.0f64, 0.0, 0.0];
+    let (mut inside, mut n, mut mean_y) = (0u64, 0u64, 0.0f64);
+    for r in map.rays() {
+        let r = r.expect("ray");
+        let v0 = r.vertices[0];
+        assert_eq!(
+            (v0.object, v0.face),
+            (Some(0), Some(5)),
+            "emitted from die/+z"
+        );
+        assert!(
+            (f64::from(v0.position[0]) - 1.25).abs() < 1e-5,
+            "{:?}",
+            v0.position
+        );
+        // The face spans local x (2 mm, now along world z) and local y (1 mm, world y).
+        assert!(v0.position[1].abs() <= 0.5 + 1e-6 && v0.position[2].abs() <= 1.0 + 1e-6);
+        mean_y += f64::from(v0.position[2]);
+        let last = r.vertices.last().expect("end");
+        assert!(
+            last.events & Event::LeftScene.bit() != 0,
+            "nothing else to hit"
+        );
+        let d = raymap_format::quant::dequantize_normal(last.normal.expect("exit direction"));
+        let cos = f64::from(d[0]) * normal[0];
+        assert!(cos > -1e-4, "emitted into the back half-space: {d:?}");
+        n += 1;
+        if cos > 30f64.to_radians().cos() {
+            inside += 1;
+        }
+    }
+    let p = 0.25f64;
+    let sigma = (p * (1.0 - p) / n as f64).sqrt();
+    let share = inside as f64 / n as f64;
+    assert!(
+        (share - p).abs() < 4.0 * sigma,
+        "share within 30 deg: {share} vs {p} +- {sigma}"
+    );
+    // Uniform over world z in [-1, 1]: mean 0, standard error 1/sqrt(3 n).
+    let mean_y = mean_y / n as f64;
+    assert!(mean_y.abs() < 4.0 / (3.0 * n as f64).sqrt(), "{mean_y}");
+}
