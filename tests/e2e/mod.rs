@@ -1,4 +1,5 @@
 mod determinism;
+mod known_answers;
 mod layers;
 mod physics;
 

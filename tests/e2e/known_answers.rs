@@ -1,0 +1,307 @@
+//! Known answers traced through the whole pipeline (tracer -> ray map -> reader), each with
+//! its formula; Monte Carlo tolerances are 4 standard errors of the estimator. Geometric
+//! answers are measured from the stored f32 positions (about 4e-6 mm at 100 mm), so angles
+//! are checked to 1e-5 degrees and axis crossings to 1e-4 mm.
+
+use raymap_engine::{Scene, TraceOptions, trace};
+use raymap_format::{Event, RayMap};
+
+fn scene(text: &str) -> Scene {
+    Scene::parse("known.toml".as_ref(), text).expect("scene")
+}
+
+fn traced(text: &str, rays: u64) -> (tempfile::TempDir, RayMap, raymap_engine::TraceSummary) {
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("m");
+    let s = trace(
+        &scene(text),
+        &out,
+        &TraceOptions {
+            rays: Some(rays),
+            ..Default::default()
+        },
+    )
+    .expect("trace");
+    let map = RayMap::open(&out).expect("open");
+    (dir, map, s)
+}
+
+fn v(p: [f32; 3]) -> glam::DVec3 {
+    glam::DVec3::new(f64::from(p[0]), f64::from(p[1]), f64::from(p[2]))
+}
+
+/// An uncoated slab at normal incidence with all multiple reflections: with
+/// R = ((n - 1) / (n + 1))^2 the transmittance is (1 - R) / (1 + R) = 2n / (n^2 + 1);
+/// n = 1.5168 gives T = 0.919083.
+#[test]
+fn uncoated_slab_transmits_0_919083() {
+    let (_d, _map, s) = traced(
+        r#"
+        [[media]]
+        name = "glass"
+        n = 1.5168
+        [[objects]]
+        name = "slab"
+        shape = "box"
+        size = [40.0, 40.0, 5.0]
+        medium = "glass"
+        [[sources]]
+        name = "beam"
+        kind = "beam"
+        position = [0.0, 0.0, -10.0]
+        direction = [0.0, 0.0, 1.0]
+        radius = 5.0
+        power_w = 1.0
+        [[detectors]]
+        name = "behind"
+        center = [0.0, 0.0, 10.0]
+        normal = [0.0, 0.0, -1.0]
+        size = [40.0, 40.0]
+        resolution = [1, 1]
+        [simulation]
+        colour = "rgb"
+        save = 0
+        "#,
+        200_000,
+    );
+    let t = s.detector_flux_w[0];
+    let expected = 2.0 * 1.5168 / (1.5168f64 * 1.5168 + 1.0);
+    assert!((expected - 0.919083).abs() < 1e-6);
+    let sigma = (expected * (1.0 - expected) / 200_000.0).sqrt();
+    assert!(
+        (t - expected).abs() < 4.0 * sigma,
+        "T = {t}, expected {expected} +- {sigma}"
+    );
+}
+
+/// A 60 degree N-BK7 prism at minimum deviation for each Fraunhofer line: incidence
+/// asin(n sin 30 deg) and deviation 2 asin(n sin 30 deg) - 60 deg: F 39.138109, d 38.646699,
+/// C 38.429137 degrees. Each run traces its line alone (a one-wavelength spectral run) and
+/// measures the deviation of every ray refracted twice.
+#[test]
+fn prism_minimum_deviation_per_line() {
+    let n_of = |nm: f64| {
+        raymap_engine::media::catalogue("N-BK7")
+            .expect("glass")
+            .index(nm)
+    };
+    for (nm, deviation) in [
+        (486.1327, 39.138109),
+        (587.5618, 38.646699),
+        (656.2725, 38.429137),
+    ] {
+        let n = n_of(nm);
+        let incidence = (n * 0.5f64).asin();
+        // Entry face normal (-cos 30, sin 30): the beam comes from the lower left, rising by
+        // incidence - 30 deg from +x.
+        let rise = incidence - 30f64.to_radians();
+        let (dx, dy) = (rise.cos(), rise.sin());
+        let text = format!(
+            r#"
+            [[media]]
+            name = "N-BK7"
+            glass = "N-BK7"
+            [[objects]]
+            name = "prism"
+            shape = "prism"
+            apex_deg = 60.0
+            side = 30.0
+            height = 20.0
+            medium = "N-BK7"
+            [[sources]]
+            name = "beam"
+            kind = "beam"
+            position = [{px}, {py}, 0.0]
+            direction = [{dx}, {dy}, 0.0]
+            up = [0.0, 0.0, 1.0]
+            radius = 1.0
+            power_w = 1.0
+            [simulation]
+            colour = "spectral"
+            wavelengths_nm = [{nm}]
+            "#,
+            px = -30.0 * dx,
+            py = -30.0 * dy,
+        );
+        let (_d, map, _) = traced(&text, 5000);
+        let mut measured = 0;
+        for r in map.rays() {
+            let r = r.expect("ray");
+            let ev: Vec<u32> = r.vertices.iter().map(|x| x.events).collect();
+            if !(ev.len() == 4
+                && ev[1] & Event::Refraction.bit() != 0
+                && ev[2] & Event::Refraction.bit() != 0)
+            {
+                continue; // a Fresnel reflection on the way
+            }
+            let out = (v(r.vertices[3].position) - v(r.vertices[2].position)).normalize_or_zero();
+            let dev = (out.x * dx + out.y * dy)
+                .clamp(-1.0, 1.0)
+                .acos()
+                .to_degrees();
+            assert!(
+                (dev - deviation).abs() < 1e-5,
+                "{nm} nm: deviation {dev}, expected {deviation}"
+            );
+            measured += 1;
+        }
+        assert!(measured > 4000, "{measured} rays refracted twice");
+    }
+}
+
+/// Thick biconvex singlet, R1 = 50, R2 = -50, t = 5 mm, n = 1.5168: paraxial back focal
+/// length 47.536224 mm (thick-lens formula). Rays of small height cross the axis there; rays
+/// higher up cross earlier (spherical aberration), and the crossing of every ray agrees with
+/// an exact ray trace by Snell's law done here in closed form.
+#[test]
+fn singlet_focus_and_real_ray_crossings() {
+    let n = 1.5168f64;
+    let (r1, r2, t) = (50.0f64, -50.0f64, 5.0f64);
+    let power = (n - 1.0) * (1.0 / r1 - 1.0 / r2 + (n - 1.0) * t / (n * r1 * r2));
+    let f = 1.0 / power;
+    let bfl = f * (1.0 - (n - 1.0) * t / (n * r1));
+    // 47.536227 by this formula; the figure quoted in the issue, 47.536224, agrees to 3e-6 mm.
+    assert!((bfl - 47.536224).abs() < 5e-6, "{bfl}");
+    let lens = |radius: f64| {
+        format!(
+            r#"
+            [[media]]
+            name = "glass"
+            n = 1.5168
+            [[objects]]
+            name = "singlet"
+            shape = "lens"
+            r1 = 50.0
+            r2 = -50.0
+            thickness = 5.0
+            diameter = 30.0
+            medium = "glass"
+            [[sources]]
+            name = "beam"
+            kind = "beam"
+            position = [0.0, 0.0, -10.0]
+            direction = [0.0, 0.0, 1.0]
+            radius = {radius}
+            power_w = 1.0
+            [simulation]
+            colour = "rgb"
+            "#
+        )
+    };
+    // Exact meridional trace of a ray at height h through both spheres.
+    let exact = |h: f64| -> f64 {
+        let d0 = glam::DVec3::Z;
+        let c1 = glam::DVec3::new(0.0, 0.0, r1);
+        let z1 = r1 - (r1 * r1 - h * h).sqrt();
+        let p1 = glam::DVec3::new(0.0, h, z1);
+        let n1 = (p1 - c1) / r1; // outward
+        let d1 = raymap_engine::optics::refract(d0, n1, 1.0, n).expect("refracts");
+        let c2 = glam::DVec3::new(0.0, 0.0, t + r2);
+        let oc = p1 - c2;
+        let b = oc.dot(d1);
+        let s = -b + (b * b - (oc.dot(oc) - r2 * r2)).sqrt();
+        let p2 = p1 + s * d1;
+        let n2 = -(p2 - c2) / r2; // outward
+        let d2 = raymap_engine::optics::refract(d1, -n2, n, 1.0).expect("refracts");
+        p2.z - p2.y / d2.y * d2.z
+    };
+    for radius in [0.01, 8.0] {
+        let (_d, map, _) = traced(&lens(radius), 3000);
+        let mut checked = 0;
+        for r in map.rays() {
+            let r = r.expect("ray");
+            if r.vertices.len() != 4
+                || r.vertices[2].events & Event::Refraction.bit() == 0
+                || r.vertices[1].events & Event::Refraction.bit() == 0
+            {
+                continue;
+            }
+            let (a, b) = (v(r.vertices[2].position), v(r.vertices[3].position));
+            let h = v(r.vertices[0].position).truncate().length();
+            if h < 1e-9 {
+                continue;
+            }
+            // Where the ray meets the axis (in the plane through the axis and the ray).
+            let d = b - a;
+            let radial = |p: glam::DVec3| {
+                p.truncate().length()
+                    * p.truncate()
+                        .dot(v(r.vertices[0].position).truncate())
+                        .signum()
+            };
+            let s = radial(a) / (radial(a) - radial(b));
+            let z = a.z + s * d.z;
+            let expected = exact(h);
+            assert!(
+                (z - expected).abs() < 1e-4,
+                "h {h}: crossing {z}, exact {expected}"
+            );
+            if radius < 1.0 {
+                assert!(
+                    (z - (t + bfl)).abs() < 2e-3,
+                    "paraxial crossing {z} vs {}",
+                    t + bfl
+                );
+            }
+            checked += 1;
+        }
+        assert!(checked > 2500, "{checked}");
+    }
+}
+
+/// A light pipe guides every ray it accepts: a rod of n = 1.5 lit 30 degrees off its axis
+/// (19.5 degrees inside, meeting the walls at 70.5 degrees, beyond the critical 41.8) loses
+/// no ray through its side walls: every wall event is a total internal reflection.
+#[test]
+fn light_pipe_guides_every_accepted_ray() {
+    let (_d, map, _) = traced(
+        r#"
+        [[media]]
+        name = "rod_glass"
+        n = 1.5
+        [[objects]]
+        name = "rod"
+        shape = "box"
+        size = [2.0, 2.0, 100.0]
+        medium = "rod_glass"
+        [[sources]]
+        name = "beam"
+        kind = "beam"
+        position = [0.0, -1.1547, -52.0]
+        direction = [0.0, 0.5, 0.8660254]
+        radius = 0.5
+        power_w = 1.0
+        [simulation]
+        colour = "rgb"
+        "#,
+        20_000,
+    );
+    let (mut accepted, mut tir) = (0, 0);
+    for r in map.rays() {
+        let r = r.expect("ray");
+        // Accepted: refracted into the rod through its entry face (-z, face 4).
+        if !(r.vertices.len() > 1
+            && r.vertices[1].face == Some(4)
+            && r.vertices[1].events & Event::Refraction.bit() != 0)
+        {
+            continue;
+        }
+        accepted += 1;
+        for x in &r.vertices[2..] {
+            if matches!(x.face, Some(0..=3)) && x.object == Some(0) {
+                assert_eq!(
+                    x.events,
+                    Event::TotalInternalReflection.bit(),
+                    "ray {} left through a wall",
+                    r.id
+                );
+                tir += 1;
+            }
+        }
+    }
+    assert!(accepted > 18_000, "{accepted}");
+    assert!(
+        tir > accepted * 10,
+        "{tir} reflections for {accepted} rays: the rod guides by TIR"
+    );
+}
