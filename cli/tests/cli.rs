@@ -279,3 +279,96 @@ fn selection_flags_name_unknown_sources() {
     assert_eq!(m["runs"][0]["sources"], serde_json::json!([0]));
     assert_eq!(m["runs"][0]["detectors"], serde_json::json!([0]));
 }
+
+/// A trace killed with SIGKILL leaves a map whose committed parts all read back whole and
+/// equal an uninterrupted run's rays for the ids they hold; `--append` then continues with
+/// new ids and removes what the killed writer left half-written.
+#[test]
+fn sigkill_loses_only_open_parts_and_append_continues() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = dir.path().join("killed.raymap");
+    let scene = example("prism.toml");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_raymap"))
+        .args([
+            "trace",
+            scene.to_str().expect("utf8"),
+            "-o",
+            map.to_str().expect("utf8"),
+            "--rays",
+            "50000000",
+            "--threads",
+            "2",
+        ])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("spawn");
+    // Kill once a few parts are committed (their `rays` files exist).
+    let start = std::time::Instant::now();
+    loop {
+        let committed = std::fs::read_dir(map.join("rays"))
+            .map(|d| {
+                d.filter_map(Result::ok)
+                    .filter(|e| !e.file_name().to_string_lossy().starts_with('.'))
+                    .count()
+            })
+            .unwrap_or(0);
+        if committed >= 3 || start.elapsed().as_secs() > 60 {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.kill().expect("SIGKILL");
+    child.wait().expect("reap");
+
+    let m = map.to_str().expect("utf8");
+    let verify = raymap(&["verify", m]);
+    assert!(verify.status.success(), "{}", text(&verify));
+    let info: serde_json::Value =
+        serde_json::from_slice(&raymap(&["info", m, "--json"]).stdout).expect("json");
+    let rays = info["rays"].as_u64().expect("rays");
+    assert!(rays >= 3 * 32768, "{rays} rays in the committed parts");
+    assert_eq!(info["runs"][0]["complete"], false);
+
+    // The same run stopped cleanly by a time limit holds the same rays for the same ids.
+    let clean = dir.path().join("clean.raymap");
+    let o = raymap(&[
+        "trace",
+        scene.to_str().expect("utf8"),
+        "-o",
+        clean.to_str().expect("utf8"),
+        "--rays",
+        "50000000",
+        "--time-limit",
+        "0.5",
+        "--threads",
+        "2",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let killed = raymap_format::RayMap::open(&map).expect("open killed");
+    let clean = raymap_format::RayMap::open(&clean).expect("open clean");
+    let mut compared = 0;
+    for id in [0u64, 1, 32767, 32768, 65535, 70000] {
+        if let (Some(a), Some(b)) = (killed.ray(id).expect("read"), clean.ray(id).expect("read")) {
+            assert_eq!(a, b, "ray {id}");
+            compared += 1;
+        }
+    }
+    assert!(compared >= 2, "{compared} rays compared");
+
+    let o = raymap(&[
+        "trace",
+        scene.to_str().expect("utf8"),
+        "-o",
+        m,
+        "--rays",
+        "1000",
+        "--append",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let after = raymap_format::RayMap::open(&map).expect("open");
+    assert!(after.uncommitted().is_empty(), "{:?}", after.uncommitted());
+    assert_eq!(after.manifest().runs[1].first_ray_id, 50_000_000);
+    assert!(after.ray(50_000_000).expect("read").is_some());
+    assert_eq!(after.ray_count(), rays + 1000);
+}
