@@ -38,9 +38,10 @@ enum Command {
     Trace {
         /// Scene file (TOML).
         scene: PathBuf,
-        /// Ray map directory to create (or to append to, with --append).
+        /// Ray map directory to create (or to append to, with --append); default: the
+        /// scene's `[simulation] output`.
         #[arg(short, long)]
-        output: PathBuf,
+        output: Option<PathBuf>,
         /// Rays to trace (default: the scene's [simulation] rays).
         #[arg(long)]
         rays: Option<u64>,
@@ -127,6 +128,12 @@ fn run(cli: Cli) -> Result<ExitCode> {
             detectors,
         } => {
             let mut scene = Scene::load(&scene)?;
+            let Some(output) = output.or_else(|| scene.simulation.output.clone()) else {
+                anyhow::bail!(
+                    "{}: no output: give -o MAP or set `output` in [simulation]",
+                    scene.path.display()
+                );
+            };
             scene
                 .select(sources.as_deref(), objects.as_deref(), detectors.as_deref())
                 .with_context(|| format!("choosing what to trace in {}", scene.path.display()))?;
@@ -187,6 +194,14 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 .map(|(e, n)| format!("{} {n}", e.name()))
                 .collect();
             outln!("rays ended: {}", ends.join(", "));
+            for &di in &scene.simulation.detectors {
+                if s.detector_flux_w[usize::from(di)] == 0.0 {
+                    eprintln!(
+                        "warning: detector `{}` received no light: is it outside the scene, behind an opaque object, or facing away?",
+                        scene.detectors[usize::from(di)].name
+                    );
+                }
+            }
             for (d, f) in scene.detectors.iter().zip(&s.detector_flux_w) {
                 outln!("detector {}: {:.6e} W", d.name, f);
             }

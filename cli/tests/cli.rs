@@ -372,3 +372,30 @@ fn sigkill_loses_only_open_parts_and_append_continues() {
     assert!(after.ray(50_000_000).expect("read").is_some());
     assert_eq!(after.ray_count(), rays + 1000);
 }
+
+#[test]
+fn output_from_the_scene_and_a_warning_for_a_dark_detector() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("far.raymap");
+    let scene = dir.path().join("far.toml");
+    std::fs::write(
+        &scene,
+        format!(
+            "[[sources]]\nname = \"p\"\nkind = \"spot\"\nposition = [0.0, 0.0, 0.0]\ndirection = [0.0, 0.0, 1.0]\nhalf_angle_deg = 10.0\npower_w = 1.0\n[[detectors]]\nname = \"behind\"\ncenter = [0.0, 0.0, -50.0]\nnormal = [0.0, 0.0, 1.0]\nsize = [10.0, 10.0]\nresolution = [2, 2]\n[simulation]\nrays = 1000\noutput = {:?}\n",
+            out.to_str().expect("utf8")
+        ),
+    )
+    .expect("write");
+    let o = raymap(&["trace", scene.to_str().expect("utf8")]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(out.join("raymap.json").exists());
+    assert!(
+        text(&o).contains("warning: detector `behind` received no light"),
+        "{}",
+        text(&o)
+    );
+    assert!(text(&o).contains("rays ended: left 1000"), "{}", text(&o));
+    let o = raymap(&["trace", example("prism.toml").to_str().expect("utf8")]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o).contains("no output: give -o MAP"), "{}", text(&o));
+}

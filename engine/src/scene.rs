@@ -143,6 +143,7 @@ struct RawSimulation {
     roulette_survival: Option<Spanned<f64>>,
     chunk_rays: Option<Spanned<u32>>,
     part_chunks: Option<Spanned<u32>>,
+    output: Option<String>,
 }
 
 /// How a surface interacts with light.
@@ -545,6 +546,8 @@ pub struct Simulation {
     pub roulette_survival: f64,
     pub chunk_rays: u32,
     pub part_chunks: u32,
+    /// Where `raymap trace` writes the map when `-o` is not given.
+    pub output: Option<PathBuf>,
 }
 
 /// A loaded, validated scene.
@@ -1056,6 +1059,7 @@ impl Scene {
             objects: sel_objects,
             detectors: sel_detectors,
             max_vertices: max_vertices.max(2),
+            output: sim.output.as_ref().map(PathBuf::from),
             roulette_after: sim.roulette_after.unwrap_or(0),
             roulette_survival: match &sim.roulette_survival {
                 None => 0.9,
