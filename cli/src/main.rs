@@ -82,7 +82,13 @@ enum Command {
         json: bool,
     },
     /// Read every byte of a ray map and report damaged parts.
-    Verify { map: PathBuf },
+    Verify {
+        map: PathBuf,
+        /// Also remove the files a killed trace left (half-written, never committed parts),
+        /// which other Parquet readers would otherwise pick up. Only while nothing writes.
+        #[arg(long)]
+        repair: bool,
+    },
 }
 
 /// `println!` that ends the program quietly when stdout is closed (`raymap info | head`).
@@ -211,7 +217,12 @@ fn run(cli: Cli) -> Result<ExitCode> {
             info::info(&map, json)?;
             Ok(ExitCode::SUCCESS)
         }
-        Command::Verify { map } => {
+        Command::Verify { map, repair } => {
+            if repair {
+                for p in raymap_format::MapWriter::remove_uncommitted(&map)? {
+                    outln!("removed {}", p.display());
+                }
+            }
             let m = raymap_format::RayMap::open_with(
                 &map,
                 raymap_format::OpenOptions { skip_damaged: true },

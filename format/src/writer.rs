@@ -214,31 +214,37 @@ fn close_synced(w: ArrowWriter<BufWriter<File>>, path: &Path) -> Result<()> {
     file.sync_all().map_err(|e| Error::io(path, e))
 }
 
-/// Remove temporary files and uncommitted parts (no `rays` file) left by a killed writer.
-fn remove_leftovers(root: &Path) -> Result<()> {
+/// Remove temporary files and uncommitted parts (no `rays` file) left by a killed writer,
+/// and return what was removed. Only safe while no writer is working on the map.
+fn remove_leftovers(root: &Path) -> Result<Vec<PathBuf>> {
     let committed: std::collections::HashSet<String> = list_names(&root.join(Table::Rays.name()))?
         .into_iter()
         .filter(|n| parse_part_file_name(n).is_some())
         .collect();
-    for t in Table::ALL {
-        let dir = root.join(t.name());
+    let mut removed = Vec::new();
+    let dirs = Table::ALL.iter().map(|t| (root.join(t.name()), true));
+    for (dir, parts) in dirs.chain(std::iter::once((root.join(DETECTOR_RESULTS_DIR), false))) {
         for name in list_names(&dir)? {
             let stale = (name.starts_with('.') && name.ends_with(".tmp"))
-                || (parse_part_file_name(&name).is_some() && !committed.contains(&name));
+                || (parts && parse_part_file_name(&name).is_some() && !committed.contains(&name));
             if stale {
                 let p = dir.join(&name);
                 std::fs::remove_file(&p).map_err(|e| Error::io(&p, e))?;
+                removed.push(p);
             }
         }
     }
-    let dir = root.join(DETECTOR_RESULTS_DIR);
-    for name in list_names(&dir)? {
-        if name.starts_with('.') && name.ends_with(".tmp") {
-            let p = dir.join(&name);
-            std::fs::remove_file(&p).map_err(|e| Error::io(&p, e))?;
-        }
+    Ok(removed)
+}
+
+impl MapWriter {
+    /// Remove what a killed writer left (temporary files, table files of parts that were
+    /// never committed), which other Parquet readers globbing a table directory would
+    /// otherwise see. Returns the removed paths. Run it only while no trace writes to the map.
+    pub fn remove_uncommitted(root: &Path) -> Result<Vec<PathBuf>> {
+        Manifest::read(root)?;
+        remove_leftovers(root)
     }
-    Ok(())
 }
 
 pub(crate) fn list_names(dir: &Path) -> Result<Vec<String>> {

@@ -230,3 +230,30 @@ fn create_refuses_an_existing_map() {
         "untouched"
     );
 }
+
+#[test]
+fn remove_uncommitted_cleans_what_other_readers_would_see() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let root = sample_map(dir.path());
+    std::fs::remove_file(part_path(&root, Table::Rays, 1)).expect("rm");
+    std::fs::write(
+        root.join("hits").join(".part-0000-000007.parquet.tmp"),
+        b"x",
+    )
+    .expect("tmp");
+    let removed = MapWriter::remove_uncommitted(&root).expect("repair");
+    assert_eq!(removed.len(), 4, "{removed:?}");
+    assert!(!part_path(&root, Table::Segments, 1).exists());
+    let map = RayMap::open(&root).expect("open");
+    assert!(map.uncommitted().is_empty());
+    assert_eq!(map.ray_count(), 20);
+    assert!(
+        MapWriter::remove_uncommitted(&root)
+            .expect("again")
+            .is_empty()
+    );
+    assert!(
+        MapWriter::remove_uncommitted(dir.path()).is_err(),
+        "not a ray map"
+    );
+}
