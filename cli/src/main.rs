@@ -81,6 +81,14 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Every event along one ray: points, lengths, objects and faces, media and their index at
+    /// the ray's wavelength, colour, flux, detector hits.
+    Report {
+        map: PathBuf,
+        ray_id: u64,
+        #[arg(long)]
+        json: bool,
+    },
     /// Read every byte of a ray map and report damaged parts.
     Verify {
         map: PathBuf,
@@ -215,6 +223,33 @@ fn run(cli: Cli) -> Result<ExitCode> {
         }
         Command::Info { map, json } => {
             info::info(&map, json)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Report { map, ray_id, json } => {
+            let m = raymap_format::RayMap::open(&map)?;
+            let Some(r) = raymap_format::report::report(&m, ray_id)? else {
+                let ids: Vec<String> = m
+                    .chunks()
+                    .first()
+                    .zip(m.chunks().last())
+                    .map(|(a, b)| format!("{}..={}", a.first_ray, b.last_ray))
+                    .into_iter()
+                    .collect();
+                anyhow::bail!(
+                    "{}: ray {ray_id} is not saved in this map (saved ids: {})",
+                    map.display(),
+                    if ids.is_empty() {
+                        "none".to_string()
+                    } else {
+                        ids.join("")
+                    }
+                );
+            };
+            if json {
+                outln!("{}", serde_json::to_string_pretty(&r)?);
+            } else {
+                outln!("{r}");
+            }
             Ok(ExitCode::SUCCESS)
         }
         Command::Verify { map, repair } => {

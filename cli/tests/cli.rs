@@ -60,6 +60,25 @@ fn trace_info_verify() {
     assert_eq!(v["rays"], 20000);
     assert_eq!(v["runs"][0]["colour"]["kind"], "spectral");
     assert!(v["bytes_per_segment"].as_f64().expect("number") > 0.0);
+    let report = raymap(&["report", m, "3"]);
+    let t = text(&report);
+    assert!(
+        report.status.success()
+            && t.contains("ray 3 (run 0), source white_beam")
+            && t.contains("refraction+dispersion")
+            && t.contains("on prism/entry")
+            && t.contains("through N-BK7 (n = 1.5"),
+        "{t}"
+    );
+    let rj: serde_json::Value =
+        serde_json::from_slice(&raymap(&["report", m, "3", "--json"]).stdout).expect("json");
+    assert_eq!(rj["vertices"][0]["events"][0], "emitted");
+    let missing = raymap(&["report", m, "20000"]);
+    assert!(
+        text(&missing).contains("ray 20000 is not saved in this map (saved ids: 0..=19999)"),
+        "{}",
+        text(&missing)
+    );
     let ok = raymap(&["verify", m]);
     assert!(
         ok.status.success() && text(&ok).contains("ok:"),

@@ -49,6 +49,7 @@ pub mod manifest;
 pub mod quant;
 pub mod reader;
 pub mod record;
+pub mod report;
 pub mod schema;
 pub mod writer;
 

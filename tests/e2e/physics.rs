@@ -380,3 +380,56 @@ fn lambertian_face_emitter_follows_the_cosine_law() {
     let mean_y = mean_y / n as f64;
     assert!(mean_y.abs() < 4.0 / (3.0 * n as f64).sqrt(), "{mean_y}");
 }
+
+/// The ray report's refractive index, computed from the dictionary alone, is the tracer's
+/// index at the ray's wavelength; its segment lengths join the stored vertices.
+#[test]
+fn ray_report_agrees_with_the_tracer() {
+    let path = super::root().join("examples/lens.toml");
+    let scene = Scene::load(&path).expect("scene");
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("l");
+    trace(
+        &scene,
+        &out,
+        &TraceOptions {
+            rays: Some(300),
+            ..Default::default()
+        },
+    )
+    .expect("trace");
+    let map = RayMap::open(&out).expect("open");
+    let dict = &map.manifest().scene;
+    for (m, entry) in scene.media.iter().zip(&dict.media) {
+        for nm in [450.0, 486.1327, 587.5618, 656.2725] {
+            assert!(
+                (m.index.index(nm) - entry.index_at(nm)).abs() < 1e-12,
+                "{} at {nm}",
+                m.name
+            );
+        }
+    }
+    let mut with_wavelength = 0;
+    for id in 0..300 {
+        let r = raymap_format::report::report(&map, id)
+            .expect("read")
+            .expect("saved");
+        for v in &r.vertices {
+            if let (Some(nm), Some(s)) = (v.wavelength_nm, &v.segment) {
+                let m = scene
+                    .media
+                    .iter()
+                    .find(|m| m.name == s.medium)
+                    .expect("medium");
+                assert!((s.refractive_index - m.index.index(f64::from(nm))).abs() < 1e-12);
+                with_wavelength += 1;
+            }
+        }
+        assert!(r.vertices.windows(2).all(|w| {
+            w[0].segment
+                .as_ref()
+                .is_some_and(|s| s.end == w[1].position)
+        }));
+    }
+    assert!(with_wavelength > 300, "{with_wavelength}");
+}
