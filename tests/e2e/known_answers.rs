@@ -3,12 +3,10 @@
 //! answers are measured from the stored f32 positions (about 4e-6 mm at 100 mm), so angles
 //! are checked to 1e-5 degrees and axis crossings to 1e-4 mm.
 
-use raymap_engine::{Scene, TraceOptions, trace};
+use raymap_engine::{TraceOptions, trace};
 use raymap_format::{Event, RayMap};
 
-fn scene(text: &str) -> Scene {
-    Scene::parse("known.toml".as_ref(), text).expect("scene")
-}
+use super::scene;
 
 fn traced(text: &str, rays: u64) -> (tempfile::TempDir, RayMap, raymap_engine::TraceSummary) {
     let dir = tempfile::tempdir().expect("tmp");

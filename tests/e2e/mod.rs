@@ -5,6 +5,11 @@ mod physics;
 
 use std::path::{Path, PathBuf};
 
+/// A scene from TOML text (relative paths in it resolve against the working directory).
+pub fn scene(text: &str) -> raymap_engine::Scene {
+    raymap_engine::Scene::parse("inline.toml".as_ref(), text).expect("scene")
+}
+
 /// The repository root (examples live there).
 pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

@@ -4,9 +4,7 @@
 use raymap_engine::{Scene, TraceOptions, trace};
 use raymap_format::{Event, RayMap, Table};
 
-fn scene(text: &str) -> Scene {
-    Scene::parse("inline.toml".as_ref(), text).expect("scene")
-}
+use super::scene;
 
 /// Every ray ends exactly once, with one terminal event, and flux is conserved: the flux that
 /// left + was absorbed + was detected-and-stopped equals the flux emitted, per ray and total.
