@@ -32,6 +32,13 @@ enum Colour {
     Auto,
 }
 
+#[derive(Clone, Copy, Debug, ValueEnum)]
+enum GridFormat {
+    Text,
+    Csv,
+    Json,
+}
+
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Trace a scene by forward Monte Carlo and save the rays into a ray map.
@@ -88,6 +95,15 @@ enum Command {
         ray_id: u64,
         #[arg(long)]
         json: bool,
+    },
+    /// A detector's irradiance grid from the accumulated results of every finished run, with
+    /// totals (flux, peak, mean, uniformity).
+    Detector {
+        map: PathBuf,
+        name: String,
+        /// `text` (totals), `csv` (one row per cell) or `json` (totals and grid).
+        #[arg(long, value_enum, default_value = "text")]
+        format: GridFormat,
     },
     /// Read every byte of a ray map and report damaged parts.
     Verify {
@@ -249,6 +265,67 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 outln!("{}", serde_json::to_string_pretty(&r)?);
             } else {
                 outln!("{r}");
+            }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Detector { map, name, format } => {
+            let m = raymap_format::RayMap::open(&map)?;
+            let g = raymap_format::detector::detector_grid(&m, &name)?;
+            let t = g.totals();
+            match format {
+                GridFormat::Text => {
+                    outln!(
+                        "detector {} ({}x{} cells, {} x {} mm), {} rays traced",
+                        g.detector,
+                        g.resolution[0],
+                        g.resolution[1],
+                        g.size_mm[0],
+                        g.size_mm[1],
+                        g.rays_traced
+                    );
+                    outln!(
+                        "flux {:.6e} W +- {:.2e} (1 sigma)",
+                        t.flux_w,
+                        t.flux_std_error_w
+                    );
+                    outln!(
+                        "irradiance W/m^2: peak {:.6e}, mean {:.6e}, min {:.6e}",
+                        t.peak_irradiance_w_m2,
+                        t.mean_irradiance_w_m2,
+                        t.min_irradiance_w_m2
+                    );
+                    outln!(
+                        "uniformity: min/max {:.4}, min/mean {:.4}",
+                        t.uniformity_min_max,
+                        t.uniformity_min_mean
+                    );
+                }
+                GridFormat::Csv => {
+                    outln!("cell_x,cell_y,u_center,v_center,irradiance_w_m2,flux_w,std_error_w");
+                    let e = g.irradiance();
+                    let [nx, ny] = g.resolution.map(usize::from);
+                    for y in 0..ny {
+                        for x in 0..nx {
+                            let i = y * nx + x;
+                            outln!(
+                                "{x},{y},{},{},{},{},{}",
+                                (x as f64 + 0.5) / nx as f64,
+                                (y as f64 + 0.5) / ny as f64,
+                                e[i],
+                                g.flux_w[i],
+                                g.std_error_w[i]
+                            );
+                        }
+                    }
+                }
+                GridFormat::Json => {
+                    outln!(
+                        "{}",
+                        serde_json::to_string_pretty(
+                            &serde_json::json!({ "totals": t, "grid": g, "irradiance_w_m2": g.irradiance() })
+                        )?
+                    );
+                }
             }
             Ok(ExitCode::SUCCESS)
         }

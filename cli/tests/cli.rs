@@ -79,6 +79,19 @@ fn trace_info_verify() {
         "{}",
         text(&missing)
     );
+    let det = raymap(&["detector", m, "screen"]);
+    assert!(
+        det.status.success()
+            && text(&det).contains("detector screen (120x40 cells")
+            && text(&det).contains("uniformity"),
+        "{}",
+        text(&det)
+    );
+    let csv = raymap(&["detector", m, "screen", "--format", "csv"]);
+    assert_eq!(
+        String::from_utf8_lossy(&csv.stdout).lines().count(),
+        1 + 120 * 40
+    );
     let ok = raymap(&["verify", m]);
     assert!(
         ok.status.success() && text(&ok).contains("ok:"),

@@ -453,7 +453,8 @@ impl Setup<'_> {
         for (k, c) in st.colour.iter().enumerate() {
             let f = flux * c;
             g.flux[base + k] += f;
-            g.flux_sq[base + k] += f * f;
+            // w^2 c_k: summed over channels it is exactly w^2 (colours sum to 1).
+            g.flux_sq[base + k] += flux * f;
             if *c > 0.0 {
                 g.hits[base + k] += 1;
             }

@@ -43,6 +43,7 @@
 //! # Ok(()) }
 //! ```
 
+pub mod detector;
 pub mod error;
 pub mod events;
 pub mod manifest;

@@ -431,3 +431,99 @@ fn ray_report_agrees_with_the_tracer() {
     }
     assert!(with_wavelength > 300, "{with_wavelength}");
 }
+
+/// Detector totals from the results tables: the flux is the sum of the saved hits, its
+/// standard error is the sample standard error of the per-ray sum, and two runs combine as
+/// their ray-count-weighted mean.
+#[test]
+fn detector_grid_totals_and_run_combination() {
+    let text = r#"
+        [[sources]]
+        name = "p"
+        kind = "point"
+        position = [0.0, 0.0, 0.0]
+        power_w = 1.0
+        [[detectors]]
+        name = "top"
+        center = [0.0, 0.0, 10.0]
+        normal = [0.0, 0.0, -1.0]
+        up = [0.0, 1.0, 0.0]
+        size = [20.0, 20.0]
+        resolution = [5, 5]
+        [simulation]
+        colour = "rgb"
+        "#;
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("m");
+    let s = scene(text);
+    trace(
+        &s,
+        &out,
+        &TraceOptions {
+            rays: Some(30_000),
+            ..Default::default()
+        },
+    )
+    .expect("first");
+    let map = RayMap::open(&out).expect("open");
+    let g = raymap_format::detector::detector_grid(&map, "top").expect("grid");
+    let hits: Vec<f64> = map
+        .rays()
+        .map(|r| {
+            r.expect("ray")
+                .hits
+                .iter()
+                .map(|h| f64::from(h.flux))
+                .sum::<f64>()
+        })
+        .collect();
+    let n = hits.len() as f64;
+    let sum: f64 = hits.iter().sum();
+    let sample_se = (hits.iter().map(|x| x * x).sum::<f64>() - sum * sum / n).sqrt();
+    let t = g.totals();
+    assert!((t.flux_w - sum).abs() < 1e-6 * sum, "{} vs {sum}", t.flux_w);
+    assert!(
+        (t.flux_std_error_w - sample_se).abs() < 1e-3 * sample_se,
+        "{} vs {sample_se}",
+        t.flux_std_error_w
+    );
+    // The exact share of a 20 x 20 square at distance 10 seen from a point: the solid angle
+    // 4 asin(a b / sqrt((a^2 + d^2)(b^2 + d^2))) with a = b = 10, d = 10, over 4 pi.
+    let omega = 4.0 * (100.0f64 / 200.0).asin();
+    let expected = omega / (4.0 * std::f64::consts::PI);
+    assert!(
+        (t.flux_w - expected).abs() < 4.0 * t.flux_std_error_w,
+        "{} vs {expected}",
+        t.flux_w
+    );
+    assert!(t.peak_irradiance_w_m2 >= t.mean_irradiance_w_m2 && t.uniformity_min_max <= 1.0);
+
+    // A second run of 10,000 rays: the estimate is the 3:1 weighted mean of the two.
+    let second = trace(
+        &s,
+        &out,
+        &TraceOptions {
+            rays: Some(10_000),
+            seed: Some(2),
+            append: true,
+            ..Default::default()
+        },
+    )
+    .expect("append");
+    let map = RayMap::open(&out).expect("open");
+    let both = raymap_format::detector::detector_grid(&map, "top")
+        .expect("grid")
+        .totals();
+    let combined = 0.75 * t.flux_w + 0.25 * second.detector_flux_w[0];
+    assert!(
+        (both.flux_w - combined).abs() < 1e-9,
+        "{} vs {combined}",
+        both.flux_w
+    );
+    assert!(
+        raymap_format::detector::detector_grid(&map, "tpo")
+            .expect_err("unknown")
+            .to_string()
+            .contains("detectors: top")
+    );
+}

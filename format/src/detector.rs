@@ -1,0 +1,170 @@
+//! Detector results of a map, combined over its runs: the irradiance grid with standard
+//! errors and the totals an engineer reads first (flux, peak, mean, uniformity).
+
+use arrow_array::cast::AsArray;
+use arrow_array::types::{Float64Type, UInt16Type, UInt32Type};
+use serde::Serialize;
+
+use crate::error::{Error, Result};
+use crate::reader::RayMap;
+
+/// One detector's grid, all channels summed, combined over the finished runs.
+#[derive(Debug, Clone, Serialize)]
+pub struct DetectorGrid {
+    pub detector: String,
+    pub resolution: [u16; 2],
+    /// Width and height, mm.
+    pub size_mm: [f64; 2],
+    /// Rays traced by the runs combined.
+    pub rays_traced: u64,
+    /// Per cell, row-major (`cell_y * nx + cell_x`): flux (W) and its standard error (W).
+    pub flux_w: Vec<f64>,
+    pub std_error_w: Vec<f64>,
+    /// Standard error of the detector's total flux (cells are not independent: a ray lands
+    /// in one cell or another, so this is not the sum of the cells' variances).
+    pub total_std_error_w: f64,
+}
+
+/// Totals of a grid.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct DetectorTotals {
+    pub flux_w: f64,
+    pub flux_std_error_w: f64,
+    pub peak_irradiance_w_m2: f64,
+    pub mean_irradiance_w_m2: f64,
+    pub min_irradiance_w_m2: f64,
+    /// min / max irradiance over the cells (1: perfectly uniform).
+    pub uniformity_min_max: f64,
+    /// min / mean irradiance over the cells.
+    pub uniformity_min_mean: f64,
+}
+
+impl DetectorGrid {
+    /// Area of one cell, m^2.
+    pub fn cell_area_m2(&self) -> f64 {
+        self.size_mm[0] * self.size_mm[1] * 1e-6
+            / (f64::from(self.resolution[0]) * f64::from(self.resolution[1]))
+    }
+
+    /// Irradiance of each cell, W/m^2.
+    pub fn irradiance(&self) -> Vec<f64> {
+        let a = self.cell_area_m2();
+        self.flux_w.iter().map(|f| f / a).collect()
+    }
+
+    pub fn totals(&self) -> DetectorTotals {
+        let e = self.irradiance();
+        let flux: f64 = self.flux_w.iter().sum();
+        let peak = e.iter().copied().fold(0.0, f64::max);
+        let min = e.iter().copied().fold(f64::INFINITY, f64::min);
+        let mean = if e.is_empty() {
+            0.0
+        } else {
+            e.iter().sum::<f64>() / e.len() as f64
+        };
+        DetectorTotals {
+            flux_w: flux,
+            flux_std_error_w: self.total_std_error_w,
+            peak_irradiance_w_m2: peak,
+            mean_irradiance_w_m2: mean,
+            min_irradiance_w_m2: if min.is_finite() { min } else { 0.0 },
+            uniformity_min_max: if peak > 0.0 { min / peak } else { 0.0 },
+            uniformity_min_mean: if mean > 0.0 { min / mean } else { 0.0 },
+        }
+    }
+}
+
+/// The grid of the detector named `name`, combined over every finished run: each run's flux
+/// estimate is weighted by its share of the traced rays, and so is its variance
+/// (`flux_sq - flux^2 / N` per run, the sample variance of the sum of hit weights).
+pub fn detector_grid(map: &RayMap, name: &str) -> Result<DetectorGrid> {
+    let dict = &map.manifest().scene;
+    let Some(id) = dict.detectors.iter().position(|d| d.name == name) else {
+        let names: Vec<&str> = dict.detectors.iter().map(|d| d.name.as_str()).collect();
+        return Err(Error::InvalidInput {
+            detail: format!(
+                "no detector `{name}` in {} (detectors: {})",
+                map.root().display(),
+                if names.is_empty() {
+                    "none".to_string()
+                } else {
+                    names.join(", ")
+                }
+            ),
+        });
+    };
+    let d = &dict.detectors[id];
+    let len = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let [nx, ny] = d.resolution;
+    let cells = usize::from(nx) * usize::from(ny);
+    let runs: Vec<(u32, u64)> = map
+        .manifest()
+        .runs
+        .iter()
+        .filter(|r| r.complete)
+        .map(|r| (r.run, r.rays_traced.unwrap_or(0)))
+        .collect();
+    let total: u64 = runs.iter().map(|r| r.1).sum();
+    let mut grid = DetectorGrid {
+        detector: d.name.clone(),
+        resolution: d.resolution,
+        size_mm: [len(d.u_axis), len(d.v_axis)],
+        rays_traced: total,
+        flux_w: vec![0.0; cells],
+        std_error_w: vec![0.0; cells],
+        total_std_error_w: 0.0,
+    };
+    let mut total_var = 0.0;
+    let mut var = vec![0.0; cells];
+    // Per run and cell: the flux and `flux_sq` summed over channels. `flux_sq` holds
+    // sum_i w_i^2 c_ik, so its channel sum is the second moment sum_i w_i^2 of the cell's
+    // total exactly (the colours c_i sum to 1).
+    let mut per_run: std::collections::BTreeMap<u32, (Vec<f64>, Vec<f64>)> = Default::default();
+    for batch in map.detector_results()? {
+        let run = batch.column(0).as_primitive::<UInt32Type>();
+        let det = batch.column(1).as_primitive::<UInt16Type>();
+        let cx = batch.column(2).as_primitive::<UInt16Type>();
+        let cy = batch.column(3).as_primitive::<UInt16Type>();
+        let flux = batch.column(5).as_primitive::<Float64Type>();
+        let flux_sq = batch.column(6).as_primitive::<Float64Type>();
+        for i in 0..batch.num_rows() {
+            if usize::from(det.value(i)) != id {
+                continue;
+            }
+            let c = usize::from(cy.value(i)) * usize::from(nx) + usize::from(cx.value(i));
+            if c >= cells {
+                return Err(Error::Corrupt {
+                    path: map.root().join(crate::writer::DETECTOR_RESULTS_DIR),
+                    detail: format!(
+                        "cell ({}, {}) outside detector `{name}`",
+                        cx.value(i),
+                        cy.value(i)
+                    ),
+                });
+            }
+            let e = per_run
+                .entry(run.value(i))
+                .or_insert_with(|| (vec![0.0; cells], vec![0.0; cells]));
+            e.0[c] += flux.value(i);
+            e.1[c] += flux_sq.value(i);
+        }
+    }
+    for (run, (flux, sq)) in per_run {
+        let Some(&(_, n)) = runs.iter().find(|r| r.0 == run) else {
+            continue;
+        };
+        if n == 0 || total == 0 {
+            continue;
+        }
+        let a = n as f64 / total as f64;
+        let (f, m2) = (flux.iter().sum::<f64>(), sq.iter().sum::<f64>());
+        total_var += a * a * (m2 - f * f / n as f64).max(0.0);
+        for c in 0..cells {
+            grid.flux_w[c] += a * flux[c];
+            var[c] += a * a * (sq[c] - flux[c] * flux[c] / n as f64).max(0.0);
+        }
+    }
+    grid.std_error_w = var.iter().map(|v| v.sqrt()).collect();
+    grid.total_std_error_w = total_var.sqrt();
+    Ok(grid)
+}
