@@ -61,8 +61,10 @@ enum Command {
         /// Tracing threads (default: all cores).
         #[arg(long)]
         threads: Option<usize>,
+        /// Random seed (default: the scene's); chunk c draws from the stream (seed, c).
         #[arg(long)]
         seed: Option<u64>,
+        /// Colour mode (default: the scene's; `auto` is spectral when a medium is dispersive).
         #[arg(long, value_enum)]
         colour: Option<Colour>,
         /// Continue an existing map of the same scene with new ray ids.
