@@ -106,6 +106,9 @@ enum Command {
         /// `text` (totals), `csv` (one row per cell) or `json` (totals and grid).
         #[arg(long, value_enum, default_value = "text")]
         format: GridFormat,
+        /// Also write the irradiance as a false-colour PNG with a colour bar (W/m^2).
+        #[arg(short, long, value_name = "IMAGE.png")]
+        output: Option<PathBuf>,
     },
     /// Read every byte of a ray map and report damaged parts.
     Verify {
@@ -270,9 +273,31 @@ fn run(cli: Cli) -> Result<ExitCode> {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Command::Detector { map, name, format } => {
+        Command::Detector {
+            map,
+            name,
+            format,
+            output,
+        } => {
             let m = raymap_format::RayMap::open(&map)?;
             let g = raymap_format::detector::detector_grid(&m, &name)?;
+            if let Some(path) = &output {
+                if path.extension().and_then(|e| e.to_str()) != Some("png") {
+                    anyhow::bail!(
+                        "{}: the image is written as PNG; name it *.png",
+                        path.display()
+                    );
+                }
+                // Written beside, then renamed: a failed write leaves no half image.
+                let tmp = path.with_extension("png.tmp");
+                let file = std::fs::File::create(&tmp)
+                    .with_context(|| format!("creating {}", tmp.display()))?;
+                raymap_view::detector_image(&g)
+                    .write_png(std::io::BufWriter::new(file))
+                    .with_context(|| format!("writing {}", tmp.display()))?;
+                std::fs::rename(&tmp, path)
+                    .with_context(|| format!("writing {}", path.display()))?;
+            }
             let t = g.totals();
             match format {
                 GridFormat::Text => {

@@ -87,6 +87,23 @@ fn trace_info_verify() {
         "{}",
         text(&det)
     );
+    let png = dir.path().join("screen.png");
+    let o = raymap(&["detector", m, "screen", "-o", png.to_str().expect("utf8")]);
+    assert!(o.status.success(), "{}", text(&o));
+    let bytes = std::fs::read(&png).expect("png written");
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    let o = raymap(&[
+        "detector",
+        m,
+        "screen",
+        "-o",
+        dir.path().join("x.jpg").to_str().expect("utf8"),
+    ]);
+    assert!(
+        o.status.code() == Some(1) && text(&o).contains("name it *.png"),
+        "{}",
+        text(&o)
+    );
     let csv = raymap(&["detector", m, "screen", "--format", "csv"]);
     assert_eq!(
         String::from_utf8_lossy(&csv.stdout).lines().count(),

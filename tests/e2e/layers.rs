@@ -61,3 +61,13 @@ fn engine_and_sql_do_not_know_each_other() {
             .all(|d| !d.starts_with("raymap-"))
     );
 }
+
+#[test]
+fn view_knows_the_format_only() {
+    for d in dependencies("view") {
+        assert!(
+            ["raymap-format", "png"].contains(&d.as_str()),
+            "view must not depend on `{d}`"
+        );
+    }
+}
