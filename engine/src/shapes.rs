@@ -103,18 +103,6 @@ impl Shape {
         }
     }
 
-    /// The local normal of `face` when the face is flat.
-    pub fn flat_normal(&self, face: u16) -> Option<DVec3> {
-        match self {
-            Shape::Polyhedron { planes } => planes.get(usize::from(face)).map(|p| p.0),
-            Shape::Disc { .. } | Shape::Rectangle { .. } => Some(DVec3::Z),
-            Shape::Lens { r1: None, .. } if face == 0 => Some(-DVec3::Z),
-            Shape::Lens { r2: None, .. } if face == 1 => Some(DVec3::Z),
-            Shape::Mesh { planar, .. } => planar.get(usize::from(face)).copied().flatten(),
-            _ => None,
-        }
-    }
-
     /// The exact local surface of `face`, from which its normal follows at any point.
     pub fn face_geometry(&self, face: u16) -> Option<LocalGeometry> {
         Some(match *self {

@@ -9,7 +9,6 @@ use arrow_array::builder::{
 use arrow_array::{Array, ArrayRef, RecordBatch};
 
 use crate::error::{Error, Result};
-use crate::events::Event;
 use crate::schema::Table;
 
 /// One vertex of a ray: row `seg` of the `segments` table. Vertex `k` is the start of
@@ -678,9 +677,4 @@ pub fn single_channel(channels: &[u16]) -> Option<u16> {
         }
     }
     found
-}
-
-/// `true` when `events` contains `event`.
-pub fn has(events: u32, event: Event) -> bool {
-    events & event.bit() != 0
 }
