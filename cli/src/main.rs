@@ -109,6 +109,10 @@ enum Command {
         /// Also write the irradiance as a false-colour PNG with a colour bar (W/m^2).
         #[arg(short, long, value_name = "IMAGE.png")]
         output: Option<PathBuf>,
+        /// A region in relative coordinates, `rect(u0, v0, u1, v1)` or `ellipse(cu, cv, ru, rv)`:
+        /// its flux and share are printed and its outline drawn (repeatable).
+        #[arg(long)]
+        region: Vec<String>,
     },
     /// Read every byte of a ray map and report damaged parts.
     Verify {
@@ -278,9 +282,14 @@ fn run(cli: Cli) -> Result<ExitCode> {
             name,
             format,
             output,
+            region,
         } => {
             let m = raymap_format::RayMap::open(&map)?;
             let g = raymap_format::detector::detector_grid(&m, &name)?;
+            let regions = region
+                .iter()
+                .map(|r| raymap_format::detector::Region::parse(r))
+                .collect::<Result<Vec<_>, _>>()?;
             if let Some(path) = &output {
                 if path.extension().and_then(|e| e.to_str()) != Some("png") {
                     anyhow::bail!(
@@ -292,7 +301,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 let tmp = path.with_extension("png.tmp");
                 let file = std::fs::File::create(&tmp)
                     .with_context(|| format!("creating {}", tmp.display()))?;
-                raymap_view::detector_image(&g)
+                raymap_view::detector_image(&g, &regions)
                     .write_png(std::io::BufWriter::new(file))
                     .with_context(|| format!("writing {}", tmp.display()))?;
                 std::fs::rename(&tmp, path)
@@ -326,6 +335,13 @@ fn run(cli: Cli) -> Result<ExitCode> {
                         t.uniformity_min_max,
                         t.uniformity_min_mean
                     );
+                    for (text, r) in region.iter().zip(&regions) {
+                        let (f, share) = g.region_flux(r);
+                        outln!(
+                            "region {text}: {f:.6e} W, {:.2}% of the detector's flux",
+                            100.0 * share
+                        );
+                    }
                 }
                 GridFormat::Csv => {
                     outln!("cell_x,cell_y,u_center,v_center,irradiance_w_m2,flux_w,std_error_w");
@@ -348,9 +364,15 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 GridFormat::Json => {
                     outln!(
                         "{}",
-                        serde_json::to_string_pretty(
-                            &serde_json::json!({ "totals": t, "grid": g, "irradiance_w_m2": g.irradiance() })
-                        )?
+                        serde_json::to_string_pretty(&serde_json::json!({
+                            "totals": t,
+                            "regions": region.iter().zip(&regions).map(|(text, r)| {
+                                let (f, share) = g.region_flux(r);
+                                serde_json::json!({ "region": text, "shape": r, "flux_w": f, "share": share })
+                            }).collect::<Vec<_>>(),
+                            "grid": g,
+                            "irradiance_w_m2": g.irradiance(),
+                        }))?
                     );
                 }
             }

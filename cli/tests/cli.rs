@@ -104,6 +104,30 @@ fn trace_info_verify() {
         "{}",
         text(&o)
     );
+    let whole = raymap(&[
+        "detector",
+        m,
+        "screen",
+        "--region",
+        "rect(0, 0, 1, 1)",
+        "--region",
+        "rect(0, 0, 0.01, 0.01)",
+    ]);
+    let t = text(&whole);
+    assert!(
+        t.contains("region rect(0, 0, 1, 1):") && t.contains("100.00% of the detector's flux"),
+        "{t}"
+    );
+    assert!(
+        t.contains("region rect(0, 0, 0.01, 0.01): 0.000000e0 W, 0.00%"),
+        "{t}"
+    );
+    let bad = raymap(&["detector", m, "screen", "--region", "rect(0, 0, 1)"]);
+    assert!(
+        bad.status.code() == Some(1) && text(&bad).contains("3 numbers given, 4 expected"),
+        "{}",
+        text(&bad)
+    );
     let csv = raymap(&["detector", m, "screen", "--format", "csv"]);
     assert_eq!(
         String::from_utf8_lossy(&csv.stdout).lines().count(),

@@ -168,3 +168,199 @@ pub fn detector_grid(map: &RayMap, name: &str) -> Result<DetectorGrid> {
     grid.total_std_error_w = total_var.sqrt();
     Ok(grid)
 }
+
+/// A region of a detector in its relative coordinates (u, v in [0, 1]): the syntax that
+/// `raymap detector --region` takes and that criteria will take for detector regions.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Region {
+    /// `rect(u0, v0, u1, v1)`: corners.
+    Rect { u0: f64, v0: f64, u1: f64, v1: f64 },
+    /// `ellipse(cu, cv, ru, rv)`: centre and radii.
+    Ellipse { cu: f64, cv: f64, ru: f64, rv: f64 },
+}
+
+impl Region {
+    /// Parse `rect(u0, v0, u1, v1)` or `ellipse(cu, cv, ru, rv)`. Errors give the 1-based
+    /// column of the problem.
+    pub fn parse(text: &str) -> Result<Region> {
+        let bad = |col: usize, msg: &str| Error::InvalidInput {
+            detail: format!("region `{text}`, column {col}: {msg}"),
+        };
+        let t = text.trim_start();
+        let lead = text.len() - t.len();
+        let open = t.find('(').ok_or_else(|| {
+            bad(
+                lead + 1,
+                "expected `rect(u0, v0, u1, v1)` or `ellipse(cu, cv, ru, rv)`",
+            )
+        })?;
+        let name = t[..open].trim();
+        if !t.trim_end().ends_with(')') {
+            return Err(bad(text.trim_end().len() + 1, "missing `)`"));
+        }
+        let inner = &t[open + 1..t.trim_end().len() - 1];
+        let mut nums = Vec::new();
+        let mut col = lead + open + 2;
+        for part in inner.split(',') {
+            let v: f64 = part.trim().parse().map_err(|_| {
+                bad(
+                    col + part.len() - part.trim_start().len(),
+                    &format!("`{}` is not a number", part.trim()),
+                )
+            })?;
+            if !v.is_finite() {
+                return Err(bad(col, "numbers must be finite"));
+            }
+            nums.push(v);
+            col += part.len() + 1;
+        }
+        if nums.len() != 4 {
+            return Err(bad(
+                lead + open + 2,
+                &format!("{} numbers given, 4 expected", nums.len()),
+            ));
+        }
+        match name {
+            "rect" => {
+                let (u0, u1) = (nums[0].min(nums[2]), nums[0].max(nums[2]));
+                let (v0, v1) = (nums[1].min(nums[3]), nums[1].max(nums[3]));
+                Ok(Region::Rect { u0, v0, u1, v1 })
+            }
+            "ellipse" => {
+                if nums[2] <= 0.0 || nums[3] <= 0.0 {
+                    return Err(bad(lead + open + 2, "ellipse radii must be positive"));
+                }
+                Ok(Region::Ellipse {
+                    cu: nums[0],
+                    cv: nums[1],
+                    ru: nums[2],
+                    rv: nums[3],
+                })
+            }
+            other => Err(bad(
+                lead + 1,
+                &format!("unknown region `{other}`; use `rect` or `ellipse`"),
+            )),
+        }
+    }
+
+    /// Whether the relative point (u, v) is inside.
+    pub fn contains(&self, u: f64, v: f64) -> bool {
+        match *self {
+            Region::Rect { u0, v0, u1, v1 } => (u0..=u1).contains(&u) && (v0..=v1).contains(&v),
+            Region::Ellipse { cu, cv, ru, rv } => {
+                ((u - cu) / ru).powi(2) + ((v - cv) / rv).powi(2) <= 1.0
+            }
+        }
+    }
+}
+
+/// Sub-cells per cell side used to split cells cut by a region's edge.
+pub const REGION_SUBSAMPLES: usize = 16;
+
+impl DetectorGrid {
+    /// Flux (W) inside `region` and its share of the detector's flux. Cells cut by the edge
+    /// contribute the fraction of their area inside (estimated on a 16 x 16 sub-grid; flux is
+    /// taken as uniform within a cell).
+    pub fn region_flux(&self, region: &Region) -> (f64, f64) {
+        let [nx, ny] = self.resolution.map(usize::from);
+        let n = REGION_SUBSAMPLES;
+        let mut inside = 0.0;
+        for cy in 0..ny {
+            for cx in 0..nx {
+                let f = self.flux_w[cy * nx + cx];
+                if f == 0.0 {
+                    continue;
+                }
+                let mut k = 0;
+                for a in 0..n {
+                    for b in 0..n {
+                        let u = (cx as f64 + (a as f64 + 0.5) / n as f64) / nx as f64;
+                        let v = (cy as f64 + (b as f64 + 0.5) / n as f64) / ny as f64;
+                        k += usize::from(region.contains(u, v));
+                    }
+                }
+                inside += f * k as f64 / (n * n) as f64;
+            }
+        }
+        let total: f64 = self.flux_w.iter().sum();
+        (inside, if total > 0.0 { inside / total } else { 0.0 })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn regions_parse_and_errors_point_at_the_column() {
+        assert_eq!(
+            Region::parse("rect(0.1, 0.2, 0.5, 0.6)").expect("rect"),
+            Region::Rect {
+                u0: 0.1,
+                v0: 0.2,
+                u1: 0.5,
+                v1: 0.6
+            }
+        );
+        assert_eq!(
+            Region::parse(" ellipse(0.5,0.5,0.1,0.2) ").expect("e"),
+            Region::Ellipse {
+                cu: 0.5,
+                cv: 0.5,
+                ru: 0.1,
+                rv: 0.2
+            }
+        );
+        let e = Region::parse("rect(0.1, x, 0.5, 0.6)")
+            .expect_err("x")
+            .to_string();
+        assert!(
+            e.contains("column 11") && e.contains("`x` is not a number"),
+            "{e}"
+        );
+        let e = Region::parse("circle(0.5, 0.5, 0.1, 0.1)")
+            .expect_err("name")
+            .to_string();
+        assert!(e.contains("unknown region `circle`"), "{e}");
+        assert!(
+            Region::parse("rect(0, 0, 1)")
+                .expect_err("3")
+                .to_string()
+                .contains("3 numbers given")
+        );
+        assert!(Region::parse("ellipse(0.5, 0.5, 0, 0.1)").is_err());
+    }
+
+    #[test]
+    fn region_flux_of_a_uniform_grid_is_its_area_share() {
+        let grid = DetectorGrid {
+            detector: "d".into(),
+            resolution: [10, 10],
+            size_mm: [1.0, 1.0],
+            rays_traced: 1,
+            flux_w: vec![1.0; 100],
+            std_error_w: vec![0.0; 100],
+            total_std_error_w: 0.0,
+        };
+        let (f, share) = grid.region_flux(&Region::Rect {
+            u0: 0.0,
+            v0: 0.0,
+            u1: 0.5,
+            v1: 1.0,
+        });
+        assert!((f - 50.0).abs() < 1e-9 && (share - 0.5).abs() < 1e-12);
+        // A circle of radius 0.25: area pi/16, to the sub-grid's resolution.
+        let (_, share) = grid.region_flux(&Region::Ellipse {
+            cu: 0.5,
+            cv: 0.5,
+            ru: 0.25,
+            rv: 0.25,
+        });
+        assert!(
+            (share - std::f64::consts::PI / 16.0).abs() < 2e-3,
+            "{share}"
+        );
+    }
+}

@@ -6,7 +6,7 @@ mod font;
 
 use std::io::Write;
 
-use raymap_format::detector::DetectorGrid;
+use raymap_format::detector::{DetectorGrid, Region};
 
 /// Errors of the view crate.
 #[derive(Debug)]
@@ -108,8 +108,9 @@ pub fn inferno(t: f64) -> [u8; 3] {
 }
 
 /// The detector's irradiance as a false-colour image: cell (0, 0) at the bottom left (v up),
-/// a colour bar from 0 to the peak on the right, labelled in W/m^2, and the title.
-pub fn detector_image(grid: &DetectorGrid) -> Image {
+/// a colour bar from 0 to the peak on the right, labelled in W/m^2, the title, and the
+/// outlines of `regions` (in cyan).
+pub fn detector_image(grid: &DetectorGrid, regions: &[Region]) -> Image {
     let [nx, ny] = grid.resolution.map(usize::from);
     let scale = (480 / nx.max(ny)).max(1);
     let (pw, ph) = (nx * scale, ny * scale);
@@ -135,6 +136,38 @@ pub fn detector_image(grid: &DetectorGrid) -> Image {
                 scale,
                 c,
             );
+        }
+    }
+    // Region outlines, sampled densely along their edges.
+    let to_px = |u: f64, v: f64| {
+        (
+            margin as f64 + u * pw as f64,
+            top as f64 + (1.0 - v) * ph as f64,
+        )
+    };
+    for r in regions {
+        let steps = 4 * (pw + ph);
+        for i in 0..steps {
+            let s = i as f64 / steps as f64;
+            let (u, v) = match *r {
+                Region::Rect { u0, v0, u1, v1 } => {
+                    let p = 4.0 * s;
+                    match p as usize {
+                        0 => (u0 + (u1 - u0) * p, v0),
+                        1 => (u1, v0 + (v1 - v0) * (p - 1.0)),
+                        2 => (u1 - (u1 - u0) * (p - 2.0), v1),
+                        _ => (u0, v1 - (v1 - v0) * (p - 3.0)),
+                    }
+                }
+                Region::Ellipse { cu, cv, ru, rv } => {
+                    let a = 2.0 * std::f64::consts::PI * s;
+                    (cu + ru * a.cos(), cv + rv * a.sin())
+                }
+            };
+            if (0.0..=1.0).contains(&u) && (0.0..=1.0).contains(&v) {
+                let (x, y) = to_px(u, v);
+                img.rect(x as usize, y as usize, 2, 2, [0, 230, 255]);
+            }
         }
     }
     let bx = margin + pw + margin;
@@ -190,7 +223,7 @@ mod tests {
             std_error_w: vec![0.0; 8],
             total_std_error_w: 0.0,
         };
-        let img = detector_image(&grid);
+        let img = detector_image(&grid, &[]);
         let scale = 480 / 4;
         // Cell (3, 1) is the peak: top right of the plot (v up).
         let px = |cx: usize, cy: usize| {
