@@ -10,6 +10,19 @@ pub fn scene(text: &str) -> raymap_engine::Scene {
     raymap_engine::Scene::parse("inline.toml".as_ref(), text).expect("scene")
 }
 
+/// Per saved ray, the flux it registered on detectors (W), in ray-id order.
+pub fn detected_flux_per_ray(map: &raymap_format::RayMap) -> Vec<f64> {
+    map.rays()
+        .map(|r| {
+            r.expect("ray")
+                .hits
+                .iter()
+                .map(|h| f64::from(h.flux))
+                .sum::<f64>()
+        })
+        .collect()
+}
+
 /// The repository root (examples live there).
 pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

@@ -264,16 +264,7 @@ fn russian_roulette_is_unbiased_and_counted() {
         let out = dir.path().join(format!("m{k}"));
         let summary = trace(&s, &out, &TraceOptions::default()).expect("trace");
         let map = RayMap::open(&out).expect("open");
-        let per_ray: Vec<f64> = map
-            .rays()
-            .map(|r| {
-                r.expect("ray")
-                    .hits
-                    .iter()
-                    .map(|h| f64::from(h.flux))
-                    .sum::<f64>()
-            })
-            .collect();
+        let per_ray: Vec<f64> = super::detected_flux_per_ray(&map);
         let n = per_ray.len() as f64;
         let mean = per_ray.iter().sum::<f64>() / n;
         let var = per_ray.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / (n - 1.0);
@@ -467,16 +458,7 @@ fn detector_grid_totals_and_run_combination() {
     .expect("first");
     let map = RayMap::open(&out).expect("open");
     let g = raymap_format::detector::detector_grid(&map, "top").expect("grid");
-    let hits: Vec<f64> = map
-        .rays()
-        .map(|r| {
-            r.expect("ray")
-                .hits
-                .iter()
-                .map(|h| f64::from(h.flux))
-                .sum::<f64>()
-        })
-        .collect();
+    let hits: Vec<f64> = super::detected_flux_per_ray(&map);
     let n = hits.len() as f64;
     let sum: f64 = hits.iter().sum();
     let sample_se = (hits.iter().map(|x| x * x).sum::<f64>() - sum * sum / n).sqrt();
