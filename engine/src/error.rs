@@ -97,53 +97,7 @@ impl From<raymap_format::Error> for Error {
     }
 }
 
-/// `name` is unknown among `candidates`: the message names the closest ones.
-pub(crate) fn unknown(kind: &str, name: &str, candidates: &[&str]) -> String {
-    let mut scored: Vec<(usize, &str)> = candidates
-        .iter()
-        .map(|c| (edit_distance(name, c), *c))
-        .collect();
-    scored.sort();
-    let close: Vec<&str> = scored
-        .iter()
-        .filter(|(d, c)| *d <= 2.max(c.len() / 3))
-        .map(|(_, c)| *c)
-        .take(3)
-        .collect();
-    let mut msg = format!("unknown {kind} `{name}`");
-    if !close.is_empty() {
-        msg.push_str(&format!(
-            "; did you mean {}?",
-            close
-                .iter()
-                .map(|c| format!("`{c}`"))
-                .collect::<Vec<_>>()
-                .join(" or ")
-        ));
-    }
-    if candidates.is_empty() {
-        msg.push_str(&format!(" (the scene defines no {kind})"));
-    } else {
-        msg.push_str(&format!(" (known: {})", candidates.join(", ")));
-    }
-    msg
-}
-
-/// Levenshtein distance, for suggestions.
-pub fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut cur = vec![i + 1; b.len() + 1];
-        for (j, cb) in b.iter().enumerate() {
-            cur[j + 1] = (prev[j] + usize::from(ca != *cb))
-                .min(prev[j + 1] + 1)
-                .min(cur[j] + 1);
-        }
-        prev = cur;
-    }
-    prev[b.len()]
-}
+pub(crate) use raymap_format::names::unknown;
 
 #[cfg(test)]
 mod tests {
@@ -153,7 +107,7 @@ mod tests {
     fn positions_and_suggestions() {
         assert_eq!(line_column("ab\ncde\nf", 4), (2, 2));
         assert_eq!(line_column("x", 0), (1, 1));
-        assert_eq!(edit_distance("N-BK7", "N-BK8"), 1);
+        assert_eq!(raymap_format::names::edit_distance("N-BK7", "N-BK8"), 1);
         let m = unknown("medium", "NBK7", &["N-BK7", "air"]);
         assert!(m.contains("did you mean `N-BK7`"), "{m}");
     }

@@ -47,6 +47,7 @@ pub mod detector;
 pub mod error;
 pub mod events;
 pub mod manifest;
+pub mod names;
 pub mod quant;
 pub mod reader;
 pub mod record;
