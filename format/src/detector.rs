@@ -3,7 +3,7 @@
 
 use arrow_array::cast::AsArray;
 use arrow_array::types::{Float64Type, UInt16Type, UInt32Type};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::reader::RayMap;
@@ -171,8 +171,8 @@ pub fn detector_grid(map: &RayMap, name: &str) -> Result<DetectorGrid> {
 
 /// A region of a detector in its relative coordinates (u, v in [0, 1]): the syntax that
 /// `raymap detector --region` takes and that criteria will take for detector regions.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Region {
     /// `rect(u0, v0, u1, v1)`: corners.
     Rect { u0: f64, v0: f64, u1: f64, v1: f64 },
@@ -242,6 +242,26 @@ impl Region {
                 lead + 1,
                 &format!("unknown region `{other}`; use `rect` or `ellipse`"),
             )),
+        }
+    }
+
+    /// Why the region is not usable (for regions that come from JSON, not from [`Region::parse`]).
+    pub fn problem(&self) -> Option<&'static str> {
+        let nums = match *self {
+            Region::Rect { u0, v0, u1, v1 } => [u0, v0, u1, v1],
+            Region::Ellipse { cu, cv, ru, rv } => [cu, cv, ru, rv],
+        };
+        if nums.iter().any(|x| !x.is_finite()) {
+            return Some("numbers must be finite");
+        }
+        match *self {
+            Region::Rect { u0, v0, u1, v1 } if u0 > u1 || v0 > v1 => {
+                Some("a rect needs u0 <= u1 and v0 <= v1")
+            }
+            Region::Ellipse { ru, rv, .. } if ru <= 0.0 || rv <= 0.0 => {
+                Some("ellipse radii must be positive")
+            }
+            _ => None,
         }
     }
 
