@@ -1,5 +1,32 @@
-//! SQL over ray maps and the criterion language.
+//! SQL over ray maps and the criterion language, on DataFusion.
 //!
-//! Not built yet: this crate will register a ray map's tables in a DataFusion session and
-//! compile criteria to logical plans (issue 4). It exists now so that the workspace has its
-//! final shape and the dependency direction `sql -> format` is fixed from the start.
+//! - [`register`]: a map's tables (segments, colours, hits, rays, detector results) and its
+//!   scene dictionary (sources, objects, faces, media, surfaces, detectors, wavelengths, runs,
+//!   events) in a DataFusion session, with the helpers of [`udf`] and `select_rays`;
+//! - [`criteria`]: the criterion tree, its text and JSON forms, name binding, and the
+//!   reference evaluator the tests compare against;
+//! - [`compile`]: a bound tree as a logical plan that yields ray ids;
+//! - [`select`]: [`Selector`], a map opened for queries.
+//!
+//! ```no_run
+//! # fn main() -> Result<(), raymap_sql::Error> {
+//! let map = raymap_format::RayMap::open("lens.raymap")?;
+//! let selector = raymap_sql::Selector::new(map, Default::default())?;
+//! let node = selector.bind("refraction(lens1) >= 2 and not detected(sensor)")?;
+//! let ids = selector.select(&node, Some(1000))?;
+//! # let _ = ids; Ok(()) }
+//! ```
+
+pub mod compile;
+pub mod criteria;
+pub mod error;
+pub mod register;
+pub mod select;
+pub mod udf;
+
+pub use criteria::{Criterion, Node, parse};
+pub use error::{Error, Result};
+pub use register::QueryOptions;
+pub use select::{Selector, parse_any, ray_ids};
+
+pub use datafusion;

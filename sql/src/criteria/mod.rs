@@ -1,0 +1,485 @@
+//! The criterion language: an AND/OR/NOT tree of optical events along one ray.
+//!
+//! Two equal forms of one tree ([`Criterion`]): the text syntax of the command line
+//! ([`parse`]) and JSON for programs (serde). Both name things as the scene dictionary does;
+//! [`Criterion::bind`] resolves the names to ids and yields a [`Node`] tree of three kinds of
+//! leaves, which is what the compiler ([`crate::compile`]) and the reference evaluator
+//! ([`reference`]) work on. Grammar and examples: `docs/criteria.md`.
+
+mod parse;
+pub mod reference;
+
+pub use parse::parse;
+
+use crate::error::{Error, Result};
+use raymap_format::detector::Region;
+use raymap_format::{Event, SceneDictionary, names};
+use serde::{Deserialize, Serialize};
+
+/// A criterion as the user wrote it: names, not ids.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Criterion {
+    And(Vec<Criterion>),
+    Or(Vec<Criterion>),
+    Not(Box<Criterion>),
+    /// Emitted by the named light source.
+    Source(Name),
+    /// Vertices where one of `events` happened (any event when empty) at `at`, counted.
+    Event(EventPredicate),
+    /// Vertices on the place (any event), counted: "crossed the face".
+    Crossed(PlacePredicate),
+    /// Registrations on a detector, optionally inside a region, counted.
+    Detected(DetectedPredicate),
+    /// The ray's terminal event is one of `events`, optionally at a place.
+    Ended(EndedPredicate),
+}
+
+/// A name from the scene dictionary, with where it was typed (text form only).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Name {
+    pub text: String,
+    /// 0-based byte offset in the text criterion.
+    pub at: Option<usize>,
+}
+
+impl Name {
+    pub fn new(text: impl Into<String>) -> Name {
+        Name {
+            text: text.into(),
+            at: None,
+        }
+    }
+}
+
+impl Serialize for Name {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.serialize_str(&self.text)
+    }
+}
+
+impl<'de> Deserialize<'de> for Name {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Name, D::Error> {
+        String::deserialize(d).map(Name::new)
+    }
+}
+
+/// Where on the ray's path: every given field must match the vertex.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Place {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub object: Option<Name>,
+    /// A face of `object`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub face: Option<Name>,
+    /// A triangle of `face` (meshes), as stored in `segments.triangle`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub triangle: Option<u32>,
+    /// Faces whose surface (optical properties) is this one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub surface: Option<Name>,
+    /// The medium of the segment that starts at the vertex.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub medium: Option<Name>,
+}
+
+impl Place {
+    pub fn is_empty(&self) -> bool {
+        *self == Place::default()
+    }
+}
+
+/// How many times: `min <= n <= max` (`max` open when absent). Default: at least once.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Count {
+    pub min: u32,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max: Option<u32>,
+}
+
+impl Default for Count {
+    fn default() -> Count {
+        Count { min: 1, max: None }
+    }
+}
+
+impl Count {
+    pub fn holds(&self, n: u64) -> bool {
+        n >= u64::from(self.min) && self.max.is_none_or(|m| n <= u64::from(m))
+    }
+
+    fn is_default(&self) -> bool {
+        *self == Count::default()
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EventPredicate {
+    /// Event names (`specular`, `tir`, ...); a vertex counts when it has any of them.
+    pub events: Vec<Name>,
+    #[serde(default, skip_serializing_if = "Place::is_empty")]
+    pub at: Place,
+    #[serde(default, skip_serializing_if = "Count::is_default")]
+    pub count: Count,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlacePredicate {
+    pub at: Place,
+    #[serde(default, skip_serializing_if = "Count::is_default")]
+    pub count: Count,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DetectedPredicate {
+    pub detector: Name,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub region: Option<Region>,
+    #[serde(default, skip_serializing_if = "Count::is_default")]
+    pub count: Count,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EndedPredicate {
+    /// Terminal event names: absorbed, bulk_absorbed, left, path_limit, roulette.
+    pub events: Vec<Name>,
+    #[serde(default, skip_serializing_if = "Place::is_empty")]
+    pub at: Place,
+}
+
+/// A bound tree: names resolved to ids, sugar removed. Leaves are of three kinds.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Node {
+    And(Vec<Node>),
+    Or(Vec<Node>),
+    Not(Box<Node>),
+    Const(bool),
+    Leaf(Leaf),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Leaf {
+    /// `rays.source = id` (also every segment's `source`).
+    Source(u16),
+    /// The number of vertex rows matching `mask` (any bit; all rows when `None`) and
+    /// `place` satisfies `count`.
+    Vertices {
+        mask: Option<u32>,
+        place: BoundPlace,
+        count: Count,
+    },
+    /// The number of hit rows on `detector` (inside `region`) satisfies `count`.
+    Hits {
+        detector: u16,
+        region: Option<Region>,
+        count: Count,
+    },
+}
+
+/// A place with ids. `faces` lists the (object, face) pairs allowed by a surface filter.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct BoundPlace {
+    pub object: Option<u16>,
+    pub face: Option<u16>,
+    pub triangle: Option<u32>,
+    pub faces: Option<Vec<(u16, u16)>>,
+    pub medium: Option<u16>,
+}
+
+impl BoundPlace {
+    pub fn is_anywhere(&self) -> bool {
+        *self == BoundPlace::default()
+    }
+
+    /// Whether a vertex with these columns is on the place.
+    pub fn contains(
+        &self,
+        object: Option<u16>,
+        face: Option<u16>,
+        triangle: Option<u32>,
+        medium: u16,
+    ) -> bool {
+        (self.object.is_none() || self.object == object)
+            && (self.face.is_none() || self.face == face)
+            && (self.triangle.is_none() || self.triangle == triangle)
+            && self.medium.is_none_or(|m| m == medium)
+            && self
+                .faces
+                .as_ref()
+                .is_none_or(|pairs| match (object, face) {
+                    (Some(o), Some(f)) => pairs.contains(&(o, f)),
+                    _ => false,
+                })
+    }
+}
+
+/// The region test used everywhere (SQL helper, compiled plans, reference): the relative
+/// position is the stored u16 over 65535, as `docs/format.md` defines it.
+pub fn region_contains(region: &Region, u: u16, v: u16) -> bool {
+    region.contains(f64::from(u) / 65535.0, f64::from(v) / 65535.0)
+}
+
+impl Criterion {
+    /// Parse the JSON form.
+    pub fn from_json(json: &str) -> Result<Criterion> {
+        serde_json::from_str(json).map_err(|e| Error::Criterion {
+            input: json.to_string(),
+            column: None,
+            message: format!("JSON line {}, column {}: {e}", e.line(), e.column()),
+        })
+    }
+
+    /// The JSON form.
+    pub fn to_json(&self) -> String {
+        // Serializing plain data with string keys cannot fail.
+        serde_json::to_string(self).unwrap_or_default()
+    }
+
+    /// Resolve names against the dictionary. `input` is the text the criterion came from,
+    /// for error positions.
+    pub fn bind(&self, dict: &SceneDictionary, input: &str) -> Result<Node> {
+        Binder { dict, input }.bind(self)
+    }
+}
+
+struct Binder<'a> {
+    dict: &'a SceneDictionary,
+    input: &'a str,
+}
+
+impl Binder<'_> {
+    fn err(&self, at: Option<usize>, message: String) -> Error {
+        Error::Criterion {
+            input: self.input.to_string(),
+            column: at.map(|a| self.input[..a.min(self.input.len())].chars().count() + 1),
+            message,
+        }
+    }
+
+    fn lookup<'n>(
+        &self,
+        kind: &str,
+        name: &Name,
+        candidates: impl Iterator<Item = &'n str>,
+    ) -> Result<u16> {
+        let candidates: Vec<&str> = candidates.collect();
+        match candidates.iter().position(|c| *c == name.text) {
+            Some(i) => {
+                u16::try_from(i).map_err(|_| self.err(name.at, format!("{kind} id overflow")))
+            }
+            None => Err(self.err(name.at, names::unknown(kind, &name.text, &candidates))),
+        }
+    }
+
+    fn events(&self, events: &[Name], allowed: u32, what: &str) -> Result<u32> {
+        let mut mask = 0;
+        for e in events {
+            match Event::from_name(&e.text).filter(|ev| ev.bit() & allowed != 0) {
+                Some(ev) => mask |= ev.bit(),
+                None => {
+                    let known: Vec<&str> = Event::ALL
+                        .into_iter()
+                        .filter(|ev| ev.bit() & allowed != 0)
+                        .map(Event::name)
+                        .collect();
+                    return Err(self.err(e.at, names::unknown(what, &e.text, &known)));
+                }
+            }
+        }
+        Ok(mask)
+    }
+
+    fn place(&self, p: &Place) -> Result<BoundPlace> {
+        let d = self.dict;
+        let object = p
+            .object
+            .as_ref()
+            .map(|o| self.lookup("object", o, d.objects.iter().map(|o| o.name.as_str())))
+            .transpose()?;
+        let face = match (&p.face, object) {
+            (Some(f), Some(o)) => {
+                let obj = &d.objects[usize::from(o)];
+                let id = self
+                    .lookup("face", f, obj.faces.iter().map(|f| f.name.as_str()))
+                    .map_err(|e| match e {
+                        Error::Criterion {
+                            input,
+                            column,
+                            message,
+                        } => Error::Criterion {
+                            input,
+                            column,
+                            message: message.replacen(
+                                &format!("`{}`", f.text),
+                                &format!("`{}` of object `{}`", f.text, obj.name),
+                                1,
+                            ),
+                        },
+                        other => other,
+                    })?;
+                Some(id)
+            }
+            (Some(f), None) => {
+                return Err(self.err(f.at, format!("face `{}` needs an object", f.text)));
+            }
+            (None, _) => None,
+        };
+        if p.triangle.is_some() && face.is_none() {
+            return Err(self.err(None, "a triangle needs an object and a face".into()));
+        }
+        let faces = p
+            .surface
+            .as_ref()
+            .map(|s| {
+                let id = self.lookup("surface", s, d.surfaces.iter().map(|s| s.name.as_str()))?;
+                let mut pairs = Vec::new();
+                for (o, obj) in d.objects.iter().enumerate() {
+                    for (f, face) in obj.faces.iter().enumerate() {
+                        if face.surface == id {
+                            pairs.push((o as u16, f as u16));
+                        }
+                    }
+                }
+                Ok::<_, Error>(pairs)
+            })
+            .transpose()?;
+        let medium = p
+            .medium
+            .as_ref()
+            .map(|m| self.lookup("medium", m, d.media.iter().map(|m| m.name.as_str())))
+            .transpose()?;
+        Ok(BoundPlace {
+            object,
+            face,
+            triangle: p.triangle,
+            faces,
+            medium,
+        })
+    }
+
+    /// A counted leaf, with the count's trivial cases removed: `>= 0` is always true and
+    /// `= 0` is the negation of `>= 1` (so that the summary table can decide it).
+    fn counted(&self, leaf: impl Fn(Count) -> Leaf, count: Count) -> Result<Node> {
+        if let Some(max) = count.max
+            && max < count.min
+        {
+            return Err(self.err(None, format!("count range {}..{max} is empty", count.min)));
+        }
+        Ok(match (count.min, count.max) {
+            (0, None) => Node::Const(true),
+            (0, Some(0)) => Node::Not(Box::new(Node::Leaf(leaf(Count::default())))),
+            _ => Node::Leaf(leaf(count)),
+        })
+    }
+
+    fn bind(&self, c: &Criterion) -> Result<Node> {
+        let d = self.dict;
+        Ok(match c {
+            Criterion::And(args) => Node::And(self.bind_all(args)?),
+            Criterion::Or(args) => Node::Or(self.bind_all(args)?),
+            Criterion::Not(arg) => Node::Not(Box::new(self.bind(arg)?)),
+            Criterion::Source(name) => Node::Leaf(Leaf::Source(self.lookup(
+                "source",
+                name,
+                d.sources.iter().map(|s| s.name.as_str()),
+            )?)),
+            Criterion::Event(e) => {
+                let mask = self.events(&e.events, u32::MAX, "event")?;
+                let place = self.place(&e.at)?;
+                let mask = (!e.events.is_empty()).then_some(mask);
+                self.counted(
+                    |count| Leaf::Vertices {
+                        mask,
+                        place: place.clone(),
+                        count,
+                    },
+                    e.count,
+                )?
+            }
+            Criterion::Crossed(p) => {
+                let place = self.place(&p.at)?;
+                self.counted(
+                    |count| Leaf::Vertices {
+                        mask: None,
+                        place: place.clone(),
+                        count,
+                    },
+                    p.count,
+                )?
+            }
+            Criterion::Detected(h) => {
+                let detector = self.lookup(
+                    "detector",
+                    &h.detector,
+                    d.detectors.iter().map(|d| d.name.as_str()),
+                )?;
+                if let Some(problem) = h.region.as_ref().and_then(Region::problem) {
+                    return Err(self.err(h.detector.at, format!("region: {problem}")));
+                }
+                self.counted(
+                    |count| Leaf::Hits {
+                        detector,
+                        region: h.region,
+                        count,
+                    },
+                    h.count,
+                )?
+            }
+            Criterion::Ended(e) => {
+                if e.events.is_empty() {
+                    return Err(self.err(None, "`ended` needs at least one terminal event".into()));
+                }
+                // Only the terminal vertex carries a terminal bit, so "ended with X at P" is
+                // "some vertex has X at P".
+                let mask = self.events(&e.events, Event::TERMINAL, "terminal event")?;
+                Node::Leaf(Leaf::Vertices {
+                    mask: Some(mask),
+                    place: self.place(&e.at)?,
+                    count: Count::default(),
+                })
+            }
+        })
+    }
+
+    fn bind_all(&self, args: &[Criterion]) -> Result<Vec<Node>> {
+        if args.is_empty() {
+            return Err(self.err(None, "`and`/`or` needs at least one operand".into()));
+        }
+        args.iter().map(|a| self.bind(a)).collect()
+    }
+}
+
+impl Node {
+    /// Evaluate with the leaves' truth given by `leaf`.
+    pub fn eval(&self, leaf: &mut impl FnMut(&Leaf) -> bool) -> bool {
+        match self {
+            Node::And(args) => args.iter().all(|a| a.eval(leaf)),
+            Node::Or(args) => args.iter().any(|a| a.eval(leaf)),
+            Node::Not(a) => !a.eval(leaf),
+            Node::Const(b) => *b,
+            Node::Leaf(l) => leaf(l),
+        }
+    }
+
+    /// Every leaf, depth first.
+    pub fn leaves(&self) -> Vec<&Leaf> {
+        let mut out = Vec::new();
+        self.collect_leaves(&mut out);
+        out
+    }
+
+    fn collect_leaves<'a>(&'a self, out: &mut Vec<&'a Leaf>) {
+        match self {
+            Node::And(args) | Node::Or(args) => args.iter().for_each(|a| a.collect_leaves(out)),
+            Node::Not(a) => a.collect_leaves(out),
+            Node::Const(_) => {}
+            Node::Leaf(l) => out.push(l),
+        }
+    }
+}

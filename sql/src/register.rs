@@ -1,0 +1,504 @@
+//! A ray map as DataFusion tables: the four ray tables, detector results, and the scene
+//! dictionary as small dimension tables, plus the SQL helpers of [`crate::udf`].
+
+use crate::error::Result;
+use arrow_array::builder::{
+    BooleanBuilder, Float32Builder, Float64Builder, StringBuilder, UInt8Builder, UInt16Builder,
+    UInt32Builder, UInt64Builder,
+};
+use arrow_array::{ArrayRef, RecordBatch};
+use arrow_schema::{Field, Schema, SchemaRef};
+use datafusion::catalog::TableProvider;
+use datafusion::common::{ScalarValue, SplitPoint};
+use datafusion::datasource::MemTable;
+use datafusion::datasource::file_format::parquet::ParquetFormat;
+use datafusion::datasource::listing::{
+    ListingOptions, ListingTable, ListingTableConfig, ListingTableUrl,
+};
+use datafusion::logical_expr::{Partitioning, RangePartitioning, col};
+use datafusion::prelude::{SessionConfig, SessionContext};
+use raymap_format::{ColourSpace, Event, RayMap, Table, detector_results_schema};
+use std::path::Path;
+use std::sync::Arc;
+
+/// How queries run. The defaults are what the command line uses.
+#[derive(Debug, Clone, Copy)]
+pub struct QueryOptions {
+    /// Parallel partitions of every scan (0: one per core).
+    pub partitions: usize,
+    /// Evaluate filters inside the Parquet decoder (late materialization).
+    pub pushdown: bool,
+}
+
+impl Default for QueryOptions {
+    fn default() -> Self {
+        QueryOptions {
+            partitions: 0,
+            pushdown: true,
+        }
+    }
+}
+
+impl QueryOptions {
+    pub fn partition_count(&self) -> usize {
+        if self.partitions > 0 {
+            self.partitions
+        } else {
+            std::thread::available_parallelism().map_or(1, |n| n.get())
+        }
+    }
+}
+
+/// The providers of one map's ray tables, which criteria compile against.
+#[derive(Debug, Clone)]
+pub struct MapTables {
+    pub segments: Arc<dyn TableProvider>,
+    pub colours: Arc<dyn TableProvider>,
+    pub hits: Arc<dyn TableProvider>,
+    pub rays: Arc<dyn TableProvider>,
+}
+
+/// Names of the dimension tables, in the order `raymap sql` lists them.
+pub const DIMENSION_TABLES: [&str; 9] = [
+    "sources",
+    "objects",
+    "faces",
+    "media",
+    "surfaces",
+    "detectors",
+    "wavelengths",
+    "runs",
+    "events",
+];
+
+/// A session configured for ray maps.
+pub fn session(options: QueryOptions) -> SessionContext {
+    let config = SessionConfig::new()
+        .with_target_partitions(options.partition_count())
+        .with_collect_statistics(true)
+        .set_bool(
+            "datafusion.execution.parquet.pushdown_filters",
+            options.pushdown,
+        )
+        .set_bool("datafusion.execution.parquet.reorder_filters", true);
+    SessionContext::new_with_config(config)
+}
+
+/// The providers of the map's ray tables: only committed parts (never a killed writer's
+/// leftovers), sorted by `ray_id` and declared range-partitioned on it, because a ray
+/// never spans files. Partition `i` holds whole files, in path order, which is ray-id order.
+pub fn map_tables(map: &RayMap, options: QueryOptions) -> Result<MapTables> {
+    let parts = options.partition_count();
+    let table = |t: Table| listing_table(map, t, parts);
+    Ok(MapTables {
+        segments: table(Table::Segments)?,
+        colours: table(Table::Colours)?,
+        hits: table(Table::Hits)?,
+        rays: table(Table::Rays)?,
+    })
+}
+
+/// The schema of a table without the writer's key-value metadata.
+fn bare(schema: SchemaRef) -> SchemaRef {
+    Arc::new(Schema::new(schema.fields().clone()))
+}
+
+fn listing_table(map: &RayMap, table: Table, partitions: usize) -> Result<Arc<dyn TableProvider>> {
+    let schema = bare(table.schema());
+    let mut files: Vec<(&Path, u64)> = map
+        .parts()
+        .iter()
+        .map(|p| {
+            let first = p
+                .file(Table::Rays)
+                .row_groups
+                .first()
+                .map_or(0, |g| g.first_ray);
+            (p.file(table).path.as_path(), first)
+        })
+        .collect();
+    if files.is_empty() {
+        return Ok(Arc::new(MemTable::try_new(schema, vec![vec![]])?));
+    }
+    files.sort();
+    let urls = files
+        .iter()
+        .map(|(p, _)| ListingTableUrl::parse(p.to_string_lossy()))
+        .collect::<datafusion::error::Result<Vec<_>>>()?;
+    let sort: Vec<_> = table
+        .sort_columns()
+        .iter()
+        .map(|c| col(*c).sort(true, false))
+        .collect();
+    // DataFusion splits the path-ordered files into `partitions` groups of
+    // ceil(n / partitions) files; partition i starts at the first ray of its first file.
+    // Trailing empty groups get split points past every id.
+    let group = files.len().div_ceil(partitions);
+    let last = map.ray_count() as u64 + files.last().map_or(0, |f| f.1);
+    let splits = (1..partitions)
+        .map(|i| {
+            let id = files.get(i * group).map_or(last + i as u64, |f| f.1);
+            SplitPoint::new(vec![ScalarValue::UInt64(Some(id))])
+        })
+        .collect();
+    let partitioning = RangePartitioning::try_new(vec![col("ray_id").sort(true, false)], splits)?;
+    let options = ListingOptions::new(Arc::new(ParquetFormat::default()))
+        .with_file_extension(".parquet")
+        .with_file_sort_order(vec![sort])
+        .with_output_partitioning(Some(Partitioning::Range(partitioning)));
+    let config = ListingTableConfig::new_with_multi_paths(urls)
+        .with_listing_options(options)
+        .with_schema(schema);
+    Ok(Arc::new(ListingTable::try_new(config)?))
+}
+
+/// Register every table of the map, the SQL helpers and `select_rays` in `ctx`.
+pub fn register(
+    ctx: &SessionContext,
+    map: Arc<RayMap>,
+    options: QueryOptions,
+) -> Result<MapTables> {
+    let tables = map_tables(&map, options)?;
+    ctx.register_table("segments", tables.segments.clone())?;
+    ctx.register_table("colours", tables.colours.clone())?;
+    ctx.register_table("hits", tables.hits.clone())?;
+    ctx.register_table("rays", tables.rays.clone())?;
+    ctx.register_table("detector_results", detector_results(&map)?)?;
+    for (name, batch) in dimension_batches(&map)? {
+        let table = MemTable::try_new(batch.schema(), vec![vec![batch]])?;
+        ctx.register_table(name, Arc::new(table))?;
+    }
+    crate::udf::register(ctx);
+    ctx.register_udtf(
+        "select_rays",
+        Arc::new(crate::select::SelectRays::new(map, tables.clone())),
+    );
+    Ok(tables)
+}
+
+fn detector_results(map: &RayMap) -> Result<Arc<dyn TableProvider>> {
+    let schema = bare(detector_results_schema());
+    let dir = map.root().join("detector_results");
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .map(|entries| {
+            entries
+                .filter_map(|e| e.ok())
+                .map(|e| e.path())
+                .filter(|p| {
+                    p.extension().is_some_and(|x| x == "parquet")
+                        && !p
+                            .file_name()
+                            .is_some_and(|n| n.to_string_lossy().starts_with('.'))
+                })
+                .map(|p| p.to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    if files.is_empty() {
+        return Ok(Arc::new(MemTable::try_new(schema, vec![vec![]])?));
+    }
+    files.sort();
+    let urls = files
+        .iter()
+        .map(ListingTableUrl::parse)
+        .collect::<datafusion::error::Result<Vec<_>>>()?;
+    let options =
+        ListingOptions::new(Arc::new(ParquetFormat::default())).with_file_extension(".parquet");
+    let config = ListingTableConfig::new_with_multi_paths(urls)
+        .with_listing_options(options)
+        .with_schema(schema);
+    Ok(Arc::new(ListingTable::try_new(config)?))
+}
+
+fn batch(columns: Vec<(&str, ArrayRef, bool)>) -> Result<RecordBatch> {
+    let fields: Vec<Field> = columns
+        .iter()
+        .map(|(name, a, nullable)| Field::new(*name, a.data_type().clone(), *nullable))
+        .collect();
+    let arrays = columns.into_iter().map(|(_, a, _)| a).collect();
+    Ok(RecordBatch::try_new(Arc::new(Schema::new(fields)), arrays)
+        .map_err(datafusion::error::DataFusionError::from)?)
+}
+
+fn strings<'a>(items: impl Iterator<Item = &'a str>) -> ArrayRef {
+    let mut b = StringBuilder::new();
+    items.for_each(|s| b.append_value(s));
+    Arc::new(b.finish())
+}
+
+fn ids(n: usize) -> ArrayRef {
+    let mut b = UInt16Builder::new();
+    (0..n).for_each(|i| b.append_value(i as u16));
+    Arc::new(b.finish())
+}
+
+fn f64s(items: impl Iterator<Item = f64>) -> ArrayRef {
+    let mut b = Float64Builder::new();
+    items.for_each(|x| b.append_value(x));
+    Arc::new(b.finish())
+}
+
+fn u16s(items: impl Iterator<Item = u16>) -> ArrayRef {
+    let mut b = UInt16Builder::new();
+    items.for_each(|x| b.append_value(x));
+    Arc::new(b.finish())
+}
+
+/// The scene dictionary and the runs as tables, so that SQL can join names to ids.
+pub fn dimension_batches(map: &RayMap) -> Result<Vec<(&'static str, RecordBatch)>> {
+    let m = map.manifest();
+    let d = &m.scene;
+    let sources = batch(vec![
+        ("source", ids(d.sources.len()), false),
+        (
+            "name",
+            strings(d.sources.iter().map(|s| s.name.as_str())),
+            false,
+        ),
+        (
+            "kind",
+            strings(d.sources.iter().map(|s| s.kind.as_str())),
+            false,
+        ),
+        ("power_w", f64s(d.sources.iter().map(|s| s.power_w)), false),
+    ])?;
+    let objects = batch(vec![
+        ("object", ids(d.objects.len()), false),
+        (
+            "name",
+            strings(d.objects.iter().map(|o| o.name.as_str())),
+            false,
+        ),
+        (
+            "kind",
+            strings(d.objects.iter().map(|o| o.kind.as_str())),
+            false,
+        ),
+        ("medium", u16s(d.objects.iter().map(|o| o.medium)), false),
+    ])?;
+    let faces: Vec<_> = d
+        .objects
+        .iter()
+        .enumerate()
+        .flat_map(|(o, obj)| {
+            obj.faces
+                .iter()
+                .enumerate()
+                .map(move |(f, face)| (o, f, face))
+        })
+        .collect();
+    let mut triangles = UInt32Builder::new();
+    faces
+        .iter()
+        .for_each(|(_, _, f)| triangles.append_value(f.triangles));
+    let faces = batch(vec![
+        (
+            "object",
+            u16s(faces.iter().map(|(o, _, _)| *o as u16)),
+            false,
+        ),
+        ("face", u16s(faces.iter().map(|(_, f, _)| *f as u16)), false),
+        (
+            "name",
+            strings(faces.iter().map(|(_, _, f)| f.name.as_str())),
+            false,
+        ),
+        (
+            "surface",
+            u16s(faces.iter().map(|(_, _, f)| f.surface)),
+            false,
+        ),
+        ("triangles", Arc::new(triangles.finish()), false),
+    ])?;
+    let media = batch(vec![
+        ("medium", ids(d.media.len()), false),
+        (
+            "name",
+            strings(d.media.iter().map(|m| m.name.as_str())),
+            false,
+        ),
+        (
+            "model",
+            strings(d.media.iter().map(|m| m.model.as_str())),
+            false,
+        ),
+        ("n_d", f64s(d.media.iter().map(|m| m.n_d)), false),
+        (
+            "absorption_per_mm",
+            f64s(d.media.iter().map(|m| m.absorption_per_mm)),
+            false,
+        ),
+    ])?;
+    let surfaces = batch(vec![
+        ("surface", ids(d.surfaces.len()), false),
+        (
+            "name",
+            strings(d.surfaces.iter().map(|s| s.name.as_str())),
+            false,
+        ),
+        (
+            "kind",
+            strings(d.surfaces.iter().map(|s| s.kind.as_str())),
+            false,
+        ),
+    ])?;
+    let mut transparent = BooleanBuilder::new();
+    d.detectors
+        .iter()
+        .for_each(|x| transparent.append_value(x.transparent));
+    let detectors = batch(vec![
+        ("detector", ids(d.detectors.len()), false),
+        (
+            "name",
+            strings(d.detectors.iter().map(|x| x.name.as_str())),
+            false,
+        ),
+        (
+            "nx",
+            u16s(d.detectors.iter().map(|x| x.resolution[0])),
+            false,
+        ),
+        (
+            "ny",
+            u16s(d.detectors.iter().map(|x| x.resolution[1])),
+            false,
+        ),
+        ("transparent", Arc::new(transparent.finish()), false),
+    ])?;
+
+    let (mut run, mut channel, mut name, mut nm) = (
+        UInt32Builder::new(),
+        UInt16Builder::new(),
+        StringBuilder::new(),
+        Float32Builder::new(),
+    );
+    for r in &m.runs {
+        match &r.colour {
+            ColourSpace::Rgb => {
+                for (k, n) in ["R", "G", "B"].iter().enumerate() {
+                    run.append_value(r.run);
+                    channel.append_value(k as u16);
+                    name.append_value(n);
+                    nm.append_null();
+                }
+            }
+            ColourSpace::Spectral { wavelengths_nm } => {
+                for (k, w) in wavelengths_nm.iter().enumerate() {
+                    run.append_value(r.run);
+                    channel.append_value(k as u16);
+                    name.append_value(format!("{w} nm"));
+                    nm.append_value(*w);
+                }
+            }
+        }
+    }
+    let wavelengths = batch(vec![
+        ("run", Arc::new(run.finish()), false),
+        ("channel", Arc::new(channel.finish()), false),
+        ("name", Arc::new(name.finish()), false),
+        ("wavelength_nm", Arc::new(nm.finish()), true),
+    ])?;
+
+    let (mut run, mut first, mut last, mut requested, mut traced, mut seed, mut complete) = (
+        UInt32Builder::new(),
+        UInt64Builder::new(),
+        UInt64Builder::new(),
+        UInt64Builder::new(),
+        UInt64Builder::new(),
+        UInt64Builder::new(),
+        BooleanBuilder::new(),
+    );
+    for r in &m.runs {
+        run.append_value(r.run);
+        first.append_value(r.first_ray_id);
+        last.append_value(r.first_ray_id + r.rays_requested);
+        requested.append_value(r.rays_requested);
+        traced.append_option(r.rays_traced);
+        seed.append_value(r.seed);
+        complete.append_value(r.complete);
+    }
+    let runs = batch(vec![
+        ("run", Arc::new(run.finish()), false),
+        ("first_ray_id", Arc::new(first.finish()), false),
+        ("end_ray_id", Arc::new(last.finish()), false),
+        ("rays_requested", Arc::new(requested.finish()), false),
+        ("rays_traced", Arc::new(traced.finish()), true),
+        ("seed", Arc::new(seed.finish()), false),
+        (
+            "colour_space",
+            strings(m.runs.iter().map(|r| r.colour.name())),
+            false,
+        ),
+        ("complete", Arc::new(complete.finish()), false),
+    ])?;
+
+    let (mut bit, mut mask, mut terminal) = (
+        UInt8Builder::new(),
+        UInt32Builder::new(),
+        BooleanBuilder::new(),
+    );
+    for e in Event::ALL {
+        bit.append_value(e as u8);
+        mask.append_value(e.bit());
+        terminal.append_value(e.bit() & Event::TERMINAL != 0);
+    }
+    let events = batch(vec![
+        ("bit", Arc::new(bit.finish()), false),
+        ("mask", Arc::new(mask.finish()), false),
+        ("name", strings(Event::ALL.iter().map(|e| e.name())), false),
+        ("terminal", Arc::new(terminal.finish()), false),
+    ])?;
+
+    let out = vec![
+        ("sources", sources),
+        ("objects", objects),
+        ("faces", faces),
+        ("media", media),
+        ("surfaces", surfaces),
+        ("detectors", detectors),
+        ("wavelengths", wavelengths),
+        ("runs", runs),
+        ("events", events),
+    ];
+    debug_assert!(out.iter().map(|(n, _)| *n).eq(DIMENSION_TABLES));
+    Ok(out)
+}
+
+/// "tables: segments(ray_id, seg, ...), ..." for error messages.
+pub fn describe_tables(ctx: &SessionContext) -> String {
+    let mut out = String::from("tables and columns:");
+    let mut names: Vec<String> = ctx
+        .catalog("datafusion")
+        .and_then(|c| c.schema("public"))
+        .map(|s| s.table_names())
+        .unwrap_or_default();
+    let order = |n: &str| {
+        ["segments", "colours", "hits", "rays", "detector_results"]
+            .iter()
+            .chain(DIMENSION_TABLES.iter())
+            .position(|t| *t == n)
+            .unwrap_or(usize::MAX)
+    };
+    names.sort_by_key(|n| order(n));
+    for name in names {
+        let Some(schema) = ctx
+            .catalog("datafusion")
+            .and_then(|c| c.schema("public"))
+            .and_then(|s| futures::executor::block_on(s.table(&name)).ok().flatten())
+            .map(|t| t.schema())
+        else {
+            continue;
+        };
+        let cols: Vec<String> = schema
+            .fields()
+            .iter()
+            .map(|f| f.name().to_string())
+            .collect();
+        out.push_str(&format!("\n  {name}({})", cols.join(", ")));
+    }
+    out.push_str(
+        "\nhelpers: has_event(events, 'name'), event_names(events), dequant(u16), \
+         dequant_normal(i16), in_region(u, v, 'rect(..)|ellipse(..)'), select_rays('criterion')",
+    );
+    out
+}

@@ -1,0 +1,209 @@
+//! Running queries on one map: SQL, criteria, and `select_rays` inside SQL.
+
+use crate::compile::compile;
+use crate::criteria::{Criterion, Node, parse};
+use crate::error::{Error, Result};
+use crate::register::{MapTables, QueryOptions, describe_tables, register, session};
+use arrow_array::RecordBatch;
+use arrow_array::cast::AsArray;
+use arrow_array::types::UInt64Type;
+use datafusion::catalog::{TableFunctionArgs, TableFunctionImpl, TableProvider};
+use datafusion::common::{ScalarValue, plan_err};
+use datafusion::datasource::{ViewTable, provider_as_source};
+use datafusion::logical_expr::{Expr, JoinType, LogicalPlan, LogicalPlanBuilder, col};
+use datafusion::physical_plan::SendableRecordBatchStream;
+use datafusion::prelude::{DataFrame, SessionContext};
+use futures::StreamExt;
+use raymap_format::RayMap;
+use std::sync::Arc;
+
+/// A map opened for queries: a DataFusion session with every table registered, and a
+/// runtime to run it on. Every method blocks.
+pub struct Selector {
+    map: Arc<RayMap>,
+    ctx: SessionContext,
+    tables: MapTables,
+    runtime: tokio::runtime::Runtime,
+}
+
+impl std::fmt::Debug for Selector {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Selector")
+            .field("map", &self.map.root())
+            .finish_non_exhaustive()
+    }
+}
+
+/// Parse a criterion in either form: JSON when it starts with `{`, text otherwise.
+pub fn parse_any(input: &str) -> Result<Criterion> {
+    if input.trim_start().starts_with('{') {
+        Criterion::from_json(input)
+    } else {
+        parse(input)
+    }
+}
+
+impl Selector {
+    pub fn new(map: RayMap, options: QueryOptions) -> Result<Selector> {
+        let runtime = tokio::runtime::Builder::new_multi_thread()
+            .worker_threads(options.partition_count())
+            .enable_all()
+            .build()
+            .map_err(|source| Error::Io {
+                path: map.root().to_path_buf(),
+                source,
+            })?;
+        let map = Arc::new(map);
+        let ctx = session(options);
+        let tables = register(&ctx, Arc::clone(&map), options)?;
+        Ok(Selector {
+            map,
+            ctx,
+            tables,
+            runtime,
+        })
+    }
+
+    pub fn map(&self) -> &RayMap {
+        &self.map
+    }
+
+    pub fn context(&self) -> &SessionContext {
+        &self.ctx
+    }
+
+    /// Parse (text or JSON) and bind against the map's dictionary.
+    pub fn bind(&self, input: &str) -> Result<Node> {
+        parse_any(input)?.bind(&self.map.manifest().scene, input)
+    }
+
+    /// The logical plan of a bound criterion.
+    pub fn plan(&self, node: &Node, limit: Option<usize>) -> Result<LogicalPlan> {
+        compile(node, &self.tables, limit)
+    }
+
+    /// Ids of the selected rays, ascending (the first `limit` of them).
+    pub fn select(&self, node: &Node, limit: Option<usize>) -> Result<Vec<u64>> {
+        let plan = self.plan(node, limit)?;
+        let batches = self.collect(plan)?;
+        Ok(ray_ids(&batches))
+    }
+
+    /// Run a logical plan to completion.
+    pub fn collect(&self, plan: LogicalPlan) -> Result<Vec<RecordBatch>> {
+        self.runtime.block_on(async {
+            let df = self.ctx.execute_logical_plan(plan).await?;
+            Ok(df.collect().await?)
+        })
+    }
+
+    /// Run a logical plan and hand each batch to `each` as it comes.
+    pub fn for_each_batch(
+        &self,
+        plan: LogicalPlan,
+        mut each: impl FnMut(RecordBatch) -> Result<()>,
+    ) -> Result<()> {
+        self.runtime.block_on(async {
+            let df = self.ctx.execute_logical_plan(plan).await?;
+            let mut stream: SendableRecordBatchStream = df.execute_stream().await?;
+            while let Some(batch) = stream.next().await {
+                each(batch?)?;
+            }
+            Ok(())
+        })
+    }
+
+    /// The logical plan of a SQL query; errors carry the list of tables and columns.
+    pub fn sql_plan(&self, query: &str) -> Result<LogicalPlan> {
+        self.runtime
+            .block_on(async { self.ctx.state().create_logical_plan(query).await })
+            .map_err(|source| Error::Query {
+                source,
+                context: describe_tables(&self.ctx),
+            })
+    }
+
+    /// The optimized logical plan and the physical plan, as text.
+    pub fn explain(&self, plan: LogicalPlan) -> Result<String> {
+        self.runtime.block_on(async {
+            let df = DataFrame::new(self.ctx.state(), plan);
+            let batches = df.explain(false, false)?.collect().await?;
+            let mut out = String::new();
+            for b in &batches {
+                let kinds = b.column(0).as_string::<i32>();
+                let plans = b.column(1).as_string::<i32>();
+                for i in 0..b.num_rows() {
+                    out.push_str(&format!("{}:\n{}\n\n", kinds.value(i), plans.value(i)));
+                }
+            }
+            Ok(out)
+        })
+    }
+}
+
+/// The `ray_id` column of result batches.
+pub fn ray_ids(batches: &[RecordBatch]) -> Vec<u64> {
+    batches
+        .iter()
+        .filter_map(|b| b.column_by_name("ray_id"))
+        .flat_map(|c| c.as_primitive::<UInt64Type>().values().to_vec())
+        .collect()
+}
+
+/// `select_rays('criterion')`: the `rays` rows of the selected rays, for use in SQL.
+#[derive(Debug)]
+pub struct SelectRays {
+    map: Arc<RayMap>,
+    tables: MapTables,
+}
+
+impl SelectRays {
+    pub fn new(map: Arc<RayMap>, tables: MapTables) -> SelectRays {
+        SelectRays { map, tables }
+    }
+}
+
+impl TableFunctionImpl for SelectRays {
+    fn call_with_args(
+        &self,
+        args: TableFunctionArgs,
+    ) -> datafusion::error::Result<Arc<dyn TableProvider>> {
+        let text = match args.exprs() {
+            [Expr::Literal(ScalarValue::Utf8(Some(s)), _)] => s.clone(),
+            _ => return plan_err!("select_rays takes one text argument: a criterion"),
+        };
+        let bound = parse_any(&text)
+            .and_then(|c| c.bind(&self.map.manifest().scene, &text))
+            .map_err(|e| datafusion::error::DataFusionError::Plan(e.to_string()))?;
+        let ids = compile(&bound, &self.tables, None)
+            .map_err(|e| datafusion::error::DataFusionError::Plan(e.to_string()))?;
+        let rays = LogicalPlanBuilder::scan(
+            "rays",
+            provider_as_source(Arc::clone(&self.tables.rays)),
+            None,
+        )?
+        .build()?;
+        let names: Vec<Expr> = self
+            .tables
+            .rays
+            .schema()
+            .fields()
+            .iter()
+            .map(|f| col(format!("rays.{}", f.name())))
+            .collect();
+        let plan = LogicalPlanBuilder::from(ids)
+            .alias("selected")?
+            .join(
+                rays,
+                JoinType::Inner,
+                (vec!["selected.ray_id"], vec!["rays.ray_id"]),
+                None,
+            )?
+            .project(names)?
+            .build()?;
+        Ok(Arc::new(ViewTable::new(
+            plan,
+            Some(format!("select_rays('{text}')")),
+        )))
+    }
+}

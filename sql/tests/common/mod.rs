@@ -1,0 +1,280 @@
+//! Synthetic ray maps with every kind of thing a criterion can name, and random criteria.
+
+#![allow(dead_code)]
+
+use proptest::prelude::*;
+use raymap_format::*;
+use std::path::Path;
+
+pub const OBJECTS: [(&str, &[&str]); 3] = [
+    ("lens", &["front", "back", "edge"]),
+    ("barrel", &["inner", "outer"]),
+    ("guide", &["top", "bottom"]),
+];
+pub const SURFACES: [&str; 3] = ["glass", "paint", "mirror"];
+/// Surface of each face, in OBJECTS order.
+const FACE_SURFACES: [&[u16]; 3] = [&[0, 0, 1], &[1, 1], &[2, 0]];
+pub const MEDIA: [&str; 3] = ["air", "N-BK7", "PMMA"];
+pub const SOURCES: [&str; 2] = ["led", "lamp"];
+pub const DETECTORS: [&str; 2] = ["sensor", "eye"];
+pub const NON_TERMINAL: [Event; 8] = [
+    Event::SpecularReflection,
+    Event::DiffuseReflection,
+    Event::Refraction,
+    Event::DiffuseTransmission,
+    Event::TotalInternalReflection,
+    Event::Detected,
+    Event::Dispersion,
+    Event::PassedThrough,
+];
+pub const TERMINAL: [Event; 5] = [
+    Event::SurfaceAbsorption,
+    Event::BulkAbsorption,
+    Event::LeftScene,
+    Event::PathLimit,
+    Event::Roulette,
+];
+
+pub fn dictionary() -> SceneDictionary {
+    SceneDictionary {
+        name: "synthetic".into(),
+        unit: "mm".into(),
+        sources: SOURCES
+            .iter()
+            .map(|n| SourceEntry {
+                name: n.to_string(),
+                kind: "point".into(),
+                power_w: 1.0,
+                params: Default::default(),
+            })
+            .collect(),
+        objects: OBJECTS
+            .iter()
+            .zip(FACE_SURFACES)
+            .map(|((name, faces), surfaces)| ObjectEntry {
+                name: name.to_string(),
+                kind: "mesh".into(),
+                medium: 1,
+                faces: faces
+                    .iter()
+                    .zip(surfaces)
+                    .map(|(f, s)| FaceEntry {
+                        name: f.to_string(),
+                        surface: *s,
+                        triangles: 4,
+                        geometry: None,
+                    })
+                    .collect(),
+            })
+            .collect(),
+        media: MEDIA
+            .iter()
+            .map(|n| MediumEntry {
+                name: n.to_string(),
+                model: "constant".into(),
+                n_d: 1.5,
+                absorption_per_mm: 0.0,
+                params: Default::default(),
+            })
+            .collect(),
+        surfaces: SURFACES
+            .iter()
+            .map(|n| SurfaceEntry {
+                name: n.to_string(),
+                kind: "fresnel".into(),
+                params: Default::default(),
+            })
+            .collect(),
+        detectors: DETECTORS
+            .iter()
+            .map(|n| DetectorEntry {
+                name: n.to_string(),
+                origin: [0.0; 3],
+                u_axis: [1.0, 0.0, 0.0],
+                v_axis: [0.0, 1.0, 0.0],
+                resolution: [8, 8],
+                transparent: true,
+            })
+            .collect(),
+        bounds: Bounds {
+            center: [0.0; 3],
+            radius: 100.0,
+        },
+    }
+}
+
+/// A vertex on some place (or none), with one or two events.
+fn vertex(events: u32, place: Option<(u16, u16, u32)>, medium: u16) -> Vertex {
+    Vertex {
+        object: place.map(|p| p.0),
+        face: place.map(|p| p.1),
+        triangle: place.and_then(|p| (p.0 == 2).then_some(p.2)),
+        position: [0.0, 0.0, 0.0],
+        normal: None,
+        events,
+        medium,
+        flux: 0.5,
+    }
+}
+
+fn place() -> impl Strategy<Value = Option<(u16, u16, u32)>> {
+    prop_oneof![
+        1 => Just(None),
+        4 => (0..3u16).prop_flat_map(|o| {
+            let faces = OBJECTS[usize::from(o)].1.len() as u16;
+            (Just(o), 0..faces, 0..4u32).prop_map(Some)
+        }),
+    ]
+}
+
+fn events() -> impl Strategy<Value = u32> {
+    prop::collection::vec(0..NON_TERMINAL.len(), 1..3)
+        .prop_map(|v| v.into_iter().fold(0, |m, i| m | NON_TERMINAL[i].bit()))
+}
+
+/// Quantized positions that often sit on the edges of round-number regions.
+fn uv() -> impl Strategy<Value = u16> {
+    prop_oneof![
+        3 => any::<u16>(),
+        1 => prop::sample::select(vec![0u16, 6553, 6554, 16384, 32767, 32768, 49151, 65535]),
+    ]
+}
+
+pub fn ray(id: u64) -> impl Strategy<Value = RayRecord> {
+    (
+        0..2u16,
+        place(),
+        prop::collection::vec((events(), place(), 0..3u16), 0..6),
+        (0..TERMINAL.len(), place(), 0..3u16),
+        prop::collection::vec((0..2u16, uv(), uv()), 0..4),
+    )
+        .prop_map(move |(source, start, middle, (t, end, end_medium), hits)| {
+            let mut vertices = vec![vertex(Event::Emitted.bit(), start, 0)];
+            vertices.extend(middle.into_iter().map(|(e, p, m)| vertex(e, p, m)));
+            vertices.push(vertex(TERMINAL[t].bit(), end, end_medium));
+            let n = vertices.len() as u16;
+            let mut hits: Vec<Hit> = hits
+                .into_iter()
+                .enumerate()
+                .map(|(i, (detector, u, v))| Hit {
+                    seg: (i as u16 * 3 + u % 5) % n,
+                    detector,
+                    cell: [u / 8192, v / 8192],
+                    cos: 40000,
+                    uv: [u, v],
+                    flux: 0.25,
+                })
+                .collect();
+            hits.sort_by_key(|h| h.seg);
+            RayRecord {
+                id,
+                source,
+                flux_emitted: 1.0,
+                vertices,
+                colours: vec![],
+                hits,
+            }
+        })
+}
+
+pub fn rays(max: usize) -> impl Strategy<Value = Vec<RayRecord>> {
+    prop::collection::vec(ray(0), 1..max).prop_map(|mut v| {
+        for (i, r) in v.iter_mut().enumerate() {
+            r.id = i as u64;
+        }
+        v
+    })
+}
+
+/// Write `rays` (ids 0..n) as a map of parts of `part_chunks` chunks of `chunk_rays`.
+pub fn write_map(dir: &Path, rays: &[RayRecord], chunk_rays: u32, part_chunks: u32) -> RayMap {
+    let mut run = RunInfo::new(ColourSpace::Rgb, 1, rays.len() as u64);
+    run.chunk_rays = chunk_rays;
+    run.part_chunks = part_chunks;
+    let writer = MapWriter::create(dir, Manifest::new(dictionary(), "test"), run).expect("create");
+    let per_part = (chunk_rays * part_chunks) as usize;
+    for (p, part_rays) in rays.chunks(per_part).enumerate() {
+        let mut part = writer.part(p as u32).expect("part");
+        for chunk in part_rays.chunks(chunk_rays as usize) {
+            let mut b = ChunkBuilder::new(3);
+            for r in chunk {
+                b.push(r).expect("push");
+            }
+            part.write_chunk(&b.finish().expect("finish"))
+                .expect("write");
+        }
+        part.finish().expect("part finish");
+    }
+    writer
+        .finish(rays.len() as u64, Default::default())
+        .expect("finish");
+    RayMap::open(dir).expect("open")
+}
+
+/// Random criteria in the text syntax, over the names of [`dictionary`].
+pub fn criterion() -> impl Strategy<Value = String> {
+    let event = prop::sample::select(
+        NON_TERMINAL
+            .iter()
+            .chain(&[Event::Emitted])
+            .map(|e| e.name())
+            .collect::<Vec<_>>(),
+    );
+    let events = prop::collection::vec(event, 1..3).prop_map(|v| v.join("|"));
+    // `detected(NAME)` names a detector, so a list of events before a place must not start
+    // with `detected`.
+    let events_at = events.clone().prop_map(|e| {
+        if e.starts_with("detected") {
+            format!("passed|{e}")
+        } else {
+            e
+        }
+    });
+    let object = (0..3usize).prop_flat_map(|o| {
+        let (name, faces) = OBJECTS[o];
+        prop_oneof![
+            Just(name.to_string()),
+            (0..faces.len()).prop_map(move |f| format!("{name}.{}", faces[f])),
+            (0..faces.len(), 0..4u32).prop_map(move |(f, t)| format!("{name}.{}#{t}", faces[f])),
+        ]
+    });
+    let place = prop_oneof![
+        3 => object.clone(),
+        1 => prop::sample::select(SURFACES.to_vec()).prop_map(|s| format!("surface {s}")),
+        1 => prop::sample::select(MEDIA.to_vec()).prop_map(|m| format!("medium {m}")),
+        1 => (object, prop::sample::select(MEDIA.to_vec())).prop_map(|(o, m)| format!("{o}, medium {m}")),
+    ];
+    let count = prop_oneof![
+        3 => Just(String::new()),
+        1 => (0..4u32).prop_map(|n| format!(" = {n}")),
+        1 => (0..4u32).prop_map(|n| format!(" >= {n}")),
+        1 => (0..3u32).prop_map(|n| format!(" <= {n}")),
+        1 => (0..3u32).prop_map(|n| format!(" != {n}")),
+        1 => (0..2u32, 1..4u32).prop_map(|(a, b)| format!(" in {a}..{}", a + b)),
+    ];
+    let region = prop_oneof![
+        Just(String::new()),
+        Just(", rect(0.1, 0.1, 0.5, 0.5)".to_string()),
+        Just(", ellipse(0.5, 0.5, 0.25, 0.4)".to_string()),
+        Just(", rect(0, 0.25, 1, 0.75)".to_string()),
+    ];
+    let terminal = prop::sample::select(TERMINAL.iter().map(|e| e.name()).collect::<Vec<_>>());
+    let leaf = prop_oneof![
+        prop::sample::select(SOURCES.to_vec()).prop_map(|s| format!("source({s})")),
+        (events.clone(), count.clone()).prop_map(|(e, c)| format!("{e}{c}")),
+        (events_at, place.clone(), count.clone()).prop_map(|(e, p, c)| format!("{e}({p}){c}")),
+        (place.clone(), count.clone()).prop_map(|(p, c)| format!("crossed({p}){c}")),
+        (prop::sample::select(DETECTORS.to_vec()), region, count)
+            .prop_map(|(d, r, c)| format!("detected({d}{r}){c}")),
+        terminal.clone().prop_map(|t| format!("ended({t})")),
+        (terminal, place).prop_map(|(t, p)| format!("ended({t}, {p})")),
+    ];
+    leaf.prop_recursive(3, 12, 3, |inner| {
+        prop_oneof![
+            inner.clone().prop_map(|c| format!("not ({c})")),
+            prop::collection::vec(inner.clone(), 2..4)
+                .prop_map(|v| format!("({})", v.join(" and "))),
+            prop::collection::vec(inner, 2..4).prop_map(|v| format!("({})", v.join(" or "))),
+        ]
+    })
+}
