@@ -5,6 +5,7 @@
 //! (1: the input or the map is wrong, 2: bad command line, from clap).
 
 mod info;
+mod query;
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -113,6 +114,45 @@ enum Command {
         /// its flux and share are printed and its outline drawn (repeatable).
         #[arg(long)]
         region: Vec<String>,
+    },
+    /// Run SQL over a ray map. Tables: segments, colours, hits, rays, detector_results, and
+    /// the scene dictionary (sources, objects, faces, media, surfaces, detectors, wavelengths,
+    /// runs, events); helpers has_event, event_names, dequant, in_region, select_rays.
+    Sql {
+        map: PathBuf,
+        query: String,
+        #[arg(long, value_enum, default_value = "table")]
+        format: query::TableFormat,
+        /// Write the result to a Parquet file instead of printing it.
+        #[arg(short, long, value_name = "OUT.parquet")]
+        output: Option<PathBuf>,
+        /// Query threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+    /// Select the rays whose history satisfies a criterion (text syntax or JSON; see
+    /// docs/criteria.md) and print their ids.
+    Select {
+        map: PathBuf,
+        criterion: String,
+        /// Stop once this many rays are found (the first ones by ray id).
+        #[arg(long)]
+        limit: Option<usize>,
+        /// Print only how many rays were selected.
+        #[arg(long)]
+        count: bool,
+        /// Print the logical and physical plans instead of running them.
+        #[arg(long)]
+        explain: bool,
+        /// Write the selected ids to a Parquet file (one column, ray_id).
+        #[arg(short, long, value_name = "IDS.parquet")]
+        output: Option<PathBuf>,
+        /// Print the criterion's JSON form, the counts and the ids as JSON.
+        #[arg(long)]
+        json: bool,
+        /// Query threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
     },
     /// Read every byte of a ray map and report damaged parts.
     Verify {
@@ -376,6 +416,38 @@ fn run(cli: Cli) -> Result<ExitCode> {
                     );
                 }
             }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Sql {
+            map,
+            query,
+            format,
+            output,
+            threads,
+        } => {
+            query::sql(&map, &query, format, output.as_deref(), threads)?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Select {
+            map,
+            criterion,
+            limit,
+            count,
+            explain,
+            output,
+            json,
+            threads,
+        } => {
+            query::select(query::SelectArgs {
+                map: &map,
+                criterion: &criterion,
+                limit,
+                count,
+                explain,
+                output: output.as_deref(),
+                json,
+                threads,
+            })?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Verify { map, repair } => {

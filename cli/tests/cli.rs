@@ -472,3 +472,178 @@ fn output_from_the_scene_and_a_warning_for_a_dark_detector() {
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o).contains("no output: give -o MAP"), "{}", text(&o));
 }
+
+fn traced_lens(dir: &Path, rays: &str) -> PathBuf {
+    let map = dir.join("lens.raymap");
+    let o = raymap(&[
+        "trace",
+        example("lens.toml").to_str().expect("utf8"),
+        "-o",
+        map.to_str().expect("utf8"),
+        "--rays",
+        rays,
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    map
+}
+
+fn stdout_line(o: &Output) -> String {
+    assert!(o.status.success(), "{}", text(o));
+    String::from_utf8_lossy(&o.stdout).trim().to_string()
+}
+
+#[test]
+fn select_and_sql_agree_on_a_traced_lens() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "3000");
+    let m = map.to_str().expect("utf8");
+    let count = |c: &str| -> u64 {
+        stdout_line(&raymap(&["select", m, c, "--count"]))
+            .parse()
+            .expect("a count")
+    };
+    // The criterion, select_rays inside SQL, and hand-written SQL give one answer.
+    let twice = count("refraction(lens1) >= 2");
+    assert!(twice > 100, "{twice}");
+    let via_udtf = stdout_line(&raymap(&[
+        "sql",
+        m,
+        "SELECT count(*) AS n FROM select_rays('refraction(lens1) >= 2')",
+        "--format",
+        "csv",
+    ]));
+    assert_eq!(via_udtf, format!("n\n{twice}"));
+    let by_hand = stdout_line(&raymap(&[
+        "sql",
+        m,
+        "SELECT count(*) AS n FROM (SELECT s.ray_id FROM segments s JOIN objects o ON s.object = o.object \
+         WHERE o.name = 'lens1' AND has_event(s.events, 'refraction') GROUP BY s.ray_id HAVING count(*) >= 2)",
+        "--format",
+        "csv",
+    ]));
+    assert_eq!(by_hand, format!("n\n{twice}"));
+
+    // NOT over rays without any hit row: complements add up to every ray.
+    let inside = count("detected(sensor, ellipse(0.5, 0.5, 0.2, 0.2))");
+    let outside = count("not detected(sensor, ellipse(0.5, 0.5, 0.2, 0.2))");
+    assert!(inside > 0 && outside > 0, "{inside} {outside}");
+    assert_eq!(inside + outside, 3000);
+
+    // --limit gives the first ids of the full selection; -o writes them as Parquet.
+    let all = stdout_line(&raymap(&["select", m, "crossed(housing) or tir"]));
+    let all: Vec<&str> = all.lines().collect();
+    assert!(all.len() > 10, "{}", all.len());
+    let first = stdout_line(&raymap(&[
+        "select",
+        m,
+        "crossed(housing) or tir",
+        "--limit",
+        "7",
+    ]));
+    assert_eq!(first.lines().collect::<Vec<_>>(), all[..7]);
+    let ids = dir.path().join("ids.parquet");
+    let o = raymap(&[
+        "select",
+        m,
+        "crossed(housing) or tir",
+        "-o",
+        ids.to_str().expect("utf8"),
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let reader = parquet::file::reader::SerializedFileReader::new(
+        std::fs::File::open(&ids).expect("ids file"),
+    )
+    .expect("parquet");
+    use parquet::file::reader::FileReader;
+    assert_eq!(
+        reader.metadata().file_metadata().num_rows() as usize,
+        all.len()
+    );
+
+    // The JSON form round-trips through the command line.
+    let j = raymap(&[
+        "select",
+        m,
+        "source(white_beam) and not crossed(lens2.edge) and specular",
+        "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&j.stdout).expect("json");
+    let again = raymap(&["select", m, &v["criterion"].to_string(), "--json"]);
+    let w: serde_json::Value = serde_json::from_slice(&again.stdout).expect("json");
+    assert_eq!(v["ray_ids"], w["ray_ids"]);
+    assert_eq!(v["selected"], w["selected"]);
+
+    let explain = stdout_line(&raymap(&[
+        "select",
+        m,
+        "crossed(lens3.edge) = 1",
+        "--explain",
+    ]));
+    assert!(
+        explain.contains("logical_plan") && explain.contains("physical_plan"),
+        "{explain}"
+    );
+
+    // SQL output formats and a Parquet result.
+    let json = stdout_line(&raymap(&[
+        "sql",
+        m,
+        "SELECT name, object FROM objects ORDER BY object",
+        "--format",
+        "json",
+    ]));
+    let v: serde_json::Value = serde_json::from_str(&json).expect("json");
+    assert_eq!(v[3]["name"], "housing");
+    let table = stdout_line(&raymap(&["sql", m, "SELECT name FROM detectors"]));
+    assert!(table.contains("| sensor |"), "{table}");
+    let out = dir.path().join("rays.parquet");
+    let o = raymap(&[
+        "sql",
+        m,
+        "SELECT * FROM rays WHERE hits > 0",
+        "-o",
+        out.to_str().expect("utf8"),
+    ]);
+    assert!(o.status.success() && out.exists(), "{}", text(&o));
+}
+
+#[test]
+fn query_errors_name_the_column_and_the_tables() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "200");
+    let m = map.to_str().expect("utf8");
+    let o = raymap(&["select", m, "refraction(lens1) and crossed(lens4)"]);
+    assert_eq!(o.status.code(), Some(1));
+    let t = text(&o);
+    assert!(
+        t.contains("column 31")
+            && t.contains("unknown object `lens4`")
+            && t.contains("did you mean `lens1`"),
+        "{t}"
+    );
+    let o = raymap(&["select", m, "refraction(lens1.rim)"]);
+    assert!(
+        text(&o).contains("unknown face `rim` of object `lens1`") && text(&o).contains("front"),
+        "{}",
+        text(&o)
+    );
+    let o = raymap(&["select", m, "ended(specular)"]);
+    assert!(
+        text(&o).contains("unknown terminal event `specular`"),
+        "{}",
+        text(&o)
+    );
+    let o = raymap(&["sql", m, "SELECT colour FROM segmentz"]);
+    assert_eq!(o.status.code(), Some(1));
+    let t = text(&o);
+    assert!(
+        t.contains("segmentz") && t.contains("segments(ray_id, seg, source"),
+        "{t}"
+    );
+    let o = raymap(&["sql", m, "SELECT * FROM select_rays('crossed(nothing)')"]);
+    assert!(
+        text(&o).contains("unknown object `nothing`"),
+        "{}",
+        text(&o)
+    );
+}

@@ -1,0 +1,224 @@
+//! `raymap sql` and `raymap select`.
+
+use crate::outln;
+use anyhow::{Context, Result};
+use raymap_sql::datafusion::arrow::array::{RecordBatch, UInt64Array};
+use raymap_sql::datafusion::arrow::datatypes::{DataType, Field, Schema};
+use raymap_sql::datafusion::logical_expr::LogicalPlan;
+use raymap_sql::{QueryOptions, Selector};
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Instant;
+
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum TableFormat {
+    Table,
+    Csv,
+    Json,
+}
+
+fn open(map: &Path, threads: Option<usize>) -> Result<Selector> {
+    let m = raymap_format::RayMap::open(map)?;
+    let options = QueryOptions {
+        partitions: threads.unwrap_or(0),
+        ..QueryOptions::default()
+    };
+    Ok(Selector::new(m, options)?)
+}
+
+/// Write batches to a Parquet file: beside it first, renamed when complete, so that a
+/// failed query leaves nothing half-written under the name.
+struct ParquetOut {
+    path: PathBuf,
+    tmp: PathBuf,
+    writer: Option<parquet::arrow::ArrowWriter<std::fs::File>>,
+}
+
+impl ParquetOut {
+    fn new(path: &Path) -> Result<ParquetOut> {
+        if path.extension().and_then(|e| e.to_str()) != Some("parquet") {
+            anyhow::bail!(
+                "{}: results are written as Parquet; name the file *.parquet",
+                path.display()
+            );
+        }
+        Ok(ParquetOut {
+            path: path.to_path_buf(),
+            tmp: path.with_extension("parquet.tmp"),
+            writer: None,
+        })
+    }
+
+    fn write(&mut self, batch: &RecordBatch) -> Result<()> {
+        if self.writer.is_none() {
+            let file = std::fs::File::create(&self.tmp)
+                .with_context(|| format!("creating {}", self.tmp.display()))?;
+            let props = parquet::file::properties::WriterProperties::builder()
+                .set_compression(parquet::basic::Compression::ZSTD(Default::default()))
+                .build();
+            self.writer = Some(parquet::arrow::ArrowWriter::try_new(
+                file,
+                batch.schema(),
+                Some(props),
+            )?);
+        }
+        if let Some(w) = &mut self.writer {
+            w.write(batch)
+                .with_context(|| format!("writing {}", self.tmp.display()))?;
+        }
+        Ok(())
+    }
+
+    fn finish(mut self, schema: Arc<Schema>) -> Result<()> {
+        if self.writer.is_none() {
+            // An empty result is still a valid file with the result's columns.
+            self.write(&RecordBatch::new_empty(schema))?;
+        }
+        if let Some(w) = self.writer.take() {
+            w.close()
+                .with_context(|| format!("writing {}", self.tmp.display()))?;
+        }
+        std::fs::rename(&self.tmp, &self.path)
+            .with_context(|| format!("writing {}", self.path.display()))?;
+        Ok(())
+    }
+}
+
+pub fn sql(
+    map: &Path,
+    query: &str,
+    format: TableFormat,
+    output: Option<&Path>,
+    threads: Option<usize>,
+) -> Result<()> {
+    let s = open(map, threads)?;
+    let plan = s.sql_plan(query)?;
+    let schema = Arc::new(plan.schema().as_arrow().clone());
+    if let Some(path) = output {
+        let mut out = ParquetOut::new(path)?;
+        let mut rows = 0;
+        s.for_each_batch(plan, |b| {
+            rows += b.num_rows();
+            out.write(&b).map_err(|e| raymap_sql::Error::Io {
+                path: path.to_path_buf(),
+                source: std::io::Error::other(e.to_string()),
+            })
+        })?;
+        out.finish(schema)?;
+        eprintln!("wrote {rows} rows to {}", path.display());
+        return Ok(());
+    }
+    let batches = s.collect(plan)?;
+    print_batches(&batches, schema, format)
+}
+
+fn print_batches(batches: &[RecordBatch], schema: Arc<Schema>, format: TableFormat) -> Result<()> {
+    use raymap_sql::datafusion::arrow;
+    match format {
+        TableFormat::Table => {
+            let text = if batches.is_empty() {
+                arrow::util::pretty::pretty_format_batches(&[RecordBatch::new_empty(schema)])?
+            } else {
+                arrow::util::pretty::pretty_format_batches(batches)?
+            };
+            outln!("{text}");
+        }
+        TableFormat::Csv => {
+            let mut buf = Vec::new();
+            {
+                let mut w = arrow::csv::WriterBuilder::new()
+                    .with_header(true)
+                    .build(&mut buf);
+                if batches.is_empty() {
+                    w.write(&RecordBatch::new_empty(schema))?;
+                }
+                for b in batches {
+                    w.write(b)?;
+                }
+            }
+            outln!("{}", String::from_utf8_lossy(&buf).trim_end());
+        }
+        TableFormat::Json => {
+            let mut w = arrow::json::ArrayWriter::new(Vec::new());
+            for b in batches {
+                w.write(b)?;
+            }
+            w.finish()?;
+            let buf = w.into_inner();
+            outln!(
+                "{}",
+                if buf.is_empty() {
+                    "[]".into()
+                } else {
+                    String::from_utf8_lossy(&buf)
+                }
+            );
+        }
+    }
+    Ok(())
+}
+
+pub struct SelectArgs<'a> {
+    pub map: &'a Path,
+    pub criterion: &'a str,
+    pub limit: Option<usize>,
+    pub count: bool,
+    pub explain: bool,
+    pub output: Option<&'a Path>,
+    pub json: bool,
+    pub threads: Option<usize>,
+}
+
+pub fn select(a: SelectArgs) -> Result<()> {
+    let s = open(a.map, a.threads)?;
+    let node = s.bind(a.criterion)?;
+    let plan: LogicalPlan = s.plan(&node, a.limit)?;
+    if a.explain {
+        outln!("{}", s.explain(plan)?.trim_end());
+        return Ok(());
+    }
+    let start = Instant::now();
+    let ids = s.select(&node, a.limit)?;
+    let seconds = start.elapsed().as_secs_f64();
+    let total = s.map().ray_count();
+    let segments = s.map().row_count(raymap_format::Table::Segments);
+    eprintln!(
+        "selected {} of {total} rays in {seconds:.3} s ({:.0} segment rows/s over {segments} rows)",
+        ids.len(),
+        segments as f64 / seconds.max(1e-9),
+    );
+    if let Some(path) = a.output {
+        let schema = Arc::new(Schema::new(vec![Field::new(
+            "ray_id",
+            DataType::UInt64,
+            false,
+        )]));
+        let batch = RecordBatch::try_new(
+            schema.clone(),
+            vec![Arc::new(UInt64Array::from(ids.clone()))],
+        )?;
+        let mut out = ParquetOut::new(path)?;
+        out.write(&batch)?;
+        out.finish(schema)?;
+    }
+    if a.json {
+        let criterion = raymap_sql::parse_any(a.criterion)?;
+        let mut v = serde_json::json!({
+            "criterion": serde_json::from_str::<serde_json::Value>(&criterion.to_json())?,
+            "rays": total,
+            "selected": ids.len(),
+            "limit": a.limit,
+        });
+        if !a.count {
+            v["ray_ids"] = serde_json::json!(ids);
+        }
+        outln!("{}", serde_json::to_string_pretty(&v)?);
+    } else if a.count {
+        outln!("{}", ids.len());
+    } else if a.output.is_none() {
+        for id in &ids {
+            outln!("{id}");
+        }
+    }
+    Ok(())
+}
