@@ -126,9 +126,8 @@ enum Command {
         /// Write the result to a Parquet file instead of printing it.
         #[arg(short, long, value_name = "OUT.parquet")]
         output: Option<PathBuf>,
-        /// Query threads (default: all cores).
-        #[arg(long)]
-        threads: Option<usize>,
+        #[command(flatten)]
+        open: query::OpenArgs,
     },
     /// Select the rays whose history satisfies a criterion (text syntax or JSON; see
     /// docs/criteria.md) and print their ids.
@@ -150,9 +149,8 @@ enum Command {
         /// Print the criterion's JSON form, the counts and the ids as JSON.
         #[arg(long)]
         json: bool,
-        /// Query threads (default: all cores).
-        #[arg(long)]
-        threads: Option<usize>,
+        #[command(flatten)]
+        open: query::OpenArgs,
     },
     /// Read every byte of a ray map and report damaged parts.
     Verify {
@@ -423,9 +421,9 @@ fn run(cli: Cli) -> Result<ExitCode> {
             query,
             format,
             output,
-            threads,
+            open,
         } => {
-            query::sql(&map, &query, format, output.as_deref(), threads)?;
+            query::sql(&map, &query, format, output.as_deref(), open)?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Select {
@@ -436,7 +434,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             explain,
             output,
             json,
-            threads,
+            open,
         } => {
             query::select(query::SelectArgs {
                 map: &map,
@@ -446,7 +444,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 explain,
                 output: output.as_deref(),
                 json,
-                threads,
+                open,
             })?;
             Ok(ExitCode::SUCCESS)
         }

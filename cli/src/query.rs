@@ -6,6 +6,7 @@ use raymap_sql::datafusion::arrow::array::{RecordBatch, UInt64Array};
 use raymap_sql::datafusion::arrow::datatypes::{DataType, Field, Schema};
 use raymap_sql::datafusion::logical_expr::LogicalPlan;
 use raymap_sql::{QueryOptions, Selector};
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::Instant;
@@ -17,11 +18,57 @@ pub enum TableFormat {
     Json,
 }
 
-fn open(map: &Path, threads: Option<usize>) -> Result<Selector> {
-    let m = raymap_format::RayMap::open(map)?;
+/// How every query opens its map.
+#[derive(Debug, Clone, Copy, clap::Args)]
+pub struct OpenArgs {
+    /// Query threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Memory budget of the query in MiB; operators spill or fail above it.
+    #[arg(long, value_name = "MIB", default_value_t = raymap_sql::register::DEFAULT_MEMORY_LIMIT >> 20)]
+    pub memory_limit: usize,
+    /// Leave damaged parts out (and say how many rays that leaves out) instead of failing.
+    #[arg(long)]
+    pub skip_damaged: bool,
+    /// Decode every projected column and filter afterwards, instead of evaluating filters
+    /// inside the Parquet decoder (for comparisons; both give the same rows).
+    #[arg(long)]
+    pub no_pushdown: bool,
+}
+
+fn open(map: &Path, a: OpenArgs) -> Result<Selector> {
+    let m = raymap_format::RayMap::open_with(
+        map,
+        raymap_format::OpenOptions {
+            skip_damaged: a.skip_damaged,
+        },
+    )?;
+    if !m.damaged().is_empty() {
+        let saved: u64 = m
+            .manifest()
+            .runs
+            .iter()
+            .map(|r| r.save_limit.min(r.rays_traced.unwrap_or(r.rays_requested)))
+            .sum();
+        for d in m.damaged() {
+            eprintln!("warning: skipped damaged part: {d}");
+        }
+        eprintln!(
+            "warning: {} damaged part(s) left out: the query sees {} of the {saved} saved rays",
+            m.damaged().len(),
+            m.ray_count()
+        );
+    }
+    if a.threads == Some(0) {
+        anyhow::bail!("--threads must be at least 1");
+    }
+    if a.memory_limit == 0 {
+        anyhow::bail!("--memory-limit must be at least 1 MiB");
+    }
     let options = QueryOptions {
-        partitions: threads.unwrap_or(0),
-        ..QueryOptions::default()
+        partitions: a.threads.unwrap_or(0),
+        memory_limit: a.memory_limit.saturating_mul(1 << 20),
+        pushdown: !a.no_pushdown,
     };
     Ok(Selector::new(m, options)?)
 }
@@ -89,9 +136,9 @@ pub fn sql(
     query: &str,
     format: TableFormat,
     output: Option<&Path>,
-    threads: Option<usize>,
+    open_args: OpenArgs,
 ) -> Result<()> {
-    let s = open(map, threads)?;
+    let s = open(map, open_args)?;
     let plan = s.sql_plan(query)?;
     let schema = Arc::new(plan.schema().as_arrow().clone());
     if let Some(path) = output {
@@ -166,11 +213,11 @@ pub struct SelectArgs<'a> {
     pub explain: bool,
     pub output: Option<&'a Path>,
     pub json: bool,
-    pub threads: Option<usize>,
+    pub open: OpenArgs,
 }
 
 pub fn select(a: SelectArgs) -> Result<()> {
-    let s = open(a.map, a.threads)?;
+    let s = open(a.map, a.open)?;
     let node = s.bind(a.criterion)?;
     let plan: LogicalPlan = s.plan(&node, a.limit)?;
     if a.explain {
@@ -178,7 +225,18 @@ pub fn select(a: SelectArgs) -> Result<()> {
         return Ok(());
     }
     let start = Instant::now();
-    let ids = s.select(&node, a.limit)?;
+    let ids = if std::io::stderr().is_terminal() {
+        let ids = s.select_with_progress(&node, a.limit, |done, total| {
+            eprint!(
+                "\rscanning: {:.0}% of {total} rows",
+                100.0 * done as f64 / total.max(1) as f64
+            );
+        })?;
+        eprint!("\r\x1b[K");
+        ids
+    } else {
+        s.select(&node, a.limit)?
+    };
     let seconds = start.elapsed().as_secs_f64();
     let total = s.map().ray_count();
     let segments = s.map().row_count(raymap_format::Table::Segments);

@@ -647,3 +647,44 @@ fn query_errors_name_the_column_and_the_tables() {
         text(&o)
     );
 }
+
+#[test]
+fn queries_name_a_damaged_part_or_skip_it_when_asked() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "40000");
+    let m = map.to_str().expect("utf8");
+    let part = map.join("segments/part-0000-000001.parquet");
+    let len = std::fs::metadata(&part).expect("part").len();
+    let f = std::fs::OpenOptions::new()
+        .write(true)
+        .open(&part)
+        .expect("open part");
+    f.set_len(len / 2).expect("truncate");
+    drop(f);
+    for args in [
+        vec!["select", m, "tir", "--count"],
+        vec!["sql", m, "SELECT count(*) FROM rays"],
+    ] {
+        let o = raymap(&args);
+        assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+        assert!(
+            text(&o).contains("part-0000-000001.parquet"),
+            "{}",
+            text(&o)
+        );
+    }
+    let o = raymap(&[
+        "select",
+        m,
+        "crossed(lens1) or not crossed(lens1)",
+        "--count",
+        "--skip-damaged",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert_eq!(String::from_utf8_lossy(&o.stdout).trim(), "32768");
+    assert!(
+        text(&o).contains("the query sees 32768 of the 40000 saved rays"),
+        "{}",
+        text(&o)
+    );
+}

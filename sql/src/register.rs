@@ -15,6 +15,7 @@ use datafusion::datasource::file_format::parquet::ParquetFormat;
 use datafusion::datasource::listing::{
     ListingOptions, ListingTable, ListingTableConfig, ListingTableUrl,
 };
+use datafusion::execution::runtime_env::RuntimeEnvBuilder;
 use datafusion::logical_expr::{Partitioning, RangePartitioning, col};
 use datafusion::prelude::{SessionConfig, SessionContext};
 use raymap_format::{ColourSpace, Event, RayMap, Table, detector_results_schema};
@@ -28,13 +29,20 @@ pub struct QueryOptions {
     pub partitions: usize,
     /// Evaluate filters inside the Parquet decoder (late materialization).
     pub pushdown: bool,
+    /// Memory that query operators may hold (bytes); above it they spill to temporary
+    /// files or fail with "resources exhausted", never take the machine's memory.
+    pub memory_limit: usize,
 }
+
+/// The default memory budget of a query: 2 GiB.
+pub const DEFAULT_MEMORY_LIMIT: usize = 2 << 30;
 
 impl Default for QueryOptions {
     fn default() -> Self {
         QueryOptions {
             partitions: 0,
             pushdown: true,
+            memory_limit: DEFAULT_MEMORY_LIMIT,
         }
     }
 }
@@ -72,7 +80,7 @@ pub const DIMENSION_TABLES: [&str; 9] = [
 ];
 
 /// A session configured for ray maps.
-pub fn session(options: QueryOptions) -> SessionContext {
+pub fn session(options: QueryOptions) -> Result<SessionContext> {
     let config = SessionConfig::new()
         .with_target_partitions(options.partition_count())
         .with_collect_statistics(true)
@@ -80,8 +88,15 @@ pub fn session(options: QueryOptions) -> SessionContext {
             "datafusion.execution.parquet.pushdown_filters",
             options.pushdown,
         )
-        .set_bool("datafusion.execution.parquet.reorder_filters", true);
-    SessionContext::new_with_config(config)
+        .set_bool("datafusion.execution.parquet.reorder_filters", true)
+        // Every input is sorted by ray_id: merge joins stream them with no hash table over
+        // all rays, so a selection's memory does not grow with the map.
+        .set_bool("datafusion.optimizer.prefer_hash_join", false)
+        .set_usize("datafusion.execution.sort_spill_reservation_bytes", 1 << 20);
+    let runtime = RuntimeEnvBuilder::new()
+        .with_memory_limit(options.memory_limit, 1.0)
+        .build_arc()?;
+    Ok(SessionContext::new_with_config_rt(config, runtime))
 }
 
 /// The providers of the map's ray tables: only committed parts (never a killed writer's

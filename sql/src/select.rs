@@ -54,7 +54,7 @@ impl Selector {
                 source,
             })?;
         let map = Arc::new(map);
-        let ctx = session(options);
+        let ctx = session(options)?;
         let tables = register(&ctx, Arc::clone(&map), options)?;
         Ok(Selector {
             map,
@@ -87,6 +87,53 @@ impl Selector {
         let plan = self.plan(node, limit)?;
         let batches = self.collect(plan)?;
         Ok(ray_ids(&batches))
+    }
+
+    /// Like [`Selector::select`], calling `progress(rows_scanned, rows_to_scan)` about four
+    /// times a second while the scan runs. Rows in row groups that statistics prune are never
+    /// scanned, so the count may end below the total.
+    pub fn select_with_progress(
+        &self,
+        node: &Node,
+        limit: Option<usize>,
+        mut progress: impl FnMut(u64, u64),
+    ) -> Result<Vec<u64>> {
+        let plan = self.plan(node, limit)?;
+        let total = self.rows_read_by(&plan);
+        let physical = self.runtime.block_on(async {
+            DataFrame::new(self.ctx.state(), plan)
+                .create_physical_plan()
+                .await
+        })?;
+        let task = self.ctx.task_ctx();
+        let run = Arc::clone(&physical);
+        let handle = self
+            .runtime
+            .spawn(async move { datafusion::physical_plan::collect(run, task).await });
+        while !handle.is_finished() {
+            std::thread::sleep(std::time::Duration::from_millis(250));
+            progress(rows_scanned(physical.as_ref()), total);
+        }
+        let batches = self
+            .runtime
+            .block_on(handle)
+            .map_err(|e| datafusion::error::DataFusionError::External(Box::new(e)))??;
+        Ok(ray_ids(&batches))
+    }
+
+    /// Rows of the map's tables that a plan scans.
+    fn rows_read_by(&self, plan: &LogicalPlan) -> u64 {
+        use datafusion::common::tree_node::{TreeNode, TreeNodeRecursion};
+        let mut total = 0;
+        let _ = plan.apply(|node| {
+            if let LogicalPlan::TableScan(scan) = node
+                && let Some(t) = raymap_format::Table::from_name(scan.table_name.table())
+            {
+                total += self.map.row_count(t);
+            }
+            Ok(TreeNodeRecursion::Continue)
+        });
+        total
     }
 
     /// Run a logical plan to completion.
@@ -139,6 +186,24 @@ impl Selector {
             Ok(out)
         })
     }
+}
+
+/// Rows the scans of a running physical plan have gone through so far (those filtered out
+/// inside the Parquet decoder included).
+fn rows_scanned(plan: &dyn datafusion::physical_plan::ExecutionPlan) -> u64 {
+    let mut n = 0;
+    if plan.name() == "DataSourceExec"
+        && let Some(m) = plan.metrics()
+    {
+        n += m.output_rows().unwrap_or(0) as u64;
+        n += m
+            .sum_by_name("pushdown_rows_pruned")
+            .map_or(0, |v| v.as_usize() as u64);
+    }
+    for child in plan.children() {
+        n += rows_scanned(child.as_ref());
+    }
+    n
 }
 
 /// The `ray_id` column of result batches.

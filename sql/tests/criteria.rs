@@ -21,7 +21,7 @@ proptest! {
         let mut selectors = Vec::new();
         for (partitions, pushdown) in [(1, false), (2, true), (2, false), (1, true)] {
             let map = raymap_format::RayMap::open(map.root()).expect("open");
-            selectors.push(Selector::new(map, QueryOptions { partitions, pushdown }).expect("selector"));
+            selectors.push(Selector::new(map, QueryOptions { partitions, pushdown, ..QueryOptions::default() }).expect("selector"));
         }
         for text in &criteria {
             let node = selectors[0].bind(text).expect("bind");

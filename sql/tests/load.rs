@@ -1,0 +1,113 @@
+//! Load: a memory budget far below what a query holds, and many readers of one map at once.
+
+mod common;
+
+use proptest::prelude::*;
+use proptest::strategy::ValueTree;
+use proptest::test_runner::TestRunner;
+use raymap_sql::criteria::reference;
+use raymap_sql::{QueryOptions, Selector};
+
+/// A deterministic random map of `n` rays.
+fn map(dir: &std::path::Path, n: usize) -> raymap_format::RayMap {
+    let mut runner = TestRunner::deterministic();
+    let rays: Vec<_> = (0..n)
+        .map(|i| {
+            let mut r = common::ray(i as u64)
+                .new_tree(&mut runner)
+                .expect("ray")
+                .current();
+            r.id = i as u64;
+            r
+        })
+        .collect();
+    common::write_map(dir, &rays, 4096, 2)
+}
+
+const WHOLE_TREE: &str = "(refraction(lens) >= 2 or crossed(barrel.inner)) and not tir(guide) and not detected(sensor, rect(0, 0, 0.5, 0.5))";
+
+#[test]
+fn a_query_larger_than_its_memory_budget_completes() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let m = map(dir.path(), 60_000);
+    let node = Selector::new(
+        raymap_format::RayMap::open(m.root()).expect("open"),
+        QueryOptions::default(),
+    )
+    .expect("selector")
+    .bind(WHOLE_TREE)
+    .expect("bind");
+    let expected = reference::select(&m, &node).expect("reference");
+    assert!(expected.len() > 1000, "{}", expected.len());
+    // 1 MiB: less than the per-ray counts of the 60,000 rays if they were all held at once.
+    let tight = QueryOptions {
+        partitions: 2,
+        memory_limit: 1 << 20,
+        ..QueryOptions::default()
+    };
+    let s = Selector::new(raymap_format::RayMap::open(m.root()).expect("open"), tight)
+        .expect("selector");
+    assert_eq!(
+        s.select(&node, None).expect("select within 1 MiB"),
+        expected
+    );
+    // SQL that must hold every ray's group: spills or fails with a clear message, no crash.
+    let plan = s
+        .sql_plan(
+            "SELECT ray_id, count(*) AS n FROM segments GROUP BY ray_id ORDER BY n DESC, ray_id",
+        )
+        .expect("plan");
+    match s.collect(plan) {
+        Ok(batches) => {
+            let rows: usize = batches.iter().map(|b| b.num_rows()).sum();
+            assert_eq!(rows, 60_000);
+        }
+        Err(e) => assert!(e.to_string().contains("Resources exhausted"), "{e}"),
+    }
+}
+
+#[test]
+fn concurrent_readers_agree() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let m = map(dir.path(), 5_000);
+    let criteria = [
+        WHOLE_TREE,
+        "source(lamp) and specular(surface paint) = 1",
+        "ended(left, medium PMMA) or not crossed(lens)",
+    ];
+    let one: Vec<Vec<u64>> = {
+        let s = Selector::new(
+            raymap_format::RayMap::open(m.root()).expect("open"),
+            QueryOptions::default(),
+        )
+        .expect("selector");
+        criteria
+            .iter()
+            .map(|c| s.select(&s.bind(c).expect("bind"), None).expect("select"))
+            .collect()
+    };
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..6)
+            .map(|k| {
+                let (root, one, criteria) = (m.root(), &one, &criteria);
+                scope.spawn(move || {
+                    let s = Selector::new(
+                        raymap_format::RayMap::open(root).expect("open"),
+                        QueryOptions {
+                            partitions: 1 + k % 2,
+                            ..QueryOptions::default()
+                        },
+                    )
+                    .expect("selector");
+                    for (c, want) in criteria.iter().zip(one).cycle().skip(k).take(6) {
+                        let got = s.select(&s.bind(c).expect("bind"), None).expect("select");
+                        assert_eq!(&got, want, "{c}");
+                    }
+                })
+            })
+            .collect();
+        for h in handles {
+            h.join().expect("reader thread");
+        }
+    });
+}
