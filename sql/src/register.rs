@@ -149,7 +149,7 @@ fn listing_table(map: &RayMap, table: Table, partitions: usize) -> Result<Arc<dy
     // ceil(n / partitions) files; partition i starts at the first ray of its first file.
     // Trailing empty groups get split points past every id.
     let group = files.len().div_ceil(partitions);
-    let last = map.ray_count() as u64 + files.last().map_or(0, |f| f.1);
+    let last = map.ray_count() + files.last().map_or(0, |f| f.1);
     let splits = (1..partitions)
         .map(|i| {
             let id = files.get(i * group).map_or(last + i as u64, |f| f.1);
