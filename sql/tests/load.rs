@@ -111,3 +111,27 @@ fn concurrent_readers_agree() {
         }
     });
 }
+
+#[test]
+fn progress_reports_rows_of_the_scanned_tables_and_the_same_answer() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let m = map(dir.path(), 20_000);
+    let s = Selector::new(
+        raymap_format::RayMap::open(m.root()).expect("open"),
+        QueryOptions::default(),
+    )
+    .expect("selector");
+    let node = s.bind(WHOLE_TREE).expect("bind");
+    let mut reports = Vec::new();
+    let ids = s
+        .select_with_progress(&node, None, |done, total| reports.push((done, total)))
+        .expect("select");
+    assert_eq!(ids, s.select(&node, None).expect("select"));
+    // The criterion reads segments and hits (not the rays summary).
+    let total =
+        m.row_count(raymap_format::Table::Segments) + m.row_count(raymap_format::Table::Hits);
+    for (done, t) in reports {
+        assert_eq!(t, total);
+        assert!(done <= total, "{done} of {total}");
+    }
+}
