@@ -30,10 +30,10 @@ pub struct OpenArgs {
     /// Leave damaged parts out (and say how many rays that leaves out) instead of failing.
     #[arg(long)]
     pub skip_damaged: bool,
-    /// Decode every projected column and filter afterwards, instead of evaluating filters
-    /// inside the Parquet decoder (for comparisons; both give the same rows).
+    /// Evaluate filters inside the Parquet decoder instead of decoding every projected
+    /// column and filtering afterwards (slower on ray maps so far; both give the same rows).
     #[arg(long)]
-    pub no_pushdown: bool,
+    pub pushdown: bool,
 }
 
 fn open(map: &Path, a: OpenArgs) -> Result<Selector> {
@@ -68,7 +68,7 @@ fn open(map: &Path, a: OpenArgs) -> Result<Selector> {
     let options = QueryOptions {
         partitions: a.threads.unwrap_or(0),
         memory_limit: a.memory_limit.saturating_mul(1 << 20),
-        pushdown: !a.no_pushdown,
+        pushdown: a.pushdown,
     };
     Ok(Selector::new(m, options)?)
 }

@@ -27,7 +27,10 @@ use std::sync::Arc;
 pub struct QueryOptions {
     /// Parallel partitions of every scan (0: one per core).
     pub partitions: usize,
-    /// Evaluate filters inside the Parquet decoder (late materialization).
+    /// Evaluate filters inside the Parquet decoder (late materialization). Off by default:
+    /// on our files it was slower for every criterion of `benches/selection.py` (the
+    /// predicates are cheap bit and id tests, and decoding the other columns of a row group
+    /// at once costs less than selecting rows inside the decoder; docs/performance.md).
     pub pushdown: bool,
     /// Memory that query operators may hold (bytes); above it they spill to temporary
     /// files or fail with "resources exhausted", never take the machine's memory.
@@ -41,7 +44,7 @@ impl Default for QueryOptions {
     fn default() -> Self {
         QueryOptions {
             partitions: 0,
-            pushdown: true,
+            pushdown: false,
             memory_limit: DEFAULT_MEMORY_LIMIT,
         }
     }
