@@ -688,3 +688,31 @@ fn queries_name_a_damaged_part_or_skip_it_when_asked() {
         text(&o)
     );
 }
+
+#[test]
+fn unwritable_query_output_is_a_clear_error_and_writes_nothing() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "200");
+    let m = map.to_str().expect("utf8");
+    let missing = dir.path().join("no/such/dir/out.parquet");
+    let out = missing.to_str().expect("utf8");
+    for args in [
+        vec!["select", m, "tir", "-o", out],
+        vec!["sql", m, "SELECT * FROM rays", "-o", out],
+    ] {
+        let o = raymap(&args);
+        assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+        assert!(text(&o).contains("no/such/dir/out.parquet"), "{}", text(&o));
+    }
+    let o = raymap(&[
+        "sql",
+        m,
+        "SELECT 1",
+        "-o",
+        dir.path().join("x.csv").to_str().expect("utf8"),
+    ]);
+    assert!(text(&o).contains("name the file *.parquet"), "{}", text(&o));
+    assert!(!dir.path().join("no").exists());
+    // The map itself is untouched by failed queries.
+    assert!(raymap(&["verify", m]).status.success());
+}
