@@ -37,6 +37,9 @@ pub struct QueryOptions {
     pub memory_limit: usize,
 }
 
+/// Rows per record batch in query execution.
+pub const BATCH_ROWS: usize = 65536;
+
 /// The default memory budget of a query: 2 GiB.
 pub const DEFAULT_MEMORY_LIMIT: usize = 2 << 30;
 
@@ -87,6 +90,11 @@ pub fn session(options: QueryOptions) -> Result<SessionContext> {
     let config = SessionConfig::new()
         .with_target_partitions(options.partition_count())
         .with_collect_statistics(true)
+        // About one chunk of segment rows per batch (8192 rays x ~8 rows): fewer, longer
+        // batches halve the per-batch cost of the per-ray aggregation (measured on the lens
+        // map: whole-tree criteria 1.38 -> 0.80 s and 0.87 -> 0.54 s against DataFusion's
+        // default of 8192 rows; selective ones unchanged within noise).
+        .with_batch_size(BATCH_ROWS)
         .set_bool(
             "datafusion.execution.parquet.pushdown_filters",
             options.pushdown,
