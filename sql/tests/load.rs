@@ -39,16 +39,21 @@ fn a_query_larger_than_its_memory_budget_completes() {
     .expect("bind");
     let expected = reference::select(&m, &node).expect("reference");
     assert!(expected.len() > 1000, "{}", expected.len());
-    // 1 MiB: less than the per-ray counts of the 60,000 rays if they were all held at once.
+    // 4 MiB: less than the segments table's fixed-width columns alone (ray_id, x, y, z,
+    // events, flux: 28 bytes a row), so a plan that held the table (or a hash table over
+    // its rays) would not fit; a streaming one needs a few batches.
+    let budget = 4 << 20;
+    let rows = m.row_count(raymap_format::Table::Segments) as usize;
+    assert!(rows * 28 > budget, "{rows} rows");
     let tight = QueryOptions {
         partitions: 2,
-        memory_limit: 1 << 20,
+        memory_limit: budget,
         ..QueryOptions::default()
     };
     let s = Selector::new(raymap_format::RayMap::open(m.root()).expect("open"), tight)
         .expect("selector");
     assert_eq!(
-        s.select(&node, None).expect("select within 1 MiB"),
+        s.select(&node, None).expect("select within 4 MiB"),
         expected
     );
     // SQL that must hold every ray's group: spills or fails with a clear message, no crash.
