@@ -218,7 +218,9 @@ pub struct SelectArgs<'a> {
 
 pub fn select(a: SelectArgs) -> Result<()> {
     let s = open(a.map, a.open)?;
-    let node = s.bind(a.criterion)?;
+    // Parsed once: the tree is bound here and printed in its JSON form below.
+    let criterion = raymap_sql::parse_any(a.criterion)?;
+    let node = criterion.bind(&s.map().manifest().scene, a.criterion)?;
     let plan: LogicalPlan = s.plan(&node, a.limit)?;
     if a.explain {
         outln!("{}", s.explain(plan)?.trim_end());
@@ -260,7 +262,6 @@ pub fn select(a: SelectArgs) -> Result<()> {
         out.finish(schema)?;
     }
     if a.json {
-        let criterion = raymap_sql::parse_any(a.criterion)?;
         let mut v = serde_json::json!({
             "criterion": serde_json::from_str::<serde_json::Value>(&criterion.to_json())?,
             "rays": total,
