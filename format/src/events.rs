@@ -100,6 +100,22 @@ impl Event {
     }
 }
 
+/// The bit of the event called `name`, among the events in `allowed`; otherwise the
+/// "unknown {kind} `name`; did you mean ..." message (criteria and SQL helpers share it).
+pub fn event_bit(name: &str, allowed: u32, kind: &str) -> Result<u32, String> {
+    match Event::from_name(name).filter(|e| e.bit() & allowed != 0) {
+        Some(e) => Ok(e.bit()),
+        None => {
+            let known: Vec<&str> = Event::ALL
+                .into_iter()
+                .filter(|e| e.bit() & allowed != 0)
+                .map(Event::name)
+                .collect();
+            Err(crate::names::unknown(kind, name, &known))
+        }
+    }
+}
+
 /// Names of the events set in `bits`, in bit order.
 pub fn event_names(bits: u32) -> Vec<&'static str> {
     Event::ALL

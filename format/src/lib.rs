@@ -56,7 +56,7 @@ pub mod schema;
 pub mod writer;
 
 pub use error::{Error, Result};
-pub use events::{Event, event_names};
+pub use events::{Event, event_bit, event_names};
 pub use manifest::{
     Bounds, ColourSpace, DetectorEntry, FaceEntry, FaceGeometry, Manifest, MediumEntry,
     ObjectEntry, Params, RunInfo, SceneDictionary, SourceEntry, SurfaceEntry, Version,

@@ -19,7 +19,7 @@ use datafusion::error::Result;
 use datafusion::logical_expr::{ColumnarValue, ScalarUDF, Volatility, create_udf};
 use datafusion::prelude::SessionContext;
 use raymap_format::detector::Region;
-use raymap_format::{Event, event_names};
+use raymap_format::{event_bit, event_names};
 use std::sync::Arc;
 
 /// Register every helper in the session.
@@ -101,15 +101,9 @@ fn has_event(args: &[ColumnarValue]) -> Result<ColumnarValue> {
     let names = constant_text(&args[1], "has_event")?;
     let mut mask = 0;
     for name in names.split('|').map(str::trim) {
-        match Event::from_name(name) {
-            Some(e) => mask |= e.bit(),
-            None => {
-                let known: Vec<&str> = Event::ALL.iter().map(|e| e.name()).collect();
-                return exec_err!(
-                    "has_event: {}",
-                    raymap_format::names::unknown("event", name, &known)
-                );
-            }
+        match event_bit(name, u32::MAX, "event") {
+            Ok(bit) => mask |= bit,
+            Err(message) => return exec_err!("has_event: {message}"),
         }
     }
     let a = arrays(&args[..1])?;

@@ -13,7 +13,7 @@ pub use parse::parse;
 
 use crate::error::{Error, Result};
 use raymap_format::detector::Region;
-use raymap_format::{Event, SceneDictionary, names};
+use raymap_format::{Event, SceneDictionary, event_bit, names};
 use serde::{Deserialize, Serialize};
 
 /// A criterion as the user wrote it: names, not ids.
@@ -280,17 +280,7 @@ impl Binder<'_> {
     fn events(&self, events: &[Name], allowed: u32, what: &str) -> Result<u32> {
         let mut mask = 0;
         for e in events {
-            match Event::from_name(&e.text).filter(|ev| ev.bit() & allowed != 0) {
-                Some(ev) => mask |= ev.bit(),
-                None => {
-                    let known: Vec<&str> = Event::ALL
-                        .into_iter()
-                        .filter(|ev| ev.bit() & allowed != 0)
-                        .map(Event::name)
-                        .collect();
-                    return Err(self.err(e.at, names::unknown(what, &e.text, &known)));
-                }
-            }
+            mask |= event_bit(&e.text, allowed, what).map_err(|m| self.err(e.at, m))?;
         }
         Ok(mask)
     }
