@@ -9,6 +9,7 @@
 //! MAP/hits/part-...                     one row per detector registration
 //! MAP/rays/part-...                     one summary row per ray; the part's commit marker
 //! MAP/detector_results/run-RRRR.parquet accumulated detector grids of each finished run
+//! MAP/geometry.parquet                 the scene's surfaces as triangles, for pictures
 //! ```
 //!
 //! The roles of the parts of this crate:
@@ -46,6 +47,7 @@
 pub mod detector;
 pub mod error;
 pub mod events;
+pub mod geometry;
 pub mod manifest;
 pub mod names;
 pub mod quant;
@@ -71,6 +73,6 @@ pub use writer::{MapWriter, PartWriter};
 /// Major version of the format this crate writes and the newest it reads.
 pub const FORMAT_MAJOR: u32 = 1;
 /// Minor version this crate writes.
-pub const FORMAT_MINOR: u32 = 0;
+pub const FORMAT_MINOR: u32 = 1;
 /// `"MAJOR.MINOR"`, as stored in every file's `raymap.version` metadata.
-pub const FORMAT_VERSION: &str = "1.0";
+pub const FORMAT_VERSION: &str = "1.1";

@@ -217,13 +217,19 @@ pub(crate) fn writer_properties(
 
 /// Writer settings of the detector results files.
 pub(crate) fn detector_results_properties() -> WriterProperties {
+    table_properties("detector_results")
+}
+
+/// Writer settings of the small whole-map tables (detector results, geometry): zstd and the
+/// format's key-value metadata.
+pub(crate) fn table_properties(table: &str) -> WriterProperties {
     let level = ZstdLevel::try_new(ZSTD_LEVEL).unwrap_or_default();
     WriterProperties::builder()
         .set_compression(Compression::ZSTD(level))
         .set_created_by(format!("raymap-format {}", env!("CARGO_PKG_VERSION")))
         .set_key_value_metadata(Some(vec![
             KeyValue::new("raymap.version".to_string(), FORMAT_VERSION.to_string()),
-            KeyValue::new("raymap.table".to_string(), "detector_results".to_string()),
+            KeyValue::new("raymap.table".to_string(), table.to_string()),
         ]))
         .build()
 }

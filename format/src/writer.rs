@@ -176,6 +176,26 @@ impl MapWriter {
         sync_dir(&dir)
     }
 
+    /// Save the scene's surfaces as triangles (`geometry.parquet`, see [`crate::geometry`]),
+    /// atomically. A map keeps the geometry of its first run: appends continue the same
+    /// scene, so an existing file is left as it is.
+    pub fn write_geometry(&self, facets: &[crate::geometry::Facet]) -> Result<()> {
+        let path = self.root.join(crate::geometry::GEOMETRY_FILE);
+        if path.exists() {
+            return Ok(());
+        }
+        let batch = crate::geometry::geometry_batch(facets)?;
+        let tmp = self.root.join(tmp_name(crate::geometry::GEOMETRY_FILE));
+        let file = File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
+        let props = crate::schema::table_properties("geometry");
+        let mut w = ArrowWriter::try_new(BufWriter::new(file), batch.schema(), Some(props))
+            .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
+        w.write(&batch).map_err(|e| parquet_io(&tmp, e))?;
+        close_synced(w, &tmp)?;
+        std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))?;
+        sync_dir(&self.root)
+    }
+
     /// Mark the run finished with `rays_traced` rays (fewer than requested when a time limit
     /// stopped it) and any settings learnt while tracing.
     pub fn finish(mut self, rays_traced: u64, params: crate::manifest::Params) -> Result<Manifest> {
