@@ -6,6 +6,7 @@
 //!   rectangles, tubes);
 //! - [`media`], [`optics`], [`sampling`]: refractive index models, Fresnel/Snell, and
 //!   sampling routines with their pdfs;
+//! - [`tessellate`]: the surfaces as triangles for pictures, saved in the map;
 //! - [`tracer`]: the run: chunks of rays traced in parallel, each from its own random
 //!   stream, each part of the ray map written by the thread that traced it;
 //! - [`dictionary`]: the scene as the ray map's dictionary and detector results.
@@ -26,6 +27,7 @@ pub mod rng;
 pub mod sampling;
 pub mod scene;
 pub mod shapes;
+pub mod tessellate;
 pub mod tracer;
 
 pub use error::{Error, Result};

@@ -888,6 +888,9 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             run,
         )?)
     };
+    if let Some(w) = &writer {
+        w.write_geometry(&crate::tessellate::scene_facets(scene))?;
+    }
     let first_id = writer.as_ref().map_or(0, |w| w.run().first_ray_id);
 
     let chunk_rays = u64::from(plan.chunk_rays);

@@ -1,0 +1,283 @@
+//! The scene's surfaces as triangles, for pictures (`MAP/geometry.parquet`, glTF, PNG): meshes
+//! as loaded, analytic shapes tessellated. The tracer never uses these; it intersects the
+//! exact shapes.
+//!
+//! Every triangle is wound counter-clockwise seen from the side its face's normal points to
+//! (outward for solids), checked against the exact normal at the triangle's centroid, so that
+//! viewers can light them and find silhouettes.
+
+use glam::DVec3;
+use raymap_format::geometry::Facet;
+
+use crate::scene::{Object, Scene};
+use crate::shapes::{LocalGeometry, Shape, sag_at};
+
+/// Segments around a circle of the tessellated round shapes.
+const AROUND: usize = 48;
+/// Rings from the axis to the rim of a lens cap or disc, and bands of a sphere.
+const RINGS: usize = 12;
+
+/// Every object's facets in world coordinates, objects in scene order.
+pub fn scene_facets(scene: &Scene) -> Vec<Facet> {
+    let mut out = Vec::new();
+    for (id, object) in scene.objects.iter().enumerate() {
+        let id = u16::try_from(id).unwrap_or(u16::MAX);
+        out.extend(object_facets(object, id));
+    }
+    out
+}
+
+/// One object's facets in world coordinates.
+pub fn object_facets(object: &Object, id: u16) -> Vec<Facet> {
+    let mut counts: Vec<u32> = vec![0; object.face_names.len().max(1)];
+    let mut out = Vec::new();
+    for (face, tri, index) in local_triangles(&object.shape) {
+        let [a, b, c] = oriented(&object.shape, face, tri);
+        let world = |p: DVec3| {
+            (object.rotation * p + object.translation)
+                .as_vec3()
+                .to_array()
+        };
+        let triangle = index.unwrap_or_else(|| {
+            let slot = usize::from(face).min(counts.len() - 1);
+            counts[slot] += 1;
+            counts[slot] - 1
+        });
+        out.push(Facet {
+            object: id,
+            face,
+            triangle,
+            corners: [world(a), world(b), world(c)],
+        });
+    }
+    out
+}
+
+/// The triangle wound so that its normal agrees with the face's exact normal.
+fn oriented(shape: &Shape, face: u16, [a, b, c]: [DVec3; 3]) -> [DVec3; 3] {
+    let n = (b - a).cross(c - a);
+    let centroid = (a + b + c) / 3.0;
+    let exact = match shape.face_geometry(face) {
+        Some(LocalGeometry::Plane { normal }) => normal,
+        Some(LocalGeometry::Sphere { center, radius }) => (centroid - center) / radius,
+        Some(LocalGeometry::Cylinder) => DVec3::new(centroid.x, centroid.y, 0.0),
+        // Non-planar mesh faces keep their winding (the loader checked closed solids).
+        None => n,
+    };
+    if n.dot(exact) < 0.0 {
+        [a, c, b]
+    } else {
+        [a, b, c]
+    }
+}
+
+fn circle(r: f64, k: usize) -> (f64, f64) {
+    // k = AROUND is k = 0 exactly, so that the seam's vertices are shared.
+    let t = std::f64::consts::TAU * (k % AROUND) as f64 / AROUND as f64;
+    (r * t.cos(), r * t.sin())
+}
+
+/// A surface of revolution around z sampled on rings: `z(rho)` for rho in [0, a].
+fn cap(face: u16, a: f64, z: impl Fn(f64) -> f64, out: &mut Vec<(u16, [DVec3; 3], Option<u32>)>) {
+    let point = |j: usize, k: usize| {
+        let rho = a * j as f64 / RINGS as f64;
+        let (x, y) = circle(rho, k);
+        DVec3::new(x, y, z(rho))
+    };
+    for j in 0..RINGS {
+        for k in 0..AROUND {
+            let (p00, p01) = (point(j, k), point(j, k + 1));
+            let (p10, p11) = (point(j + 1, k), point(j + 1, k + 1));
+            out.push((face, [p00, p10, p11], None));
+            if j > 0 {
+                out.push((face, [p00, p11, p01], None));
+            }
+        }
+    }
+}
+
+/// An open cylinder of radius `r` around z from `z0` to `z1`.
+fn band(face: u16, r: f64, z0: f64, z1: f64, out: &mut Vec<(u16, [DVec3; 3], Option<u32>)>) {
+    for k in 0..AROUND {
+        let (x0, y0) = circle(r, k);
+        let (x1, y1) = circle(r, k + 1);
+        let (a, b) = (DVec3::new(x0, y0, z0), DVec3::new(x1, y1, z0));
+        let (c, d) = (DVec3::new(x1, y1, z1), DVec3::new(x0, y0, z1));
+        out.push((face, [a, b, c], None));
+        out.push((face, [a, c, d], None));
+    }
+}
+
+/// The polygon of plane `i` of a convex polyhedron: a large square in the plane clipped by
+/// every other plane.
+fn polyhedron_face(planes: &[(DVec3, f64)], i: usize, size: f64) -> Vec<DVec3> {
+    let (n, d) = planes[i];
+    let u = n.any_orthonormal_vector();
+    let v = n.cross(u);
+    let o = n * d;
+    let mut poly = vec![
+        o + (-u - v) * size,
+        o + (u - v) * size,
+        o + (u + v) * size,
+        o + (-u + v) * size,
+    ];
+    for (j, &(m, e)) in planes.iter().enumerate() {
+        if j == i || poly.is_empty() {
+            continue;
+        }
+        let mut clipped = Vec::with_capacity(poly.len() + 1);
+        for k in 0..poly.len() {
+            let (p, q) = (poly[k], poly[(k + 1) % poly.len()]);
+            let (sp, sq) = (m.dot(p) - e, m.dot(q) - e);
+            if sp <= 0.0 {
+                clipped.push(p);
+            }
+            if (sp < 0.0) != (sq < 0.0) && sp != sq {
+                clipped.push(p + (q - p) * (sp / (sp - sq)));
+            }
+        }
+        poly = clipped;
+    }
+    poly
+}
+
+/// Triangles of a shape in its frame: (face, corners, index in the face when the shape
+/// defines one).
+fn local_triangles(shape: &Shape) -> Vec<(u16, [DVec3; 3], Option<u32>)> {
+    let mut out = Vec::new();
+    match shape {
+        Shape::Mesh { mesh, .. } => {
+            for (i, t) in mesh.triangles.iter().enumerate() {
+                out.push((mesh.face_of[i], *t, Some(mesh.index_in_face[i])));
+            }
+        }
+        &Shape::Sphere { radius } => {
+            let point = |j: usize, k: usize| {
+                let polar = std::f64::consts::PI * j as f64 / RINGS as f64;
+                let (x, y) = circle(radius * polar.sin(), k);
+                DVec3::new(x, y, radius * polar.cos())
+            };
+            for j in 0..RINGS {
+                for k in 0..AROUND {
+                    let (p00, p01) = (point(j, k), point(j, k + 1));
+                    let (p10, p11) = (point(j + 1, k), point(j + 1, k + 1));
+                    if j + 1 < RINGS {
+                        out.push((0, [p00, p10, p11], None));
+                    }
+                    if j > 0 {
+                        out.push((0, [p00, p11, p01], None));
+                    }
+                }
+            }
+        }
+        Shape::Polyhedron { planes } => {
+            let size = shape.bounding_radius() * 4.0;
+            for i in 0..planes.len() {
+                let poly = polyhedron_face(planes, i, size);
+                for k in 1..poly.len().saturating_sub(1) {
+                    out.push((i as u16, [poly[0], poly[k], poly[k + 1]], None));
+                }
+            }
+        }
+        &Shape::Lens {
+            r1,
+            r2,
+            thickness,
+            aperture,
+        } => {
+            cap(0, aperture, |rho| sag_at(r1, rho), &mut out);
+            cap(1, aperture, |rho| thickness + sag_at(r2, rho), &mut out);
+            band(
+                2,
+                aperture,
+                sag_at(r1, aperture),
+                thickness + sag_at(r2, aperture),
+                &mut out,
+            );
+        }
+        &Shape::Disc { radius } => cap(0, radius, |_| 0.0, &mut out),
+        &Shape::Rectangle { half: [hx, hy] } => {
+            let p = |x: f64, y: f64| DVec3::new(x, y, 0.0);
+            out.push((0, [p(-hx, -hy), p(hx, -hy), p(hx, hy)], None));
+            out.push((0, [p(-hx, -hy), p(hx, hy), p(-hx, hy)], None));
+        }
+        &Shape::Tube { radius, length } => band(0, radius, 0.0, length, &mut out),
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shapes::box_planes;
+
+    fn area(t: &[DVec3; 3]) -> f64 {
+        (t[1] - t[0]).cross(t[2] - t[0]).length() / 2.0
+    }
+
+    /// Sum over triangles of (centroid . area normal) / 3: the enclosed volume when every
+    /// triangle is wound outward (divergence theorem).
+    fn volume(tris: &[(u16, [DVec3; 3], Option<u32>)], shape: &Shape) -> f64 {
+        tris.iter()
+            .map(|&(f, t, _)| {
+                let [a, b, c] = oriented(shape, f, t);
+                a.dot(b.cross(c)) / 6.0
+            })
+            .sum()
+    }
+
+    #[test]
+    fn box_faces_are_its_six_squares() {
+        let shape = Shape::Polyhedron {
+            planes: box_planes(DVec3::new(1.0, 2.0, 3.0)),
+        };
+        let tris = local_triangles(&shape);
+        let mut per_face = [0.0; 6];
+        for (f, t, _) in &tris {
+            per_face[usize::from(*f)] += area(t);
+        }
+        let expected = [24.0, 24.0, 12.0, 12.0, 8.0, 8.0];
+        for (a, e) in per_face.iter().zip(expected) {
+            assert!((a - e).abs() < 1e-9, "face areas {per_face:?}");
+        }
+        assert!((volume(&tris, &shape) - 48.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn tessellated_sphere_and_lens_enclose_their_volume() {
+        let shape = Shape::Sphere { radius: 2.0 };
+        let v = volume(&local_triangles(&shape), &shape);
+        let exact = 4.0 / 3.0 * std::f64::consts::PI * 8.0;
+        // Inscribed polyhedron: a little less, within the chord error of 48 x 12 facets.
+        assert!(
+            v < exact && v > 0.98 * exact,
+            "sphere volume {v} vs {exact}"
+        );
+        // A flat-flat "lens" is a cylinder: pi a^2 t.
+        let shape = Shape::Lens {
+            r1: None,
+            r2: None,
+            thickness: 3.0,
+            aperture: 5.0,
+        };
+        let v = volume(&local_triangles(&shape), &shape);
+        let exact = std::f64::consts::PI * 25.0 * 3.0;
+        assert!(
+            v < exact && v > 0.99 * exact,
+            "cylinder volume {v} vs {exact}"
+        );
+        // Biconvex: the outward winding makes every triangle's normal agree with the exact one.
+        let shape = Shape::Lens {
+            r1: Some(20.0),
+            r2: Some(-20.0),
+            thickness: 4.0,
+            aperture: 6.0,
+        };
+        for (f, t, _) in local_triangles(&shape) {
+            let [a, b, c] = oriented(&shape, f, t);
+            assert!(area(&[a, b, c]) > 0.0, "degenerate facet on face {f}");
+        }
+        let v = volume(&local_triangles(&shape), &shape);
+        assert!(v > 0.0, "lens volume {v}");
+    }
+}
