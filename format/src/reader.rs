@@ -439,6 +439,37 @@ fn open_part(root: &Path, run: u32, index: u32, name: &str, manifest: &Manifest)
     Ok(Part { run, index, files })
 }
 
+/// The Parquet reader asserts (panics) on column chunks with negative offsets or sizes; a
+/// damaged footer must be an error instead. Checks row group `i` against the file's length.
+pub(crate) fn check_column_chunks(
+    path: &Path,
+    i: usize,
+    rg: &parquet::file::metadata::RowGroupMetaData,
+    bytes: u64,
+) -> Result<()> {
+    for (c, column) in rg.columns().iter().enumerate() {
+        let start = column
+            .dictionary_page_offset()
+            .unwrap_or(column.data_page_offset());
+        let len = column.compressed_size();
+        let inside = start >= 0
+            && len >= 0
+            && column.data_page_offset() >= 0
+            && (start as u64)
+                .checked_add(len as u64)
+                .is_some_and(|end| end <= bytes);
+        if !inside {
+            return Err(Error::corrupt(
+                path,
+                format!(
+                    "row group {i}, column {c}: column chunk at {start} of {len} bytes lies outside the file's {bytes} bytes"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn open_table_file(path: &Path, table: Table) -> Result<TableFile> {
     let f = File::open(path).map_err(|e| Error::io(path, e))?;
     let bytes = f.metadata().map_err(|e| Error::io(path, e))?.len();
@@ -530,6 +561,7 @@ fn open_table_file(path: &Path, table: Table) -> Result<TableFile> {
                 format!("row group {i}: ray_id range {first_ray}..{last_ray} reversed"),
             ));
         }
+        check_column_chunks(path, i, rg, bytes)?;
         row_groups.push(RowGroup {
             first_ray,
             last_ray,
