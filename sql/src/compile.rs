@@ -69,14 +69,14 @@ fn rays_test(leaf: &Leaf, q: &str) -> Option<Expr> {
         } if *detector < 63 && count.min <= 1 && count.max.is_none() => {
             Some(bits64(c("detectors"), id_bit(*detector)))
         }
-        Leaf::Hits { .. } => None,
+        Leaf::Hits { .. } | Leaf::Path(_) => None,
     }
 }
 
 fn input_of(leaf: &Leaf) -> Input {
     match leaf {
         _ if rays_test(leaf, "r").is_some() => Input::Rays,
-        Leaf::Vertices { .. } => Input::Segments,
+        Leaf::Vertices { .. } | Leaf::Path(_) => Input::Segments,
         Leaf::Hits { .. } => Input::Hits,
         Leaf::Source(_) => Input::Rays,
     }
@@ -125,6 +125,28 @@ fn vertex_row(mask: Option<u32>, place: &BoundPlace) -> Expr {
         terms.push(any);
     }
     terms.into_iter().reduce(Expr::and).unwrap_or(lit(true))
+}
+
+/// The rows of `segments` that are their path step: `seg = k` and step k's exact events,
+/// object and face.
+fn path_rows(steps: &[crate::criteria::BoundStep]) -> Expr {
+    steps
+        .iter()
+        .enumerate()
+        .map(|(k, s)| {
+            let seg = u16::try_from(k).unwrap_or(u16::MAX);
+            let mut e = col("seg").eq(lit(seg)).and(col("events").eq(lit(s.events)));
+            e = e.and(match s.object {
+                Some(o) => col("object").eq(lit(o)),
+                None => col("object").is_null(),
+            });
+            if let Some(f) = s.face {
+                e = e.and(col("face").eq(lit(f)));
+            }
+            e
+        })
+        .reduce(Expr::or)
+        .unwrap_or(lit(false))
 }
 
 /// The row test of a detector leaf on `hits` columns.
@@ -252,6 +274,7 @@ pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<
                 Leaf::Vertices { count, .. } if of == Input::Segments && input_of(l) == of => {
                     Some(count.holds(0))
                 }
+                Leaf::Path(_) if of == Input::Segments => Some(false),
                 Leaf::Hits { count, .. } if of == Input::Hits && input_of(l) == of => {
                     Some(count.holds(0))
                 }
@@ -266,6 +289,7 @@ pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<
                 .iter()
                 .map(|l| match l {
                     Leaf::Vertices { mask, place, .. } => vertex_row(*mask, place),
+                    Leaf::Path(steps) => path_rows(steps),
                     _ => lit(false),
                 })
                 .collect();
@@ -328,6 +352,14 @@ pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<
                 };
                 let count = match l {
                     Leaf::Vertices { count, .. } | Leaf::Hits { count, .. } => *count,
+                    // Each `seg` occurs once per ray: all steps matched iff n rows did.
+                    Leaf::Path(steps) => {
+                        let n = u32::try_from(steps.len()).unwrap_or(u32::MAX);
+                        Count {
+                            min: n,
+                            max: Some(n),
+                        }
+                    }
                     Leaf::Source(_) => Count::default(),
                 };
                 count_test(n, count)

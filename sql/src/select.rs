@@ -160,6 +160,28 @@ impl Selector {
         })
     }
 
+    /// [`Selector::for_each_batch`] for callers with their own error type: `each` may stop
+    /// the query with any error that a query error converts into.
+    pub fn try_for_each_batch<E: From<Error>>(
+        &self,
+        plan: LogicalPlan,
+        mut each: impl FnMut(RecordBatch) -> std::result::Result<(), E>,
+    ) -> std::result::Result<(), E> {
+        self.runtime.block_on(async {
+            let df = self
+                .ctx
+                .execute_logical_plan(plan)
+                .await
+                .map_err(Error::from)?;
+            let mut stream: SendableRecordBatchStream =
+                df.execute_stream().await.map_err(Error::from)?;
+            while let Some(batch) = stream.next().await {
+                each(batch.map_err(Error::from)?)?;
+            }
+            Ok(())
+        })
+    }
+
     /// The logical plan of a SQL query; errors carry the list of tables and columns.
     pub fn sql_plan(&self, query: &str) -> Result<LogicalPlan> {
         self.runtime

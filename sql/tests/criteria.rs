@@ -37,3 +37,80 @@ proptest! {
         }
     }
 }
+
+/// The `path(..)` text of a ray's own history, with the dictionary's names; with
+/// `faces: false` the steps name objects only (any face).
+fn path_of(
+    dict: &raymap_format::SceneDictionary,
+    ray: &raymap_format::RayRecord,
+    faces: bool,
+) -> String {
+    let steps: Vec<(Vec<&str>, Option<&str>, Option<&str>)> = ray
+        .vertices
+        .iter()
+        .map(|v| {
+            let o = v.object.and_then(|o| dict.objects.get(usize::from(o)));
+            let f = o.zip(v.face).and_then(|(o, f)| o.faces.get(usize::from(f)));
+            (
+                raymap_format::event_names(v.events),
+                o.map(|o| o.name.as_str()),
+                f.filter(|_| faces).map(|f| f.name.as_str()),
+            )
+        })
+        .collect();
+    raymap_sql::criteria::path_text(&steps)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 12, ..ProptestConfig::default() })]
+
+    /// Every ray's own path selects it, and the compiled plan agrees with the reference on
+    /// paths, their negation and their combination with other predicates.
+    #[test]
+    fn path_criteria_select_exactly_their_rays(
+        rays in common::rays(200),
+        picks in prop::collection::vec(any::<prop::sample::Index>(), 4),
+    ) {
+        // Near misses: a copy of each picked ray with one more event at one vertex, which
+        // its path must not select.
+        let mut rays = rays;
+        let mut twins = Vec::new();
+        for (i, pick) in picks.iter().enumerate() {
+            let mut twin = pick.get(&rays).clone();
+            let k = i % twin.vertices.len();
+            let extra = [raymap_format::Event::Dispersion, raymap_format::Event::SpecularReflection, raymap_format::Event::DiffuseReflection]
+                .into_iter()
+                .map(|e| e.bit())
+                .find(|b| twin.vertices[k].events & b == 0)
+                .expect("a free bit");
+            twin.vertices[k].events |= extra;
+            twin.id = (rays.len() + twins.len()) as u64;
+            twins.push((pick.index(rays.len()), twin));
+        }
+        rays.extend(twins.iter().map(|t| t.1.clone()));
+        let dir = tempfile::tempdir().expect("tempdir");
+        let map = common::write_map(dir.path(), &rays, 50, 2);
+        let s = Selector::new(raymap_format::RayMap::open(map.root()).expect("open"), QueryOptions::default()).expect("selector");
+        let dict = &map.manifest().scene;
+        for (original, twin) in &twins {
+            let ray = &rays[*original];
+            for text in [
+                path_of(dict, ray, true),
+                path_of(dict, ray, false),
+                format!("not {}", path_of(dict, ray, true)),
+                format!("{} or detected(sensor)", path_of(dict, ray, true)),
+            ] {
+                let node = s.bind(&text).expect("bind");
+                let expected = reference::select(&map, &node).expect("reference");
+                let got = s.select(&node, None).expect("select");
+                prop_assert_eq!(&got, &expected, "criterion {}", text);
+                if !text.starts_with("not") {
+                    prop_assert!(got.contains(&ray.id), "{} does not select its ray {}", text, ray.id);
+                }
+                if text.starts_with("path") && !text.contains(" or ") {
+                    prop_assert!(!got.contains(&twin.id), "{} selects the near miss {}", text, twin.id);
+                }
+            }
+        }
+    }
+}

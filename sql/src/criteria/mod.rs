@@ -9,7 +9,7 @@
 mod parse;
 pub mod reference;
 
-pub use parse::parse;
+pub use parse::{parse, path_text, quote_name};
 
 use crate::error::{Error, Result};
 use raymap_format::detector::Region;
@@ -33,6 +33,18 @@ pub enum Criterion {
     Detected(DetectedPredicate),
     /// The ray's terminal event is one of `events`, optionally at a place.
     Ended(EndedPredicate),
+    /// The ray's whole history, vertex by vertex: exactly these steps, in this order.
+    Path(Vec<Step>),
+}
+
+/// One vertex of a path: exactly these events (all of them, no others), on this object and
+/// face (`at` empty: on no object, as an emission in the open, a bulk event or an exit).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Step {
+    pub events: Vec<Name>,
+    #[serde(default, skip_serializing_if = "Place::is_empty")]
+    pub at: Place,
 }
 
 /// A name from the scene dictionary, with where it was typed (text form only).
@@ -180,6 +192,24 @@ pub enum Leaf {
         region: Option<Region>,
         count: Count,
     },
+    /// Vertex `k` matches step `k` for every step (the vertex count is a separate leaf).
+    Path(Vec<BoundStep>),
+}
+
+/// A path step with ids: the exact event bit set, the object (`None`: no object) and the
+/// face (`None` with an object: any of its faces).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct BoundStep {
+    pub events: u32,
+    pub object: Option<u16>,
+    pub face: Option<u16>,
+}
+
+impl BoundStep {
+    /// Whether a vertex with these columns is this step.
+    pub fn matches(&self, events: u32, object: Option<u16>, face: Option<u16>) -> bool {
+        events == self.events && object == self.object && (self.face.is_none() || face == self.face)
+    }
 }
 
 /// A place with ids. `faces` lists the (object, face) pairs allowed by a surface filter.
@@ -434,6 +464,49 @@ impl Binder<'_> {
                     count: Count::default(),
                 })
             }
+            Criterion::Path(steps) => {
+                if steps.is_empty() {
+                    return Err(self.err(None, "a path needs at least one step".into()));
+                }
+                let n = u32::try_from(steps.len())
+                    .map_err(|_| self.err(None, "a path of more than 2^32 steps".into()))?;
+                let bound = steps
+                    .iter()
+                    .map(|s| self.step(s))
+                    .collect::<Result<Vec<_>>>()?;
+                Node::And(vec![
+                    Node::Leaf(Leaf::Vertices {
+                        mask: None,
+                        place: BoundPlace::default(),
+                        count: Count {
+                            min: n,
+                            max: Some(n),
+                        },
+                    }),
+                    Node::Leaf(Leaf::Path(bound)),
+                ])
+            }
+        })
+    }
+
+    fn step(&self, step: &Step) -> Result<BoundStep> {
+        let p = &step.at;
+        if p.surface.is_some() || p.medium.is_some() || p.triangle.is_some() {
+            let at = p.surface.as_ref().or(p.medium.as_ref()).and_then(|n| n.at);
+            return Err(self.err(
+                at,
+                "a path step is on an object or an object's face (no surface, medium or triangle)"
+                    .into(),
+            ));
+        }
+        if step.events.is_empty() {
+            return Err(self.err(None, "a path step needs its events".into()));
+        }
+        let bound = self.place(p)?;
+        Ok(BoundStep {
+            events: self.events(&step.events, u32::MAX, "event")?,
+            object: bound.object,
+            face: bound.face,
         })
     }
 

@@ -9,7 +9,9 @@
 //!            | "crossed" "(" place ")" [count]
 //!            | "detected" "(" name [ "," region ] ")" [count]
 //!            | "ended" "(" events [ "," place ] ")"
+//!            | "path" "(" step { "," step } ")"
 //!            | events [ "(" place ")" ] [count]
+//! step      := event { "+" event } [ "(" name [ "." name ] ")" ]
 //! events    := event { "|" event }
 //! place     := item { "," item }
 //! item      := "surface" name | "medium" name | name [ "." name [ "#" integer ] ]
@@ -36,8 +38,8 @@ enum Tok {
 
 struct Lexer;
 
-const PUNCT: [&str; 14] = [
-    "..", "==", "!=", ">=", "<=", "(", ")", ",", ".", "#", "|", "=", ">", "<",
+const PUNCT: [&str; 15] = [
+    "..", "==", "!=", ">=", "<=", "(", ")", ",", ".", "#", "|", "=", ">", "<", "+",
 ];
 
 impl Lexer {
@@ -104,6 +106,43 @@ impl Lexer {
     }
 }
 
+/// A name as the text syntax reads it back: bare when it is an identifier, else quoted.
+pub fn quote_name(name: &str) -> String {
+    let mut chars = name.chars();
+    let ident = chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    if ident
+        && !matches!(
+            name.to_ascii_lowercase().as_str(),
+            "and" | "or" | "not" | "in"
+        )
+    {
+        name.to_string()
+    } else if name.contains('"') {
+        format!("'{name}'")
+    } else {
+        format!("\"{name}\"")
+    }
+}
+
+/// The text form of a `path(..)` criterion: steps of (event names, object, face).
+pub fn path_text(steps: &[(Vec<&str>, Option<&str>, Option<&str>)]) -> String {
+    let steps: Vec<String> = steps
+        .iter()
+        .map(|(events, object, face)| {
+            let e = events.join("+");
+            match (object, face) {
+                (Some(o), Some(f)) => format!("{e}({}.{})", quote_name(o), quote_name(f)),
+                (Some(o), None) => format!("{e}({})", quote_name(o)),
+                _ => e,
+            }
+        })
+        .collect();
+    format!("path({})", steps.join(", "))
+}
+
 /// Parse a text criterion. Names are checked later, by [`Criterion::bind`].
 pub fn parse(input: &str) -> Result<Criterion> {
     let tokens = Lexer::lex(input)?;
@@ -125,7 +164,7 @@ struct Parser<'a> {
     pos: usize,
 }
 
-const HEADS: &str = "source(..), crossed(..), detected(..), ended(..), an event name \
+const HEADS: &str = "source(..), crossed(..), detected(..), ended(..), path(..), an event name \
      (specular, diffuse, refraction, diffuse_transmission, tir, absorbed, bulk_absorbed, \
      detected, left, path_limit, roulette, dispersion, roulette_survived, passed, emitted), \
      `not` or `(`";
@@ -286,6 +325,31 @@ impl Parser<'_> {
                         count,
                     })
                 }))
+            }
+            "path" if followed_by_paren => {
+                self.bump();
+                self.expect("(")?;
+                let mut steps = Vec::new();
+                loop {
+                    let mut events = vec![self.name("an event name")?];
+                    while self.punct("+") {
+                        events.push(self.name("an event name")?);
+                    }
+                    let mut at = Place::default();
+                    if self.punct("(") {
+                        at.object = Some(self.name("an object name")?);
+                        if self.punct(".") {
+                            at.face = Some(self.name("a face name")?);
+                        }
+                        self.expect(")")?;
+                    }
+                    steps.push(super::Step { events, at });
+                    if !self.punct(",") {
+                        break;
+                    }
+                }
+                self.expect(")")?;
+                Ok(Criterion::Path(steps))
             }
             "ended" => {
                 self.bump();

@@ -34,6 +34,13 @@ pub fn matches(node: &Node, ray: &RayRecord) -> bool {
                 .count();
             count.holds(n as u64)
         }
+        Leaf::Path(steps) => {
+            steps.len() == ray.vertices.len()
+                && steps
+                    .iter()
+                    .zip(&ray.vertices)
+                    .all(|(s, v)| s.matches(v.events, v.object, v.face))
+        }
     })
 }
 
