@@ -74,10 +74,15 @@ impl DetectorGrid {
     }
 }
 
-/// The grid of the detector named `name`, combined over every finished run: each run's flux
-/// estimate is weighted by its share of the traced rays, and so is its variance
-/// (`flux_sq - flux^2 / N` per run, the sample variance of the sum of hit weights).
-pub fn detector_grid(map: &RayMap, name: &str) -> Result<DetectorGrid> {
+/// The finished runs and their traced ray counts.
+type FinishedRuns = Vec<(u32, u64)>;
+
+/// Per run: the flux and second moment of each cell, summed over channels.
+type RunSums = std::collections::BTreeMap<u32, (Vec<f64>, Vec<f64>)>;
+
+/// An empty grid of the detector named `name` (error: the names there are), its id, and
+/// the finished runs with their traced ray counts.
+fn empty_grid(map: &RayMap, name: &str) -> Result<(usize, DetectorGrid, FinishedRuns)> {
     let dict = &map.manifest().scene;
     let Some(id) = dict.detectors.iter().position(|d| d.name == name) else {
         let names: Vec<&str> = dict.detectors.iter().map(|d| d.name.as_str()).collect();
@@ -105,7 +110,7 @@ pub fn detector_grid(map: &RayMap, name: &str) -> Result<DetectorGrid> {
         .map(|r| (r.run, r.rays_traced.unwrap_or(0)))
         .collect();
     let total: u64 = runs.iter().map(|r| r.1).sum();
-    let mut grid = DetectorGrid {
+    let grid = DetectorGrid {
         detector: d.name.clone(),
         resolution: d.resolution,
         size_mm: [len(d.u_axis), len(d.v_axis)],
@@ -114,12 +119,46 @@ pub fn detector_grid(map: &RayMap, name: &str) -> Result<DetectorGrid> {
         std_error_w: vec![0.0; cells],
         total_std_error_w: 0.0,
     };
+    Ok((id, grid, runs))
+}
+
+/// Combine per-run sums into the grid: run r's estimate weighted by `a_r` (its share of the
+/// traced rays), its variance `a_r^2 (sq - flux^2 / n_r)` over its `n_r` sampled rays.
+fn combine(grid: &mut DetectorGrid, per_run: RunSums, weight: impl Fn(u32) -> Option<(f64, u64)>) {
+    let cells = grid.flux_w.len();
     let mut total_var = 0.0;
     let mut var = vec![0.0; cells];
+    for (run, (flux, sq)) in per_run {
+        let Some((a, n)) = weight(run) else {
+            continue;
+        };
+        if n == 0 {
+            continue;
+        }
+        let n = n as f64;
+        let (f, m2) = (flux.iter().sum::<f64>(), sq.iter().sum::<f64>());
+        total_var += a * a * (m2 - f * f / n).max(0.0);
+        for c in 0..cells {
+            grid.flux_w[c] += a * flux[c];
+            var[c] += a * a * (sq[c] - flux[c] * flux[c] / n).max(0.0);
+        }
+    }
+    grid.std_error_w = var.iter().map(|v| v.sqrt()).collect();
+    grid.total_std_error_w = total_var.sqrt();
+}
+
+/// The grid of the detector named `name`, combined over every finished run: each run's flux
+/// estimate is weighted by its share of the traced rays, and so is its variance
+/// (`flux_sq - flux^2 / N` per run, the sample variance of the sum of hit weights).
+pub fn detector_grid(map: &RayMap, name: &str) -> Result<DetectorGrid> {
+    let (id, mut grid, runs) = empty_grid(map, name)?;
+    let total: u64 = runs.iter().map(|r| r.1).sum();
+    let nx = usize::from(grid.resolution[0]);
+    let cells = grid.flux_w.len();
     // Per run and cell: the flux and `flux_sq` summed over channels. `flux_sq` holds
     // sum_i w_i^2 c_ik, so its channel sum is the second moment sum_i w_i^2 of the cell's
     // total exactly (the colours c_i sum to 1).
-    let mut per_run: std::collections::BTreeMap<u32, (Vec<f64>, Vec<f64>)> = Default::default();
+    let mut per_run = RunSums::new();
     for batch in map.detector_results()? {
         let run = batch.column(0).as_primitive::<UInt32Type>();
         let det = batch.column(1).as_primitive::<UInt16Type>();
@@ -131,7 +170,7 @@ pub fn detector_grid(map: &RayMap, name: &str) -> Result<DetectorGrid> {
             if usize::from(det.value(i)) != id {
                 continue;
             }
-            let c = usize::from(cy.value(i)) * usize::from(nx) + usize::from(cx.value(i));
+            let c = usize::from(cy.value(i)) * nx + usize::from(cx.value(i));
             if c >= cells {
                 return Err(Error::Corrupt {
                     path: map.root().join(crate::writer::DETECTOR_RESULTS_DIR),
@@ -149,24 +188,98 @@ pub fn detector_grid(map: &RayMap, name: &str) -> Result<DetectorGrid> {
             e.1[c] += flux_sq.value(i);
         }
     }
-    for (run, (flux, sq)) in per_run {
-        let Some(&(_, n)) = runs.iter().find(|r| r.0 == run) else {
-            continue;
-        };
-        if n == 0 || total == 0 {
-            continue;
-        }
-        let a = n as f64 / total as f64;
-        let (f, m2) = (flux.iter().sum::<f64>(), sq.iter().sum::<f64>());
-        total_var += a * a * (m2 - f * f / n as f64).max(0.0);
-        for c in 0..cells {
-            grid.flux_w[c] += a * flux[c];
-            var[c] += a * a * (sq[c] - flux[c] * flux[c] / n as f64).max(0.0);
-        }
-    }
-    grid.std_error_w = var.iter().map(|v| v.sqrt()).collect();
-    grid.total_std_error_w = total_var.sqrt();
+    combine(&mut grid, per_run, |run| {
+        let &(_, n) = runs.iter().find(|r| r.0 == run)?;
+        (total > 0).then(|| (n as f64 / total as f64, n))
+    });
     Ok(grid)
+}
+
+/// A detector's grid from the saved hits of chosen rays (`raymap detector --where`): what
+/// part of the image comes from the selected light paths, on the same scale as
+/// [`detector_grid`]. Each finished run's saved rays are the first `S` of its `N` traced
+/// rays, an unbiased sample, so their hits are scaled by `rays_requested / S` (the weights
+/// carry `P / rays_requested`) and the runs combined as in [`detector_grid`]; the variance
+/// is that of a sum over `S` rays. With every saved ray selected and every ray saved, the
+/// result equals the accumulated grid (up to the hits' f32 flux).
+#[derive(Debug, Clone)]
+pub struct SelectedGrid {
+    id: u16,
+    grid: DetectorGrid,
+    /// Finished runs: (run, first ray id, end ray id, scale, saved rays).
+    runs: Vec<(u32, u64, u64, f64, u64)>,
+    traced: Vec<(u32, u64)>,
+    per_run: RunSums,
+}
+
+impl SelectedGrid {
+    pub fn new(map: &RayMap, name: &str) -> Result<SelectedGrid> {
+        let (id, grid, traced) = empty_grid(map, name)?;
+        let runs = map
+            .manifest()
+            .runs
+            .iter()
+            .filter(|r| r.complete)
+            .map(|r| {
+                let saved = r.save_limit.min(r.rays_traced.unwrap_or(0));
+                let scale = if saved > 0 {
+                    r.rays_requested as f64 / saved as f64
+                } else {
+                    0.0
+                };
+                (r.run, r.first_ray_id, r.first_ray_id + saved, scale, saved)
+            })
+            .collect();
+        Ok(SelectedGrid {
+            id: u16::try_from(id).unwrap_or(u16::MAX),
+            grid,
+            runs,
+            traced,
+            per_run: RunSums::new(),
+        })
+    }
+
+    /// The detector's id in the map's dictionary.
+    pub fn detector_id(&self) -> u16 {
+        self.id
+    }
+
+    /// Add one saved hit of a selected ray on this detector. Hits of rays outside finished
+    /// runs are left out, as the accumulated results leave those runs out.
+    pub fn add(&mut self, ray_id: u64, cell: [u16; 2], flux: f32) -> Result<()> {
+        let Some(&(run, _, _, scale, _)) = self.runs.iter().find(|r| r.1 <= ray_id && ray_id < r.2)
+        else {
+            return Ok(());
+        };
+        let [nx, ny] = self.grid.resolution;
+        if cell[0] >= nx || cell[1] >= ny {
+            return Err(Error::invalid(format!(
+                "hit of ray {ray_id} in cell ({}, {}) outside detector `{}`",
+                cell[0], cell[1], self.grid.detector
+            )));
+        }
+        let cells = self.grid.flux_w.len();
+        let c = usize::from(cell[1]) * usize::from(nx) + usize::from(cell[0]);
+        let e = self
+            .per_run
+            .entry(run)
+            .or_insert_with(|| (vec![0.0; cells], vec![0.0; cells]));
+        let w = scale * f64::from(flux);
+        e.0[c] += w;
+        e.1[c] += w * w;
+        Ok(())
+    }
+
+    pub fn finish(mut self) -> DetectorGrid {
+        let total: u64 = self.traced.iter().map(|r| r.1).sum();
+        let (runs, traced) = (&self.runs, &self.traced);
+        combine(&mut self.grid, std::mem::take(&mut self.per_run), |run| {
+            let &(_, n) = traced.iter().find(|r| r.0 == run)?;
+            let &(_, _, _, _, saved) = runs.iter().find(|r| r.0 == run)?;
+            (total > 0).then(|| (n as f64 / total as f64, saved))
+        });
+        self.grid
+    }
 }
 
 /// A region of a detector in its relative coordinates (u, v in [0, 1]): the syntax that
