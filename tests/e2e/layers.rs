@@ -64,9 +64,19 @@ fn engine_and_sql_do_not_know_each_other() {
 
 #[test]
 fn view_knows_the_format_only() {
+    // Pictures, glTF and Parquet exports are drawn from decoded rays: no tracer, no SQL.
+    let allowed = [
+        "raymap-format",
+        "png",
+        "arrow-array",
+        "arrow-schema",
+        "parquet",
+        "glam",
+        "serde_json",
+    ];
     for d in dependencies("view") {
         assert!(
-            ["raymap-format", "png"].contains(&d.as_str()),
+            allowed.contains(&d.as_str()),
             "view must not depend on `{d}`"
         );
     }

@@ -1,8 +1,19 @@
-//! Pictures of a ray map. For now: a detector's irradiance as a false-colour PNG with a colour
-//! bar and its scale in W/m^2, drawn with a built-in 5x7 pixel font so that no font files are
-//! needed.
+//! What the engineer looks at: a detector's irradiance as a false-colour PNG with a colour bar
+//! in W/m^2 ([`detector_image`]), and selected trajectories with the scene's geometry as a
+//! picture ([`picture`]: PNG or SVG), as glTF ([`gltf`]) or as a decoded Parquet table
+//! ([`table`]). Text is drawn with a built-in 5x7 pixel font, so no font files are needed.
 
+pub mod colour;
 mod font;
+pub mod gltf;
+pub mod paint;
+pub mod picture;
+pub mod scene;
+pub mod table;
+
+pub use paint::{ColourBy, Painter};
+pub use picture::{Canvas, Geometry, Picture, PictureOptions, Raster, Svg, View};
+pub use scene::SceneGeometry;
 
 use std::io::Write;
 
@@ -11,14 +22,14 @@ use raymap_format::detector::{DetectorGrid, Region};
 /// Errors of the view crate.
 #[derive(Debug)]
 pub enum Error {
-    /// Encoding or writing the image failed.
-    Image(String),
+    /// Encoding or writing an output failed.
+    Output(String),
 }
 
 impl std::fmt::Display for Error {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Error::Image(m) => write!(f, "{m}"),
+            Error::Output(m) => write!(f, "{m}"),
         }
     }
 }
@@ -82,9 +93,9 @@ impl Image {
         enc.set_depth(png::BitDepth::Eight);
         let mut w = enc
             .write_header()
-            .map_err(|e| Error::Image(e.to_string()))?;
+            .map_err(|e| Error::Output(e.to_string()))?;
         w.write_image_data(&self.rgb)
-            .map_err(|e| Error::Image(e.to_string()))
+            .map_err(|e| Error::Output(e.to_string()))
     }
 }
 

@@ -1,0 +1,196 @@
+//! What colour each segment of a ray is drawn in: natural (the ray's colour) or artificial
+//! (by source, event, object, flux or ray), and the legend that explains it.
+
+use std::collections::BTreeMap;
+
+use raymap_format::report::RayReport;
+use raymap_format::{ColourSpace, Manifest};
+
+use crate::colour;
+
+/// How segments are coloured.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ColourBy {
+    /// The ray's own colour: its RGB, or its spectrum (a single wavelength after dispersion)
+    /// as the eye sees it.
+    #[default]
+    Natural,
+    /// The light source.
+    Source,
+    /// The event at the segment's start (what made this segment: emitted, refraction, ...).
+    Event,
+    /// The object at the segment's start (the surface the segment leaves).
+    Object,
+    /// The flux the segment carries relative to the ray's emitted flux, on a colour map.
+    Flux,
+    /// One colour per ray.
+    Ray,
+}
+
+impl ColourBy {
+    /// Parse `natural|source|event|object|flux|ray`.
+    pub fn parse(s: &str) -> Option<ColourBy> {
+        Some(match s {
+            "natural" => ColourBy::Natural,
+            "source" => ColourBy::Source,
+            "event" => ColourBy::Event,
+            "object" => ColourBy::Object,
+            "flux" => ColourBy::Flux,
+            "ray" => ColourBy::Ray,
+            _ => return None,
+        })
+    }
+}
+
+/// Events that describe a vertex less than the others it comes with.
+const MINOR_EVENTS: [&str; 3] = ["detected", "dispersion", "roulette_survived"];
+
+/// The main event of a vertex, for colouring: the first of its events that is not a
+/// companion of another.
+fn main_event(events: &[&'static str]) -> &'static str {
+    events
+        .iter()
+        .copied()
+        .find(|e| !MINOR_EVENTS.contains(e))
+        .or_else(|| events.first().copied())
+        .unwrap_or("none")
+}
+
+/// Colours segments and remembers which categories it used, for the legend.
+#[derive(Debug)]
+pub struct Painter<'a> {
+    by: ColourBy,
+    manifest: &'a Manifest,
+    /// Category name -> colour index, in order of first use.
+    used: BTreeMap<String, usize>,
+}
+
+impl<'a> Painter<'a> {
+    pub fn new(by: ColourBy, manifest: &'a Manifest) -> Painter<'a> {
+        Painter {
+            by,
+            manifest,
+            used: BTreeMap::new(),
+        }
+    }
+
+    pub fn colour_by(&self) -> ColourBy {
+        self.by
+    }
+
+    fn wavelengths(&self, ray: &RayReport) -> &'a [f32] {
+        let run = ray.run.and_then(|r| self.manifest.runs.get(r as usize));
+        match run.map(|r| &r.colour) {
+            Some(ColourSpace::Spectral { wavelengths_nm }) => wavelengths_nm,
+            _ => &[],
+        }
+    }
+
+    /// A fixed colour per name: its index in the dictionary list it comes from, so that the
+    /// same object has the same colour in every picture of the map.
+    fn category(&mut self, name: &str, index: Option<usize>) -> [u8; 3] {
+        let next = self.used.len();
+        let i = *self
+            .used
+            .entry(name.to_string())
+            .or_insert(index.unwrap_or(next));
+        if name == "none" {
+            return [150, 150, 150];
+        }
+        colour::category(i)
+    }
+
+    /// The colour of each segment of the ray (one fewer than its vertices).
+    pub fn segment_colours(&mut self, ray: &RayReport) -> Vec<[u8; 3]> {
+        let n = ray.vertices.len().saturating_sub(1);
+        let mut out = Vec::with_capacity(n);
+        for k in 0..n {
+            let v = &ray.vertices[k];
+            let c = match self.by {
+                ColourBy::Natural => match v.wavelength_nm {
+                    Some(nm) => colour::wavelength(nm),
+                    None if ray.colour_space == "rgb" => colour::rgb(&v.colour),
+                    None => colour::spectrum(&v.colour, self.wavelengths(ray)),
+                },
+                ColourBy::Source => {
+                    let i = self
+                        .manifest
+                        .scene
+                        .sources
+                        .iter()
+                        .position(|s| s.name == ray.source);
+                    self.category(&ray.source.clone(), i)
+                }
+                ColourBy::Event => {
+                    let e = main_event(&v.events);
+                    let bit = raymap_format::event_bit(e, u32::MAX, "event")
+                        .ok()
+                        .map(|b| b.trailing_zeros() as usize);
+                    self.category(e, bit)
+                }
+                ColourBy::Object => {
+                    let name = v.object.clone().unwrap_or_else(|| "none".to_string());
+                    let i = self
+                        .manifest
+                        .scene
+                        .objects
+                        .iter()
+                        .position(|o| o.name == name);
+                    self.category(&name, i)
+                }
+                ColourBy::Flux => {
+                    let t = if ray.flux_emitted_w > 0.0 {
+                        f64::from(v.flux_w / ray.flux_emitted_w)
+                    } else {
+                        0.0
+                    };
+                    crate::inferno(0.1 + 0.9 * t)
+                }
+                ColourBy::Ray => colour::category((ray.ray_id % 10) as usize),
+            };
+            out.push(c);
+        }
+        out
+    }
+
+    /// Legend lines: a colour and what it means. For flux, the two ends of the scale.
+    pub fn legend(&self) -> Vec<([u8; 3], String)> {
+        match self.by {
+            ColourBy::Natural => vec![([255, 255, 255], "natural colour of the ray".into())],
+            ColourBy::Flux => vec![
+                (crate::inferno(0.1), "flux 0 (of emitted)".into()),
+                (crate::inferno(0.55), "flux 0.5".into()),
+                (crate::inferno(1.0), "flux 1".into()),
+            ],
+            ColourBy::Ray => vec![([255, 255, 255], "one colour per ray".into())],
+            _ => {
+                let mut entries: Vec<(&String, &usize)> = self.used.iter().collect();
+                entries.sort_by_key(|(_, i)| **i);
+                entries
+                    .into_iter()
+                    .map(|(name, &i)| {
+                        let c = if name == "none" {
+                            [150, 150, 150]
+                        } else {
+                            colour::category(i)
+                        };
+                        (c, name.clone())
+                    })
+                    .collect()
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn main_event_skips_companions() {
+        assert_eq!(main_event(&["refraction", "dispersion"]), "refraction");
+        assert_eq!(main_event(&["detected", "absorbed"]), "absorbed");
+        assert_eq!(main_event(&["detected"]), "detected");
+        assert_eq!(main_event(&[]), "none");
+    }
+}

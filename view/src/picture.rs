@@ -1,0 +1,764 @@
+//! Pictures of trajectories with the scene: an orthographic view along an axis or a
+//! perspective camera, the geometry as outlines or shaded, the rays as anti-aliased lines
+//! in their colours, and a legend. Drawn on a [`Canvas`]: a raster (PNG) or SVG.
+//!
+//! Rays are drawn as they come (nothing is kept per ray), so a picture of millions of rays
+//! needs the memory of its pixels only.
+
+use std::collections::HashMap;
+use std::io::Write;
+
+use glam::DVec3;
+use raymap_format::report::RayReport;
+
+use crate::Error;
+use crate::font;
+use crate::paint::Painter;
+use crate::scene::SceneGeometry;
+
+/// Where the picture looks from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum View {
+    /// Orthographic along a world axis (0: x, 1: y, 2: z), from the positive side unless
+    /// `negative`. Screen axes: along x, z right and y up; along y, z right and x up; along
+    /// z, x right and y up (mirrored for the negative side).
+    Axis { axis: usize, negative: bool },
+    /// Perspective from `eye` towards `target` (40 degrees vertical field of view).
+    Camera { eye: [f64; 3], target: [f64; 3] },
+}
+
+impl View {
+    /// `x`, `y`, `z`, `-x`, `-y`, `-z`.
+    pub fn axis(name: &str) -> Option<View> {
+        let (negative, a) = match name.strip_prefix('-') {
+            Some(rest) => (true, rest),
+            None => (false, name.strip_prefix('+').unwrap_or(name)),
+        };
+        let axis = match a {
+            "x" => 0,
+            "y" => 1,
+            "z" => 2,
+            _ => return None,
+        };
+        Some(View::Axis { axis, negative })
+    }
+
+    fn describe(&self) -> String {
+        match self {
+            View::Axis { axis, negative } => format!(
+                "view along {}{}",
+                if *negative { "-" } else { "+" },
+                ["x", "y", "z"][*axis]
+            ),
+            View::Camera { eye, .. } => {
+                format!("camera at ({:.0}, {:.0}, {:.0})", eye[0], eye[1], eye[2])
+            }
+        }
+    }
+}
+
+/// How the scene's surfaces are drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Geometry {
+    /// Edges where faces meet at an angle, and silhouettes.
+    #[default]
+    Outline,
+    /// Semi-transparent shaded surfaces with their outlines.
+    Shaded,
+    /// Rays only.
+    None,
+}
+
+/// Picture settings.
+#[derive(Debug, Clone)]
+pub struct PictureOptions {
+    pub view: View,
+    pub width: usize,
+    pub height: usize,
+    pub geometry: Geometry,
+    /// Opacity of each ray line (overlapping rays add up).
+    pub ray_alpha: f64,
+    pub title: String,
+}
+
+impl Default for PictureOptions {
+    fn default() -> Self {
+        PictureOptions {
+            view: View::Axis {
+                axis: 0,
+                negative: false,
+            },
+            width: 1600,
+            height: 900,
+            geometry: Geometry::Outline,
+            ray_alpha: 0.5,
+            title: String::new(),
+        }
+    }
+}
+
+const BACKGROUND: [u8; 3] = [16, 20, 26];
+const OUTLINE: [u8; 3] = [170, 180, 195];
+const TEXT: [u8; 3] = [235, 235, 235];
+
+/// What a picture is drawn on. Coordinates are pixels, y down.
+pub trait Canvas {
+    fn polygon(&mut self, points: &[[f64; 2]], colour: [u8; 3], alpha: f64);
+    fn line(&mut self, a: [f64; 2], b: [f64; 2], colour: [u8; 3], alpha: f64);
+    /// Text with its top-left corner at (x, y), 14 pixels high.
+    fn text(&mut self, x: f64, y: f64, text: &str, colour: [u8; 3]);
+}
+
+/// World to pixels.
+#[derive(Debug, Clone, Copy)]
+struct Projection {
+    right: DVec3,
+    up: DVec3,
+    forward: DVec3,
+    origin: DVec3,
+    perspective: bool,
+    /// Pixels per scene unit (orthographic) or focal length in pixels (perspective).
+    scale: f64,
+    centre: [f64; 2],
+}
+
+impl Projection {
+    fn new(view: View, bounds: (DVec3, DVec3), width: usize, height: usize) -> Projection {
+        let centre = [width as f64 / 2.0, height as f64 / 2.0];
+        match view {
+            View::Axis { axis, negative } => {
+                let (mut right, up) = match axis {
+                    0 => (DVec3::Z, DVec3::Y),
+                    1 => (DVec3::Z, DVec3::X),
+                    _ => (DVec3::X, DVec3::Y),
+                };
+                if negative {
+                    right = -right;
+                }
+                let forward = up.cross(right);
+                let (lo, hi) = bounds;
+                let size = hi - lo;
+                let extent_r = size.dot(right).abs().max(1e-9);
+                let extent_u = size.dot(up).abs().max(1e-9);
+                let scale = 0.92 * (width as f64 / extent_r).min(height as f64 / extent_u);
+                Projection {
+                    right,
+                    up,
+                    forward,
+                    origin: (lo + hi) / 2.0,
+                    perspective: false,
+                    scale,
+                    centre,
+                }
+            }
+            View::Camera { eye, target } => {
+                let eye = DVec3::from_array(eye);
+                let forward = (DVec3::from_array(target) - eye).normalize_or(DVec3::Z);
+                let world_up = if forward.y.abs() > 0.99 {
+                    DVec3::Z
+                } else {
+                    DVec3::Y
+                };
+                let right = forward.cross(world_up).normalize_or(DVec3::X);
+                let up = right.cross(forward);
+                Projection {
+                    right,
+                    up,
+                    forward,
+                    origin: eye,
+                    perspective: true,
+                    scale: height as f64 / 2.0 / 20f64.to_radians().tan(),
+                    centre,
+                }
+            }
+        }
+    }
+
+    /// Pixel position and depth; `None` behind a perspective camera.
+    fn project(&self, p: DVec3) -> Option<([f64; 2], f64)> {
+        let d = p - self.origin;
+        let depth = d.dot(self.forward);
+        let (x, y) = (d.dot(self.right), d.dot(self.up));
+        if self.perspective {
+            if depth <= 1e-6 {
+                return None;
+            }
+            let s = self.scale / depth;
+            Some(([self.centre[0] + x * s, self.centre[1] - y * s], depth))
+        } else {
+            Some((
+                [
+                    self.centre[0] + x * self.scale,
+                    self.centre[1] - y * self.scale,
+                ],
+                depth,
+            ))
+        }
+    }
+
+    /// The direction from the viewer to a point.
+    fn view_dir(&self, p: DVec3) -> DVec3 {
+        if self.perspective {
+            (p - self.origin).normalize_or(self.forward)
+        } else {
+            self.forward
+        }
+    }
+
+    /// Clip a world segment against the perspective camera's near plane.
+    fn clip_near(&self, a: DVec3, b: DVec3) -> Option<(DVec3, DVec3)> {
+        if !self.perspective {
+            return Some((a, b));
+        }
+        let near = 1e-3;
+        let (da, db) = (
+            (a - self.origin).dot(self.forward) - near,
+            (b - self.origin).dot(self.forward) - near,
+        );
+        match (da > 0.0, db > 0.0) {
+            (true, true) => Some((a, b)),
+            (false, false) => None,
+            (true, false) => Some((a, a + (b - a) * (da / (da - db)))),
+            (false, true) => Some((a + (b - a) * (da / (da - db)), b)),
+        }
+    }
+}
+
+/// Clip a 2D segment to the rectangle [0, w] x [0, h] (Liang-Barsky).
+fn clip_2d(a: [f64; 2], b: [f64; 2], w: f64, h: f64) -> Option<([f64; 2], [f64; 2])> {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [
+        (-dx, a[0] + 1.0),
+        (dx, w + 1.0 - a[0]),
+        (-dy, a[1] + 1.0),
+        (dy, h + 1.0 - a[1]),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let t = q / p;
+            if p < 0.0 {
+                t0 = t0.max(t);
+            } else {
+                t1 = t1.min(t);
+            }
+        }
+    }
+    (t0 <= t1 && t0.is_finite() && t1.is_finite()).then(|| {
+        (
+            [a[0] + t0 * dx, a[1] + t0 * dy],
+            [a[0] + t1 * dx, a[1] + t1 * dy],
+        )
+    })
+}
+
+/// A picture in progress: geometry first, then rays as they come, then the legend.
+#[derive(Debug)]
+pub struct Picture<C: Canvas> {
+    canvas: C,
+    projection: Projection,
+    options: PictureOptions,
+    rays: u64,
+    segments: u64,
+}
+
+impl<C: Canvas> Picture<C> {
+    /// Start a picture of `scene` (fitted to its geometry and detectors) on `canvas`.
+    pub fn new(mut canvas: C, scene: &SceneGeometry, options: PictureOptions) -> Picture<C> {
+        let projection =
+            Projection::new(options.view, scene.bounds(), options.width, options.height);
+        let (w, h) = (options.width as f64, options.height as f64);
+        canvas.polygon(&[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]], BACKGROUND, 1.0);
+        let mut picture = Picture {
+            canvas,
+            projection,
+            options,
+            rays: 0,
+            segments: 0,
+        };
+        picture.draw_scene(scene);
+        picture
+    }
+
+    fn draw_scene(&mut self, scene: &SceneGeometry) {
+        if self.options.geometry == Geometry::None {
+            return;
+        }
+        let p = self.projection;
+        let triangles = scene.triangles();
+        if self.options.geometry == Geometry::Shaded {
+            // Far to near, semi-transparent: the painter's algorithm is enough for see-through
+            // surfaces.
+            let mut order: Vec<(f64, usize)> = triangles
+                .iter()
+                .enumerate()
+                .filter_map(|(i, t)| {
+                    let c = (t.corners[0] + t.corners[1] + t.corners[2]) / 3.0;
+                    p.project(c).map(|(_, d)| (d, i))
+                })
+                .collect();
+            order.sort_by(|a, b| b.0.total_cmp(&a.0));
+            for (_, i) in order {
+                let t = &triangles[i];
+                let pts: Option<Vec<[f64; 2]>> = t
+                    .corners
+                    .iter()
+                    .map(|c| p.project(*c).map(|x| x.0))
+                    .collect();
+                let Some(pts) = pts else { continue };
+                let n = t.normal();
+                let centroid = (t.corners[0] + t.corners[1] + t.corners[2]) / 3.0;
+                let light = 0.35 + 0.65 * n.dot(-p.view_dir(centroid)).abs();
+                let c = t.colour.map(|v| (f64::from(v) * light) as u8);
+                self.canvas.polygon(&pts, c, 0.22);
+            }
+        }
+        for (a, b) in outline_edges(&triangles, &p) {
+            if let (Some((pa, _)), Some((pb, _))) = (p.project(a), p.project(b)) {
+                self.clipped_line(pa, pb, OUTLINE, 0.8);
+            }
+        }
+    }
+
+    fn clipped_line(&mut self, a: [f64; 2], b: [f64; 2], colour: [u8; 3], alpha: f64) {
+        let (w, h) = (self.options.width as f64, self.options.height as f64);
+        if let Some((a, b)) = clip_2d(a, b, w, h) {
+            self.canvas.line(a, b, colour, alpha);
+        }
+    }
+
+    /// Draw one ray, each segment in the painter's colour.
+    pub fn add_ray(&mut self, ray: &RayReport, painter: &mut Painter<'_>) {
+        let colours = painter.segment_colours(ray);
+        for (k, c) in colours.iter().enumerate() {
+            let a = DVec3::from_array(ray.vertices[k].position.map(f64::from));
+            let b = DVec3::from_array(ray.vertices[k + 1].position.map(f64::from));
+            let Some((a, b)) = self.projection.clip_near(a, b) else {
+                continue;
+            };
+            if let (Some((pa, _)), Some((pb, _))) =
+                (self.projection.project(a), self.projection.project(b))
+            {
+                self.clipped_line(pa, pb, *c, self.options.ray_alpha);
+                self.segments += 1;
+            }
+        }
+        self.rays += 1;
+    }
+
+    /// Draw the legend (title, colours, view, scale) and hand back the canvas.
+    pub fn finish(mut self, painter: &Painter<'_>) -> C {
+        let mut y = 12.0;
+        let mut line = |canvas: &mut C, text: &str, swatch: Option<[u8; 3]>| {
+            let x = if let Some(c) = swatch {
+                canvas.polygon(
+                    &[[12.0, y], [34.0, y], [34.0, y + 14.0], [12.0, y + 14.0]],
+                    c,
+                    1.0,
+                );
+                42.0
+            } else {
+                12.0
+            };
+            canvas.text(x, y, text, TEXT);
+            y += 20.0;
+        };
+        if !self.options.title.is_empty() {
+            line(&mut self.canvas, &self.options.title, None);
+        }
+        line(
+            &mut self.canvas,
+            &format!(
+                "{} rays, {} segments, {}",
+                self.rays,
+                self.segments,
+                self.options.view.describe()
+            ),
+            None,
+        );
+        for (c, name) in painter.legend() {
+            line(&mut self.canvas, &name, Some(c));
+        }
+        if !self.projection.perspective {
+            // A scale bar of a round length near a fifth of the width.
+            let target = self.options.width as f64 / 5.0 / self.projection.scale;
+            let step = 10f64.powf(target.log10().floor());
+            let len = [1.0, 2.0, 5.0, 10.0]
+                .into_iter()
+                .map(|m| m * step)
+                .rfind(|l| *l <= target)
+                .unwrap_or(step);
+            let px = len * self.projection.scale;
+            let y = self.options.height as f64 - 24.0;
+            self.canvas.polygon(
+                &[
+                    [12.0, y],
+                    [12.0 + px, y],
+                    [12.0 + px, y + 4.0],
+                    [12.0, y + 4.0],
+                ],
+                TEXT,
+                1.0,
+            );
+            self.canvas.text(
+                20.0 + px,
+                y - 5.0,
+                &format!("{} mm", trim_number(len)),
+                TEXT,
+            );
+        }
+        self.canvas
+    }
+}
+
+fn trim_number(x: f64) -> String {
+    let s = format!("{x:.6}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
+/// Edges to draw: where the surface ends, where two faces meet at an angle of more than 30
+/// degrees, and silhouettes (one side faces the viewer, the other does not).
+fn outline_edges(triangles: &[crate::scene::Triangle], p: &Projection) -> Vec<(DVec3, DVec3)> {
+    type Key = ([u64; 3], [u64; 3]);
+    let key = |a: DVec3, b: DVec3| -> Key {
+        let q = |v: DVec3| v.to_array().map(|c| (c as f32).to_bits() as u64);
+        let (ka, kb) = (q(a), q(b));
+        if ka <= kb { (ka, kb) } else { (kb, ka) }
+    };
+    let mut edges: HashMap<Key, (DVec3, DVec3, Vec<usize>)> = HashMap::new();
+    for (i, t) in triangles.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (t.corners[k], t.corners[(k + 1) % 3]);
+            edges
+                .entry(key(a, b))
+                .or_insert((a, b, Vec::new()))
+                .2
+                .push(i);
+        }
+    }
+    let cos_feature = 30f64.to_radians().cos();
+    let mut out: Vec<(DVec3, DVec3)> = edges
+        .into_values()
+        .filter(|(a, b, tris)| match tris.as_slice() {
+            [i, j] => {
+                let (ti, tj) = (&triangles[*i], &triangles[*j]);
+                let (ni, nj) = (ti.normal(), tj.normal());
+                let d = p.view_dir((*a + *b) / 2.0);
+                ti.object != tj.object
+                    || ni.dot(nj) < cos_feature
+                    || (ni.dot(d) > 0.0) != (nj.dot(d) > 0.0)
+            }
+            _ => true,
+        })
+        .map(|(a, b, _)| (a, b))
+        .collect();
+    // A fixed order, so that the same map gives the same picture.
+    out.sort_by(|x, y| {
+        x.0.to_array()
+            .partial_cmp(&y.0.to_array())
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    out
+}
+
+/// A raster canvas: linear blending in floating point, 8-bit sRGB out.
+#[derive(Debug, Clone)]
+pub struct Raster {
+    pub width: usize,
+    pub height: usize,
+    rgb: Vec<f32>,
+}
+
+impl Raster {
+    pub fn new(width: usize, height: usize) -> Raster {
+        Raster {
+            width,
+            height,
+            rgb: vec![0.0; width * height * 3],
+        }
+    }
+
+    fn blend(&mut self, x: i64, y: i64, c: [u8; 3], a: f64) {
+        if x < 0 || y < 0 || x as usize >= self.width || y as usize >= self.height || a <= 0.0 {
+            return;
+        }
+        let i = (y as usize * self.width + x as usize) * 3;
+        let a = a.min(1.0) as f32;
+        for (v, c) in self.rgb[i..i + 3].iter_mut().zip(c) {
+            *v = *v * (1.0 - a) + f32::from(c) * a;
+        }
+    }
+
+    /// The pixel at (x, y), 8-bit RGB.
+    pub fn pixel(&self, x: usize, y: usize) -> [u8; 3] {
+        let i = (y * self.width + x) * 3;
+        [0, 1, 2].map(|k| self.rgb[i + k].round().clamp(0.0, 255.0) as u8)
+    }
+
+    /// As an 8-bit RGB image.
+    pub fn image(&self) -> crate::Image {
+        crate::Image {
+            width: self.width,
+            height: self.height,
+            rgb: self
+                .rgb
+                .iter()
+                .map(|v| v.round().clamp(0.0, 255.0) as u8)
+                .collect(),
+        }
+    }
+}
+
+impl Canvas for Raster {
+    fn polygon(&mut self, points: &[[f64; 2]], colour: [u8; 3], alpha: f64) {
+        // Fan triangles, filled where the pixel centre is inside.
+        for k in 1..points.len().saturating_sub(1) {
+            let (a, b, c) = (points[0], points[k], points[k + 1]);
+            let (x0, x1) = (a[0].min(b[0]).min(c[0]), a[0].max(b[0]).max(c[0]));
+            let (y0, y1) = (a[1].min(b[1]).min(c[1]), a[1].max(b[1]).max(c[1]));
+            let x0 = x0.max(0.0).floor() as i64;
+            let y0 = y0.max(0.0).floor() as i64;
+            let x1 = x1.min(self.width as f64).ceil() as i64;
+            let y1 = y1.min(self.height as f64).ceil() as i64;
+            let edge = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
+                (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
+            };
+            let area = edge(a, b, c);
+            if area == 0.0 {
+                continue;
+            }
+            for y in y0..y1 {
+                for x in x0..x1 {
+                    let p = [x as f64 + 0.5, y as f64 + 0.5];
+                    let (w0, w1, w2) = (edge(b, c, p), edge(c, a, p), edge(a, b, p));
+                    let inside = if area > 0.0 {
+                        w0 >= 0.0 && w1 >= 0.0 && w2 >= 0.0
+                    } else {
+                        w0 <= 0.0 && w1 <= 0.0 && w2 <= 0.0
+                    };
+                    if inside {
+                        self.blend(x, y, colour, alpha);
+                    }
+                }
+            }
+        }
+    }
+
+    fn line(&mut self, a: [f64; 2], b: [f64; 2], colour: [u8; 3], alpha: f64) {
+        // Xiaolin Wu's line: each step along the major axis covers two pixels by distance.
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let steep = dy.abs() > dx.abs();
+        let (mut a, mut b) = if steep {
+            ([a[1], a[0]], [b[1], b[0]])
+        } else {
+            (a, b)
+        };
+        if a[0] > b[0] {
+            std::mem::swap(&mut a, &mut b);
+        }
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let gradient = if dx == 0.0 { 0.0 } else { dy / dx };
+        let start = a[0].round() as i64;
+        let end = b[0].round() as i64;
+        for x in start..=end {
+            let y = a[1] + gradient * (x as f64 - a[0]);
+            let (yf, frac) = (y.floor(), y - y.floor());
+            let (y0, y1) = (yf as i64, yf as i64 + 1);
+            let (c0, c1) = (alpha * (1.0 - frac), alpha * frac);
+            if steep {
+                self.blend(y0, x, colour, c0);
+                self.blend(y1, x, colour, c1);
+            } else {
+                self.blend(x, y0, colour, c0);
+                self.blend(x, y1, colour, c1);
+            }
+        }
+    }
+
+    fn text(&mut self, x: f64, y: f64, text: &str, colour: [u8; 3]) {
+        let (x, y) = (x.round() as i64, y.round() as i64);
+        for (i, ch) in text.chars().enumerate() {
+            for (row, bits) in font::glyph(ch).iter().enumerate() {
+                for col in 0..5 {
+                    if bits & (0b10000 >> col) != 0 {
+                        for (sx, sy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                            let px = x + (i as i64 * 6 + col) * 2 + sx;
+                            let py = y + row as i64 * 2 + sy;
+                            self.blend(px, py, colour, 1.0);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// An SVG canvas, written as it is drawn.
+#[derive(Debug)]
+pub struct Svg<W: Write> {
+    out: W,
+    error: Option<std::io::Error>,
+}
+
+impl<W: Write> Svg<W> {
+    pub fn new(mut out: W, width: usize, height: usize) -> Svg<W> {
+        let error = writeln!(
+            out,
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" viewBox=\"0 0 {width} {height}\">"
+        )
+        .err();
+        Svg { out, error }
+    }
+
+    fn put(&mut self, s: std::fmt::Arguments<'_>) {
+        if self.error.is_none() {
+            self.error = self.out.write_fmt(s).err();
+        }
+    }
+
+    /// Close the document and hand back the writer.
+    pub fn finish(mut self) -> Result<W, Error> {
+        self.put(format_args!("</svg>\n"));
+        match self.error {
+            Some(e) => Err(Error::Output(e.to_string())),
+            None => Ok(self.out),
+        }
+    }
+}
+
+fn hex(c: [u8; 3]) -> String {
+    format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
+}
+
+impl<W: Write> Canvas for Svg<W> {
+    fn polygon(&mut self, points: &[[f64; 2]], colour: [u8; 3], alpha: f64) {
+        let pts: Vec<String> = points
+            .iter()
+            .map(|p| format!("{:.1},{:.1}", p[0], p[1]))
+            .collect();
+        self.put(format_args!(
+            "<polygon points=\"{}\" fill=\"{}\" fill-opacity=\"{alpha:.2}\"/>\n",
+            pts.join(" "),
+            hex(colour)
+        ));
+    }
+
+    fn line(&mut self, a: [f64; 2], b: [f64; 2], colour: [u8; 3], alpha: f64) {
+        self.put(format_args!(
+            "<line x1=\"{:.1}\" y1=\"{:.1}\" x2=\"{:.1}\" y2=\"{:.1}\" stroke=\"{}\" stroke-opacity=\"{alpha:.2}\"/>\n",
+            a[0],
+            a[1],
+            b[0],
+            b[1],
+            hex(colour)
+        ));
+    }
+
+    fn text(&mut self, x: f64, y: f64, text: &str, colour: [u8; 3]) {
+        let escaped = text
+            .replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;");
+        self.put(format_args!(
+            "<text x=\"{x:.1}\" y=\"{:.1}\" font-family=\"monospace\" font-size=\"14\" fill=\"{}\">{escaped}</text>\n",
+            y + 12.0,
+            hex(colour)
+        ));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clipping_keeps_the_inside_part() {
+        let (a, b) = clip_2d([-10.0, 5.0], [20.0, 5.0], 10.0, 10.0).expect("crosses");
+        assert!((a[0] + 1.0).abs() < 1e-9 && (b[0] - 11.0).abs() < 1e-9);
+        assert!(clip_2d([-10.0, -5.0], [-2.0, -5.0], 10.0, 10.0).is_none());
+    }
+
+    #[test]
+    fn axis_views_put_the_scene_in_the_frame() {
+        let bounds = (DVec3::new(-1.0, -2.0, 0.0), DVec3::new(1.0, 2.0, 100.0));
+        let p = Projection::new(View::axis("x").expect("x"), bounds, 1000, 500);
+        let (lo, _) = p.project(bounds.0).expect("ortho");
+        let (hi, _) = p.project(bounds.1).expect("ortho");
+        // z runs to the right over 92% of the width; y up.
+        assert!((hi[0] - lo[0] - 920.0).abs() < 1e-6, "{lo:?} {hi:?}");
+        assert!(hi[1] < lo[1]);
+        assert!(View::axis("w").is_none());
+    }
+
+    #[test]
+    fn a_ray_is_drawn_along_its_projection_and_nowhere_else() {
+        use raymap_format::geometry::Facet;
+        use raymap_format::{Event, Manifest, RayRecord, SceneDictionary, Vertex};
+        let manifest = Manifest::new(SceneDictionary::default(), "test");
+        let facet = Facet {
+            object: 0,
+            face: 0,
+            triangle: 0,
+            corners: [[0.0, -10.0, 0.0], [0.0, 10.0, 0.0], [0.0, 10.0, 100.0]],
+        };
+        let scene = SceneGeometry::new(&manifest, Some(vec![facet]));
+        let options = PictureOptions {
+            view: View::axis("x").expect("x"),
+            width: 400,
+            height: 200,
+            geometry: Geometry::None,
+            ray_alpha: 1.0,
+            title: String::new(),
+        };
+        let mut picture = Picture::new(Raster::new(400, 200), &scene, options);
+        let v = |z: f32, events: u32| Vertex {
+            object: None,
+            face: None,
+            triangle: None,
+            position: [0.0, 5.0, z],
+            normal: None,
+            events,
+            medium: 0,
+            flux: 1.0,
+        };
+        let ray = RayRecord {
+            id: 3,
+            source: 0,
+            flux_emitted: 1.0,
+            vertices: vec![
+                v(10.0, Event::Emitted.bit()),
+                v(90.0, Event::LeftScene.bit()),
+            ],
+            colours: vec![],
+            hits: vec![],
+        };
+        let mut painter = Painter::new(crate::ColourBy::Ray, &manifest);
+        picture.add_ray(&raymap_format::report::build(&manifest, &ray), &mut painter);
+        let p = picture.projection;
+        let raster = picture.finish(&painter);
+        let at = |y: f64, z: f64| {
+            let (px, _) = p.project(DVec3::new(0.0, y, z)).expect("ortho");
+            raster.pixel(px[0].round() as usize, px[1].round() as usize)
+        };
+        let colour = crate::colour::category(3);
+        for z in [20.0, 50.0, 80.0] {
+            let got = at(5.0, z);
+            let close = (0..3).all(|k| (i32::from(got[k]) - i32::from(colour[k])).abs() < 40);
+            assert!(close, "z = {z}: {got:?}, ray colour {colour:?}");
+            assert_eq!(at(-5.0, z), BACKGROUND, "mirror point z = {z}");
+        }
+        assert_eq!(at(5.0, 97.0), BACKGROUND, "beyond the ray's end");
+    }
+
+    #[test]
+    fn a_line_is_drawn_where_it_goes_and_nowhere_else() {
+        let mut r = Raster::new(20, 10);
+        r.line([2.0, 5.0], [17.0, 5.0], [255, 0, 0], 1.0);
+        assert!(r.pixel(10, 5)[0] > 100);
+        assert_eq!(r.pixel(10, 1), [0, 0, 0]);
+        assert_eq!(r.pixel(19, 5), [0, 0, 0]);
+    }
+}
