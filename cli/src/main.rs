@@ -4,7 +4,10 @@
 //! `raymap-engine` and `raymap-format` libraries, and errors become exit codes
 //! (1: the input or the map is wrong, 2: bad command line, from clap).
 
+mod detector;
+mod export;
 mod info;
+mod paths;
 mod query;
 
 use std::io::IsTerminal;
@@ -33,11 +36,16 @@ enum Colour {
     Auto,
 }
 
+fn colour_by(s: &str) -> Result<raymap_view::ColourBy, String> {
+    raymap_view::ColourBy::parse(s)
+        .ok_or_else(|| format!("`{s}`: expected natural, source, event, object, flux or ray"))
+}
+
 #[derive(Clone, Copy, Debug, ValueEnum)]
-enum GridFormat {
-    Text,
-    Csv,
-    Json,
+enum GeometryArg {
+    Outline,
+    Shaded,
+    None,
 }
 
 #[derive(Subcommand, Debug)]
@@ -99,21 +107,85 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// A detector's irradiance grid from the accumulated results of every finished run, with
-    /// totals (flux, peak, mean, uniformity).
+    /// A detector's irradiance grid from the accumulated results of every finished run (or
+    /// from the saved hits of selected rays, with --where), with totals (flux, peak, mean,
+    /// uniformity).
     Detector {
         map: PathBuf,
         name: String,
         /// `text` (totals), `csv` (one row per cell) or `json` (totals and grid).
         #[arg(long, value_enum, default_value = "text")]
-        format: GridFormat,
-        /// Also write the irradiance as a false-colour PNG with a colour bar (W/m^2).
-        #[arg(short, long, value_name = "IMAGE.png")]
-        output: Option<PathBuf>,
+        format: detector::GridFormat,
+        /// Also write the grid: `.png` (false colour with a colour bar in W/m^2), `.csv` or
+        /// `.parquet` (one row per cell); repeatable.
+        #[arg(short, long, value_name = "FILE")]
+        output: Vec<PathBuf>,
         /// A region in relative coordinates, `rect(u0, v0, u1, v1)` or `ellipse(cu, cv, ru, rv)`:
         /// its flux and share are printed and its outline drawn (repeatable).
         #[arg(long)]
         region: Vec<String>,
+        /// Only the light of the rays that satisfy this criterion, from their saved hits
+        /// (scaled to the same estimate as the accumulated grid).
+        #[arg(long = "where", value_name = "CRITERION")]
+        criterion: Option<String>,
+        #[command(flatten)]
+        open: query::OpenArgs,
+    },
+    /// Export the selected rays' trajectories: `.parquet` (decoded, one row per vertex),
+    /// `.gltf`/`.glb` (lines with the scene's surfaces), `.png`/`.svg` (a picture with legend).
+    Export {
+        map: PathBuf,
+        /// Output file; its extension picks the kind.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Only the rays that satisfy this criterion (see docs/criteria.md); default: all.
+        #[arg(long = "where", value_name = "CRITERION")]
+        criterion: Option<String>,
+        /// At most this many rays (the first ones by ray id).
+        #[arg(long)]
+        limit: Option<usize>,
+        /// Segment colours: the ray's own, or by source, event, object, flux or ray.
+        #[arg(long, default_value = "natural", value_parser = colour_by)]
+        colour_by: raymap_view::ColourBy,
+        /// Pictures: orthographic view along an axis, `x`, `y`, `z`, `-x`, `-y`, `-z`.
+        #[arg(long, default_value = "x", allow_hyphen_values = true)]
+        view: String,
+        /// Pictures: a perspective camera at X,Y,Z (with --target) instead of --view.
+        #[arg(long, value_delimiter = ',', num_args = 3, allow_hyphen_values = true)]
+        camera: Option<Vec<f64>>,
+        /// Where the camera looks (default: the scene's centre).
+        #[arg(long, value_delimiter = ',', num_args = 3, allow_hyphen_values = true)]
+        target: Option<Vec<f64>>,
+        /// Pictures: the scene's surfaces as outlines, shaded, or not at all.
+        #[arg(long, value_enum, default_value = "outline")]
+        geometry: GeometryArg,
+        /// Pictures: size in pixels, WIDTHxHEIGHT.
+        #[arg(long, default_value = "1600x900")]
+        size: String,
+        /// Pictures: opacity of each ray line, 0..1 (overlapping rays add up).
+        #[arg(long, default_value_t = 0.5)]
+        ray_alpha: f64,
+        #[command(flatten)]
+        open: query::OpenArgs,
+    },
+    /// Group the (selected) rays by their sequence of events, objects and faces and list the
+    /// most important light paths, each with a criterion that selects exactly its rays.
+    Paths {
+        map: PathBuf,
+        /// Only the rays that satisfy this criterion; default: all saved rays.
+        #[arg(long = "where", value_name = "CRITERION")]
+        criterion: Option<String>,
+        /// How many paths to list.
+        #[arg(long, default_value_t = 10)]
+        top: usize,
+        /// Rank by flux onto this detector (default: the scene's only detector; with none,
+        /// paths are ranked by ray count).
+        #[arg(long)]
+        detector: Option<String>,
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        open: query::OpenArgs,
     },
     /// Run SQL over a ray map. Tables: segments, colours, hits, rays, detector_results, and
     /// the scene dictionary (sources, objects, faces, media, surfaces, detectors, wavelengths,
@@ -321,99 +393,112 @@ fn run(cli: Cli) -> Result<ExitCode> {
             format,
             output,
             region,
+            criterion,
+            open,
         } => {
-            let m = raymap_format::RayMap::open(&map)?;
-            let g = raymap_format::detector::detector_grid(&m, &name)?;
-            let regions = region
-                .iter()
-                .map(|r| raymap_format::detector::Region::parse(r))
-                .collect::<Result<Vec<_>, _>>()?;
-            if let Some(path) = &output {
-                if path.extension().and_then(|e| e.to_str()) != Some("png") {
-                    anyhow::bail!(
-                        "{}: the image is written as PNG; name it *.png",
-                        path.display()
-                    );
-                }
-                // Written beside, then renamed: a failed write leaves no half image.
-                let tmp = path.with_extension("png.tmp");
-                let file = std::fs::File::create(&tmp)
-                    .with_context(|| format!("creating {}", tmp.display()))?;
-                raymap_view::detector_image(&g, &regions)
-                    .write_png(std::io::BufWriter::new(file))
-                    .with_context(|| format!("writing {}", tmp.display()))?;
-                std::fs::rename(&tmp, path)
-                    .with_context(|| format!("writing {}", path.display()))?;
+            detector::detector(detector::DetectorArgs {
+                map: &map,
+                name: &name,
+                format,
+                outputs: &output,
+                regions: &region,
+                criterion: criterion.as_deref(),
+                open,
+            })?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Paths {
+            map,
+            criterion,
+            top,
+            detector,
+            json,
+            open,
+        } => {
+            paths::paths(paths::PathsArgs {
+                map: &map,
+                criterion: criterion.as_deref(),
+                top,
+                detector: detector.as_deref(),
+                json,
+                open,
+            })?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Export {
+            map,
+            output,
+            criterion,
+            limit,
+            colour_by,
+            view,
+            camera,
+            target,
+            geometry,
+            size,
+            ray_alpha,
+            open,
+        } => {
+            let parse_size = || -> Option<(usize, usize)> {
+                let (w, h) = size.split_once('x')?;
+                let (w, h) = (w.trim().parse().ok()?, h.trim().parse().ok()?);
+                (16..=16384).contains(&w).then_some(())?;
+                (16..=16384).contains(&h).then_some((w, h))
+            };
+            let Some((width, height)) = parse_size() else {
+                anyhow::bail!(
+                    "--size {size}: expected WIDTHxHEIGHT in pixels, each 16 to 16384, like 1600x900"
+                );
+            };
+            if !(ray_alpha > 0.0 && ray_alpha <= 1.0) {
+                anyhow::bail!("--ray-alpha {ray_alpha}: expected an opacity in (0, 1]");
             }
-            let t = g.totals();
-            match format {
-                GridFormat::Text => {
-                    outln!(
-                        "detector {} ({}x{} cells, {} x {} mm), {} rays traced",
-                        g.detector,
-                        g.resolution[0],
-                        g.resolution[1],
-                        g.size_mm[0],
-                        g.size_mm[1],
-                        g.rays_traced
-                    );
-                    outln!(
-                        "flux {:.6e} W +- {:.2e} (1 sigma)",
-                        t.flux_w,
-                        t.flux_std_error_w
-                    );
-                    outln!(
-                        "irradiance W/m^2: peak {:.6e}, mean {:.6e}, min {:.6e}",
-                        t.peak_irradiance_w_m2,
-                        t.mean_irradiance_w_m2,
-                        t.min_irradiance_w_m2
-                    );
-                    outln!(
-                        "uniformity: min/max {:.4}, min/mean {:.4}",
-                        t.uniformity_min_max,
-                        t.uniformity_min_mean
-                    );
-                    for (text, r) in region.iter().zip(&regions) {
-                        let (f, share) = g.region_flux(r);
-                        outln!(
-                            "region {text}: {f:.6e} W, {:.2}% of the detector's flux",
-                            100.0 * share
-                        );
-                    }
-                }
-                GridFormat::Csv => {
-                    outln!("cell_x,cell_y,u_center,v_center,irradiance_w_m2,flux_w,std_error_w");
-                    let e = g.irradiance();
-                    let [nx, ny] = g.resolution.map(usize::from);
-                    for y in 0..ny {
-                        for x in 0..nx {
-                            let i = y * nx + x;
-                            outln!(
-                                "{x},{y},{},{},{},{},{}",
-                                (x as f64 + 0.5) / nx as f64,
-                                (y as f64 + 0.5) / ny as f64,
-                                e[i],
-                                g.flux_w[i],
-                                g.std_error_w[i]
-                            );
+            let view = match (camera, target) {
+                (Some(eye), target) => {
+                    let eye = [eye[0], eye[1], eye[2]];
+                    let target = match target {
+                        Some(t) => [t[0], t[1], t[2]],
+                        None => {
+                            let m = raymap_format::RayMap::open(&map)?;
+                            m.manifest().scene.bounds.center
                         }
+                    };
+                    if eye == target {
+                        anyhow::bail!("--camera and --target are the same point");
                     }
+                    raymap_view::View::Camera { eye, target }
                 }
-                GridFormat::Json => {
-                    outln!(
-                        "{}",
-                        serde_json::to_string_pretty(&serde_json::json!({
-                            "totals": t,
-                            "regions": region.iter().zip(&regions).map(|(text, r)| {
-                                let (f, share) = g.region_flux(r);
-                                serde_json::json!({ "region": text, "shape": r, "flux_w": f, "share": share })
-                            }).collect::<Vec<_>>(),
-                            "grid": g,
-                            "irradiance_w_m2": g.irradiance(),
-                        }))?
-                    );
-                }
-            }
+                (None, Some(_)) => anyhow::bail!("--target needs --camera X,Y,Z"),
+                (None, None) => raymap_view::View::axis(&view).ok_or_else(|| {
+                    anyhow::anyhow!(
+                        "--view {view}: expected x, y, z, -x, -y or -z (or --camera X,Y,Z)"
+                    )
+                })?,
+            };
+            let title = match &criterion {
+                Some(c) => format!("{}: {c}", map.display()),
+                None => format!("{}: all rays", map.display()),
+            };
+            export::export(export::ExportArgs {
+                map: &map,
+                criterion: criterion.as_deref(),
+                limit,
+                output: &output,
+                colour_by,
+                picture: raymap_view::PictureOptions {
+                    view,
+                    width,
+                    height,
+                    geometry: match geometry {
+                        GeometryArg::Outline => raymap_view::Geometry::Outline,
+                        GeometryArg::Shaded => raymap_view::Geometry::Shaded,
+                        GeometryArg::None => raymap_view::Geometry::None,
+                    },
+                    ray_alpha,
+                    title,
+                },
+                open,
+            })?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Sql {

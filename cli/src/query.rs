@@ -36,7 +36,7 @@ pub struct OpenArgs {
     pub pushdown: bool,
 }
 
-fn open(map: &Path, a: OpenArgs) -> Result<Selector> {
+pub(crate) fn open(map: &Path, a: OpenArgs) -> Result<Selector> {
     let m = raymap_format::RayMap::open_with(
         map,
         raymap_format::OpenOptions {

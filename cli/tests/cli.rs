@@ -1,28 +1,10 @@
 //! The `raymap` binary end to end: what a user types and what they see.
 
+mod common;
+
+use common::{example, raymap, stdout_line, text, traced_lens};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn raymap(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_raymap"))
-        .args(args)
-        .output()
-        .expect("run raymap")
-}
-
-fn text(o: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&o.stdout),
-        String::from_utf8_lossy(&o.stderr)
-    )
-}
-
-fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../examples")
-        .join(name)
-}
+use std::process::Command;
 
 fn traced_prism(dir: &Path) -> PathBuf {
     let map = dir.join("prism.raymap");
@@ -100,7 +82,8 @@ fn trace_info_verify() {
         dir.path().join("x.jpg").to_str().expect("utf8"),
     ]);
     assert!(
-        o.status.code() == Some(1) && text(&o).contains("name it *.png"),
+        o.status.code() == Some(1)
+            && text(&o).contains("x.jpg: the grid is written as .png (image), .csv or .parquet"),
         "{}",
         text(&o)
     );
@@ -471,25 +454,6 @@ fn output_from_the_scene_and_a_warning_for_a_dark_detector() {
     let o = raymap(&["trace", example("prism.toml").to_str().expect("utf8")]);
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o).contains("no output: give -o MAP"), "{}", text(&o));
-}
-
-fn traced_lens(dir: &Path, rays: &str) -> PathBuf {
-    let map = dir.join("lens.raymap");
-    let o = raymap(&[
-        "trace",
-        example("lens.toml").to_str().expect("utf8"),
-        "-o",
-        map.to_str().expect("utf8"),
-        "--rays",
-        rays,
-    ]);
-    assert!(o.status.success(), "{}", text(&o));
-    map
-}
-
-fn stdout_line(o: &Output) -> String {
-    assert!(o.status.success(), "{}", text(o));
-    String::from_utf8_lossy(&o.stdout).trim().to_string()
 }
 
 #[test]

@@ -1,0 +1,45 @@
+//! Helpers shared by the CLI test binaries: run `raymap`, trace the shipped examples.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+pub fn raymap(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_raymap"))
+        .args(args)
+        .output()
+        .expect("run raymap")
+}
+
+pub fn text(o: &Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr)
+    )
+}
+
+pub fn example(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../examples")
+        .join(name)
+}
+
+pub fn traced_lens(dir: &Path, rays: &str) -> PathBuf {
+    let map = dir.join("lens.raymap");
+    let o = raymap(&[
+        "trace",
+        example("lens.toml").to_str().expect("utf8"),
+        "-o",
+        map.to_str().expect("utf8"),
+        "--rays",
+        rays,
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    map
+}
+
+pub fn stdout_line(o: &Output) -> String {
+    assert!(o.status.success(), "{}", text(o));
+    String::from_utf8_lossy(&o.stdout).trim().to_string()
+}
