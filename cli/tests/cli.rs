@@ -178,52 +178,9 @@ fn verify_names_a_truncated_part() {
 }
 
 #[test]
-fn scene_errors_point_at_line_and_column() {
+fn a_missing_scene_file_is_named() {
+    // One test per class of mistake is in tests/bad_scenes.rs; here, a missing scene file.
     let dir = tempfile::tempdir().expect("tmp");
-    let cases = [
-        (
-            "[[media]]\nname = \"g\"\nglass = \"N-BK8\"\n",
-            "bad.toml:3:9",
-            "did you mean `N-BK7`",
-        ),
-        (
-            "[[objects]]\nname = \"o\"\nshape = \"sphere\"\nradius = 1.0\nmedium = \"glas\"\n[[media]]\nname = \"glass\"\nn = 1.5\n",
-            "bad.toml:5:10",
-            "did you mean `glass`",
-        ),
-        (
-            "name = \"x\"\nrays = 5\n",
-            "bad.toml:2:1",
-            "unknown field `rays`",
-        ),
-        (
-            "[[objects]]\nname = \"o\"\nshape = \"sphere\"\nradius = nan\n",
-            "bad.toml:4:10",
-            "positive finite",
-        ),
-        ("[simulation\n", "bad.toml:1:12", "unclosed table"),
-    ];
-    for (scene, at, what) in cases {
-        let path = dir.path().join("bad.toml");
-        std::fs::write(&path, scene).expect("write");
-        let o = raymap(&[
-            "trace",
-            path.to_str().expect("utf8"),
-            "-o",
-            dir.path().join("out").to_str().expect("utf8"),
-        ]);
-        assert_eq!(o.status.code(), Some(1), "{}", text(&o));
-        let t = text(&o);
-        assert!(
-            t.contains(at) && t.contains(what),
-            "expected `{at}` and `{what}` in: {t}"
-        );
-        assert!(!t.contains("panicked"), "{t}");
-        assert!(
-            !dir.path().join("out").exists(),
-            "a failed load writes nothing"
-        );
-    }
     let o = raymap(&[
         "trace",
         dir.path().join("missing.toml").to_str().expect("utf8"),

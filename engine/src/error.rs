@@ -81,13 +81,10 @@ impl std::fmt::Display for Error {
 }
 
 impl std::error::Error for Error {
+    // No `source`: Display already shows the cause whole (`PATH: os error`, the format
+    // error's message); chained printing (`{:#}`) would repeat it.
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        match self {
-            Error::Io { source, .. } => Some(source),
-            // Display already shows the format error whole; chaining it would repeat it.
-            Error::Format(e) => e.source(),
-            _ => None,
-        }
+        None
     }
 }
 

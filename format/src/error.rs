@@ -106,10 +106,9 @@ impl std::fmt::Display for Error {
 }
 
 impl std::error::Error for Error {
+    // No `source`: every message already ends with its cause (`PATH: os error`), and
+    // chained printing (`{:#}`) would repeat it.
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        match self {
-            Error::Io { source, .. } => Some(source),
-            _ => None,
-        }
+        None
     }
 }
