@@ -504,6 +504,15 @@ impl Parser<'_> {
     fn region(&mut self) -> Result<Region> {
         let at = self.at();
         let kind = self.name("`rect(u0, v0, u1, v1)` or `ellipse(cu, cv, ru, rv)`")?;
+        if !matches!(kind.text.to_ascii_lowercase().as_str(), "rect" | "ellipse") {
+            return Err(self.err_at(
+                at,
+                format!(
+                    "unknown region `{}`; expected `rect(u0, v0, u1, v1)` or `ellipse(cu, cv, ru, rv)`",
+                    kind.text
+                ),
+            ));
+        }
         self.expect("(")?;
         let mut nums = Vec::new();
         for i in 0..4 {
