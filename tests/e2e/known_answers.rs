@@ -303,3 +303,136 @@ fn light_pipe_guides_every_accepted_ray() {
         "{tir} reflections for {accepted} rays: the rod guides by TIR"
     );
 }
+
+/// View factor between coaxial parallel discs (Incropera, table 13.2): with R_i = r_i / L,
+/// S = 1 + (1 + R_j^2) / R_i^2, F_ij = (S - sqrt(S^2 - 4 (R_j / R_i)^2)) / 2. A Lambertian
+/// disc of radius 1 mm emits towards an absorbing disc of radius 2 mm, 2 mm away, and back:
+/// the share of rays absorbed there is F_12 = 0.468871 and F_21 = 0.117218, within 4
+/// binomial sigmas, and reciprocity A_1 F_12 = A_2 F_21 holds within the combined error.
+#[test]
+fn coaxial_discs_exchange_their_view_factor() {
+    fn share(r_from: f64, r_to: f64, gap: f64, rays: u64) -> (f64, f64) {
+        let text = format!(
+            r#"
+            [[surfaces]]
+            name = "black"
+            kind = "absorber"
+            [[objects]]
+            name = "from"
+            shape = "disc"
+            radius = {r_from}
+            surface = "black"
+            [[objects]]
+            name = "to"
+            shape = "disc"
+            radius = {r_to}
+            position = [0.0, 0.0, {gap}]
+            surface = "black"
+            [[sources]]
+            name = "glow"
+            kind = "surface"
+            object = "from"
+            face = "surface"
+            power_w = 1.0
+            [simulation]
+            rays = {rays}
+            colour = "rgb"
+            "#
+        );
+        let s = scene(&text);
+        let dir = tempfile::tempdir().expect("tmp");
+        let out = dir.path().join("m");
+        trace(&s, &out, &TraceOptions::default()).expect("trace");
+        let map = RayMap::open(&out).expect("open");
+        let (mut hit, mut n) = (0u64, 0u64);
+        for r in map.rays() {
+            let r = r.expect("ray");
+            let last = r.vertices.last().expect("end");
+            if last.events & Event::SurfaceAbsorption.bit() != 0 && last.object == Some(1) {
+                hit += 1;
+            }
+            n += 1;
+        }
+        assert_eq!(n, rays);
+        let p = hit as f64 / n as f64;
+        (p, (p * (1.0 - p) / n as f64).sqrt())
+    }
+    let exact = |ri: f64, rj: f64, l: f64| {
+        let (ri, rj) = (ri / l, rj / l);
+        let s = 1.0 + (1.0 + rj * rj) / (ri * ri);
+        (s - (s * s - 4.0 * (rj / ri).powi(2)).sqrt()) / 2.0
+    };
+    let (f12, f21) = (exact(1.0, 2.0, 2.0), exact(2.0, 1.0, 2.0));
+    assert!((f12 - 0.468871).abs() < 1e-6 && (f21 - 0.117218).abs() < 1e-6);
+    let (m12, s12) = share(1.0, 2.0, 2.0, 40000);
+    let (m21, s21) = share(2.0, 1.0, 2.0, 40000);
+    println!(
+        "F12 {m12:.6} +- {s12:.6} (exact {f12:.6}), F21 {m21:.6} +- {s21:.6} (exact {f21:.6})"
+    );
+    assert!((m12 - f12).abs() < 4.0 * s12, "F12 {m12} +- {s12} vs {f12}");
+    assert!((m21 - f21).abs() < 4.0 * s21, "F21 {m21} +- {s21} vs {f21}");
+    // Reciprocity: A1 F12 = A2 F21 with A2 = 4 A1.
+    let diff = m12 - 4.0 * m21;
+    let sigma = (s12 * s12 + 16.0 * s21 * s21).sqrt();
+    assert!(
+        diff.abs() < 4.0 * sigma,
+        "A1 F12 - A2 F21 = {diff} +- {sigma}"
+    );
+}
+
+/// RGB and spectral runs of a non-dispersive scene estimate the same thing: the uncoated
+/// slab (constant n = 1.5168) traced with a flat spectrum over the default 10 wavelengths
+/// transmits T = 0.919083 too, within 4 sigma of the exact value and of the RGB run.
+#[test]
+fn rgb_and_spectral_agree_on_a_non_dispersive_slab() {
+    // Different seeds: two independent estimates, compared by their errors.
+    let slab = |colour: &str, seed: u64| {
+        format!(
+            r#"
+            [[media]]
+            name = "glass"
+            n = 1.5168
+            [[objects]]
+            name = "slab"
+            shape = "box"
+            size = [40.0, 40.0, 5.0]
+            medium = "glass"
+            [[sources]]
+            name = "beam"
+            kind = "beam"
+            position = [0.0, 0.0, -10.0]
+            direction = [0.0, 0.0, 1.0]
+            radius = 5.0
+            power_w = 1.0
+            spectrum = {{ kind = "flat" }}
+            [[detectors]]
+            name = "behind"
+            center = [0.0, 0.0, 10.0]
+            normal = [0.0, 0.0, -1.0]
+            size = [40.0, 40.0]
+            resolution = [1, 1]
+            [simulation]
+            colour = "{colour}"
+            seed = {seed}
+            save = 0
+            "#
+        )
+    };
+    let n = 100_000u64;
+    let (_d1, _m1, rgb) = traced(&slab("rgb", 7), n);
+    let (_d2, m2, spectral) = traced(&slab("spectral", 8), n);
+    assert_eq!(m2.manifest().runs[0].colour.name(), "spectral");
+    let exact = 2.0 * 1.5168 / (1.5168f64 * 1.5168 + 1.0);
+    let sigma = (exact * (1.0 - exact) / n as f64).sqrt();
+    let (t_rgb, t_spec) = (rgb.detector_flux_w[0], spectral.detector_flux_w[0]);
+    println!("T rgb {t_rgb:.6}, spectral {t_spec:.6}, exact {exact:.6} +- {sigma:.6}");
+    assert!(
+        (t_spec - exact).abs() < 4.0 * sigma,
+        "spectral T = {t_spec}"
+    );
+    assert!((t_rgb - exact).abs() < 4.0 * sigma, "rgb T = {t_rgb}");
+    assert!(
+        (t_rgb - t_spec).abs() < 4.0 * std::f64::consts::SQRT_2 * sigma,
+        "rgb {t_rgb} vs spectral {t_spec}"
+    );
+}
