@@ -436,3 +436,66 @@ fn rgb_and_spectral_agree_on_a_non_dispersive_slab() {
         "rgb {t_rgb} vs spectral {t_spec}"
     );
 }
+
+/// An isotropic point source 2 mm above the centre of an absorbing disc of radius 2 mm: the
+/// disc subtends the solid angle 2 pi (1 - h / sqrt(h^2 + a^2)), so it absorbs the share
+/// (1 - 1/sqrt(2)) / 2 = 0.146447 of the rays, within 4 binomial sigmas; and the absorption
+/// points spread over the disc as the inverse-square and cosine laws say: the share inside
+/// radius 1 mm is (1 - h / sqrt(h^2 + 1)) / (1 - h / sqrt(h^2 + a^2)) = 0.360448.
+#[test]
+fn point_source_over_a_disc() {
+    let rays = 40_000u64;
+    let (_d, map, _s) = traced(
+        r#"
+        [[surfaces]]
+        name = "black"
+        kind = "absorber"
+        [[objects]]
+        name = "disc"
+        shape = "disc"
+        radius = 2.0
+        position = [0.0, 0.0, 2.0]
+        surface = "black"
+        [[sources]]
+        name = "p"
+        kind = "point"
+        position = [0.0, 0.0, 0.0]
+        power_w = 1.0
+        [simulation]
+        colour = "rgb"
+        "#,
+        rays,
+    );
+    let (mut on, mut inner, mut n) = (0u64, 0u64, 0u64);
+    for r in map.rays() {
+        let r = r.expect("ray");
+        n += 1;
+        let last = r.vertices.last().expect("end");
+        if last.object == Some(0) && last.events & Event::SurfaceAbsorption.bit() != 0 {
+            on += 1;
+            let [x, y, _] = last.position.map(f64::from);
+            if x * x + y * y < 1.0 {
+                inner += 1;
+            }
+        }
+    }
+    let cap = |a: f64| 1.0 - 2.0 / (4.0 + a * a).sqrt();
+    let p = cap(2.0) / 2.0;
+    assert!((p - 0.146447).abs() < 1e-6);
+    assert_eq!(n, rays, "every ray saved");
+    let share = on as f64 / n as f64;
+    let sigma = (p * (1.0 - p) / n as f64).sqrt();
+    assert!(
+        (share - p).abs() < 4.0 * sigma,
+        "disc share {share} vs {p} +- {sigma}"
+    );
+    let q = cap(1.0) / cap(2.0);
+    assert!((q - 0.360448).abs() < 1e-6);
+    let inner_share = inner as f64 / on as f64;
+    let sigma = (q * (1.0 - q) / on as f64).sqrt();
+    println!("disc {share:.6} (exact {p:.6}), inner {inner_share:.6} +- {sigma:.6} (exact {q:.6})");
+    assert!(
+        (inner_share - q).abs() < 4.0 * sigma,
+        "inner share {inner_share} vs {q} +- {sigma}"
+    );
+}
