@@ -499,3 +499,61 @@ fn point_source_over_a_disc() {
         "inner share {inner_share} vs {q} +- {sigma}"
     );
 }
+
+/// Scale and translation: the uncoated slab scaled by 1e-6 ... 1e6 and moved 1e5 mm away
+/// transmits the same share (dimensionless results do not depend on the scene's size or
+/// place): with one seed, every variant traces the same rays, so T agrees to 1e-9 of the
+/// unscaled run, and the unscaled run is within 4 sigma of 0.919083.
+#[test]
+fn the_slab_does_not_care_about_scale_or_place() {
+    let slab = |k: f64, shift: f64| {
+        format!(
+            r#"
+            [[media]]
+            name = "glass"
+            n = 1.5168
+            [[objects]]
+            name = "slab"
+            shape = "box"
+            size = [{a}, {a}, {t}]
+            position = [{shift}, 0.0, 0.0]
+            medium = "glass"
+            [[sources]]
+            name = "beam"
+            kind = "beam"
+            position = [{shift}, 0.0, {src}]
+            direction = [0.0, 0.0, 1.0]
+            radius = {r}
+            power_w = 1.0
+            [[detectors]]
+            name = "behind"
+            center = [{shift}, 0.0, {det}]
+            normal = [0.0, 0.0, -1.0]
+            size = [{a}, {a}]
+            resolution = [1, 1]
+            [simulation]
+            colour = "rgb"
+            save = 0
+            "#,
+            a = 40.0 * k,
+            t = 5.0 * k,
+            r = 5.0 * k,
+            src = -10.0 * k,
+            det = 10.0 * k,
+        )
+    };
+    let n = 20_000u64;
+    let t = |k: f64, shift: f64| traced(&slab(k, shift), n).2.detector_flux_w[0];
+    let base = t(1.0, 0.0);
+    let exact = 2.0 * 1.5168 / (1.5168f64 * 1.5168 + 1.0);
+    let sigma = (exact * (1.0 - exact) / n as f64).sqrt();
+    assert!((base - exact).abs() < 4.0 * sigma, "T = {base}");
+    for (k, shift) in [(1e-6, 0.0), (1e-3, 0.0), (1e3, 0.0), (1e6, 0.0), (1.0, 1e5)] {
+        let v = t(k, shift);
+        println!("scale {k:e}, moved {shift:e}: T = {v:.9} (unscaled {base:.9})");
+        assert!(
+            (v - base).abs() < 1e-9,
+            "scale {k}, moved {shift}: T = {v} vs {base}"
+        );
+    }
+}
