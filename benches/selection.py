@@ -114,7 +114,7 @@ def main():
         os.makedirs(os.path.dirname(a.map), exist_ok=True)
         subprocess.run(
             [RAYMAP, "trace", os.path.join(ROOT, "examples/lens.toml"), "-o", a.map,
-             "--rays", str(a.rays)],
+             "--rays", str(a.rays), "--save", str(a.rays)],
             check=True,
         )
     manifest = json.load(open(os.path.join(a.map, "raymap.json")))
