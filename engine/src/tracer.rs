@@ -970,18 +970,6 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         .map_err(|e| Error::Settings {
             message: format!("cannot start tracing threads: {e}"),
         })?;
-    let results: Vec<Result<PartResult>> = std::thread::scope(|scope| {
-        if opts.progress {
-            let _ = std::thread::Builder::new()
-                .name("raymap-progress".into())
-                .spawn_scoped(scope, || {
-                    progress_loop(&done, &finished, plan.rays, start);
-                });
-        }
-        let r = pool.install(|| (0..parts).into_par_iter().map(work).collect());
-        finished.store(true, Ordering::Relaxed);
-        r
-    });
     let mut grids = DetectorGrids::new(scene, setup.channels);
     let mut summary = TraceSummary {
         rays_requested: plan.rays,
@@ -989,17 +977,54 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         colour: plan.colour.name().to_string(),
         ..Default::default()
     };
-    for r in results {
-        let r = r?;
-        grids.add(&r.grids);
-        summary.rays_traced += r.traced;
-        summary.rays_saved += r.saved;
-        summary.segment_rows += r.rows;
-        summary.hits += r.hits;
-        for (a, b) in summary.ends.iter_mut().zip(r.ends) {
-            *a += b;
+    // Parts are traced in batches of a few per thread and their results added in part order
+    // as each batch ends: the sums do not depend on the thread count, and only one batch of
+    // detector grids is held at a time (holding every part's grids until the end cost 1.3 GB
+    // on a 50 M-ray trace).
+    let batch = (4 * pool.current_num_threads()).max(1) as u64;
+    let traced: Result<()> = std::thread::scope(|scope| {
+        if opts.progress {
+            let _ = std::thread::Builder::new()
+                .name("raymap-progress".into())
+                .spawn_scoped(scope, || {
+                    progress_loop(&done, &finished, plan.rays, start);
+                });
         }
-    }
+        let mut first = 0;
+        let outcome = loop {
+            if first >= parts {
+                break Ok(());
+            }
+            let last = (first + batch).min(parts);
+            let results: Vec<Result<PartResult>> =
+                pool.install(|| (first..last).into_par_iter().map(&work).collect());
+            let mut failed = None;
+            for r in results {
+                match r {
+                    Ok(r) => {
+                        grids.add(&r.grids);
+                        summary.rays_traced += r.traced;
+                        summary.rays_saved += r.saved;
+                        summary.segment_rows += r.rows;
+                        summary.hits += r.hits;
+                        for (a, b) in summary.ends.iter_mut().zip(r.ends) {
+                            *a += b;
+                        }
+                    }
+                    Err(e) => {
+                        failed.get_or_insert(e);
+                    }
+                }
+            }
+            if let Some(e) = failed {
+                break Err(e);
+            }
+            first = last;
+        };
+        finished.store(true, Ordering::Relaxed);
+        outcome
+    });
+    traced?;
     summary.seconds = start.elapsed().as_secs_f64();
     // Rays were weighted P / requested; a time limit traced fewer, so rescale.
     let scale = if summary.rays_traced > 0 {
