@@ -216,6 +216,18 @@ pub struct SelectArgs<'a> {
     pub open: OpenArgs,
 }
 
+/// The one-line summary on stderr; returns the map's ray count.
+fn say_selected(s: &Selector, n: u64, start: Instant) -> u64 {
+    let seconds = start.elapsed().as_secs_f64();
+    let total = s.map().ray_count();
+    let segments = s.map().row_count(raymap_format::Table::Segments);
+    eprintln!(
+        "selected {n} of {total} rays in {seconds:.3} s ({:.0} segment rows/s over {segments} rows)",
+        segments as f64 / seconds.max(1e-9),
+    );
+    total
+}
+
 pub fn select(a: SelectArgs) -> Result<()> {
     let s = open(a.map, a.open)?;
     // Parsed once: the tree is bound here and printed in its JSON form below.
@@ -227,6 +239,23 @@ pub fn select(a: SelectArgs) -> Result<()> {
         return Ok(());
     }
     let start = Instant::now();
+    if a.count && a.output.is_none() {
+        // Counted as the ids stream by: constant memory however many rays are selected.
+        let n = s.count(&node, a.limit)?;
+        let total = say_selected(&s, n, start);
+        if a.json {
+            let v = serde_json::json!({
+                "criterion": serde_json::from_str::<serde_json::Value>(&criterion.to_json())?,
+                "rays": total,
+                "selected": n,
+                "limit": a.limit,
+            });
+            outln!("{}", serde_json::to_string_pretty(&v)?);
+        } else {
+            outln!("{n}");
+        }
+        return Ok(());
+    }
     let ids = if std::io::stderr().is_terminal() {
         let ids = s.select_with_progress(&node, a.limit, |done, total| {
             eprint!(
@@ -239,14 +268,7 @@ pub fn select(a: SelectArgs) -> Result<()> {
     } else {
         s.select(&node, a.limit)?
     };
-    let seconds = start.elapsed().as_secs_f64();
-    let total = s.map().ray_count();
-    let segments = s.map().row_count(raymap_format::Table::Segments);
-    eprintln!(
-        "selected {} of {total} rays in {seconds:.3} s ({:.0} segment rows/s over {segments} rows)",
-        ids.len(),
-        segments as f64 / seconds.max(1e-9),
-    );
+    let total = say_selected(&s, ids.len() as u64, start);
     if let Some(path) = a.output {
         let schema = Arc::new(Schema::new(vec![Field::new(
             "ray_id",

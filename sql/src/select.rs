@@ -89,6 +89,18 @@ impl Selector {
         Ok(ray_ids(&batches))
     }
 
+    /// How many rays are selected (at most `limit`), counted as the ids stream by: memory
+    /// does not grow with the selection.
+    pub fn count(&self, node: &Node, limit: Option<usize>) -> Result<u64> {
+        let plan = self.plan(node, limit)?;
+        let mut n = 0u64;
+        self.try_for_each_batch(plan, |b| -> Result<()> {
+            n += b.num_rows() as u64;
+            Ok(())
+        })?;
+        Ok(n)
+    }
+
     /// Like [`Selector::select`], calling `progress(rows_scanned, rows_to_scan)` about four
     /// times a second while the scan runs. Rows in row groups that statistics prune are never
     /// scanned, so the count may end below the total.

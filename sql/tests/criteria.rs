@@ -30,6 +30,7 @@ proptest! {
                 let got = s.select(&node, None).expect("select");
                 prop_assert_eq!(&got, &expected, "criterion {}", text);
             }
+            prop_assert_eq!(selectors[1].count(&node, None).expect("count"), expected.len() as u64, "count of {}", text);
             // --limit: the first n selected ids.
             let n = expected.len() / 2 + 1;
             let got = selectors[1].select(&node, Some(n)).expect("select");
