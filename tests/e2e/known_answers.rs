@@ -28,12 +28,10 @@ fn v(p: [f32; 3]) -> glam::DVec3 {
     glam::DVec3::new(f64::from(p[0]), f64::from(p[1]), f64::from(p[2]))
 }
 
-/// An uncoated slab at normal incidence with all multiple reflections: with
-/// R = ((n - 1) / (n + 1))^2 the transmittance is (1 - R) / (1 + R) = 2n / (n^2 + 1);
-/// n = 1.5168 gives T = 0.919083.
-#[test]
-fn uncoated_slab_transmits_0_919083() {
-    let (_d, _map, s) = traced(
+/// The uncoated slab (n = 1.5168, 5 mm thick, 40 mm wide) in a beam at normal incidence with
+/// a detector behind it, every length times `k`, moved `shift` mm along x.
+fn slab_scene(k: f64, shift: f64, colour: &str, seed: u64) -> String {
+    format!(
         r#"
         [[media]]
         name = "glass"
@@ -41,27 +39,42 @@ fn uncoated_slab_transmits_0_919083() {
         [[objects]]
         name = "slab"
         shape = "box"
-        size = [40.0, 40.0, 5.0]
+        size = [{a}, {a}, {t}]
+        position = [{shift}, 0.0, 0.0]
         medium = "glass"
         [[sources]]
         name = "beam"
         kind = "beam"
-        position = [0.0, 0.0, -10.0]
+        position = [{shift}, 0.0, {src}]
         direction = [0.0, 0.0, 1.0]
-        radius = 5.0
+        radius = {r}
         power_w = 1.0
+        spectrum = {{ kind = "flat" }}
         [[detectors]]
         name = "behind"
-        center = [0.0, 0.0, 10.0]
+        center = [{shift}, 0.0, {det}]
         normal = [0.0, 0.0, -1.0]
-        size = [40.0, 40.0]
+        size = [{a}, {a}]
         resolution = [1, 1]
         [simulation]
-        colour = "rgb"
+        colour = "{colour}"
+        seed = {seed}
         save = 0
         "#,
-        200_000,
-    );
+        a = 40.0 * k,
+        t = 5.0 * k,
+        r = 5.0 * k,
+        src = -10.0 * k,
+        det = 10.0 * k,
+    )
+}
+
+/// An uncoated slab at normal incidence with all multiple reflections: with
+/// R = ((n - 1) / (n + 1))^2 the transmittance is (1 - R) / (1 + R) = 2n / (n^2 + 1);
+/// n = 1.5168 gives T = 0.919083.
+#[test]
+fn uncoated_slab_transmits_0_919083() {
+    let (_d, _map, s) = traced(&slab_scene(1.0, 0.0, "rgb", 1), 200_000);
     let t = s.detector_flux_w[0];
     let expected = 2.0 * 1.5168 / (1.5168f64 * 1.5168 + 1.0);
     assert!((expected - 0.919083).abs() < 1e-6);
@@ -386,38 +399,7 @@ fn coaxial_discs_exchange_their_view_factor() {
 #[test]
 fn rgb_and_spectral_agree_on_a_non_dispersive_slab() {
     // Different seeds: two independent estimates, compared by their errors.
-    let slab = |colour: &str, seed: u64| {
-        format!(
-            r#"
-            [[media]]
-            name = "glass"
-            n = 1.5168
-            [[objects]]
-            name = "slab"
-            shape = "box"
-            size = [40.0, 40.0, 5.0]
-            medium = "glass"
-            [[sources]]
-            name = "beam"
-            kind = "beam"
-            position = [0.0, 0.0, -10.0]
-            direction = [0.0, 0.0, 1.0]
-            radius = 5.0
-            power_w = 1.0
-            spectrum = {{ kind = "flat" }}
-            [[detectors]]
-            name = "behind"
-            center = [0.0, 0.0, 10.0]
-            normal = [0.0, 0.0, -1.0]
-            size = [40.0, 40.0]
-            resolution = [1, 1]
-            [simulation]
-            colour = "{colour}"
-            seed = {seed}
-            save = 0
-            "#
-        )
-    };
+    let slab = |colour: &str, seed: u64| slab_scene(1.0, 0.0, colour, seed);
     let n = 100_000u64;
     let (_d1, _m1, rgb) = traced(&slab("rgb", 7), n);
     let (_d2, m2, spectral) = traced(&slab("spectral", 8), n);
@@ -506,42 +488,7 @@ fn point_source_over_a_disc() {
 /// unscaled run, and the unscaled run is within 4 sigma of 0.919083.
 #[test]
 fn the_slab_does_not_care_about_scale_or_place() {
-    let slab = |k: f64, shift: f64| {
-        format!(
-            r#"
-            [[media]]
-            name = "glass"
-            n = 1.5168
-            [[objects]]
-            name = "slab"
-            shape = "box"
-            size = [{a}, {a}, {t}]
-            position = [{shift}, 0.0, 0.0]
-            medium = "glass"
-            [[sources]]
-            name = "beam"
-            kind = "beam"
-            position = [{shift}, 0.0, {src}]
-            direction = [0.0, 0.0, 1.0]
-            radius = {r}
-            power_w = 1.0
-            [[detectors]]
-            name = "behind"
-            center = [{shift}, 0.0, {det}]
-            normal = [0.0, 0.0, -1.0]
-            size = [{a}, {a}]
-            resolution = [1, 1]
-            [simulation]
-            colour = "rgb"
-            save = 0
-            "#,
-            a = 40.0 * k,
-            t = 5.0 * k,
-            r = 5.0 * k,
-            src = -10.0 * k,
-            det = 10.0 * k,
-        )
-    };
+    let slab = |k: f64, shift: f64| slab_scene(k, shift, "rgb", 1);
     let n = 20_000u64;
     let t = |k: f64, shift: f64| traced(&slab(k, shift), n).2.detector_flux_w[0];
     let base = t(1.0, 0.0);
