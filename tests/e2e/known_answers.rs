@@ -504,3 +504,82 @@ fn the_slab_does_not_care_about_scale_or_place() {
         );
     }
 }
+
+/// An integrating sphere: wall reflectance 0.95 (Lambertian), a port of 2% of the wall's area
+/// (an absorbing disc spanning the rim of the cap cos(a) = 0.96: a ray from the wall towards
+/// the cap crosses the disc, so the disc stands for the hole), a lamp aimed away from the
+/// port. Every reflection reaches the port with probability f (the sphere's uniform
+/// exchange), so the escape fraction is rho f / (1 - rho (1 - f)) = 0.275362, within 4
+/// binomial sigmas. Rays that leave the sphere through its wall are counted and printed: one
+/// in 40,000 did at this seed (a grazing reflection that meets the wall again at t ~ 0, a
+/// self-intersection noted in docs/accuracy.md); they are not escapes through the port.
+#[test]
+fn integrating_sphere_escape_fraction() {
+    let rays = 40_000u64;
+    let (_d, map, _s) = traced(
+        r#"
+        [[surfaces]]
+        name = "white"
+        kind = "lambertian"
+        reflectance = 0.95
+        [[surfaces]]
+        name = "black"
+        kind = "absorber"
+        [[objects]]
+        name = "wall"
+        shape = "sphere"
+        radius = 50.0
+        medium = "air"
+        surface = "white"
+        [[objects]]
+        name = "port"
+        shape = "disc"
+        radius = 14.0
+        position = [0.0, 0.0, 48.0]
+        surface = "black"
+        [[sources]]
+        name = "lamp"
+        kind = "spot"
+        position = [0.0, 0.0, 0.0]
+        direction = [0.0, 0.0, -1.0]
+        half_angle_deg = 30.0
+        power_w = 1.0
+        [simulation]
+        colour = "rgb"
+        "#,
+        rays,
+    );
+    let (mut port, mut wall, mut leaked, mut n) = (0u64, 0u64, 0u64, 0u64);
+    for r in map.rays() {
+        let r = r.expect("ray");
+        n += 1;
+        let last = r.vertices.last().expect("end");
+        if last.events & Event::SurfaceAbsorption.bit() != 0 {
+            match last.object {
+                Some(1) => port += 1,
+                Some(0) => wall += 1,
+                _ => {}
+            }
+        } else if last.events & Event::LeftScene.bit() != 0 {
+            leaked += 1;
+        }
+    }
+    assert_eq!(n, rays);
+    assert_eq!(
+        port + wall + leaked,
+        n,
+        "every ray ends on the port, on the wall or outside"
+    );
+    let (rho, f) = (0.95f64, 0.02f64);
+    let exact = rho * f / (1.0 - rho * (1.0 - f));
+    assert!((exact - 0.275362).abs() < 1e-6);
+    let share = port as f64 / n as f64;
+    let sigma = (exact * (1.0 - exact) / n as f64).sqrt();
+    println!(
+        "escape {share:.6} +- {sigma:.6} (exact {exact:.6}); leaked through the wall: {leaked}"
+    );
+    assert!(
+        (share - exact).abs() < 4.0 * sigma,
+        "escape {share} vs {exact} +- {sigma}"
+    );
+}
