@@ -4,7 +4,7 @@
 
 use std::fs::File;
 use std::io::BufWriter;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use anyhow::{Context, Result};
 use raymap_format::{RayMap, RayRecord, report};
@@ -54,7 +54,7 @@ enum Sink {
     Table(Box<TrajectoryWriter>),
     Gltf(GltfWriter),
     Png(Picture<Raster>),
-    Svg(Picture<Svg<BufWriter<File>>>, PathBuf),
+    Svg(Picture<Svg<BufWriter<File>>>),
 }
 
 /// Decodes each chunk of the map once, for ids that come in ascending order.
@@ -145,7 +145,7 @@ pub fn export(a: ExportArgs<'_>) -> Result<()> {
         );
     }
     let scene = SceneGeometry::new(manifest, facets);
-    let tmp_svg = a.output.with_file_name(format!(
+    let tmp = a.output.with_file_name(format!(
         ".{}.tmp",
         a.output
             .file_name()
@@ -161,13 +161,9 @@ pub fn export(a: ExportArgs<'_>) -> Result<()> {
             a.picture.clone(),
         )),
         Kind::Svg => {
-            let f = File::create(&tmp_svg)
-                .with_context(|| format!("creating {}", tmp_svg.display()))?;
+            let f = File::create(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
             let canvas = Svg::new(BufWriter::new(f), a.picture.width, a.picture.height);
-            Sink::Svg(
-                Picture::new(canvas, &scene, a.picture.clone()),
-                tmp_svg.clone(),
-            )
+            Sink::Svg(Picture::new(canvas, &scene, a.picture.clone()))
         }
     };
     let mut painter = Painter::new(a.colour_by, manifest);
@@ -180,7 +176,7 @@ pub fn export(a: ExportArgs<'_>) -> Result<()> {
             Sink::Table(w) => w.add_ray(&r)?,
             Sink::Gltf(w) => w.add_ray(&r, &mut painter)?,
             Sink::Png(p) => p.add_ray(&r, &mut painter),
-            Sink::Svg(p, _) => p.add_ray(&r, &mut painter),
+            Sink::Svg(p) => p.add_ray(&r, &mut painter),
         }
         exported += 1;
         Ok(())
@@ -192,7 +188,6 @@ pub fn export(a: ExportArgs<'_>) -> Result<()> {
             format!("{} meshes, {} bytes", s.meshes, s.bytes)
         }
         Sink::Png(p) => {
-            let tmp = tmp_svg.clone();
             let image = p.finish(&painter).image();
             let file = File::create(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
             image
@@ -202,7 +197,7 @@ pub fn export(a: ExportArgs<'_>) -> Result<()> {
                 .with_context(|| format!("writing {}", a.output.display()))?;
             format!("{}x{} pixels", image.width, image.height)
         }
-        Sink::Svg(p, tmp) => {
+        Sink::Svg(p) => {
             let out = p.finish(&painter).finish()?;
             out.into_inner()
                 .map_err(|e| anyhow::anyhow!("writing {}: {}", tmp.display(), e.error()))?;

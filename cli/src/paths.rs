@@ -6,7 +6,7 @@ use std::collections::HashMap;
 use std::path::Path;
 
 use anyhow::Result;
-use raymap_format::detector::detector_grid;
+use raymap_format::detector::{SavedSample, detector_grid};
 use raymap_format::{RayRecord, event_names};
 
 use crate::export::for_each_selected;
@@ -51,30 +51,8 @@ pub fn paths(a: PathsArgs<'_>) -> Result<()> {
         }
         None => (None, 0.0),
     };
-    // A saved hit's weight scaled to an estimate over every traced ray (as
-    // `raymap detector --where`): run r's saved rays are the first S_r of N_r.
-    let traced: u64 = manifest
-        .runs
-        .iter()
-        .filter(|r| r.complete)
-        .map(|r| r.rays_traced.unwrap_or(0))
-        .sum();
-    let scale = |id: u64| -> f64 {
-        manifest
-            .runs
-            .iter()
-            .filter(|r| r.complete)
-            .find(|r| r.first_ray_id <= id && id < r.first_ray_id + r.rays_requested)
-            .map_or(0.0, |r| {
-                let saved = r.save_limit.min(r.rays_traced.unwrap_or(0));
-                let n = r.rays_traced.unwrap_or(0) as f64;
-                if saved == 0 || traced == 0 {
-                    0.0
-                } else {
-                    n / traced as f64 * r.rays_requested as f64 / saved as f64
-                }
-            })
-    };
+    // Saved hits scaled to an estimate over every traced ray, as `detector --where` does.
+    let sample = SavedSample::new(manifest);
     let mut groups: HashMap<Vec<Step>, Tally> = HashMap::new();
     let mut selected = 0u64;
     for_each_selected(&selector, a.criterion, None, |ray: &RayRecord| {
@@ -92,7 +70,7 @@ pub fn paths(a: PathsArgs<'_>) -> Result<()> {
                 .filter(|h| h.detector == d)
                 .map(|h| f64::from(h.flux))
                 .sum();
-            t.detector_w += f * scale(ray.id);
+            t.detector_w += f * sample.weight(ray.id);
         }
         selected += 1;
         Ok(())

@@ -206,35 +206,82 @@ pub fn detector_grid(map: &RayMap, name: &str) -> Result<DetectorGrid> {
 pub struct SelectedGrid {
     id: u16,
     grid: DetectorGrid,
-    /// Finished runs: (run, first ray id, end ray id, scale, saved rays).
-    runs: Vec<(u32, u64, u64, f64, u64)>,
-    traced: Vec<(u32, u64)>,
+    sample: SavedSample,
     per_run: RunSums,
+}
+
+/// A finished run's saved rays as a sample of its traced rays.
+#[derive(Debug, Clone, Copy)]
+struct SampledRun {
+    run: u32,
+    /// Its saved ray ids: `first..end`.
+    first: u64,
+    end: u64,
+    /// `rays_requested / saved`: a saved hit's weight (`P / rays_requested`) times this is the
+    /// run's estimate from its saved rays.
+    per_saved: f64,
+    saved: u64,
+    /// The run's share of every finished run's traced rays (how runs combine).
+    share: f64,
+}
+
+/// The saved rays of a map's finished runs as an unbiased sample of every traced ray: each
+/// run saves its first `S` of `N` rays. What `detector --where` and `raymap paths` scale saved
+/// hits by, so that their fluxes are on the accumulated grid's scale.
+#[derive(Debug, Clone)]
+pub struct SavedSample {
+    runs: Vec<SampledRun>,
+}
+
+impl SavedSample {
+    pub fn new(manifest: &crate::Manifest) -> SavedSample {
+        let finished = || manifest.runs.iter().filter(|r| r.complete);
+        let total: u64 = finished().map(|r| r.rays_traced.unwrap_or(0)).sum();
+        let runs = finished()
+            .map(|r| {
+                let traced = r.rays_traced.unwrap_or(0);
+                let saved = r.save_limit.min(traced);
+                SampledRun {
+                    run: r.run,
+                    first: r.first_ray_id,
+                    end: r.first_ray_id + saved,
+                    per_saved: if saved > 0 {
+                        r.rays_requested as f64 / saved as f64
+                    } else {
+                        0.0
+                    },
+                    saved,
+                    share: if total > 0 {
+                        traced as f64 / total as f64
+                    } else {
+                        0.0
+                    },
+                }
+            })
+            .collect();
+        SavedSample { runs }
+    }
+
+    fn run_of(&self, ray_id: u64) -> Option<&SampledRun> {
+        self.runs
+            .iter()
+            .find(|r| r.first <= ray_id && ray_id < r.end)
+    }
+
+    /// The factor that turns a saved hit's flux on ray `ray_id` into its part of the estimate
+    /// over every traced ray of every finished run; 0 for rays outside them.
+    pub fn weight(&self, ray_id: u64) -> f64 {
+        self.run_of(ray_id).map_or(0.0, |r| r.share * r.per_saved)
+    }
 }
 
 impl SelectedGrid {
     pub fn new(map: &RayMap, name: &str) -> Result<SelectedGrid> {
-        let (id, grid, traced) = empty_grid(map, name)?;
-        let runs = map
-            .manifest()
-            .runs
-            .iter()
-            .filter(|r| r.complete)
-            .map(|r| {
-                let saved = r.save_limit.min(r.rays_traced.unwrap_or(0));
-                let scale = if saved > 0 {
-                    r.rays_requested as f64 / saved as f64
-                } else {
-                    0.0
-                };
-                (r.run, r.first_ray_id, r.first_ray_id + saved, scale, saved)
-            })
-            .collect();
+        let (id, grid, _) = empty_grid(map, name)?;
         Ok(SelectedGrid {
             id: u16::try_from(id).unwrap_or(u16::MAX),
             grid,
-            runs,
-            traced,
+            sample: SavedSample::new(map.manifest()),
             per_run: RunSums::new(),
         })
     }
@@ -247,7 +294,11 @@ impl SelectedGrid {
     /// Add one saved hit of a selected ray on this detector. Hits of rays outside finished
     /// runs are left out, as the accumulated results leave those runs out.
     pub fn add(&mut self, ray_id: u64, cell: [u16; 2], flux: f32) -> Result<()> {
-        let Some(&(run, _, _, scale, _)) = self.runs.iter().find(|r| r.1 <= ray_id && ray_id < r.2)
+        let Some(&SampledRun {
+            run,
+            per_saved: scale,
+            ..
+        }) = self.sample.run_of(ray_id)
         else {
             return Ok(());
         };
@@ -271,12 +322,10 @@ impl SelectedGrid {
     }
 
     pub fn finish(mut self) -> DetectorGrid {
-        let total: u64 = self.traced.iter().map(|r| r.1).sum();
-        let (runs, traced) = (&self.runs, &self.traced);
+        let sample = &self.sample;
         combine(&mut self.grid, std::mem::take(&mut self.per_run), |run| {
-            let &(_, n) = traced.iter().find(|r| r.0 == run)?;
-            let &(_, _, _, _, saved) = runs.iter().find(|r| r.0 == run)?;
-            (total > 0).then(|| (n as f64 / total as f64, saved))
+            let r = sample.runs.iter().find(|r| r.run == run)?;
+            (r.share > 0.0).then_some((r.share, r.saved))
         });
         self.grid
     }

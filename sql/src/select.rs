@@ -160,16 +160,9 @@ impl Selector {
     pub fn for_each_batch(
         &self,
         plan: LogicalPlan,
-        mut each: impl FnMut(RecordBatch) -> Result<()>,
+        each: impl FnMut(RecordBatch) -> Result<()>,
     ) -> Result<()> {
-        self.runtime.block_on(async {
-            let df = self.ctx.execute_logical_plan(plan).await?;
-            let mut stream: SendableRecordBatchStream = df.execute_stream().await?;
-            while let Some(batch) = stream.next().await {
-                each(batch?)?;
-            }
-            Ok(())
-        })
+        self.try_for_each_batch(plan, each)
     }
 
     /// [`Selector::for_each_batch`] for callers with their own error type: `each` may stop

@@ -119,7 +119,7 @@ impl<'a> Painter<'a> {
                         .sources
                         .iter()
                         .position(|s| s.name == ray.source);
-                    self.category(&ray.source.clone(), i)
+                    self.category(&ray.source, i)
                 }
                 ColourBy::Event => {
                     let e = main_event(&v.events);
