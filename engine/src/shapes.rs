@@ -179,7 +179,11 @@ impl Shape {
                 let t = if t0 > t_min { t0 } else { t1 };
                 (t > t_min && t < t_max).then(|| LocalHit {
                     t,
-                    normal: (o + t * d) / radius,
+                    // Normalised by the point's own distance, not by `radius`: a normal off
+                    // unit length by the hit's rounding tilts the next direction, and the
+                    // error then grows with every bounce (1e-7 mm after 40 diffuse
+                    // reflections in an integrating sphere, until a ray leaked).
+                    normal: (o + t * d).normalize(),
                     face: 0,
                     triangle: None,
                 })
@@ -282,6 +286,8 @@ fn plane_t(o: DVec3, d: DVec3) -> Option<f64> {
     (d.z != 0.0).then(|| -o.z / d.z)
 }
 
+/// Both roots of `|o + t d - c| = r`, ascending; `d` must be of unit length (the tracer keeps
+/// every direction so).
 fn sphere_roots(o: DVec3, d: DVec3, c: DVec3, r: f64) -> Option<[f64; 2]> {
     let oc = o - c;
     let b = oc.dot(d);
@@ -330,7 +336,7 @@ fn cap(
                 let p = o + t * d;
                 // On the vertex-side hemisphere and inside the aperture.
                 if p.x * p.x + p.y * p.y <= a * a && (p.z - c.z) * r < 0.0 {
-                    let n = (p - c) / r;
+                    let n = (p - c).normalize() * r.signum();
                     return Some((t, if back { -n } else { n }));
                 }
             }
@@ -365,7 +371,7 @@ fn cylinder(
         }
         let p = o + t * d;
         if p.z >= z0.min(z1) && p.z <= z0.max(z1) {
-            return Some((t, DVec3::new(p.x / a, p.y / a, 0.0)));
+            return Some((t, DVec3::new(p.x, p.y, 0.0).normalize()));
         }
     }
     None

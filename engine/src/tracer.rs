@@ -628,7 +628,9 @@ impl Setup<'_> {
                         self.push_colour(k, st, rec);
                     }
                     match new_dir {
-                        Some(d) if events & Event::PathLimit.bit() == 0 => dir = d,
+                        // Renormalised at every event, so rounding in the reflection and
+                        // refraction formulas cannot accumulate over thousands of bounces.
+                        Some(d) if events & Event::PathLimit.bit() == 0 => dir = d.normalize(),
                         _ => return,
                     }
                     // Russian roulette on long paths: survive with probability q and carry

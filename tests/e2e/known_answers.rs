@@ -510,9 +510,9 @@ fn the_slab_does_not_care_about_scale_or_place() {
 /// the cap crosses the disc, so the disc stands for the hole), a lamp aimed away from the
 /// port. Every reflection reaches the port with probability f (the sphere's uniform
 /// exchange), so the escape fraction is rho f / (1 - rho (1 - f)) = 0.275362, within 4
-/// binomial sigmas. Rays that leave the sphere through its wall are counted and printed: one
-/// in 40,000 did at this seed (a grazing reflection that meets the wall again at t ~ 0, a
-/// self-intersection noted in docs/accuracy.md); they are not escapes through the port.
+/// binomial sigmas. No ray may leave through the wall: before the sphere's normal was
+/// normalised by the hit point's own distance, rounding grew with every bounce (1e-7 mm after
+/// 40 reflections) and one ray in 40,000 at this seed got out.
 #[test]
 fn integrating_sphere_escape_fraction() {
     let rays = 40_000u64;
@@ -565,19 +565,14 @@ fn integrating_sphere_escape_fraction() {
         }
     }
     assert_eq!(n, rays);
-    assert_eq!(
-        port + wall + leaked,
-        n,
-        "every ray ends on the port, on the wall or outside"
-    );
+    assert_eq!(leaked, 0, "rays leaked through the sphere's wall");
+    assert_eq!(port + wall, n, "every ray ends on the port or on the wall");
     let (rho, f) = (0.95f64, 0.02f64);
     let exact = rho * f / (1.0 - rho * (1.0 - f));
     assert!((exact - 0.275362).abs() < 1e-6);
     let share = port as f64 / n as f64;
     let sigma = (exact * (1.0 - exact) / n as f64).sqrt();
-    println!(
-        "escape {share:.6} +- {sigma:.6} (exact {exact:.6}); leaked through the wall: {leaked}"
-    );
+    println!("escape {share:.6} +- {sigma:.6} (exact {exact:.6})");
     assert!(
         (share - exact).abs() < 4.0 * sigma,
         "escape {share} vs {exact} +- {sigma}"
