@@ -343,6 +343,12 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 .map(|(e, n)| format!("{} {n}", e.name()))
                 .collect();
             outln!("rays ended: {}", ends.join(", "));
+            if s.non_finite > 0 {
+                eprintln!(
+                    "warning: {} rays reached a non-finite position or direction and were ended at their last finite vertex (path_limit); please report the scene",
+                    s.non_finite
+                );
+            }
             for &di in &scene.simulation.detectors {
                 if s.detector_flux_w[usize::from(di)] == 0.0 {
                     eprintln!(

@@ -83,6 +83,10 @@ pub struct TraceSummary {
     /// Traced rays by how they ended, in [`TERMINALS`] order (`detected`: absorbed by an
     /// opaque detector, counted apart from other surface absorption).
     pub ends: [u64; TERMINALS.len()],
+    /// Rays whose position or direction became NaN or infinite after an event: each is ended
+    /// at its last finite vertex with `path_limit`, so no non-finite value reaches the map.
+    /// Zero in every stability test; reported by `raymap trace` when not.
+    pub non_finite: u64,
 }
 
 /// Accumulated detector grids: `[detector][cell_y][cell_x][channel]`.
@@ -281,6 +285,8 @@ struct RayState {
     single: Option<usize>,
     stack: Vec<u16>,
     quantized: Vec<u16>,
+    /// Set when the ray's position or direction stopped being finite (it is then ended).
+    non_finite: bool,
 }
 
 /// The (object, face, triangle) a ray was emitted from.
@@ -483,6 +489,7 @@ impl Setup<'_> {
         st.colour
             .extend_from_slice(&self.source_colour[usize::from(source)]);
         st.single = None;
+        st.non_finite = false;
         st.stack.clear();
         st.stack.push(self.scene.ambient);
         let vertex = |object: Option<u16>,
@@ -593,8 +600,24 @@ impl Setup<'_> {
                     normal,
                     triangle,
                 } => {
+                    // Finite after every event: a NaN or infinity would otherwise reach the
+                    // map (and every later query). Such a ray ends at its last finite vertex,
+                    // counted apart.
+                    if !(pos + t * dir).is_finite() || !normal.is_finite() {
+                        st.non_finite = true;
+                        if let Some(last) = rec.vertices.last_mut() {
+                            last.events |= Event::PathLimit.bit();
+                        }
+                        return;
+                    }
                     pos += t * dir;
-                    let (events, new_dir) = self.interact(object, face, normal, dir, rng, st);
+                    let (mut events, mut new_dir) =
+                        self.interact(object, face, normal, dir, rng, st);
+                    if new_dir.is_some_and(|d| !d.is_finite()) {
+                        st.non_finite = true;
+                        events |= Event::PathLimit.bit();
+                        new_dir = None;
+                    }
                     // Where the dictionary's face geometry gives the normal at the stored
                     // position (analytic and planar faces) nothing is stored; on curved mesh
                     // faces the triangle's normal is.
@@ -608,7 +631,6 @@ impl Setup<'_> {
                         ])),
                     };
                     let medium_after = *st.stack.last().unwrap_or(&self.scene.ambient);
-                    let mut events = events;
                     let ended = new_dir.is_none();
                     if !ended && rec.vertices.len() + 1 >= self.max_vertices {
                         events |= Event::PathLimit.bit();
@@ -820,6 +842,7 @@ fn terminal_index(rec: &RayRecord) -> usize {
 struct PartResult {
     grids: DetectorGrids,
     ends: [u64; TERMINALS.len()],
+    non_finite: u64,
     traced: u64,
     saved: u64,
     rows: u64,
@@ -907,6 +930,7 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         let mut res = PartResult {
             grids: DetectorGrids::new(scene, setup.channels),
             ends: [0; TERMINALS.len()],
+            non_finite: 0,
             traced: 0,
             saved: 0,
             rows: 0,
@@ -926,6 +950,7 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             single: None,
             stack: Vec::new(),
             quantized: Vec::new(),
+            non_finite: false,
         };
         let mut rec = RayRecord::default();
         for c in first_chunk..last_chunk {
@@ -944,6 +969,7 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             for i in lo..hi {
                 setup.trace_ray(first_id + i, &mut rng, &mut st, &mut rec, &mut res.grids);
                 res.ends[terminal_index(&rec)] += 1;
+                res.non_finite += u64::from(st.non_finite);
                 if i < plan.save && part.is_some() {
                     builder.push(&rec)?;
                     res.saved += 1;
@@ -1009,6 +1035,7 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
                         summary.rays_saved += r.saved;
                         summary.segment_rows += r.rows;
                         summary.hits += r.hits;
+                        summary.non_finite += r.non_finite;
                         for (a, b) in summary.ends.iter_mut().zip(r.ends) {
                             *a += b;
                         }

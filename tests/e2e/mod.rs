@@ -2,6 +2,7 @@ mod determinism;
 mod known_answers;
 mod layers;
 mod physics;
+mod stability;
 
 use std::path::{Path, PathBuf};
 
