@@ -183,7 +183,7 @@ impl Shape {
                     // unit length by the hit's rounding tilts the next direction, and the
                     // error then grows with every bounce (1e-7 mm after 40 diffuse
                     // reflections in an integrating sphere, until a ray leaked).
-                    normal: (o + t * d).normalize(),
+                    normal: (o + t * d).normalize_or_zero(),
                     face: 0,
                     triangle: None,
                 })
@@ -336,7 +336,7 @@ fn cap(
                 let p = o + t * d;
                 // On the vertex-side hemisphere and inside the aperture.
                 if p.x * p.x + p.y * p.y <= a * a && (p.z - c.z) * r < 0.0 {
-                    let n = (p - c).normalize() * r.signum();
+                    let n = (p - c).normalize_or_zero() * r.signum();
                     return Some((t, if back { -n } else { n }));
                 }
             }
@@ -371,7 +371,7 @@ fn cylinder(
         }
         let p = o + t * d;
         if p.z >= z0.min(z1) && p.z <= z0.max(z1) {
-            return Some((t, DVec3::new(p.x, p.y, 0.0).normalize()));
+            return Some((t, DVec3::new(p.x, p.y, 0.0).normalize_or_zero()));
         }
     }
     None

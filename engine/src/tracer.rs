@@ -292,14 +292,23 @@ struct RayState {
 /// The (object, face, triangle) a ray was emitted from.
 type EmittingFace = (u16, u16, Option<u32>);
 
+/// A surface hit: object, face, world normal (outward for solids), mesh triangle.
+#[derive(Clone, Copy)]
+struct SurfaceHit {
+    object: u16,
+    face: u16,
+    normal: DVec3,
+    triangle: Option<u32>,
+}
+
 /// What the nearest interaction along a segment is.
 enum Next {
     Object {
         t: f64,
-        object: u16,
-        face: u16,
-        normal: DVec3,
-        triangle: Option<u32>,
+        hit: SurfaceHit,
+        /// Another object's surface within [`T_MIN`] of this one: two solids sharing a
+        /// surface (a cemented doublet) are one interface, met once.
+        partner: Option<SurfaceHit>,
     },
     Detector {
         t: f64,
@@ -382,23 +391,40 @@ impl Setup<'_> {
     }
 
     fn nearest(&self, o: DVec3, d: DVec3, t_max: f64) -> Next {
-        let mut best = Next::Nothing;
+        let mut best: Option<(f64, SurfaceHit)> = None;
+        let mut partner: Option<(f64, SurfaceHit)> = None;
         let mut best_t = t_max;
         for &oi in &self.scene.simulation.objects {
             let obj = &self.scene.objects[usize::from(oi)];
             let lo = obj.to_local_point(o);
             let ld = obj.to_local_dir(d);
-            if let Some(h) = obj.shape.intersect(lo, ld, T_MIN, best_t) {
+            // Up to T_MIN beyond the nearest hit so far: a surface that coincides with it.
+            let Some(h) = obj.shape.intersect(lo, ld, T_MIN, best_t + T_MIN) else {
+                continue;
+            };
+            let hit = SurfaceHit {
+                object: oi,
+                face: h.face,
+                normal: obj.rotation * h.normal,
+                triangle: h.triangle,
+            };
+            if h.t < best_t {
+                // The new nearest; the old one stays as its partner if they coincide.
+                partner = best.filter(|&(t, _)| t - h.t <= T_MIN);
+                best = Some((h.t, hit));
                 best_t = h.t;
-                best = Next::Object {
-                    t: h.t,
-                    object: oi,
-                    face: h.face,
-                    normal: obj.rotation * h.normal,
-                    triangle: h.triangle,
-                };
+            } else if partner.is_none() {
+                partner = Some((h.t, hit));
             }
         }
+        let mut best = match best {
+            Some((t, hit)) => Next::Object {
+                t,
+                hit,
+                partner: partner.map(|(_, p)| p),
+            },
+            None => Next::Nothing,
+        };
         for &di in &self.scene.simulation.detectors {
             let det = &self.scene.detectors[usize::from(di)];
             if let Some((t, _, _)) = self.detector_crossing(di, o, d)
@@ -593,13 +619,16 @@ impl Setup<'_> {
                     rec.vertices.push(vertex(None, None, p, None, ev, medium));
                     return;
                 }
-                Next::Object {
-                    t,
-                    object,
-                    face,
-                    normal,
-                    triangle,
-                } => {
+                Next::Object { t, hit, partner } => {
+                    // A cemented interface: the vertex names the surface the ray leaves,
+                    // and a refraction enters the partner's medium directly.
+                    let (hit, into) = self.cemented(hit, partner, dir);
+                    let SurfaceHit {
+                        object,
+                        face,
+                        normal,
+                        triangle,
+                    } = hit;
                     // Finite after every event: a NaN or infinity would otherwise reach the
                     // map (and every later query). Such a ray ends at its last finite vertex,
                     // counted apart.
@@ -612,8 +641,8 @@ impl Setup<'_> {
                     }
                     pos += t * dir;
                     let (mut events, mut new_dir) =
-                        self.interact(object, face, normal, dir, rng, st);
-                    if new_dir.is_some_and(|d| !d.is_finite()) {
+                        self.interact(object, face, normal, dir, into, rng, st);
+                    if new_dir.is_some_and(|d| !d.is_finite() || d == DVec3::ZERO) {
                         st.non_finite = true;
                         events |= Event::PathLimit.bit();
                         new_dir = None;
@@ -652,7 +681,9 @@ impl Setup<'_> {
                     match new_dir {
                         // Renormalised at every event, so rounding in the reflection and
                         // refraction formulas cannot accumulate over thousands of bounces.
-                        Some(d) if events & Event::PathLimit.bit() == 0 => dir = d.normalize(),
+                        Some(d) if events & Event::PathLimit.bit() == 0 => {
+                            dir = d.normalize_or_zero()
+                        }
                         _ => return,
                     }
                     // Russian roulette on long paths: survive with probability q and carry
@@ -688,13 +719,42 @@ impl Setup<'_> {
         });
     }
 
-    /// The event at a surface and the new direction (`None`: the ray ends).
+    /// Of two coincident surfaces, the one the ray leaves (named by the vertex) and the
+    /// medium of the solid it enters there; `(hit, None)` for an ordinary surface, or when the
+    /// two do not bound a left and an entered solid (then the nearer acts alone).
+    fn cemented(
+        &self,
+        hit: SurfaceHit,
+        partner: Option<SurfaceHit>,
+        dir: DVec3,
+    ) -> (SurfaceHit, Option<u16>) {
+        let Some(other) = partner else {
+            return (hit, None);
+        };
+        let (a, b) = (
+            &self.scene.objects[usize::from(hit.object)],
+            &self.scene.objects[usize::from(other.object)],
+        );
+        if !a.shape.is_solid() || !b.shape.is_solid() {
+            return (hit, None);
+        }
+        match (dir.dot(hit.normal) < 0.0, dir.dot(other.normal) < 0.0) {
+            (false, true) => (hit, Some(b.medium)),
+            (true, false) => (other, Some(a.medium)),
+            _ => (hit, None),
+        }
+    }
+
+    /// The event at a surface and the new direction (`None`: the ray ends). `into`: the
+    /// medium entered directly at a cemented interface (see [`Setup::cemented`]).
+    #[allow(clippy::too_many_arguments)] // the hit, the ray and its state
     fn interact(
         &self,
         object: u16,
         face: u16,
         n_out: DVec3,
         dir: DVec3,
+        into: Option<u16>,
         rng: &mut Rng,
         st: &mut RayState,
     ) -> (u32, Option<DVec3>) {
@@ -708,7 +768,7 @@ impl Setup<'_> {
             SurfaceKind::Absorber => (Event::SurfaceAbsorption.bit(), None),
             SurfaceKind::Transparent => {
                 if obj.shape.is_solid() {
-                    self.cross(obj.medium, dir.dot(n_out) < 0.0, st);
+                    self.cross(obj.medium, dir.dot(n_out) < 0.0, into, st);
                 }
                 (Event::PassedThrough.bit(), Some(dir))
             }
@@ -737,7 +797,7 @@ impl Setup<'_> {
                     (Event::DiffuseReflection.bit(), Some(diffuse(rng)))
                 } else if u < specular + pd + transmit {
                     if obj.shape.is_solid() {
-                        self.fresnel(obj.medium, n_out, dir, rng, st)
+                        self.fresnel(obj.medium, n_out, dir, into, rng, st)
                     } else {
                         (Event::PassedThrough.bit(), Some(dir))
                     }
@@ -745,30 +805,40 @@ impl Setup<'_> {
                     (Event::SurfaceAbsorption.bit(), None)
                 }
             }
-            SurfaceKind::Fresnel => self.fresnel(obj.medium, n_out, dir, rng, st),
+            SurfaceKind::Fresnel => self.fresnel(obj.medium, n_out, dir, into, rng, st),
         }
     }
 
-    /// Enter (`entering`) or leave the solid of medium `inside`.
-    fn cross(&self, inside: u16, entering: bool, st: &mut RayState) {
-        if entering {
+    /// Enter (`entering`) or leave the solid of medium `inside`; at a cemented interface
+    /// (`into`) leave it and enter the partner's medium at once.
+    fn cross(&self, inside: u16, entering: bool, into: Option<u16>, st: &mut RayState) {
+        if let Some(m) = into {
+            if st.stack.len() > 1 {
+                st.stack.pop();
+            }
+            st.stack.push(m);
+        } else if entering {
             st.stack.push(inside);
         } else if st.stack.len() > 1 {
             st.stack.pop();
         }
     }
 
+    #[allow(clippy::too_many_arguments)] // as `interact`
     fn fresnel(
         &self,
         inside: u16,
         n_out: DVec3,
         dir: DVec3,
+        into: Option<u16>,
         rng: &mut Rng,
         st: &mut RayState,
     ) -> (u32, Option<DVec3>) {
         let entering = dir.dot(n_out) < 0.0;
         let here = *st.stack.last().unwrap_or(&self.scene.ambient);
-        let there = if entering {
+        let there = if let Some(m) = into {
+            m
+        } else if entering {
             inside
         } else if st.stack.len() >= 2 {
             st.stack[st.stack.len() - 2]
@@ -818,7 +888,7 @@ impl Setup<'_> {
                         Some(reflect(dir, n_in)),
                     )
                 } else {
-                    self.cross(inside, entering, st);
+                    self.cross(inside, entering, into, st);
                     (events | Event::Refraction.bit(), Some(t))
                 }
             }

@@ -53,7 +53,7 @@ fn icosphere(levels: u32) -> Vec<[DVec3; 3]> {
         [-p, 0., 1.],
     ]
     .iter()
-    .map(|c| DVec3::from_array(*c).normalize())
+    .map(|c| DVec3::from_array(*c).normalize_or_zero())
     .collect();
     let f = [
         [0, 11, 5],
@@ -83,9 +83,9 @@ fn icosphere(levels: u32) -> Vec<[DVec3; 3]> {
             .iter()
             .flat_map(|&[a, b, c]| {
                 let (ab, bc, ca) = (
-                    ((a + b) / 2.0).normalize(),
-                    ((b + c) / 2.0).normalize(),
-                    ((c + a) / 2.0).normalize(),
+                    ((a + b) / 2.0).normalize_or_zero(),
+                    ((b + c) / 2.0).normalize_or_zero(),
+                    ((c + a) / 2.0).normalize_or_zero(),
                 );
                 [[a, ab, ca], [ab, b, bc], [ca, bc, c], [ab, bc, ca]]
             })
@@ -175,7 +175,7 @@ fn tessellated_sphere_and_box_do_not_leak_at_vertices_and_edges() {
             DVec3::new(0.4, 0.4, -0.1),
         ] {
             for t in &targets {
-                let d = (*t - origin).normalize();
+                let d = (*t - origin).normalize_or_zero();
                 rays += 1;
                 match mesh.intersect(origin, d, 1e-9, f64::INFINITY) {
                     None => leaks += 1,
@@ -417,4 +417,105 @@ fn grazing_rays_and_needle_triangles_stay_finite() {
         }
     }
     assert!(values > 4 * rays * 2);
+}
+
+/// Guards against a cemented interface met twice or not at all: two solids sharing a surface
+/// (glass n = 1.5 on glass n = 1.7, like a cemented doublet) are one interface. Were the
+/// shared face treated as glass-to-air and then air-to-glass (or the second surface skipped
+/// inside `t_min`), the reflectance there would be 0.04 instead of 0.0039 and the medium
+/// after it wrong. At normal incidence the transmittance of the three interfaces (incoherent
+/// sums, T12 = T1 T2 / (1 - R1 R2), then with the third) must hold within 4 binomial sigmas;
+/// at 30 deg the ray in the second glass must follow Snell through both, asin(0.5 / 1.7).
+#[test]
+fn cemented_interface_is_met_once() {
+    let text = |angle_deg: f64| {
+        let (s, c) = angle_deg.to_radians().sin_cos();
+        format!(
+            r#"
+            [[media]]
+            name = "crown"
+            n = 1.5
+            [[media]]
+            name = "flint"
+            n = 1.7
+            [[objects]]
+            name = "a"
+            shape = "box"
+            size = [40.0, 40.0, 5.0]
+            position = [0.0, 0.0, -2.5]
+            medium = "crown"
+            [[objects]]
+            name = "b"
+            shape = "box"
+            size = [40.0, 40.0, 5.0]
+            position = [0.0, 0.0, 2.5]
+            medium = "flint"
+            [[sources]]
+            name = "beam"
+            kind = "beam"
+            position = [0.0, 0.0, -10.0]
+            direction = [{s}, 0.0, {c}]
+            radius = 2.0
+            power_w = 1.0
+            [simulation]
+            colour = "rgb"
+            "#
+        )
+    };
+    let r = |n1: f64, n2: f64| ((n1 - n2) / (n1 + n2)).powi(2);
+    let (r1, r2, r3) = (r(1.0, 1.5), r(1.5, 1.7), r(1.7, 1.0));
+    let t12 = (1.0 - r1) * (1.0 - r2) / (1.0 - r1 * r2);
+    let exact = t12 * (1.0 - r3) / (1.0 - (1.0 - t12) * r3);
+
+    let dir = tempfile::tempdir().expect("tmp");
+    let rays = 40_000u64;
+    let (_, map) = run(dir.path(), &text(0.0), rays, rays);
+    let mut through = 0u64;
+    for ray in map.rays() {
+        let ray = ray.expect("ray");
+        let n = ray.vertices.len();
+        // Transmitted: the last surface is b's +z face (5), left towards +z.
+        let exit = &ray.vertices[n - 2];
+        let out = ray.vertices[n - 1].position[2] > exit.position[2];
+        through += u64::from(exit.object == Some(1) && exit.face == Some(5) && out);
+    }
+    let share = through as f64 / rays as f64;
+    let sigma = (exact * (1.0 - exact) / rays as f64).sqrt();
+    println!("cemented slab: T = {share:.6}, exact {exact:.6} +- {sigma:.6}");
+    assert!(
+        (share - exact).abs() < 4.0 * sigma,
+        "T {share} vs {exact} +- {sigma}"
+    );
+
+    let dir = tempfile::tempdir().expect("tmp");
+    let (_, map) = run(dir.path(), &text(30.0), 2_000, 2_000);
+    let want = (0.5f64 / 1.7).asin().to_degrees();
+    let mut straight = 0;
+    for ray in map.rays() {
+        let ray = ray.expect("ray");
+        let v = &ray.vertices;
+        let refr = Event::Refraction.bit();
+        if v.len() != 5 || v[1..4].iter().any(|x| x.events != refr) {
+            continue; // a Fresnel reflection somewhere: not the straight path
+        }
+        straight += 1;
+        assert_eq!(
+            (v[2].object, v[2].face),
+            (Some(0), Some(5)),
+            "the vertex names the face left"
+        );
+        assert!(
+            v[2].medium != v[1].medium && v[2].medium != v[0].medium,
+            "after the cement the ray is in the flint"
+        );
+        let d = DVec3::from_array(v[3].position.map(f64::from))
+            - DVec3::from_array(v[2].position.map(f64::from));
+        let angle = (d.x / d.length()).asin().to_degrees();
+        assert!(
+            (angle - want).abs() < 1e-3,
+            "ray {}: {angle} deg in the flint, Snell {want}",
+            ray.id
+        );
+    }
+    assert!(straight > 1_700, "{straight} straight paths of 2,000");
 }
