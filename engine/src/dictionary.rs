@@ -217,6 +217,7 @@ fn shape_kind(s: &Shape) -> &'static str {
         Shape::Disc { .. } => "disc",
         Shape::Rectangle { .. } => "rectangle",
         Shape::Tube { .. } => "tube",
+        Shape::Paraboloid { .. } => "paraboloid",
         Shape::Mesh { .. } => "mesh",
     }
 }

@@ -72,6 +72,7 @@ struct RawObject {
     thickness: Option<Spanned<f64>>,
     diameter: Option<Spanned<f64>>,
     length: Option<Spanned<f64>>,
+    focal_length: Option<Spanned<f64>>,
     medium: Option<Spanned<String>>,
     surface: Option<Spanned<String>>,
     #[serde(default)]
@@ -417,6 +418,7 @@ fn face_sampler(obj: &Object, face: u16) -> std::result::Result<FaceSampler, Str
             match other {
                 Shape::Lens { .. } => "lens",
                 Shape::Tube { .. } => "tube",
+                Shape::Paraboloid { .. } => "paraboloid",
                 _ => "prism",
             }
         )),
@@ -1172,6 +1174,10 @@ fn resolve_object(
         "disc" => Shape::Disc {
             radius: len(o.radius.as_ref(), "radius")?,
         },
+        "paraboloid" => Shape::Paraboloid {
+            focal: len(o.focal_length.as_ref(), "focal_length")?,
+            aperture: len(o.diameter.as_ref(), "diameter")? / 2.0,
+        },
         "tube" => Shape::Tube {
             radius: len(o.radius.as_ref(), "radius")?,
             length: len(o.length.as_ref(), "length")?,
@@ -1346,6 +1352,7 @@ fn resolve_object(
                         "disc",
                         "rectangle",
                         "tube",
+                        "paraboloid",
                         "mesh",
                     ],
                 ),

@@ -37,6 +37,9 @@ pub enum Shape {
     Rectangle { half: [f64; 2] },
     /// Thin open cylinder around the z axis from z = 0 to z = `length`.
     Tube { radius: f64, length: f64 },
+    /// Thin paraboloid `z = (x^2 + y^2) / (4 focal)`, vertex at the origin, focus at
+    /// `(0, 0, focal)`, cut at radius `aperture`; normal towards the focus side.
+    Paraboloid { focal: f64, aperture: f64 },
     /// Triangle mesh (local coordinates). `solid`: closed, bounding a medium. `planar[f]`:
     /// the normal of face `f` when all its triangles share it.
     Mesh {
@@ -79,7 +82,10 @@ impl Shape {
         match self {
             Shape::Sphere { .. } | Shape::Polyhedron { .. } | Shape::Lens { .. } => true,
             Shape::Mesh { solid, .. } => *solid,
-            Shape::Disc { .. } | Shape::Rectangle { .. } | Shape::Tube { .. } => false,
+            Shape::Disc { .. }
+            | Shape::Rectangle { .. }
+            | Shape::Tube { .. }
+            | Shape::Paraboloid { .. } => false,
         }
     }
 
@@ -90,6 +96,7 @@ impl Shape {
                 vec!["surface".into()]
             }
             Shape::Tube { .. } => vec!["wall".into()],
+            Shape::Paraboloid { .. } => vec!["surface".into()],
             Shape::Lens { .. } => vec!["front".into(), "back".into(), "edge".into()],
             Shape::Mesh { face_names, .. } => face_names.clone(),
             Shape::Polyhedron { planes } => (0..planes.len())
@@ -124,6 +131,8 @@ impl Shape {
                 LocalGeometry::Plane { normal: DVec3::Z }
             }
             Shape::Tube { .. } => LocalGeometry::Cylinder,
+            // Curved, and not one of the dictionary's kinds: normals are stored per vertex.
+            Shape::Paraboloid { .. } => return None,
             Shape::Lens {
                 r1, r2, thickness, ..
             } => match face {
@@ -156,6 +165,9 @@ impl Shape {
             Shape::Sphere { radius } | Shape::Disc { radius } => radius,
             Shape::Rectangle { half } => half[0].hypot(half[1]),
             Shape::Tube { radius, length } => radius.hypot(length),
+            Shape::Paraboloid { focal, aperture } => {
+                aperture.hypot(aperture * aperture / (4.0 * focal))
+            }
             Shape::Lens {
                 thickness,
                 aperture,
@@ -263,6 +275,14 @@ impl Shape {
                     triangle: Some(mesh.index_in_face[tri]),
                 })
             }
+            Shape::Paraboloid { focal, aperture } => {
+                paraboloid(o, d, focal, aperture, t_min, t_max).map(|(t, normal)| LocalHit {
+                    t,
+                    normal,
+                    face: 0,
+                    triangle: None,
+                })
+            }
             Shape::Tube { radius, length } => cylinder(o, d, radius, 0.0, length, t_min, t_max)
                 .map(|(t, n)| LocalHit {
                     t,
@@ -343,6 +363,45 @@ fn cap(
             None
         }
     }
+}
+
+/// The paraboloid `x^2 + y^2 = 4 f z` within radius `a`: `t` and the unit normal
+/// `(-x / 2f, -y / 2f, 1)` normalised.
+fn paraboloid(o: DVec3, d: DVec3, f: f64, a: f64, t_min: f64, t_max: f64) -> Option<(f64, DVec3)> {
+    let qa = d.x * d.x + d.y * d.y;
+    let qb = 2.0 * (o.x * d.x + o.y * d.y) - 4.0 * f * d.z;
+    let qc = o.x * o.x + o.y * o.y - 4.0 * f * o.z;
+    let roots = if qa == 0.0 {
+        // Parallel to the axis: one root.
+        if qb == 0.0 {
+            return None;
+        }
+        [-qc / qb, f64::INFINITY]
+    } else {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc < 0.0 {
+            return None;
+        }
+        // The stable pair (no cancellation when qa is small): q / qa and qc / q.
+        let q = -0.5 * (qb + qb.signum() * disc.sqrt());
+        let (t0, t1) = if q == 0.0 {
+            (0.0, 0.0)
+        } else {
+            (q / qa, qc / q)
+        };
+        if t0 < t1 { [t0, t1] } else { [t1, t0] }
+    };
+    for t in roots {
+        if t <= t_min || t >= t_max {
+            continue;
+        }
+        let p = o + t * d;
+        if p.x * p.x + p.y * p.y <= a * a {
+            let n = DVec3::new(-p.x / (2.0 * f), -p.y / (2.0 * f), 1.0).normalize_or_zero();
+            return Some((t, n));
+        }
+    }
+    None
 }
 
 fn cylinder(

@@ -202,6 +202,9 @@ fn local_triangles(shape: &Shape) -> Vec<(u16, [DVec3; 3], Option<u32>)> {
             out.push((0, [p(-hx, -hy), p(hx, hy), p(-hx, hy)], None));
         }
         &Shape::Tube { radius, length } => band(0, radius, 0.0, length, &mut out),
+        &Shape::Paraboloid { focal, aperture } => {
+            cap(0, aperture, |rho| rho * rho / (4.0 * focal), &mut out);
+        }
     }
     out
 }

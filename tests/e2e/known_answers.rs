@@ -578,3 +578,70 @@ fn integrating_sphere_escape_fraction() {
         "escape {share} vs {exact} +- {sigma}"
     );
 }
+
+/// A parabolic mirror (z = r^2 / 4f, f = 50 mm, 60 mm across) in an axis-parallel beam: every
+/// reflected ray passes through the focus (0, 0, f) exactly (the paraboloid's defining
+/// property), so each ray's line after its one reflection must pass within 1e-4 mm of it
+/// (the f32 storage of the two points that define the line costs ~1e-5 mm), and the hit must
+/// lie on the surface. Rays 2 deg off axis must not focus there (coma): a test that would
+/// pass for any surface would fail this.
+#[test]
+fn parabolic_mirror_focuses_axis_parallel_rays() {
+    let scene = |tilt_deg: f64| {
+        let (s, c) = tilt_deg.to_radians().sin_cos();
+        format!(
+            r#"
+            [[surfaces]]
+            name = "silver"
+            kind = "mirror"
+            reflectance = 1.0
+            [[objects]]
+            name = "mirror"
+            shape = "paraboloid"
+            focal_length = 50.0
+            diameter = 60.0
+            surface = "silver"
+            [[sources]]
+            name = "beam"
+            kind = "beam"
+            position = [0.0, 0.0, 100.0]
+            direction = [{s}, 0.0, -{c}]
+            radius = 29.0
+            power_w = 1.0
+            [simulation]
+            colour = "rgb"
+            "#
+        )
+    };
+    let focus = glam::DVec3::new(0.0, 0.0, 50.0);
+    let miss = |text: &str| {
+        let (_d, map, _s) = traced(text, 2_000);
+        let mut worst: f64 = 0.0;
+        let mut n = 0;
+        for r in map.rays() {
+            let r = r.expect("ray");
+            let p = &r.vertices;
+            if p.len() == 2 {
+                continue; // missed the mirror (only the tilted beam does)
+            }
+            assert_eq!(p.len(), 3, "ray {}: one reflection then out", r.id);
+            assert!(p[1].events & Event::SpecularReflection.bit() != 0);
+            let (a, b) = (v(p[1].position), v(p[2].position));
+            // On the surface: z = r^2 / 4f.
+            let on = (a.x * a.x + a.y * a.y) / 200.0 - a.z;
+            assert!(on.abs() < 1e-4, "ray {}: hit {a} off the paraboloid", r.id);
+            let d = (b - a).normalize_or_zero();
+            let w = focus - a;
+            worst = worst.max((w - w.dot(d) * d).length());
+            n += 1;
+        }
+        (worst, n)
+    };
+    let (on_axis, n) = miss(&scene(0.0));
+    assert_eq!(n, 2_000, "every ray of the beam meets the mirror");
+    println!("axis-parallel: worst distance from the focus {on_axis:.2e} mm");
+    assert!(on_axis < 1e-4, "worst {on_axis} mm from the focus");
+    let (tilted, _) = miss(&scene(2.0));
+    println!("2 deg off axis: worst distance from the focus {tilted:.3} mm");
+    assert!(tilted > 1.0, "an off-axis beam focused too: {tilted} mm");
+}
