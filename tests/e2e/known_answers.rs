@@ -6,7 +6,7 @@
 use raymap_engine::{TraceOptions, trace};
 use raymap_format::{Event, RayMap};
 
-use super::scene;
+use super::{ended, scene};
 
 fn traced(text: &str, rays: u64) -> (tempfile::TempDir, RayMap, raymap_engine::TraceSummary) {
     let dir = tempfile::tempdir().expect("tmp");
@@ -505,18 +505,11 @@ fn the_slab_does_not_care_about_scale_or_place() {
     }
 }
 
-/// An integrating sphere: wall reflectance 0.95 (Lambertian), a port of 2% of the wall's area
-/// (an absorbing disc spanning the rim of the cap cos(a) = 0.96: a ray from the wall towards
-/// the cap crosses the disc, so the disc stands for the hole), a lamp aimed away from the
-/// port. Every reflection reaches the port with probability f (the sphere's uniform
-/// exchange), so the escape fraction is rho f / (1 - rho (1 - f)) = 0.275362, within 4
-/// binomial sigmas. No ray may leave through the wall: before the sphere's normal was
-/// normalised by the hit point's own distance, rounding grew with every bounce (1e-7 mm after
-/// 40 reflections) and one ray in 40,000 at this seed got out.
-#[test]
-fn integrating_sphere_escape_fraction() {
-    let rays = 40_000u64;
-    let (_d, map, _s) = traced(
+/// The integrating sphere of the tests below: R = 50 mm, Lambertian wall of reflectance 0.95,
+/// an absorbing port disc spanning the rim of the cap cos(a) = 0.96 (2% of the area), a lamp
+/// at the centre aimed away from the port; `simulation` adds lines to `[simulation]`.
+fn integrating_sphere(simulation: &str) -> String {
+    format!(
         r#"
         [[surfaces]]
         name = "white"
@@ -546,9 +539,122 @@ fn integrating_sphere_escape_fraction() {
         power_w = 1.0
         [simulation]
         colour = "rgb"
-        "#,
+                {simulation}
+        "#
+    )
+}
+
+/// Per ray, the share of its emitted power absorbed by the port (object 1): its weight
+/// there over its emitted flux, 0 for rays ended elsewhere.
+fn port_shares(map: &RayMap) -> Vec<f64> {
+    map.rays()
+        .map(|r| {
+            let r = r.expect("ray");
+            let last = r.vertices.last().expect("end");
+            let at_port =
+                last.object == Some(1) && last.events & Event::SurfaceAbsorption.bit() != 0;
+            if at_port {
+                f64::from(last.flux) / f64::from(r.flux_emitted)
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
+/// Russian roulette and the path-length cap on the integrating sphere (issue 6: measure their
+/// bias where long paths matter). Roulette from the 3rd vertex on with survival q = 0.97 must
+/// leave the weighted escape estimate within 4 of its standard errors of the exact 0.275362,
+/// and the sum of all final weights (power absorbed anywhere) within 4 standard errors of the
+/// emitted power. (q must exceed the sphere's per-bounce continuation rho (1 - f) = 0.931:
+/// each roulette step multiplies a path's second moment by that over q, so with q = 0.5, or
+/// the default 0.9, the estimator's variance is infinite: measured 0.2035 +- "0.0300" and
+/// absorbed power 0.66 +- "0.05", the sample errors meaningless.) The cap is biased by design: with
+/// `max_vertices = K` a ray reaches the port only after at most K - 2 reflections, so the
+/// escape fraction becomes rho f (1 - (rho (1 - f))^(K-2)) / (1 - rho (1 - f)) (0.119944 for
+/// K = 10), and rho^(K-1) (1 - f)^(K-2) of the rays are cut; both must hold within 4 sigma.
+#[test]
+fn roulette_is_unbiased_and_the_path_cap_bias_is_as_predicted() {
+    let rays = 40_000u64;
+    let (rho, f) = (0.95f64, 0.02f64);
+    let exact = rho * f / (1.0 - rho * (1.0 - f));
+    let mean_sd = |x: &[f64]| {
+        let n = x.len() as f64;
+        let m = x.iter().sum::<f64>() / n;
+        let var = x.iter().map(|v| (v - m) * (v - m)).sum::<f64>() / (n - 1.0);
+        (m, (var / n).sqrt())
+    };
+
+    let (_d, map, s) = traced(
+        &integrating_sphere("roulette_after = 3\n        roulette_survival = 0.97"),
         rays,
     );
+    let (share, se) = mean_sd(&port_shares(&map));
+    let killed = ended(&s, "roulette");
+    println!(
+        "roulette: escape {share:.6} +- {se:.6} (exact {exact:.6}), {killed} rays ended by it"
+    );
+    assert!(killed > rays / 4, "roulette ended only {killed} rays");
+    assert!(
+        (share - exact).abs() < 4.0 * se,
+        "roulette biased: {share} vs {exact} +- {se}"
+    );
+    // Every unit of emitted power ends absorbed somewhere (nothing leaves a closed sphere):
+    // the final weights of rays not ended by roulette add up to it, within error.
+    let absorbed: Vec<f64> = map
+        .rays()
+        .map(|r| {
+            let r = r.expect("ray");
+            let last = r.vertices.last().expect("end");
+            if last.events & Event::Roulette.bit() != 0 {
+                0.0
+            } else {
+                f64::from(last.flux) / f64::from(r.flux_emitted)
+            }
+        })
+        .collect();
+    let (total, se_total) = mean_sd(&absorbed);
+    println!("roulette: absorbed power {total:.6} +- {se_total:.6} of 1");
+    assert!(
+        (total - 1.0).abs() < 4.0 * se_total,
+        "power {total} +- {se_total}"
+    );
+
+    let k = 10i32;
+    let (_d, map, s) = traced(&integrating_sphere(&format!("max_vertices = {k}")), rays);
+    let capped = exact * (1.0 - (rho * (1.0 - f)).powi(k - 2));
+    let cut = rho.powi(k - 1) * (1.0 - f).powi(k - 2);
+    assert!((capped - 0.119944).abs() < 1e-6, "{capped}");
+    let share = port_shares(&map).iter().sum::<f64>() / rays as f64;
+    let cut_share = ended(&s, "path_limit") as f64 / rays as f64;
+    let sigma = |p: f64| (p * (1.0 - p) / rays as f64).sqrt();
+    println!(
+        "cap {k}: escape {share:.6} (predicted {capped:.6} +- {:.6}, bias {:.6}); cut {cut_share:.6} (predicted {cut:.6})",
+        sigma(capped),
+        capped - exact
+    );
+    assert!(
+        (share - capped).abs() < 4.0 * sigma(capped),
+        "capped escape {share} vs {capped}"
+    );
+    assert!(
+        (cut_share - cut).abs() < 4.0 * sigma(cut),
+        "cut {cut_share} vs {cut}"
+    );
+}
+
+/// An integrating sphere: wall reflectance 0.95 (Lambertian), a port of 2% of the wall's area
+/// (an absorbing disc spanning the rim of the cap cos(a) = 0.96: a ray from the wall towards
+/// the cap crosses the disc, so the disc stands for the hole), a lamp aimed away from the
+/// port. Every reflection reaches the port with probability f (the sphere's uniform
+/// exchange), so the escape fraction is rho f / (1 - rho (1 - f)) = 0.275362, within 4
+/// binomial sigmas. No ray may leave through the wall: before the sphere's normal was
+/// normalised by the hit point's own distance, rounding grew with every bounce (1e-7 mm after
+/// 40 reflections) and one ray in 40,000 at this seed got out.
+#[test]
+fn integrating_sphere_escape_fraction() {
+    let rays = 40_000u64;
+    let (_d, map, _s) = traced(&integrating_sphere(""), rays);
     let (mut port, mut wall, mut leaked, mut n) = (0u64, 0u64, 0u64, 0u64);
     for r in map.rays() {
         let r = r.expect("ray");

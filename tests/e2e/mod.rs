@@ -52,3 +52,12 @@ pub fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
     out.sort();
     out
 }
+
+/// How many traced rays ended with the terminal event `name`.
+pub fn ended(s: &raymap_engine::TraceSummary, name: &str) -> u64 {
+    let i = raymap_engine::tracer::TERMINALS
+        .iter()
+        .position(|e| e.name() == name)
+        .unwrap_or_else(|| panic!("no terminal `{name}`"));
+    s.ends[i]
+}

@@ -1,6 +1,7 @@
 //! First known answers through the whole pipeline (tracer -> ray map -> reader). The full
 //! known-answer suite is issue 6; these guard the pipeline's bookkeeping.
 
+use arrow_array::cast::AsArray;
 use raymap_engine::{Scene, TraceOptions, trace};
 use raymap_format::{Event, RayMap, Table};
 
@@ -52,6 +53,7 @@ fn every_ray_ends_once_and_flux_balances() {
     let summary = trace(&s, &out, &TraceOptions::default()).expect("trace");
     let map = RayMap::open(&out).expect("open");
     let mut ended = [0u64; 4];
+    let mut ended_flux = [0.0f64; 4];
     let mut detected_flux = 0.0f64;
     for r in map.rays() {
         let r = r.expect("ray");
@@ -82,6 +84,7 @@ fn every_ray_ends_once_and_flux_balances() {
         .position(|e| last.events & e.bit() != 0)
         .expect("a known terminal event");
         ended[i] += 1;
+        ended_flux[i] += f64::from(last.flux);
         // Weights are constant along a ray (analog estimator).
         assert!(r.vertices.iter().all(|v| v.flux == r.flux_emitted));
         detected_flux += r.hits.iter().map(|h| f64::from(h.flux)).sum::<f64>();
@@ -100,6 +103,14 @@ fn every_ray_ends_once_and_flux_balances() {
         .map(|r| f64::from(r.expect("ray").flux_emitted))
         .sum();
     assert!((emitted - 2.0).abs() < 1e-4, "{emitted}");
+    // Energy balance, exact per ray: emitted = absorbed on surfaces (the opaque detector
+    // included) + absorbed in the bulk + escaped (+ cut, none here).
+    let balance: f64 = ended_flux.iter().sum();
+    assert_eq!(ended[3], 0, "no ray reaches the path cap here");
+    assert!(
+        (balance - emitted).abs() < 1e-9 * emitted,
+        "absorbed + escaped {balance} vs emitted {emitted} ({ended_flux:?})"
+    );
     assert_eq!(map.row_count(Table::Rays), 20_000);
 }
 
@@ -508,4 +519,101 @@ fn detector_grid_totals_and_run_combination() {
             .to_string()
             .contains("detectors: top")
     );
+}
+
+/// Spectral mode's single-wavelength selection conserves power per wavelength (issue 6): a
+/// white point source (flat spectrum, the default 10 wavelengths) beside an N-BK7 ball, all in
+/// a closed cube of opaque detectors. A ray that meets the glass continues with one
+/// wavelength, chosen with its share of the ray's power (here 1/10): the detected power per
+/// wavelength must equal the emitted 1/10 of the 1 W within 4 standard errors (the selection's
+/// binomial spread over the rays that met the glass), and the channels add up to 1 W exactly.
+/// A selection by any other rule (the first wavelength, or uniform over the *index* range)
+/// would fail it.
+#[test]
+fn spectral_selection_conserves_power_per_wavelength() {
+    let mut text = String::from(
+        r#"
+        [[media]]
+        name = "bk7"
+        glass = "N-BK7"
+        [[objects]]
+        name = "ball"
+        shape = "sphere"
+        radius = 4.0
+        position = [0.0, 0.0, -3.0]
+        medium = "bk7"
+        [[sources]]
+        name = "p"
+        kind = "point"
+        position = [0.0, 0.0, 2.0]
+        power_w = 1.0
+        [simulation]
+        rays = 40000
+        colour = "spectral"
+        "#,
+    );
+    for (i, (n, up)) in [
+        ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
+        ([-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
+        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0]),
+        ([0.0, -1.0, 0.0], [0.0, 0.0, 1.0]),
+        ([0.0, 0.0, 1.0], [0.0, 1.0, 0.0]),
+        ([0.0, 0.0, -1.0], [0.0, 1.0, 0.0]),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let c = n.map(|x: f64| -x * 10.0);
+        text.push_str(&format!(
+            "[[detectors]]\nname = \"d{i}\"\ncenter = {c:?}\nnormal = {n:?}\nup = {up:?}\nsize = [20.0, 20.0]\nresolution = [2, 2]\n"
+        ));
+    }
+    let s = scene(&text);
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("m");
+    trace(&s, &out, &TraceOptions::default()).expect("trace");
+    let map = RayMap::open(&out).expect("open");
+    let mut per_channel = vec![0.0f64; 10];
+    for b in map.detector_results().expect("results") {
+        let ch = b
+            .column_by_name("channel")
+            .expect("channel")
+            .as_primitive::<arrow_array::types::UInt16Type>();
+        let flux = b
+            .column_by_name("flux")
+            .expect("flux")
+            .as_primitive::<arrow_array::types::Float64Type>();
+        for (c, f) in ch.values().iter().zip(flux.values()) {
+            per_channel[usize::from(*c)] += f;
+        }
+    }
+    let (mut n, mut dispersed) = (0u64, 0u64);
+    for r in map.rays() {
+        let r = r.expect("ray");
+        n += 1;
+        dispersed += u64::from(
+            r.vertices
+                .iter()
+                .any(|v| v.events & Event::Dispersion.bit() != 0),
+        );
+    }
+    assert_eq!(n, 40_000);
+    let total: f64 = per_channel.iter().sum();
+    assert!(
+        (total - 1.0).abs() < 1e-9,
+        "closed cube: {total} W detected"
+    );
+    // Per ray: w / 10 in each channel if it stayed white, w in one channel (probability 1/10)
+    // if it met the glass; the variance per channel is w^2 p_d (1/10)(1 - 1/10) per ray.
+    let w = 1.0 / n as f64;
+    let p_d = dispersed as f64 / n as f64;
+    assert!(p_d > 0.1, "{dispersed} rays met the glass");
+    let sigma = w * (n as f64 * p_d * 0.1 * 0.9).sqrt();
+    println!("per wavelength (W): {per_channel:.5?}, sigma {sigma:.5}, {dispersed} dispersed");
+    for (k, f) in per_channel.iter().enumerate() {
+        assert!(
+            (f - 0.1).abs() < 4.0 * sigma,
+            "wavelength {k}: {f} W vs 0.1 +- {sigma}"
+        );
+    }
 }

@@ -8,16 +8,7 @@ use raymap_engine::mesh::Mesh;
 use raymap_engine::{TraceOptions, TraceSummary, trace};
 use raymap_format::{Event, RayMap};
 
-use super::scene;
-
-/// The index of `name` in the tracer's terminal counts.
-fn ended(s: &TraceSummary, name: &str) -> u64 {
-    let i = raymap_engine::tracer::TERMINALS
-        .iter()
-        .position(|e| e.name() == name)
-        .unwrap_or_else(|| panic!("no terminal `{name}`"));
-    s.ends[i]
-}
+use super::{ended, scene};
 
 fn run(dir: &Path, text: &str, rays: u64, save: u64) -> (TraceSummary, RayMap) {
     let out = dir.join("m");
