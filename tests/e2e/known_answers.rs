@@ -751,3 +751,82 @@ fn parabolic_mirror_focuses_axis_parallel_rays() {
     println!("2 deg off axis: worst distance from the focus {tilted:.3} mm");
     assert!(tilted > 1.0, "an off-axis beam focused too: {tilted} mm");
 }
+
+/// A Lambertian disc emitter (radius a = 5 mm, 1 W) and a detector 10 mm away, 20 mm square
+/// in 4 x 4 cells. The irradiance of a Lambertian disc of radiance L at distance d and radius
+/// rho off its axis is (pi L / 2) (1 - (d^2 + rho^2 - a^2) / sqrt((d^2 + rho^2 + a^2)^2 -
+/// 4 a^2 rho^2)), on the axis pi L a^2 / (a^2 + d^2) (Modest, Radiative Heat Transfer); each
+/// cell's exact flux is that integrated over the cell (400 x 400 midpoints: converged to
+/// 1e-6), and each measured cell must be within 4 of its standard errors. The four central
+/// cells touch the axis: the on-axis irradiance times their area would overstate them by 22 %,
+/// which is why bins are compared with their integrals.
+#[test]
+fn lambertian_disc_irradiance_on_and_off_axis() {
+    let (a, d, p) = (5.0f64, 10.0f64, 1.0f64);
+    let rays = 400_000u64;
+    let (_dir, map, _s) = traced(
+        r#"
+        [[sources]]
+        name = "led"
+        kind = "lambertian"
+        position = [0.0, 0.0, 0.0]
+        direction = [0.0, 0.0, 1.0]
+        radius = 5.0
+        power_w = 1.0
+        [[detectors]]
+        name = "screen"
+        center = [0.0, 0.0, 10.0]
+        normal = [0.0, 0.0, -1.0]
+        size = [20.0, 20.0]
+        resolution = [4, 4]
+        [simulation]
+        colour = "rgb"
+        save = 0
+        "#,
+        rays,
+    );
+    let radiance = p / (std::f64::consts::PI * std::f64::consts::PI * a * a);
+    let e = |rho: f64| {
+        let s = d * d + rho * rho + a * a;
+        std::f64::consts::FRAC_PI_2
+            * radiance
+            * (1.0 - (d * d + rho * rho - a * a) / (s * s - 4.0 * a * a * rho * rho).sqrt())
+    };
+    let on_axis = std::f64::consts::PI * radiance * a * a / (a * a + d * d);
+    assert!((e(0.0) - on_axis).abs() < 1e-12 * on_axis);
+    let grid = raymap_format::detector::detector_grid(&map, "screen").expect("grid");
+    let (w, m) = (5.0, 400);
+    let mut worst: f64 = 0.0;
+    for cy in 0..4 {
+        for cx in 0..4 {
+            let (x0, y0) = (-10.0 + w * cx as f64, -10.0 + w * cy as f64);
+            let h = w / m as f64;
+            let mut exact = 0.0;
+            for i in 0..m {
+                for j in 0..m {
+                    let (x, y) = (x0 + (i as f64 + 0.5) * h, y0 + (j as f64 + 0.5) * h);
+                    exact += e(x.hypot(y)) * h * h;
+                }
+            }
+            let k = cy * 4 + cx;
+            let (got, se) = (grid.flux_w[k], grid.std_error_w[k]);
+            let z = (got - exact) / se;
+            worst = worst.max(z.abs());
+            assert!(
+                z.abs() < 4.0,
+                "cell ({cx}, {cy}): {got} W vs exact {exact} +- {se} ({z:.2} sigma)"
+            );
+            if (1..=2).contains(&cx) && (1..=2).contains(&cy) {
+                let centre_value = on_axis * w * w;
+                assert!(
+                    centre_value > 1.2 * exact,
+                    "the irradiance falls off the axis"
+                );
+                println!(
+                    "central cell: {got:.6} W, exact integral {exact:.6}, on-axis irradiance x area {centre_value:.6}"
+                );
+            }
+        }
+    }
+    println!("worst cell {worst:.2} sigma");
+}
