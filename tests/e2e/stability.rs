@@ -340,7 +340,8 @@ fn light_guide_holds_rays_over_thousands_of_reflections() {
 /// and degenerate or needle triangles (a zero cross product normalised, a division by a zero
 /// `d.z`): none may reach the map, and the tracer counts any it meets (`non_finite`, zero
 /// here). A beam grazes a box's top face exactly in its plane and another runs along an edge;
-/// a mesh of needle triangles (aspect 1e6) sits in the light; every stored float is finite.
+/// a mesh of needle triangles (aspect 1e6, plus two degenerate ones) sits in the light; every
+/// stored float is finite.
 #[test]
 fn grazing_rays_and_needle_triangles_stay_finite() {
     let dir = tempfile::tempdir().expect("tmp");
@@ -351,7 +352,16 @@ fn grazing_rays_and_needle_triangles_stay_finite() {
     let d = DVec3::new(0.0, 0.0, 5.0 + 1e-4);
     write_obj(
         &dir.path().join("needle.obj"),
-        &[[a, c, b], [a, b, d], [b, c, d], [a, d, c]],
+        // The last two are degenerate (a repeated corner, three collinear corners): dropped
+        // by the loader with a warning, never intersected.
+        &[
+            [a, c, b],
+            [a, b, d],
+            [b, c, d],
+            [a, d, c],
+            [a, a, b],
+            [a, (a + b) / 2.0, b],
+        ],
     );
     let text = format!(
         r#"
