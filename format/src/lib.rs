@@ -65,7 +65,7 @@ pub use manifest::{
 };
 pub use reader::{ChunkRef, OpenOptions, Part, RayMap, RowGroup, TableFile};
 pub use record::{
-    ChunkBatches, ChunkBuilder, ColourChange, Hit, RayRecord, RaySummary, Vertex, id_bit,
+    ChunkBatches, ChunkBuilder, ColourChange, Hit, RayRecord, RaySummary, Vertex, face_bit, id_bit,
 };
 pub use schema::{Table, detector_results_schema};
 pub use writer::{MapWriter, PartWriter};
@@ -73,6 +73,6 @@ pub use writer::{MapWriter, PartWriter};
 /// Major version of the format this crate writes and the newest it reads.
 pub const FORMAT_MAJOR: u32 = 1;
 /// Minor version this crate writes.
-pub const FORMAT_MINOR: u32 = 1;
+pub const FORMAT_MINOR: u32 = 2;
 /// `"MAJOR.MINOR"`, as stored in every file's `raymap.version` metadata.
-pub const FORMAT_VERSION: &str = "1.1";
+pub const FORMAT_VERSION: &str = "1.2";

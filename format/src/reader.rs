@@ -271,10 +271,19 @@ impl RayMap {
                     Some(o) => batch
                         .project(o)
                         .map_err(|e| Error::corrupt(&file.path, e.to_string())),
-                    None => Ok(batch),
+                    None => with_missing_columns(table, batch)
+                        .map_err(|e| Error::corrupt(&file.path, e.to_string())),
                 }
             })
             .collect()
+    }
+
+    /// Whether every part's file of `table` has column `name` (columns added by a later
+    /// minor version are missing from files written before it).
+    pub fn has_column(&self, table: Table, name: &str) -> bool {
+        self.parts
+            .iter()
+            .all(|p| p.file(table).meta.schema().index_of(name).is_ok())
     }
 
     /// All four tables' rows of one chunk.
@@ -524,6 +533,9 @@ fn open_table_file(path: &Path, table: Table) -> Result<TableFile> {
                     ),
                 ));
             }
+            // A nullable column was added by a later minor version: older files lack it
+            // and read back with nulls there.
+            Err(_) if field.is_nullable() => {}
             Err(_) => {
                 return Err(Error::corrupt(
                     path,
@@ -582,4 +594,25 @@ impl TableFile {
     pub fn metadata(&self) -> &Arc<parquet::file::metadata::ParquetMetaData> {
         self.meta.metadata()
     }
+}
+
+/// `batch` (a whole file's columns) in `table`'s schema, nulls for the nullable columns a file
+/// of an earlier minor version lacks.
+fn with_missing_columns(
+    table: Table,
+    batch: RecordBatch,
+) -> std::result::Result<RecordBatch, arrow_schema::ArrowError> {
+    let schema = table.schema();
+    if batch.num_columns() == schema.fields().len() {
+        return Ok(batch);
+    }
+    let columns = schema
+        .fields()
+        .iter()
+        .map(|f| match batch.column_by_name(f.name()) {
+            Some(c) => c.clone(),
+            None => arrow_array::new_null_array(f.data_type(), batch.num_rows()),
+        })
+        .collect();
+    RecordBatch::try_new(schema, columns)
 }

@@ -94,11 +94,15 @@ impl RayRecord {
             hits: self.hits.len() as u32,
             objects: 0,
             detectors: 0,
+            faces: 0,
         };
         for v in &self.vertices {
             s.events |= v.events;
             if let Some(o) = v.object {
                 s.objects |= id_bit(o);
+                if let Some(f) = v.face {
+                    s.faces |= face_bit(o, f).unwrap_or(0);
+                }
             }
         }
         for h in &self.hits {
@@ -112,6 +116,14 @@ impl RayRecord {
 /// share bit 63 ("some id >= 63"), so a clear bit is always a sure "no".
 pub fn id_bit(i: u16) -> u64 {
     1u64 << u64::from(i.min(63))
+}
+
+/// Bit of face `face` of object `object` in the `rays.faces` mask (format 1.2): objects 0..=7
+/// have eight bits each, faces 0..=6 their own and faces from 7 on sharing the eighth, so a
+/// clear bit is a sure "no" and a set bit of faces 0..=6 a sure "yes". `None` for objects from
+/// 8 on, whose faces the mask does not record.
+pub fn face_bit(object: u16, face: u16) -> Option<u64> {
+    (object < 8).then(|| 1u64 << (u64::from(object) * 8 + u64::from(face.min(7))))
 }
 
 /// A `rays` table row.
@@ -132,6 +144,8 @@ pub struct RaySummary {
     pub objects: u64,
     /// [`id_bit`] mask of the detectors registered on.
     pub detectors: u64,
+    /// [`face_bit`] mask of the faces met (objects 0..=7).
+    pub faces: u64,
 }
 
 /// Columns of one chunk of rays, filled ray by ray, then turned into four record batches.
@@ -210,6 +224,7 @@ columns!(RayColumns {
     hits: UInt32Builder,
     objects: UInt64Builder,
     detectors: UInt64Builder,
+    faces: UInt64Builder,
 });
 
 /// The four record batches of one chunk, in [`Table::ALL`] order.
@@ -412,6 +427,7 @@ impl ChunkBuilder {
         r.hits.append_value(sum.hits);
         r.objects.append_value(sum.objects);
         r.detectors.append_value(sum.detectors);
+        r.faces.append_value(sum.faces);
         Ok(())
     }
 
@@ -479,6 +495,7 @@ impl ChunkBuilder {
                 Arc::new(r.hits.finish()),
                 Arc::new(r.objects.finish()),
                 Arc::new(r.detectors.finish()),
+                Arc::new(r.faces.finish()),
             ],
         )?;
         // Room for a chunk like this one, so the next fills without regrowing.

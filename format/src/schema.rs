@@ -131,6 +131,8 @@ fn rays_schema() -> SchemaRef {
         f("hits", UInt32, false),
         f("objects", UInt64, false),
         f("detectors", UInt64, false),
+        // Format 1.2: nullable, because maps written before it lack the column.
+        f("faces", UInt64, true),
     ]))
 }
 

@@ -25,7 +25,7 @@ use datafusion::functions_aggregate::expr_fn::{count, sum};
 use datafusion::logical_expr::{
     Expr, JoinType, LogicalPlan, LogicalPlanBuilder, Operator, binary_expr, col, lit, when,
 };
-use raymap_format::id_bit;
+use raymap_format::{face_bit, id_bit};
 use std::sync::Arc;
 
 /// Which input decides a leaf.
@@ -36,8 +36,9 @@ enum Input {
     Hits,
 }
 
-/// The leaf as a test on the `rays` summary columns, where the summary decides it.
-fn rays_test(leaf: &Leaf, q: &str) -> Option<Expr> {
+/// The leaf as a test on the `rays` summary columns, where the summary decides it. `faces`:
+/// the map's `rays` files all have the `faces` mask (format 1.2).
+fn rays_test(leaf: &Leaf, q: &str, faces: bool) -> Option<Expr> {
     let c = |name: &str| col(format!("{q}.{name}"));
     match leaf {
         Leaf::Source(s) => Some(c("source").eq(lit(*s))),
@@ -53,11 +54,21 @@ fn rays_test(leaf: &Leaf, q: &str) -> Option<Expr> {
                 object: place.object,
                 ..BoundPlace::default()
             };
-            match (mask, place.object) {
-                (None, Some(o))
-                    if *place == only_object && o < 63 && count.max.is_none() && count.min <= 1 =>
-                {
+            let at_least_once = count.max.is_none() && count.min <= 1;
+            let object_face = BoundPlace {
+                face: place.face,
+                ..only_object.clone()
+            };
+            match (mask, place.object, place.face) {
+                (None, Some(o), None) if *place == only_object && o < 63 && at_least_once => {
                     Some(bits64(c("objects"), id_bit(o)))
+                }
+                // Crossed a face of one of the first 8 objects (faces 0..=6 have their own
+                // bit): the per-ray mask decides it without the segments.
+                (None, Some(o), Some(f))
+                    if faces && *place == object_face && f < 7 && at_least_once =>
+                {
+                    face_bit(o, f).map(|b| bits64(c("faces"), b))
                 }
                 _ => None,
             }
@@ -73,9 +84,9 @@ fn rays_test(leaf: &Leaf, q: &str) -> Option<Expr> {
     }
 }
 
-fn input_of(leaf: &Leaf) -> Input {
+fn input_of(leaf: &Leaf, faces: bool) -> Input {
     match leaf {
-        _ if rays_test(leaf, "r").is_some() => Input::Rays,
+        _ if rays_test(leaf, "r", faces).is_some() => Input::Rays,
         Leaf::Vertices { .. } | Leaf::Path(_) => Input::Segments,
         Leaf::Hits { .. } => Input::Hits,
         Leaf::Source(_) => Input::Rays,
@@ -255,6 +266,8 @@ pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<
     let mut seg: Vec<&Leaf> = Vec::new();
     let mut hit: Vec<&Leaf> = Vec::new();
     let mut uses_rays = false;
+    let faces = tables.ray_faces;
+    let input_of = |l: &Leaf| input_of(l, faces);
     for leaf in node.leaves() {
         match input_of(leaf) {
             Input::Rays => uses_rays = true,
@@ -336,7 +349,7 @@ pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<
 
     let leaf_expr = |l: &Leaf| -> Expr {
         match input_of(l) {
-            Input::Rays => rays_test(l, "r").unwrap_or(lit(false)),
+            Input::Rays => rays_test(l, "r", faces).unwrap_or(lit(false)),
             Input::Segments | Input::Hits => {
                 let (list, q, outer) = if input_of(l) == Input::Segments {
                     (&seg, "s", seg_outer)

@@ -26,7 +26,7 @@ pub mod udf;
 
 pub use criteria::{Criterion, Node, parse};
 pub use error::{Error, Result};
-pub use register::QueryOptions;
+pub use register::{MapTables, QueryOptions, map_tables};
 pub use select::{Selector, parse_any, ray_ids};
 
 pub use datafusion;

@@ -70,6 +70,8 @@ pub struct MapTables {
     pub colours: Arc<dyn TableProvider>,
     pub hits: Arc<dyn TableProvider>,
     pub rays: Arc<dyn TableProvider>,
+    /// Every `rays` file has the `faces` mask (maps of format 1.2 and later).
+    pub ray_faces: bool,
 }
 
 /// Names of the dimension tables, in the order `raymap sql` lists them.
@@ -121,6 +123,7 @@ pub fn map_tables(map: &RayMap, options: QueryOptions) -> Result<MapTables> {
         colours: table(Table::Colours)?,
         hits: table(Table::Hits)?,
         rays: table(Table::Rays)?,
+        ray_faces: map.has_column(Table::Rays, "faces"),
     })
 }
 

@@ -132,9 +132,11 @@ fn progress_reports_rows_of_the_scanned_tables_and_the_same_answer() {
         .select_with_progress(&node, None, |done, total| reports.push((done, total)))
         .expect("select");
     assert_eq!(ids, s.select(&node, None).expect("select"));
-    // The criterion reads segments and hits (not the rays summary).
-    let total =
-        m.row_count(raymap_format::Table::Segments) + m.row_count(raymap_format::Table::Hits);
+    // The criterion reads segments, hits and the rays summary (which decides
+    // `crossed(barrel.inner)` from its `faces` mask).
+    let total = m.row_count(raymap_format::Table::Segments)
+        + m.row_count(raymap_format::Table::Hits)
+        + m.row_count(raymap_format::Table::Rays);
     for (done, t) in reports {
         assert_eq!(t, total);
         assert!(done <= total, "{done} of {total}");
