@@ -61,6 +61,14 @@ impl QueryOptions {
             std::thread::available_parallelism().map_or(1, |n| n.get())
         }
     }
+
+    /// Partitions of a plan: at least two, even on one thread. DataFusion plans a
+    /// sort-merge join only for two or more partitions; with one it builds a hash table of the
+    /// left input, which for criteria joined from `rays` is every ray (1.9 GB at 50 M rays:
+    /// `not refraction(lens1)` on one thread failed at the 2 GiB memory limit).
+    pub fn plan_partitions(&self) -> usize {
+        self.partition_count().max(2)
+    }
 }
 
 /// The providers of one map's ray tables, which criteria compile against.
@@ -90,7 +98,7 @@ pub const DIMENSION_TABLES: [&str; 9] = [
 /// A session configured for ray maps.
 pub fn session(options: QueryOptions) -> Result<SessionContext> {
     let config = SessionConfig::new()
-        .with_target_partitions(options.partition_count())
+        .with_target_partitions(options.plan_partitions())
         .with_collect_statistics(true)
         // About one chunk of segment rows per batch (8192 rays x ~8 rows): fewer, longer
         // batches halve the per-batch cost of the per-ray aggregation (measured on the lens
@@ -116,7 +124,7 @@ pub fn session(options: QueryOptions) -> Result<SessionContext> {
 /// leftovers), sorted by `ray_id` and declared range-partitioned on it, because a ray
 /// never spans files. Partition `i` holds whole files, in path order, which is ray-id order.
 pub fn map_tables(map: &RayMap, options: QueryOptions) -> Result<MapTables> {
-    let parts = options.partition_count();
+    let parts = options.plan_partitions();
     let table = |t: Table| listing_table(map, t, parts);
     Ok(MapTables {
         segments: table(Table::Segments)?,

@@ -24,6 +24,16 @@ fn map(dir: &std::path::Path, n: usize) -> raymap_format::RayMap {
     common::write_map(dir, &rays, 4096, 2)
 }
 
+fn s_bind(m: &raymap_format::RayMap, criterion: &str) -> raymap_sql::Node {
+    Selector::new(
+        raymap_format::RayMap::open(m.root()).expect("open"),
+        QueryOptions::default(),
+    )
+    .expect("selector")
+    .bind(criterion)
+    .expect("bind")
+}
+
 const WHOLE_TREE: &str = "(refraction(lens) >= 2 or crossed(barrel.inner)) and not tir(guide) and not detected(sensor, rect(0, 0, 0.5, 0.5))";
 
 #[test]
@@ -45,6 +55,39 @@ fn a_query_larger_than_its_memory_budget_completes() {
     let budget = 4 << 20;
     let rows = m.row_count(raymap_format::Table::Segments) as usize;
     assert!(rows * 28 > budget, "{rows} rows");
+    // On one thread too: a one-partition plan once hash-joined every ray (1.9 GB at 50 M)
+    // for criteria based on `rays` such as a NOT. Every plan must merge-join instead.
+    let not_common = s_bind(&m, "not refraction(lens)");
+    for partitions in [1, 2] {
+        let s = Selector::new(
+            raymap_format::RayMap::open(m.root()).expect("open"),
+            QueryOptions {
+                partitions,
+                ..QueryOptions::default()
+            },
+        )
+        .expect("selector");
+        let plan = s.plan(&not_common, None).expect("plan");
+        let text = s.explain(plan).expect("explain");
+        assert!(
+            text.contains("SortMergeJoin") && !text.contains("HashJoinExec"),
+            "{partitions} partition(s):\n{text}"
+        );
+    }
+    for partitions in [1, 2] {
+        let tight = QueryOptions {
+            partitions,
+            memory_limit: budget,
+            ..QueryOptions::default()
+        };
+        let s = Selector::new(raymap_format::RayMap::open(m.root()).expect("open"), tight)
+            .expect("selector");
+        assert_eq!(
+            s.select(&node, None).expect("select within 4 MiB"),
+            expected,
+            "{partitions} partition(s)"
+        );
+    }
     let tight = QueryOptions {
         partitions: 2,
         memory_limit: budget,
@@ -52,10 +95,6 @@ fn a_query_larger_than_its_memory_budget_completes() {
     };
     let s = Selector::new(raymap_format::RayMap::open(m.root()).expect("open"), tight)
         .expect("selector");
-    assert_eq!(
-        s.select(&node, None).expect("select within 4 MiB"),
-        expected
-    );
     // SQL that must hold every ray's group: spills or fails with a clear message, no crash.
     let plan = s
         .sql_plan(
