@@ -300,7 +300,11 @@ fn selection_flags_name_unknown_sources() {
 fn sigkill_loses_only_open_parts_and_append_continues() {
     let dir = tempfile::tempdir().expect("tmp");
     let map = dir.path().join("killed.raymap");
-    let scene = example("prism.toml");
+    // Parts of 4 chunks (32,768 rays), as the scene says, so parts commit within the first
+    // second of a long run (the automatic size would give 64 parts of 780 k rays).
+    let scene = dir.path().join("prism.toml");
+    let text_of = std::fs::read_to_string(example("prism.toml")).expect("example");
+    std::fs::write(&scene, format!("{text_of}part_chunks = 4\n")).expect("scene");
     let mut child = Command::new(env!("CARGO_BIN_EXE_raymap"))
         .args([
             "trace",

@@ -547,6 +547,7 @@ pub struct Simulation {
     /// Probability of surviving each roulette (the survivor's weight is divided by it).
     pub roulette_survival: f64,
     pub chunk_rays: u32,
+    /// Chunks per part; 0 when the scene leaves it to the tracer (sized by the ray count).
     pub part_chunks: u32,
     /// Where `raymap trace` writes the map when `-o` is not given.
     pub output: Option<PathBuf>,
@@ -1074,7 +1075,11 @@ impl Scene {
                 }
             },
             chunk_rays: positive_u32(&sim.chunk_rays, 8192, "chunk_rays")?,
-            part_chunks: positive_u32(&sim.part_chunks, 4, "part_chunks")?,
+            // 0: sized by the run's ray count (see `tracer::plan`).
+            part_chunks: match &sim.part_chunks {
+                None => 0,
+                Some(_) => positive_u32(&sim.part_chunks, 4, "part_chunks")?,
+            },
         };
         let name = raw.name.clone().unwrap_or_else(|| {
             path.file_stem()

@@ -35,6 +35,14 @@ use crate::scene::{Aperture, ColourMode, Scene, SourceKind, SurfaceKind};
 /// re-hitting the surface it leaves (f64 roots of that surface are ~1e-12 mm from 0).
 pub const T_MIN: f64 = 1e-6;
 
+/// Chunks per part when the scene does not say: about 64 parts per run, 4 to 256 chunks each.
+/// It depends on the ray count only (never on the thread count), so the map stays the same
+/// for any thread count. Every part is a file per table, and every query opens them all: at
+/// 4 chunks a part a 50 M-ray map had 1,526 files per table (~0.2 s of each query).
+fn auto_part_chunks(chunks: u64) -> u32 {
+    u32::try_from(chunks.div_ceil(64).clamp(4, 256)).unwrap_or(256)
+}
+
 /// Settings of one trace run; `None` takes the scene's `[simulation]` value.
 #[derive(Debug, Clone, Default)]
 pub struct TraceOptions {
@@ -214,7 +222,10 @@ pub fn plan(scene: &Scene, opts: &TraceOptions) -> Result<RunPlan> {
         colour,
         time_limit_s: opts.time_limit_s.or(sim.time_limit_s),
         chunk_rays: sim.chunk_rays,
-        part_chunks: sim.part_chunks,
+        part_chunks: match sim.part_chunks {
+            0 => auto_part_chunks(rays.div_ceil(u64::from(sim.chunk_rays))),
+            n => n,
+        },
     })
 }
 
