@@ -643,14 +643,15 @@ impl Setup<'_> {
                     // Finite after every event: a NaN or infinity would otherwise reach the
                     // map (and every later query). Such a ray ends at its last finite vertex,
                     // counted apart.
-                    if !(pos + t * dir).is_finite() || !normal.is_finite() {
+                    let hit_point = pos + t * dir;
+                    if !hit_point.is_finite() || !normal.is_finite() {
                         st.non_finite = true;
                         if let Some(last) = rec.vertices.last_mut() {
                             last.events |= Event::PathLimit.bit();
                         }
                         return;
                     }
-                    pos += t * dir;
+                    pos = hit_point;
                     let (mut events, mut new_dir) =
                         self.interact(object, face, normal, dir, into, rng, st);
                     if new_dir.is_some_and(|d| !d.is_finite() || d == DVec3::ZERO) {

@@ -6,7 +6,7 @@
 use raymap_engine::{TraceOptions, trace};
 use raymap_format::{Event, RayMap};
 
-use super::{ended, scene};
+use super::{binomial_sigma, ended, scene};
 
 fn traced(text: &str, rays: u64) -> (tempfile::TempDir, RayMap, raymap_engine::TraceSummary) {
     let dir = tempfile::tempdir().expect("tmp");
@@ -368,7 +368,7 @@ fn coaxial_discs_exchange_their_view_factor() {
         }
         assert_eq!(n, rays);
         let p = hit as f64 / n as f64;
-        (p, (p * (1.0 - p) / n as f64).sqrt())
+        (p, binomial_sigma(p, n))
     }
     let exact = |ri: f64, rj: f64, l: f64| {
         let (ri, rj) = (ri / l, rj / l);
@@ -405,7 +405,7 @@ fn rgb_and_spectral_agree_on_a_non_dispersive_slab() {
     let (_d2, m2, spectral) = traced(&slab("spectral", 8), n);
     assert_eq!(m2.manifest().runs[0].colour.name(), "spectral");
     let exact = 2.0 * 1.5168 / (1.5168f64 * 1.5168 + 1.0);
-    let sigma = (exact * (1.0 - exact) / n as f64).sqrt();
+    let sigma = binomial_sigma(exact, n);
     let (t_rgb, t_spec) = (rgb.detector_flux_w[0], spectral.detector_flux_w[0]);
     println!("T rgb {t_rgb:.6}, spectral {t_spec:.6}, exact {exact:.6} +- {sigma:.6}");
     assert!(
@@ -466,7 +466,7 @@ fn point_source_over_a_disc() {
     assert!((p - 0.146447).abs() < 1e-6);
     assert_eq!(n, rays, "every ray saved");
     let share = on as f64 / n as f64;
-    let sigma = (p * (1.0 - p) / n as f64).sqrt();
+    let sigma = binomial_sigma(p, n);
     assert!(
         (share - p).abs() < 4.0 * sigma,
         "disc share {share} vs {p} +- {sigma}"
@@ -474,7 +474,7 @@ fn point_source_over_a_disc() {
     let q = cap(1.0) / cap(2.0);
     assert!((q - 0.360448).abs() < 1e-6);
     let inner_share = inner as f64 / on as f64;
-    let sigma = (q * (1.0 - q) / on as f64).sqrt();
+    let sigma = binomial_sigma(q, on);
     println!("disc {share:.6} (exact {p:.6}), inner {inner_share:.6} +- {sigma:.6} (exact {q:.6})");
     assert!(
         (inner_share - q).abs() < 4.0 * sigma,
@@ -493,7 +493,7 @@ fn the_slab_does_not_care_about_scale_or_place() {
     let t = |k: f64, shift: f64| traced(&slab(k, shift), n).2.detector_flux_w[0];
     let base = t(1.0, 0.0);
     let exact = 2.0 * 1.5168 / (1.5168f64 * 1.5168 + 1.0);
-    let sigma = (exact * (1.0 - exact) / n as f64).sqrt();
+    let sigma = binomial_sigma(exact, n);
     assert!((base - exact).abs() < 4.0 * sigma, "T = {base}");
     for (k, shift) in [(1e-6, 0.0), (1e-3, 0.0), (1e3, 0.0), (1e6, 0.0), (1.0, 1e5)] {
         let v = t(k, shift);
@@ -627,7 +627,7 @@ fn roulette_is_unbiased_and_the_path_cap_bias_is_as_predicted() {
     assert!((capped - 0.119944).abs() < 1e-6, "{capped}");
     let share = port_shares(&map).iter().sum::<f64>() / rays as f64;
     let cut_share = ended(&s, "path_limit") as f64 / rays as f64;
-    let sigma = |p: f64| (p * (1.0 - p) / rays as f64).sqrt();
+    let sigma = |p: f64| binomial_sigma(p, rays);
     println!(
         "cap {k}: escape {share:.6} (predicted {capped:.6} +- {:.6}, bias {:.6}); cut {cut_share:.6} (predicted {cut:.6})",
         sigma(capped),
@@ -677,7 +677,7 @@ fn integrating_sphere_escape_fraction() {
     let exact = rho * f / (1.0 - rho * (1.0 - f));
     assert!((exact - 0.275362).abs() < 1e-6);
     let share = port as f64 / n as f64;
-    let sigma = (exact * (1.0 - exact) / n as f64).sqrt();
+    let sigma = binomial_sigma(exact, n);
     println!("escape {share:.6} +- {sigma:.6} (exact {exact:.6})");
     assert!(
         (share - exact).abs() < 4.0 * sigma,

@@ -61,3 +61,8 @@ pub fn ended(s: &raymap_engine::TraceSummary, name: &str) -> u64 {
         .unwrap_or_else(|| panic!("no terminal `{name}`"));
     s.ends[i]
 }
+
+/// Standard error of a fraction p estimated from n independent rays: sqrt(p (1 - p) / n).
+pub fn binomial_sigma(p: f64, n: u64) -> f64 {
+    (p * (1.0 - p) / n as f64).sqrt()
+}

@@ -5,7 +5,7 @@ use arrow_array::cast::AsArray;
 use raymap_engine::{Scene, TraceOptions, trace};
 use raymap_format::{Event, RayMap, Table};
 
-use super::scene;
+use super::{binomial_sigma, scene};
 
 /// Every ray ends exactly once, with one terminal event, and flux is conserved: the flux that
 /// left + was absorbed + was detected-and-stopped equals the flux emitted, per ray and total.
@@ -114,6 +114,29 @@ fn every_ray_ends_once_and_flux_balances() {
     assert_eq!(map.row_count(Table::Rays), 20_000);
 }
 
+/// Six opaque detectors facing inwards, the faces of a cube of side 20 mm centred on the
+/// origin, each `cells` x `cells`: a closed enclosure that registers every ray.
+fn detector_cube(cells: u32) -> String {
+    let faces = [
+        ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
+        ([-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
+        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0]),
+        ([0.0, -1.0, 0.0], [0.0, 0.0, 1.0]),
+        ([0.0, 0.0, 1.0], [0.0, 1.0, 0.0]),
+        ([0.0, 0.0, -1.0], [0.0, 1.0, 0.0]),
+    ];
+    faces
+        .iter()
+        .enumerate()
+        .map(|(i, (n, up))| {
+            let c = n.map(|x: f64| -x * 10.0);
+            format!(
+                "[[detectors]]\nname = \"d{i}\"\ncenter = {c:?}\nnormal = {n:?}\nup = {up:?}\nsize = [20.0, 20.0]\nresolution = [{cells}, {cells}]\n"
+            )
+        })
+        .collect()
+}
+
 /// A point source at the centre of a detector cube: the whole flux lands on the six faces,
 /// and each face gets 1/6 of it within the binomial standard error.
 #[test]
@@ -121,22 +144,7 @@ fn point_source_in_a_detector_cube() {
     let mut text = String::from(
         "[[sources]]\nname = \"p\"\nkind = \"point\"\nposition = [0.0, 0.0, 0.0]\npower_w = 1.0\n[simulation]\nrays = 60000\ncolour = \"rgb\"\nsave = 0\n",
     );
-    for (i, (n, up)) in [
-        ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
-        ([-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
-        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0]),
-        ([0.0, -1.0, 0.0], [0.0, 0.0, 1.0]),
-        ([0.0, 0.0, 1.0], [0.0, 1.0, 0.0]),
-        ([0.0, 0.0, -1.0], [0.0, 1.0, 0.0]),
-    ]
-    .iter()
-    .enumerate()
-    {
-        let c = n.map(|x: f64| -x * 10.0);
-        text.push_str(&format!(
-            "[[detectors]]\nname = \"d{i}\"\ncenter = {c:?}\nnormal = {n:?}\nup = {up:?}\nsize = [20.0, 20.0]\nresolution = [4, 4]\n"
-        ));
-    }
+    text.push_str(&detector_cube(4));
     let s = scene(&text);
     let dir = tempfile::tempdir().expect("tmp");
     let summary = trace(&s, &dir.path().join("m"), &TraceOptions::default()).expect("trace");
@@ -370,7 +378,7 @@ fn lambertian_face_emitter_follows_the_cosine_law() {
         }
     }
     let p = 0.25f64;
-    let sigma = (p * (1.0 - p) / n as f64).sqrt();
+    let sigma = binomial_sigma(p, n);
     let share = inside as f64 / n as f64;
     assert!(
         (share - p).abs() < 4.0 * sigma,
@@ -552,22 +560,7 @@ fn spectral_selection_conserves_power_per_wavelength() {
         colour = "spectral"
         "#,
     );
-    for (i, (n, up)) in [
-        ([1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
-        ([-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
-        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0]),
-        ([0.0, -1.0, 0.0], [0.0, 0.0, 1.0]),
-        ([0.0, 0.0, 1.0], [0.0, 1.0, 0.0]),
-        ([0.0, 0.0, -1.0], [0.0, 1.0, 0.0]),
-    ]
-    .iter()
-    .enumerate()
-    {
-        let c = n.map(|x: f64| -x * 10.0);
-        text.push_str(&format!(
-            "[[detectors]]\nname = \"d{i}\"\ncenter = {c:?}\nnormal = {n:?}\nup = {up:?}\nsize = [20.0, 20.0]\nresolution = [2, 2]\n"
-        ));
-    }
+    text.push_str(&detector_cube(2));
     let s = scene(&text);
     let dir = tempfile::tempdir().expect("tmp");
     let out = dir.path().join("m");

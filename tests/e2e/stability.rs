@@ -8,7 +8,7 @@ use raymap_engine::mesh::Mesh;
 use raymap_engine::{TraceOptions, TraceSummary, trace};
 use raymap_format::{Event, RayMap};
 
-use super::{ended, scene};
+use super::{binomial_sigma, ended, scene};
 
 fn run(dir: &Path, text: &str, rays: u64, save: u64) -> (TraceSummary, RayMap) {
     let out = dir.join("m");
@@ -481,7 +481,7 @@ fn cemented_interface_is_met_once() {
         through += u64::from(exit.object == Some(1) && exit.face == Some(5) && out);
     }
     let share = through as f64 / rays as f64;
-    let sigma = (exact * (1.0 - exact) / rays as f64).sqrt();
+    let sigma = binomial_sigma(exact, rays);
     println!("cemented slab: T = {share:.6}, exact {exact:.6} +- {sigma:.6}");
     assert!(
         (share - exact).abs() < 4.0 * sigma,
