@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The end-to-end benchmark suite: every figure of the paper, ours and DuckDB's, one run.
 
-    python3 benches/suite.py            # about 15 minutes on 2 cores (plus a release build)
+    python3 benches/suite.py            # about 12 minutes on 2 cores (plus a release build)
     python3 benches/suite.py --quick    # 3 M rays instead of 50 M, one repeat: ~3 minutes
 
 Builds `raymap` (release) unless RAYMAP names a binary, installs DuckDB from the package
