@@ -34,6 +34,17 @@ pub struct OpenArgs {
     /// column and filtering afterwards (slower on ray maps so far; both give the same rows).
     #[arg(long)]
     pub pushdown: bool,
+    /// How criteria run: `per-ray` (one operator decides the tree ray by ray over the sorted
+    /// tables) or `joins` (DataFusion's aggregates and merge joins); both select the same
+    /// rays, the choice is for comparing them.
+    #[arg(long, value_enum, default_value_t = CriterionPlanArg::PerRay)]
+    pub plan: CriterionPlanArg,
+}
+
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum CriterionPlanArg {
+    PerRay,
+    Joins,
 }
 
 pub(crate) fn open(map: &Path, a: OpenArgs) -> Result<Selector> {
@@ -69,6 +80,10 @@ pub(crate) fn open(map: &Path, a: OpenArgs) -> Result<Selector> {
         partitions: a.threads.unwrap_or(0),
         memory_limit: a.memory_limit.saturating_mul(1 << 20),
         pushdown: a.pushdown,
+        plan: match a.plan {
+            CriterionPlanArg::PerRay => raymap_sql::CriterionPlan::PerRay,
+            CriterionPlanArg::Joins => raymap_sql::CriterionPlan::Joins,
+        },
     };
     Ok(Selector::new(m, options)?)
 }

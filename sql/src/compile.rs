@@ -1,5 +1,9 @@
 //! A bound criterion tree as a DataFusion logical plan that yields the selected `ray_id`s.
 //!
+//! Two plans, the same rays ([`CriterionPlan`]). By default one operator of our own,
+//! [`crate::evaluate`], walks the inputs below side by side and decides the tree ray by ray.
+//! The other is DataFusion's operators only, described here.
+//!
 //! The plan has at most three inputs, each read once:
 //! - `rays` (the per-ray summary, ~1/9 of the segment rows) decides the leaves it can alone:
 //!   the source, "some event X anywhere", "met object o", "registered on detector d", the
@@ -17,7 +21,8 @@
 
 use crate::criteria::{BoundPlace, Count, Leaf, Node};
 use crate::error::Result;
-use crate::register::MapTables;
+use crate::evaluate::PerRaySelection;
+use crate::register::{CriterionPlan, MapTables};
 use datafusion::catalog::TableProvider;
 use datafusion::datasource::provider_as_source;
 use datafusion::functions::expr_fn::coalesce;
@@ -30,16 +35,23 @@ use std::sync::Arc;
 
 /// Which input decides a leaf.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Input {
+pub(crate) enum Input {
     Rays,
     Segments,
     Hits,
 }
 
 /// The leaf as a test on the `rays` summary columns, where the summary decides it. `faces`:
-/// the map's `rays` files all have the `faces` mask (format 1.2).
-fn rays_test(leaf: &Leaf, q: &str, faces: bool) -> Option<Expr> {
-    let c = |name: &str| col(format!("{q}.{name}"));
+/// the map's `rays` files all have the `faces` mask (format 1.2). `q` qualifies the columns
+/// (none when empty).
+pub(crate) fn rays_test(leaf: &Leaf, q: &str, faces: bool) -> Option<Expr> {
+    let c = |name: &str| {
+        if q.is_empty() {
+            col(name)
+        } else {
+            col(format!("{q}.{name}"))
+        }
+    };
     match leaf {
         Leaf::Source(s) => Some(c("source").eq(lit(*s))),
         Leaf::Vertices { mask, place, count } => {
@@ -84,7 +96,7 @@ fn rays_test(leaf: &Leaf, q: &str, faces: bool) -> Option<Expr> {
     }
 }
 
-fn input_of(leaf: &Leaf, faces: bool) -> Input {
+pub(crate) fn input_of(leaf: &Leaf, faces: bool) -> Input {
     match leaf {
         _ if rays_test(leaf, "r", faces).is_some() => Input::Rays,
         Leaf::Vertices { .. } | Leaf::Path(_) => Input::Segments,
@@ -179,6 +191,32 @@ fn hit_row(leaf: &Leaf) -> Expr {
     }
 }
 
+/// The row test of a leaf that `segments` or `hits` decides: which rows it counts.
+pub(crate) fn row_test(leaf: &Leaf) -> Expr {
+    match leaf {
+        Leaf::Vertices { mask, place, .. } => vertex_row(*mask, place),
+        Leaf::Path(steps) => path_rows(steps),
+        Leaf::Hits { .. } => hit_row(leaf),
+        Leaf::Source(_) => lit(false),
+    }
+}
+
+/// How many counted rows make a counted leaf true.
+pub(crate) fn leaf_count(leaf: &Leaf) -> Count {
+    match leaf {
+        Leaf::Vertices { count, .. } | Leaf::Hits { count, .. } => *count,
+        // Each `seg` occurs once per ray: all steps matched iff n rows did.
+        Leaf::Path(steps) => {
+            let n = u32::try_from(steps.len()).unwrap_or(u32::MAX);
+            Count {
+                min: n,
+                max: Some(n),
+            }
+        }
+        Leaf::Source(_) => Count::default(),
+    }
+}
+
 /// Kleene evaluation: `known` gives a leaf's value where it is fixed.
 fn kleene(node: &Node, known: &impl Fn(&Leaf) -> Option<bool>) -> Option<bool> {
     match node {
@@ -261,8 +299,25 @@ fn counts(
 }
 
 /// Compile the tree to a plan with one column, `ray_id` (u64), ascending; with `limit`,
-/// the first `limit` selected ids.
+/// the first `limit` selected ids. `tables.plan` picks the per-ray evaluator or joins.
 pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<LogicalPlan> {
+    match tables.plan {
+        CriterionPlan::Joins => compile_joins(node, tables, limit),
+        CriterionPlan::PerRay => {
+            let selection = Arc::new(PerRaySelection::new(node, tables));
+            let mut builder =
+                LogicalPlanBuilder::scan("selection", provider_as_source(selection), None)?
+                    .sort(vec![col("ray_id").sort(true, false)])?;
+            if let Some(n) = limit {
+                builder = builder.limit(0, Some(n))?;
+            }
+            Ok(builder.build()?)
+        }
+    }
+}
+
+/// [`compile`] with DataFusion's operators: aggregates of the counted tables, merge-joined.
+fn compile_joins(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<LogicalPlan> {
     let mut seg: Vec<&Leaf> = Vec::new();
     let mut hit: Vec<&Leaf> = Vec::new();
     let mut uses_rays = false;
@@ -298,20 +353,13 @@ pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<
 
     let seg_plan = (!seg.is_empty())
         .then(|| {
-            let rows: Vec<Expr> = seg
-                .iter()
-                .map(|l| match l {
-                    Leaf::Vertices { mask, place, .. } => vertex_row(*mask, place),
-                    Leaf::Path(steps) => path_rows(steps),
-                    _ => lit(false),
-                })
-                .collect();
+            let rows: Vec<Expr> = seg.iter().map(|l| row_test(l)).collect();
             counts("segments", &tables.segments, &rows, "s")
         })
         .transpose()?;
     let hit_plan = (!hit.is_empty())
         .then(|| {
-            let rows: Vec<Expr> = hit.iter().map(|l| hit_row(l)).collect();
+            let rows: Vec<Expr> = hit.iter().map(|l| row_test(l)).collect();
             counts("hits", &tables.hits, &rows, "h")
         })
         .transpose()?;
@@ -363,19 +411,7 @@ pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<
                 } else {
                     c
                 };
-                let count = match l {
-                    Leaf::Vertices { count, .. } | Leaf::Hits { count, .. } => *count,
-                    // Each `seg` occurs once per ray: all steps matched iff n rows did.
-                    Leaf::Path(steps) => {
-                        let n = u32::try_from(steps.len()).unwrap_or(u32::MAX);
-                        Count {
-                            min: n,
-                            max: Some(n),
-                        }
-                    }
-                    Leaf::Source(_) => Count::default(),
-                };
-                count_test(n, count)
+                count_test(n, leaf_count(l))
             }
         }
     };

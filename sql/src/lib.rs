@@ -5,7 +5,8 @@
 //!   events) in a DataFusion session, with the helpers of [`udf`] and `select_rays`;
 //! - [`criteria`]: the criterion tree, its text and JSON forms, name binding, and the
 //!   reference evaluator the tests compare against;
-//! - [`compile`]: a bound tree as a logical plan that yields ray ids;
+//! - [`compile`]: a bound tree as a logical plan that yields ray ids, over the per-ray
+//!   evaluator of [`evaluate`] or over DataFusion's joins and aggregates;
 //! - [`select`]: [`Selector`], a map opened for queries.
 //!
 //! ```no_run
@@ -20,13 +21,14 @@
 pub mod compile;
 pub mod criteria;
 pub mod error;
+pub mod evaluate;
 pub mod register;
 pub mod select;
 pub mod udf;
 
 pub use criteria::{Criterion, Node, parse};
 pub use error::{Error, Result};
-pub use register::{MapTables, QueryOptions, map_tables};
+pub use register::{CriterionPlan, MapTables, QueryOptions, map_tables};
 pub use select::{Selector, parse_any, ray_ids};
 
 pub use datafusion;

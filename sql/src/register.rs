@@ -35,6 +35,21 @@ pub struct QueryOptions {
     /// Memory that query operators may hold (bytes); above it they spill to temporary
     /// files or fail with "resources exhausted", never take the machine's memory.
     pub memory_limit: usize,
+    /// How criteria are planned.
+    pub plan: CriterionPlan,
+}
+
+/// The two ways a criterion runs; both select the same rays (the property tests hold both
+/// to the reference evaluator).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum CriterionPlan {
+    /// One operator walks `rays` and the counted tables side by side in `ray_id` order and
+    /// decides the tree ray by ray ([`crate::evaluate`]). The default.
+    #[default]
+    PerRay,
+    /// DataFusion operators only: per-table aggregates of the counted rows, merge-joined on
+    /// `ray_id` and filtered by the tree ([`crate::compile`]).
+    Joins,
 }
 
 /// Rows per record batch in query execution.
@@ -49,6 +64,7 @@ impl Default for QueryOptions {
             partitions: 0,
             pushdown: false,
             memory_limit: DEFAULT_MEMORY_LIMIT,
+            plan: CriterionPlan::PerRay,
         }
     }
 }
@@ -80,6 +96,8 @@ pub struct MapTables {
     pub rays: Arc<dyn TableProvider>,
     /// Every `rays` file has the `faces` mask (maps of format 1.2 and later).
     pub ray_faces: bool,
+    /// How criteria over these tables are planned.
+    pub plan: CriterionPlan,
 }
 
 /// Names of the dimension tables, in the order `raymap sql` lists them.
@@ -132,6 +150,7 @@ pub fn map_tables(map: &RayMap, options: QueryOptions) -> Result<MapTables> {
         hits: table(Table::Hits)?,
         rays: table(Table::Rays)?,
         ray_faces: map.has_column(Table::Rays, "faces"),
+        plan: options.plan,
     })
 }
 

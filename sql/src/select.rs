@@ -138,10 +138,18 @@ impl Selector {
         use datafusion::common::tree_node::{TreeNode, TreeNodeRecursion};
         let mut total = 0;
         let _ = plan.apply(|node| {
-            if let LogicalPlan::TableScan(scan) = node
-                && let Some(t) = raymap_format::Table::from_name(scan.table_name.table())
-            {
-                total += self.map.row_count(t);
+            if let LogicalPlan::TableScan(scan) = node {
+                if let Some(t) = raymap_format::Table::from_name(scan.table_name.table()) {
+                    total += self.map.row_count(t);
+                } else if let Ok(p) = datafusion::datasource::source_as_provider(&scan.source)
+                    && let Some(sel) = p.downcast_ref::<crate::evaluate::PerRaySelection>()
+                {
+                    total += sel
+                        .tables_read()
+                        .into_iter()
+                        .map(|t| self.map.row_count(t))
+                        .sum::<u64>();
+                }
             }
             Ok(TreeNodeRecursion::Continue)
         });

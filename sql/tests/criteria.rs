@@ -1,11 +1,11 @@
 //! Compiled plans against the reference evaluator, on random maps and random criteria,
-//! with filter pushdown on and off and with 1 and 2 partitions.
+//! with filter pushdown on and off, with 1 and 2 partitions, per-ray evaluator and joins.
 
 mod common;
 
 use proptest::prelude::*;
 use raymap_sql::criteria::reference;
-use raymap_sql::{QueryOptions, Selector};
+use raymap_sql::{CriterionPlan, QueryOptions, Selector};
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
@@ -15,13 +15,24 @@ proptest! {
         rays in common::rays(300),
         chunk in prop::sample::select(vec![16u32, 50, 1000]),
         criteria in prop::collection::vec(common::criterion(), 6),
+        gaps in any::<bool>(),
     ) {
+        // Ids with gaps too (as after a damaged part is left out): the evaluator's merge of
+        // rows and rays must not rely on consecutive ids.
+        let mut rays = rays;
+        if gaps {
+            for r in &mut rays {
+                r.id = 3 * r.id + r.id % 2;
+            }
+        }
         let dir = tempfile::tempdir().expect("tempdir");
         let map = common::write_map(dir.path(), &rays, chunk, 2);
         let mut selectors = Vec::new();
-        for (partitions, pushdown) in [(1, false), (2, true), (2, false), (1, true)] {
-            let map = raymap_format::RayMap::open(map.root()).expect("open");
-            selectors.push(Selector::new(map, QueryOptions { partitions, pushdown, ..QueryOptions::default() }).expect("selector"));
+        for plan in [CriterionPlan::PerRay, CriterionPlan::Joins] {
+            for (partitions, pushdown) in [(1, false), (2, true), (2, false), (1, true)] {
+                let map = raymap_format::RayMap::open(map.root()).expect("open");
+                selectors.push(Selector::new(map, QueryOptions { partitions, pushdown, plan, ..QueryOptions::default() }).expect("selector"));
+            }
         }
         for text in &criteria {
             let node = selectors[0].bind(text).expect("bind");
@@ -30,11 +41,13 @@ proptest! {
                 let got = s.select(&node, None).expect("select");
                 prop_assert_eq!(&got, &expected, "criterion {}", text);
             }
-            prop_assert_eq!(selectors[1].count(&node, None).expect("count"), expected.len() as u64, "count of {}", text);
-            // --limit: the first n selected ids.
-            let n = expected.len() / 2 + 1;
-            let got = selectors[1].select(&node, Some(n)).expect("select");
-            prop_assert_eq!(&got[..], &expected[..n.min(expected.len())], "limit {} of {}", n, text);
+            for s in [&selectors[1], &selectors[5]] {
+                prop_assert_eq!(s.count(&node, None).expect("count"), expected.len() as u64, "count of {}", text);
+                // --limit: the first n selected ids.
+                let n = expected.len() / 2 + 1;
+                let got = s.select(&node, Some(n)).expect("select");
+                prop_assert_eq!(&got[..], &expected[..n.min(expected.len())], "limit {} of {}", n, text);
+            }
         }
     }
 }
@@ -91,7 +104,10 @@ proptest! {
         rays.extend(twins.iter().map(|t| t.1.clone()));
         let dir = tempfile::tempdir().expect("tempdir");
         let map = common::write_map(dir.path(), &rays, 50, 2);
-        let s = Selector::new(raymap_format::RayMap::open(map.root()).expect("open"), QueryOptions::default()).expect("selector");
+        let selectors: Vec<Selector> = [CriterionPlan::PerRay, CriterionPlan::Joins]
+            .into_iter()
+            .map(|plan| Selector::new(raymap_format::RayMap::open(map.root()).expect("open"), QueryOptions { plan, ..QueryOptions::default() }).expect("selector"))
+            .collect();
         let dict = &map.manifest().scene;
         for (original, twin) in &twins {
             let ray = &rays[*original];
@@ -101,9 +117,11 @@ proptest! {
                 format!("not {}", path_of(dict, ray, true)),
                 format!("{} or detected(sensor)", path_of(dict, ray, true)),
             ] {
-                let node = s.bind(&text).expect("bind");
+                let node = selectors[0].bind(&text).expect("bind");
                 let expected = reference::select(&map, &node).expect("reference");
-                let got = s.select(&node, None).expect("select");
+                let got = selectors[1].select(&node, None).expect("select");
+                prop_assert_eq!(&got, &expected, "criterion {} (joins)", text);
+                let got = selectors[0].select(&node, None).expect("select");
                 prop_assert_eq!(&got, &expected, "criterion {}", text);
                 if !text.starts_with("not") {
                     prop_assert!(got.contains(&ray.id), "{} does not select its ray {}", text, ray.id);

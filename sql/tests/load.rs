@@ -6,7 +6,7 @@ use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use proptest::test_runner::TestRunner;
 use raymap_sql::criteria::reference;
-use raymap_sql::{QueryOptions, Selector};
+use raymap_sql::{CriterionPlan, QueryOptions, Selector};
 
 /// A deterministic random map of `n` rays.
 fn map(dir: &std::path::Path, n: usize) -> raymap_format::RayMap {
@@ -56,37 +56,48 @@ fn a_query_larger_than_its_memory_budget_completes() {
     let rows = m.row_count(raymap_format::Table::Segments) as usize;
     assert!(rows * 28 > budget, "{rows} rows");
     // On one thread too: a one-partition plan once hash-joined every ray (1.9 GB at 50 M)
-    // for criteria based on `rays` such as a NOT. Every plan must merge-join instead.
+    // for criteria based on `rays` such as a NOT. Every plan must stream instead: the
+    // per-ray evaluator, or merge joins.
     let not_common = s_bind(&m, "not refraction(lens)");
-    for partitions in [1, 2] {
-        let s = Selector::new(
-            raymap_format::RayMap::open(m.root()).expect("open"),
-            QueryOptions {
-                partitions,
-                ..QueryOptions::default()
-            },
-        )
-        .expect("selector");
-        let plan = s.plan(&not_common, None).expect("plan");
-        let text = s.explain(plan).expect("explain");
-        assert!(
-            text.contains("SortMergeJoin") && !text.contains("HashJoinExec"),
-            "{partitions} partition(s):\n{text}"
-        );
-    }
-    for partitions in [1, 2] {
-        let tight = QueryOptions {
-            partitions,
-            memory_limit: budget,
-            ..QueryOptions::default()
-        };
-        let s = Selector::new(raymap_format::RayMap::open(m.root()).expect("open"), tight)
+    for (plan, shape) in [
+        (CriterionPlan::PerRay, "PerRayExec"),
+        (CriterionPlan::Joins, "SortMergeJoin"),
+    ] {
+        for partitions in [1, 2] {
+            let s = Selector::new(
+                raymap_format::RayMap::open(m.root()).expect("open"),
+                QueryOptions {
+                    partitions,
+                    plan,
+                    ..QueryOptions::default()
+                },
+            )
             .expect("selector");
-        assert_eq!(
-            s.select(&node, None).expect("select within 4 MiB"),
-            expected,
-            "{partitions} partition(s)"
-        );
+            let logical = s.plan(&not_common, None).expect("plan");
+            let text = s.explain(logical).expect("explain");
+            assert!(
+                text.contains(shape)
+                    && !text.contains("HashJoinExec")
+                    && !text.contains("RepartitionExec")
+                    && !text.contains("SortExec:"),
+                "{plan:?}, {partitions} partition(s):\n{text}"
+            );
+        }
+        for partitions in [1, 2] {
+            let tight = QueryOptions {
+                partitions,
+                memory_limit: budget,
+                plan,
+                ..QueryOptions::default()
+            };
+            let s = Selector::new(raymap_format::RayMap::open(m.root()).expect("open"), tight)
+                .expect("selector");
+            assert_eq!(
+                s.select(&node, None).expect("select within 4 MiB"),
+                expected,
+                "{plan:?}, {partitions} partition(s)"
+            );
+        }
     }
     let tight = QueryOptions {
         partitions: 2,

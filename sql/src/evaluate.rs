@@ -1,0 +1,769 @@
+//! The per-ray evaluator: one operator that decides a criterion tree ray by ray.
+//!
+//! Its inputs are the `rays` summary and the tables whose rows a leaf counts (`segments`,
+//! `hits`), scanned with the columns the leaves read. All are sorted by `ray_id` and split
+//! into the same ray ranges per partition, so one partition walks them side by side:
+//!
+//! 1. take a batch of `rays` and evaluate the summary leaves on it (vectorized);
+//! 2. for each counted table, evaluate every row test on its batches (vectorized), then add
+//!    each matching row to its ray's counter (the rows of a ray are contiguous; a binary
+//!    search finds where the rays batch ends, a merge finds each row's ray);
+//! 3. turn the counters into leaf values by their count conditions, combine the leaves by
+//!    the tree with SQL's three-valued AND/OR/NOT, and emit the ids that are true.
+//!
+//! No hash table, no join, no per-row aggregate state: memory is one batch per input and a
+//! counter per (ray of the batch, counted leaf). A row whose ray is not in `rays` (inputs out
+//! of step) is an error, never a silently wrong answer.
+
+use crate::compile::{Input, input_of, leaf_count, rays_test, row_test};
+use crate::criteria::{Count, Leaf, Node};
+use crate::register::MapTables;
+use arrow_array::cast::AsArray;
+use arrow_array::types::UInt64Type;
+use arrow_array::{Array, ArrayRef, BooleanArray, RecordBatch};
+use arrow_schema::{DataType, Field, Schema, SchemaRef};
+use async_trait::async_trait;
+use datafusion::arrow::compute::kernels::boolean::{and_kleene, not, or_kleene};
+use datafusion::arrow::compute::{filter, prep_null_mask_filter};
+use datafusion::catalog::{Session, TableProvider};
+use datafusion::common::runtime::SpawnedTask;
+use datafusion::common::tree_node::TreeNodeRecursion;
+use datafusion::common::{DFSchema, DataFusionError, internal_err};
+use datafusion::datasource::TableType;
+use datafusion::execution::{SendableRecordBatchStream, TaskContext};
+use datafusion::logical_expr::Expr;
+use datafusion::physical_expr::{
+    Distribution, EquivalenceProperties, LexOrdering, OrderingRequirements, Partitioning,
+    PhysicalExpr, PhysicalSortExpr,
+};
+use datafusion::physical_plan::execution_plan::{Boundedness, EmissionType};
+use datafusion::physical_plan::stream::RecordBatchStreamAdapter;
+use datafusion::physical_plan::{
+    DisplayAs, DisplayFormatType, ExecutionPlan, ExecutionPlanProperties, PlanProperties,
+};
+use futures::StreamExt;
+use std::fmt;
+use std::sync::Arc;
+
+type DfResult<T> = datafusion::error::Result<T>;
+
+/// Where a leaf's value comes from.
+#[derive(Debug, Clone)]
+enum Slot {
+    /// Summary test number `i` on the `rays` batch.
+    Summary(usize),
+    /// Counter `row` of counted input `input`, tested by `count`.
+    Counted {
+        input: usize,
+        row: usize,
+        count: Count,
+    },
+}
+
+/// The criterion tree over slots.
+#[derive(Debug, Clone)]
+enum Tree {
+    Const(bool),
+    Leaf(usize),
+    Not(Box<Tree>),
+    And(Vec<Tree>),
+    Or(Vec<Tree>),
+}
+
+/// The leaves of a tree sorted by where they are decided, as logical expressions.
+#[derive(Debug, Clone)]
+struct Layout {
+    tree: Tree,
+    slots: Vec<Slot>,
+    /// Summary tests on `rays`.
+    summary: Vec<Expr>,
+    /// Counted inputs: the table and its row tests.
+    counted: Vec<(Input, Vec<Expr>)>,
+}
+
+impl Layout {
+    fn new(node: &Node, faces: bool) -> Layout {
+        let mut layout = Layout {
+            tree: Tree::Const(false),
+            slots: Vec::new(),
+            summary: Vec::new(),
+            counted: Vec::new(),
+        };
+        let mut seen: Vec<Leaf> = Vec::new();
+        layout.tree = layout.build(node, faces, &mut seen);
+        layout
+    }
+
+    fn build(&mut self, node: &Node, faces: bool, seen: &mut Vec<Leaf>) -> Tree {
+        match node {
+            Node::Const(b) => Tree::Const(*b),
+            Node::Not(a) => Tree::Not(Box::new(self.build(a, faces, seen))),
+            Node::And(args) => Tree::And(args.iter().map(|a| self.build(a, faces, seen)).collect()),
+            Node::Or(args) => Tree::Or(args.iter().map(|a| self.build(a, faces, seen)).collect()),
+            Node::Leaf(leaf) => {
+                if let Some(i) = seen.iter().position(|l| l == leaf) {
+                    return Tree::Leaf(i);
+                }
+                let slot = match input_of(leaf, faces) {
+                    Input::Rays => {
+                        self.summary.push(
+                            rays_test(leaf, "", faces).unwrap_or(datafusion::prelude::lit(false)),
+                        );
+                        Slot::Summary(self.summary.len() - 1)
+                    }
+                    table => {
+                        let input = match self.counted.iter().position(|(t, _)| *t == table) {
+                            Some(i) => i,
+                            None => {
+                                self.counted.push((table, Vec::new()));
+                                self.counted.len() - 1
+                            }
+                        };
+                        let rows = &mut self.counted[input].1;
+                        rows.push(row_test(leaf));
+                        Slot::Counted {
+                            input,
+                            row: rows.len() - 1,
+                            count: leaf_count(leaf),
+                        }
+                    }
+                };
+                seen.push(leaf.clone());
+                self.slots.push(slot);
+                Tree::Leaf(self.slots.len() - 1)
+            }
+        }
+    }
+}
+
+/// The schema of a selection: the selected ids.
+pub fn selection_schema() -> SchemaRef {
+    Arc::new(Schema::new(vec![Field::new(
+        "ray_id",
+        DataType::UInt64,
+        false,
+    )]))
+}
+
+/// A criterion as a table of the selected `ray_id`s, scanned by the per-ray evaluator.
+#[derive(Debug)]
+pub struct PerRaySelection {
+    layout: Layout,
+    tables: MapTables,
+    schema: SchemaRef,
+    text: String,
+}
+
+impl PerRaySelection {
+    pub fn new(node: &Node, tables: &MapTables) -> PerRaySelection {
+        PerRaySelection {
+            layout: Layout::new(node, tables.ray_faces),
+            tables: tables.clone(),
+            schema: selection_schema(),
+            text: format!("{node:?}"),
+        }
+    }
+
+    /// The map tables the evaluator reads.
+    pub fn tables_read(&self) -> Vec<raymap_format::Table> {
+        let mut out = vec![raymap_format::Table::Rays];
+        for (t, _) in &self.layout.counted {
+            out.push(match t {
+                Input::Hits => raymap_format::Table::Hits,
+                _ => raymap_format::Table::Segments,
+            });
+        }
+        out
+    }
+}
+
+/// Scan `provider` with `ray_id` first and the columns `exprs` read; the exprs as physical
+/// expressions over the scan's schema.
+async fn scan_for(
+    state: &dyn Session,
+    provider: &Arc<dyn TableProvider>,
+    exprs: &[Expr],
+) -> DfResult<(Arc<dyn ExecutionPlan>, Vec<Arc<dyn PhysicalExpr>>)> {
+    let schema = provider.schema();
+    let mut projection = vec![schema.index_of("ray_id")?];
+    for e in exprs {
+        for c in e.column_refs() {
+            let i = schema.index_of(&c.name)?;
+            if !projection.contains(&i) {
+                projection.push(i);
+            }
+        }
+    }
+    let plan = provider.scan(state, Some(&projection), &[], None).await?;
+    let df_schema = DFSchema::try_from(plan.schema().as_ref().clone())?;
+    let physical = exprs
+        .iter()
+        .map(|e| state.create_physical_expr(e.clone(), &df_schema))
+        .collect::<DfResult<Vec<_>>>()?;
+    Ok((plan, physical))
+}
+
+#[async_trait]
+impl TableProvider for PerRaySelection {
+    fn schema(&self) -> SchemaRef {
+        Arc::clone(&self.schema)
+    }
+
+    fn table_type(&self) -> TableType {
+        TableType::Temporary
+    }
+
+    async fn scan(
+        &self,
+        state: &dyn Session,
+        _projection: Option<&[usize]>,
+        _filters: &[Expr],
+        _limit: Option<usize>,
+    ) -> DfResult<Arc<dyn ExecutionPlan>> {
+        let (rays, summary) = scan_for(state, &self.tables.rays, &self.layout.summary).await?;
+        let mut children = vec![rays];
+        let mut row_tests = Vec::new();
+        for (table, rows) in &self.layout.counted {
+            let provider = match table {
+                Input::Hits => &self.tables.hits,
+                _ => &self.tables.segments,
+            };
+            let (plan, tests) = scan_for(state, provider, rows).await?;
+            children.push(plan);
+            row_tests.push(tests);
+        }
+        Ok(Arc::new(PerRayExec::new(
+            children,
+            summary,
+            row_tests,
+            self.layout.clone(),
+            self.text.clone(),
+        )?))
+    }
+}
+
+/// The evaluator operator. Child 0 is `rays`; children 1.. are the counted inputs.
+#[derive(Debug)]
+pub struct PerRayExec {
+    children: Vec<Arc<dyn ExecutionPlan>>,
+    summary: Vec<Arc<dyn PhysicalExpr>>,
+    row_tests: Vec<Vec<Arc<dyn PhysicalExpr>>>,
+    layout: Layout,
+    text: String,
+    properties: Arc<PlanProperties>,
+}
+
+impl PerRayExec {
+    fn new(
+        children: Vec<Arc<dyn ExecutionPlan>>,
+        summary: Vec<Arc<dyn PhysicalExpr>>,
+        row_tests: Vec<Vec<Arc<dyn PhysicalExpr>>>,
+        layout: Layout,
+        text: String,
+    ) -> DfResult<PerRayExec> {
+        let schema = selection_schema();
+        let mut eq = EquivalenceProperties::new(Arc::clone(&schema));
+        eq.add_ordering([PhysicalSortExpr::new_default(Arc::new(
+            datafusion::physical_expr::expressions::Column::new("ray_id", 0),
+        ))]);
+        // One output partition: the input partitions run in parallel inside (see `execute`).
+        let properties = PlanProperties::new(
+            eq,
+            Partitioning::UnknownPartitioning(1),
+            EmissionType::Incremental,
+            Boundedness::Bounded,
+        );
+        Ok(PerRayExec {
+            children,
+            summary,
+            row_tests,
+            layout,
+            text,
+            properties: Arc::new(properties),
+        })
+    }
+
+    fn ray_id_of(child: &Arc<dyn ExecutionPlan>) -> DfResult<Arc<dyn PhysicalExpr>> {
+        datafusion::physical_expr::expressions::col("ray_id", child.schema().as_ref())
+    }
+}
+
+impl DisplayAs for PerRayExec {
+    fn fmt_as(&self, _t: DisplayFormatType, f: &mut fmt::Formatter) -> fmt::Result {
+        let list = |e: &[Arc<dyn PhysicalExpr>]| {
+            e.iter()
+                .map(|x| x.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        write!(f, "PerRayExec: summary=[{}]", list(&self.summary))?;
+        for (i, tests) in self.row_tests.iter().enumerate() {
+            write!(f, ", counted {}=[{}]", i + 1, list(tests))?;
+        }
+        write!(f, ", tree={}", self.text)
+    }
+}
+
+impl ExecutionPlan for PerRayExec {
+    fn name(&self) -> &str {
+        "PerRayExec"
+    }
+
+    fn properties(&self) -> &Arc<PlanProperties> {
+        &self.properties
+    }
+
+    fn children(&self) -> Vec<&Arc<dyn ExecutionPlan>> {
+        self.children.iter().collect()
+    }
+
+    fn required_input_distribution(&self) -> Vec<Distribution> {
+        // The same ray on the same partition in every input, as a merge join needs.
+        self.children
+            .iter()
+            .map(|c| match Self::ray_id_of(c) {
+                Ok(e) => Distribution::KeyPartitioned(vec![e]),
+                Err(_) => Distribution::UnspecifiedDistribution,
+            })
+            .collect()
+    }
+
+    fn required_input_ordering(&self) -> Vec<Option<OrderingRequirements>> {
+        self.children
+            .iter()
+            .map(|c| {
+                let e = Self::ray_id_of(c).ok()?;
+                let ordering = LexOrdering::new([PhysicalSortExpr::new_default(e)])?;
+                Some(OrderingRequirements::new(ordering.into()))
+            })
+            .collect()
+    }
+
+    fn maintains_input_order(&self) -> Vec<bool> {
+        vec![true; self.children.len()]
+    }
+
+    fn benefits_from_input_partitioning(&self) -> Vec<bool> {
+        vec![false; self.children.len()]
+    }
+
+    fn apply_expressions(
+        &self,
+        f: &mut dyn FnMut(&Arc<dyn PhysicalExpr>) -> DfResult<TreeNodeRecursion>,
+    ) -> DfResult<TreeNodeRecursion> {
+        for e in self.summary.iter().chain(self.row_tests.iter().flatten()) {
+            if f(e)? == TreeNodeRecursion::Stop {
+                return Ok(TreeNodeRecursion::Stop);
+            }
+        }
+        Ok(TreeNodeRecursion::Continue)
+    }
+
+    fn with_new_children(
+        self: Arc<Self>,
+        children: Vec<Arc<dyn ExecutionPlan>>,
+    ) -> DfResult<Arc<dyn ExecutionPlan>> {
+        if children.len() != self.children.len() {
+            return internal_err!("PerRayExec: wrong number of children");
+        }
+        Ok(Arc::new(PerRayExec::new(
+            children,
+            self.summary.clone(),
+            self.row_tests.clone(),
+            self.layout.clone(),
+            self.text.clone(),
+        )?))
+    }
+
+    fn execute(
+        &self,
+        partition: usize,
+        context: Arc<TaskContext>,
+    ) -> DfResult<SendableRecordBatchStream> {
+        if partition != 0 {
+            return internal_err!("PerRayExec has one output partition, not {partition}");
+        }
+        let inputs = self.children[0].output_partitioning().partition_count();
+        if inputs == 1 {
+            let stream = futures::stream::unfold(self.walk(0, &context)?, |mut walk| async move {
+                walk.next_batch().await.transpose().map(|b| (b, walk))
+            });
+            return Ok(Box::pin(RecordBatchStreamAdapter::new(
+                selection_schema(),
+                stream,
+            )));
+        }
+        // Every input partition on its own task; their outputs in partition order (which is
+        // ray-id order). A later partition runs ahead into a bounded buffer: a merge that
+        // pulled on demand (SortPreservingMergeExec) would let it wait until every earlier
+        // partition has finished, running the partitions one after another.
+        let mut receivers = Vec::with_capacity(inputs);
+        let mut tasks = Vec::with_capacity(inputs);
+        for p in 0..inputs {
+            let mut walk = self.walk(p, &context)?;
+            let (tx, rx) = tokio::sync::mpsc::channel(RUN_AHEAD_BATCHES);
+            tasks.push(SpawnedTask::spawn(async move {
+                loop {
+                    let next = walk.next_batch().await.transpose();
+                    let end = !matches!(next, Some(Ok(_)));
+                    if let Some(b) = next
+                        && tx.send(b).await.is_err()
+                    {
+                        break;
+                    }
+                    if end {
+                        break;
+                    }
+                }
+            }));
+            receivers.push(rx);
+        }
+        let stream = futures::stream::unfold(
+            (receivers, 0usize, tasks),
+            |(mut receivers, mut i, tasks)| async move {
+                while i < receivers.len() {
+                    if let Some(b) = receivers[i].recv().await {
+                        return Some((b, (receivers, i, tasks)));
+                    }
+                    i += 1;
+                }
+                None
+            },
+        );
+        Ok(Box::pin(RecordBatchStreamAdapter::new(
+            selection_schema(),
+            stream,
+        )))
+    }
+}
+
+/// Output batches a partition may hold before the merge takes them: at most 64 x 65,536 ids
+/// (32 MiB) per partition.
+const RUN_AHEAD_BATCHES: usize = 64;
+
+use crate::register::BATCH_ROWS;
+
+impl PerRayExec {
+    /// The state of input partition `partition`, streams opened.
+    fn walk(&self, partition: usize, context: &Arc<TaskContext>) -> DfResult<Walk> {
+        let rays = self.children[0].execute(partition, Arc::clone(context))?;
+        let counted = self.children[1..]
+            .iter()
+            .zip(&self.row_tests)
+            .map(|(c, tests)| {
+                Ok(Counted {
+                    stream: Some(c.execute(partition, Arc::clone(context))?),
+                    tests: tests.clone(),
+                    pending: None,
+                    counts: Vec::new(),
+                })
+            })
+            .collect::<DfResult<Vec<_>>>()?;
+        Ok(Walk {
+            rays: Some(rays),
+            summary: self.summary.clone(),
+            counted,
+            layout: self.layout.clone(),
+            schema: selection_schema(),
+            target: 1,
+        })
+    }
+}
+
+/// One counted input of a running partition.
+struct Counted {
+    stream: Option<SendableRecordBatchStream>,
+    tests: Vec<Arc<dyn PhysicalExpr>>,
+    /// The rest of a batch whose rows belong to later rays.
+    pending: Option<RecordBatch>,
+    /// `counts[test][ray]` for the current rays batch.
+    counts: Vec<Vec<u32>>,
+}
+
+impl Counted {
+    async fn next_input(&mut self) -> DfResult<Option<RecordBatch>> {
+        if let Some(b) = self.pending.take() {
+            return Ok(Some(b));
+        }
+        let Some(stream) = self.stream.as_mut() else {
+            return Ok(None);
+        };
+        match stream.next().await {
+            Some(b) => Ok(Some(b?)),
+            None => {
+                self.stream = None;
+                Ok(None)
+            }
+        }
+    }
+
+    /// Count the rows of the rays `ids` (ascending, a whole batch of `rays`).
+    async fn count(&mut self, ids: &[u64]) -> DfResult<()> {
+        self.counts.clear();
+        self.counts.resize(self.tests.len(), vec![0; ids.len()]);
+        let (Some(&first), Some(&last)) = (ids.first(), ids.last()) else {
+            return Ok(());
+        };
+        let mut pos: Vec<u32> = Vec::new();
+        while let Some(batch) = self.next_input().await? {
+            let rows = batch
+                .column(0)
+                .as_primitive::<UInt64Type>()
+                .values()
+                .clone();
+            if rows.is_empty() {
+                continue;
+            }
+            if rows[0] < first {
+                return out_of_step(rows[0]);
+            }
+            let split = rows.partition_point(|&id| id <= last);
+            let (mine, rest) = if split < batch.num_rows() {
+                (
+                    batch.slice(0, split),
+                    Some(batch.slice(split, batch.num_rows() - split)),
+                )
+            } else {
+                (batch, None)
+            };
+            if mine.num_rows() > 0 {
+                let rows = &rows[..split];
+                let mut matched = Vec::with_capacity(self.tests.len());
+                for t in &self.tests {
+                    let m = as_mask(t.evaluate(&mine)?.into_array(mine.num_rows())?)?;
+                    matched.push(m);
+                }
+                let contiguous = last - first == ids.len() as u64 - 1;
+                if matched.iter().any(|m| m.true_count() > 0) {
+                    if contiguous {
+                        // Ids without gaps (the usual case): a row's ray is at `id - first`,
+                        // and every row lies in [first, last] (checked above).
+                        for (m, counts) in matched.iter().zip(&mut self.counts) {
+                            for r in m.values().set_indices() {
+                                counts[(rows[r] - first) as usize] += 1;
+                            }
+                        }
+                    } else {
+                        ray_positions(rows, ids, &mut pos)?;
+                        for (m, counts) in matched.iter().zip(&mut self.counts) {
+                            for r in m.values().set_indices() {
+                                counts[pos[r] as usize] += 1;
+                            }
+                        }
+                    }
+                }
+            }
+            if let Some(rest) = rest {
+                self.pending = Some(rest);
+                break;
+            }
+        }
+        Ok(())
+    }
+}
+
+fn out_of_step<T>(id: u64) -> DfResult<T> {
+    internal_err!(
+        "per-ray evaluator: a row of ray {id} has no ray in `rays` on this partition (inputs out of step)"
+    )
+}
+
+/// `pos[r]`: the index in `ids` of row `r`'s ray. Both ascending; every row's ray is in `ids`.
+fn ray_positions(rows: &[u64], ids: &[u64], pos: &mut Vec<u32>) -> DfResult<()> {
+    pos.clear();
+    pos.reserve(rows.len());
+    let mut k = 0usize;
+    for &id in rows {
+        while k < ids.len() && ids[k] < id {
+            k += 1;
+        }
+        if k == ids.len() || ids[k] != id {
+            return out_of_step(id);
+        }
+        pos.push(k as u32);
+    }
+    Ok(())
+}
+
+/// A boolean result as a mask without nulls (null counts as false, as in a SQL filter).
+fn as_mask(a: ArrayRef) -> DfResult<BooleanArray> {
+    let b = a
+        .as_boolean_opt()
+        .ok_or_else(|| DataFusionError::Internal("a leaf test is not boolean".into()))?;
+    Ok(if b.null_count() > 0 {
+        prep_null_mask_filter(b)
+    } else {
+        b.clone()
+    })
+}
+
+/// One running partition.
+struct Walk {
+    rays: Option<SendableRecordBatchStream>,
+    summary: Vec<Arc<dyn PhysicalExpr>>,
+    counted: Vec<Counted>,
+    layout: Layout,
+    schema: SchemaRef,
+    /// Ids wanted in the next output batch.
+    target: usize,
+}
+
+impl Walk {
+    /// The next batch of selected ids; `None` at the end (and after an error). Batches grow
+    /// from the first ids found (so `--limit` answers early) to [`BATCH_ROWS`] ids.
+    async fn next_batch(&mut self) -> DfResult<Option<RecordBatch>> {
+        let mut parts: Vec<ArrayRef> = Vec::new();
+        let mut rows = 0;
+        while rows < self.target {
+            match self.next_selected().await {
+                Ok(Some(ids)) => {
+                    rows += ids.len();
+                    parts.push(ids);
+                }
+                Ok(None) => break,
+                Err(e) => {
+                    self.rays = None;
+                    return Err(e);
+                }
+            }
+        }
+        self.target = (self.target * 4).min(BATCH_ROWS);
+        if parts.is_empty() {
+            return Ok(None);
+        }
+        let refs: Vec<&dyn Array> = parts.iter().map(|a| a.as_ref()).collect();
+        let ids = datafusion::arrow::compute::concat(&refs)?;
+        Ok(Some(RecordBatch::try_new(
+            Arc::clone(&self.schema),
+            vec![ids],
+        )?))
+    }
+
+    /// The selected ids of the next `rays` batch that has any.
+    async fn next_selected(&mut self) -> DfResult<Option<ArrayRef>> {
+        loop {
+            let Some(rays) = self.rays.as_mut() else {
+                return Ok(None);
+            };
+            let Some(batch) = rays.next().await.transpose()? else {
+                self.rays = None;
+                // Rows left in a counted input have no ray.
+                for c in &mut self.counted {
+                    while let Some(b) = c.next_input().await? {
+                        if b.num_rows() > 0 {
+                            let id = b.column(0).as_primitive::<UInt64Type>().value(0);
+                            return out_of_step(id);
+                        }
+                    }
+                }
+                return Ok(None);
+            };
+            if batch.num_rows() == 0 {
+                continue;
+            }
+            let ids = batch.column(0).as_primitive::<UInt64Type>();
+            for c in &mut self.counted {
+                c.count(ids.values()).await?;
+            }
+            let summary = self
+                .summary
+                .iter()
+                .map(|e| {
+                    let a = e.evaluate(&batch)?.into_array(batch.num_rows())?;
+                    a.as_boolean_opt().cloned().ok_or_else(|| {
+                        DataFusionError::Internal("a summary test is not boolean".into())
+                    })
+                })
+                .collect::<DfResult<Vec<_>>>()?;
+            let keep = self.eval(&self.layout.tree, &summary, batch.num_rows())?;
+            let keep = as_mask(Arc::new(keep))?;
+            if keep.true_count() == 0 {
+                continue;
+            }
+            let ids: ArrayRef = Arc::new(ids.clone());
+            return Ok(Some(filter(&ids, &keep)?));
+        }
+    }
+
+    fn eval(&self, tree: &Tree, summary: &[BooleanArray], n: usize) -> DfResult<BooleanArray> {
+        Ok(match tree {
+            Tree::Const(b) => BooleanArray::from(vec![*b; n]),
+            Tree::Leaf(i) => match &self.layout.slots[*i] {
+                Slot::Summary(k) => summary[*k].clone(),
+                Slot::Counted { input, row, count } => self.counted[*input].counts[*row]
+                    .iter()
+                    .map(|&c| Some(count.holds(u64::from(c))))
+                    .collect(),
+            },
+            Tree::Not(a) => not(&self.eval(a, summary, n)?)?,
+            Tree::And(args) => {
+                let mut acc = BooleanArray::from(vec![true; n]);
+                for a in args {
+                    acc = and_kleene(&acc, &self.eval(a, summary, n)?)?;
+                }
+                acc
+            }
+            Tree::Or(args) => {
+                let mut acc = BooleanArray::from(vec![false; n]);
+                for a in args {
+                    acc = or_kleene(&acc, &self.eval(a, summary, n)?)?;
+                }
+                acc
+            }
+        })
+    }
+}
+
+/// Columns of an expression, for tests of the layout.
+#[cfg(test)]
+fn columns(e: &Expr) -> Vec<String> {
+    let mut v: Vec<String> = e.column_refs().iter().map(|c| c.name.clone()).collect();
+    v.sort();
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::criteria::BoundPlace;
+
+    #[test]
+    fn a_repeated_leaf_has_one_slot_and_inputs_are_grouped() {
+        let refr = Leaf::Vertices {
+            mask: Some(8),
+            place: BoundPlace {
+                object: Some(0),
+                ..BoundPlace::default()
+            },
+            count: Count { min: 2, max: None },
+        };
+        let hit = Leaf::Hits {
+            detector: 0,
+            region: None,
+            count: Count { min: 2, max: None },
+        };
+        let node = Node::And(vec![
+            Node::Leaf(refr.clone()),
+            Node::Not(Box::new(Node::Leaf(refr))),
+            Node::Leaf(hit),
+            Node::Leaf(Leaf::Source(1)),
+        ]);
+        let l = Layout::new(&node, true);
+        assert_eq!(l.slots.len(), 3);
+        assert_eq!(l.summary.len(), 1);
+        assert_eq!(columns(&l.summary[0]), ["source"]);
+        assert_eq!(l.counted.len(), 2);
+        assert_eq!(l.counted[0].0, Input::Segments);
+        assert_eq!(columns(&l.counted[0].1[0]), ["events", "object"]);
+        assert_eq!(l.counted[1].0, Input::Hits);
+    }
+
+    #[test]
+    fn row_positions_follow_both_sorted_lists_and_refuse_strays() {
+        let mut pos = Vec::new();
+        ray_positions(&[3, 3, 5, 9, 9, 9], &[3, 4, 5, 9], &mut pos).expect("aligned");
+        assert_eq!(pos, [0, 0, 2, 3, 3, 3]);
+        assert!(ray_positions(&[3, 6], &[3, 4, 5, 9], &mut pos).is_err());
+        assert!(ray_positions(&[10], &[3, 4, 5, 9], &mut pos).is_err());
+    }
+}
