@@ -202,6 +202,14 @@ def section_selection(a, raymap, results):
             r[f"raymap_{threads}"] = median_of(
                 lambda: raymap_select(raymap, path, crit, threads), reps)
             r[f"duckdb_{threads}"] = median_of(lambda: duckdb_count(con, q, threads), reps)
+            if threads == 2:
+                # The same criterion planned as DataFusion aggregates and merge joins (the
+                # plan before the per-ray evaluator), side by side.
+                r["joins_2"] = median_of(
+                    lambda: raymap_select(raymap, path, crit, 2, ("--plan", "joins")), reps)
+                if r["joins_2"]["count"] != r["raymap_2"]["count"]:
+                    sys.exit(f"{crit}: per-ray {r['raymap_2']['count']} rays, "
+                             f"joins {r['joins_2']['count']}")
             if r[f"raymap_{threads}"]["count"] != r[f"duckdb_{threads}"]["count"]:
                 sys.exit(f"{crit}: raymap {r[f'raymap_{threads}']['count']} rays, "
                          f"DuckDB {r[f'duckdb_{threads}']['count']}")
@@ -342,18 +350,23 @@ def report(a, results):
         p(f"Traced in {t['seconds']:.1f} s ({t['rays_per_s']:,.0f} rays/s with saving, "
           f"peak {t['peak_mb']:.0f} MB).")
         p("")
-    p("| criterion | selected | raymap 1 thread s | raymap 2 threads s | M seg/s | DuckDB 1 "
-      "thread s | DuckDB 2 threads s | raymap / DuckDB speed (2 threads) | raymap peak MB |")
-    p("|---|---|---|---|---|---|---|---|---|")
+    p("raymap runs each criterion with its per-ray evaluator (the default) and, in the "
+      "`--plan joins` column, as DataFusion aggregates and merge joins.")
+    p("")
+    p("| criterion | selected | raymap 1 thread s | raymap 2 threads s | M seg/s | "
+      "`--plan joins` 2 threads s | DuckDB 1 thread s | DuckDB 2 threads s | "
+      "raymap / DuckDB speed (2 threads) | raymap peak MB |")
+    p("|---|---|---|---|---|---|---|---|---|---|")
     for r in sel:
         r1, r2 = r["raymap_1"]["seconds"], r["raymap_2"]["seconds"]
         d1, d2 = r["duckdb_1"]["seconds"], r["duckdb_2"]["seconds"]
+        j2 = r["joins_2"]["seconds"] if "joins_2" in r else float("nan")
         p(f"| {r['name']}: `{r['criterion']}` | {r['selected']:,} | {r1:.2f} | {r2:.2f} | "
-          f"{sm['segments'] / r2 / 1e6:.0f} | {d1:.2f} | {d2:.2f} | {d2 / r2:.2f}x | "
-          f"{r['raymap_2']['peak_mb']:.0f} |")
+          f"{sm['segments'] / r2 / 1e6:.0f} | {j2:.2f} | {d1:.2f} | {d2:.2f} | "
+          f"{d2 / r2:.2f}x | {r['raymap_2']['peak_mb']:.0f} |")
     for r in results["limit"]:
-        p(f"| `--limit 1000`: `{r['criterion']}` | {r['count']:,} | | {r['seconds']:.3f} | | | "
-          f"| | {r['peak_mb']:.0f} |")
+        p(f"| `--limit 1000`: `{r['criterion']}` | {r['count']:,} | | {r['seconds']:.3f} | | "
+          f"| | | | {r['peak_mb']:.0f} |")
     p("")
     p("### Against the physical limit")
     p("")

@@ -384,52 +384,50 @@ impl ExecutionPlan for PerRayExec {
             return internal_err!("PerRayExec has one output partition, not {partition}");
         }
         let inputs = self.children[0].output_partitioning().partition_count();
-        if inputs == 1 {
-            let stream = futures::stream::unfold(self.walk(0, &context)?, |mut walk| async move {
-                walk.next_batch().await.transpose().map(|b| (b, walk))
-            });
-            return Ok(Box::pin(RecordBatchStreamAdapter::new(
-                selection_schema(),
-                stream,
-            )));
-        }
-        // Every input partition on its own task; their outputs in partition order (which is
-        // ray-id order). A later partition runs ahead into a bounded buffer: a merge that
-        // pulled on demand (SortPreservingMergeExec) would let it wait until every earlier
-        // partition has finished, running the partitions one after another.
-        let mut receivers = Vec::with_capacity(inputs);
-        let mut tasks = Vec::with_capacity(inputs);
-        for p in 0..inputs {
-            let mut walk = self.walk(p, &context)?;
-            let (tx, rx) = tokio::sync::mpsc::channel(RUN_AHEAD_BATCHES);
-            tasks.push(SpawnedTask::spawn(async move {
-                loop {
-                    let next = walk.next_batch().await.transpose();
-                    let end = !matches!(next, Some(Ok(_)));
-                    if let Some(b) = next
-                        && tx.send(b).await.is_err()
-                    {
-                        break;
+        let source = if inputs == 1 {
+            Source::Walk(Box::new(self.walk(0, &context)?))
+        } else {
+            // Every input partition on its own task; their selections in partition order
+            // (which is ray-id order). A merge that pulled on demand (as
+            // SortPreservingMergeExec does) would let a later partition wait until every
+            // earlier one had finished: range partitions never interleave. So later
+            // partitions run ahead, and what they hold is small: a selection is sent as one
+            // bit per ray of its `rays` batch (about 6 MB for all of 50 M rays).
+            let mut receivers = Vec::with_capacity(inputs);
+            let mut tasks = Vec::with_capacity(inputs);
+            for p in 0..inputs {
+                let mut walk = self.walk(p, &context)?;
+                let (tx, rx) = tokio::sync::mpsc::channel(RUN_AHEAD);
+                tasks.push(SpawnedTask::spawn(async move {
+                    loop {
+                        let next = walk.next_selected().await.transpose();
+                        let end = !matches!(next, Some(Ok(_)));
+                        if let Some(b) = next
+                            && tx.send(b).await.is_err()
+                        {
+                            break;
+                        }
+                        if end {
+                            break;
+                        }
                     }
-                    if end {
-                        break;
-                    }
-                }
-            }));
-            receivers.push(rx);
-        }
-        let stream = futures::stream::unfold(
-            (receivers, 0usize, tasks),
-            |(mut receivers, mut i, tasks)| async move {
-                while i < receivers.len() {
-                    if let Some(b) = receivers[i].recv().await {
-                        return Some((b, (receivers, i, tasks)));
-                    }
-                    i += 1;
-                }
-                None
-            },
-        );
+                }));
+                receivers.push(rx);
+            }
+            Source::Tasks {
+                receivers,
+                current: 0,
+                _tasks: tasks,
+            }
+        };
+        let out = Output {
+            source,
+            target: 1,
+            schema: selection_schema(),
+        };
+        let stream = futures::stream::unfold(out, |mut out| async move {
+            out.next_batch().await.transpose().map(|b| (b, out))
+        });
         Ok(Box::pin(RecordBatchStreamAdapter::new(
             selection_schema(),
             stream,
@@ -437,9 +435,104 @@ impl ExecutionPlan for PerRayExec {
     }
 }
 
-/// Output batches a partition may hold before the merge takes them: at most 64 x 65,536 ids
-/// (32 MiB) per partition.
-const RUN_AHEAD_BATCHES: usize = 64;
+/// Selections a partition may hold before the output takes them: at most this many `rays`
+/// batches (of 8,192 rays on maps from the tracer: 1 KB each as a mask).
+const RUN_AHEAD: usize = 1 << 14;
+
+/// The selected rays of one `rays` batch.
+enum Selected {
+    /// `mask[i]`: ray `first + i` is selected (the batch's ids had no gap).
+    Mask { first: u64, mask: BooleanArray },
+    /// The selected ids.
+    Ids(ArrayRef),
+}
+
+impl Selected {
+    fn len(&self) -> usize {
+        match self {
+            Selected::Mask { mask, .. } => mask.true_count(),
+            Selected::Ids(ids) => ids.len(),
+        }
+    }
+
+    fn ids(&self) -> ArrayRef {
+        match self {
+            Selected::Mask { first, mask } => Arc::new(
+                mask.values()
+                    .set_indices()
+                    .map(|i| first + i as u64)
+                    .collect::<arrow_array::UInt64Array>(),
+            ),
+            Selected::Ids(ids) => Arc::clone(ids),
+        }
+    }
+}
+
+/// Where the output's selections come from.
+enum Source {
+    /// The one input partition, walked on the output's task.
+    Walk(Box<Walk>),
+    /// Each input partition's task, taken in partition order.
+    Tasks {
+        receivers: Vec<tokio::sync::mpsc::Receiver<DfResult<Selected>>>,
+        current: usize,
+        /// Held so that dropping the output (at a limit, or on an error) stops the tasks.
+        _tasks: Vec<SpawnedTask<()>>,
+    },
+}
+
+impl Source {
+    async fn next(&mut self) -> DfResult<Option<Selected>> {
+        match self {
+            Source::Walk(walk) => walk.next_selected().await,
+            Source::Tasks {
+                receivers, current, ..
+            } => {
+                while *current < receivers.len() {
+                    if let Some(s) = receivers[*current].recv().await {
+                        return s.map(Some);
+                    }
+                    *current += 1;
+                }
+                Ok(None)
+            }
+        }
+    }
+}
+
+/// The output: selections as batches of ids.
+struct Output {
+    source: Source,
+    /// Ids wanted in the next batch.
+    target: usize,
+    schema: SchemaRef,
+}
+
+impl Output {
+    /// The next batch of selected ids; `None` at the end. Batches grow from the first ids
+    /// found (so `--limit` answers early) to [`BATCH_ROWS`] ids.
+    async fn next_batch(&mut self) -> DfResult<Option<RecordBatch>> {
+        let mut parts: Vec<ArrayRef> = Vec::new();
+        let mut rows = 0;
+        while rows < self.target {
+            let Some(s) = self.source.next().await? else {
+                break;
+            };
+            rows += s.len();
+            parts.push(s.ids());
+        }
+        self.target = (self.target * 4).min(BATCH_ROWS);
+        if parts.is_empty() {
+            return Ok(None);
+        }
+        let refs: Vec<&dyn Array> = parts.iter().map(|a| a.as_ref()).collect();
+        let ids = datafusion::arrow::compute::concat(&refs)?;
+        Ok(Some(RecordBatch::try_new(
+            Arc::clone(&self.schema),
+            vec![ids],
+        )?))
+    }
+}
 
 use crate::register::BATCH_ROWS;
 
@@ -464,8 +557,6 @@ impl PerRayExec {
             summary: self.summary.clone(),
             counted,
             layout: self.layout.clone(),
-            schema: selection_schema(),
-            target: 1,
         })
     }
 }
@@ -603,44 +694,20 @@ struct Walk {
     summary: Vec<Arc<dyn PhysicalExpr>>,
     counted: Vec<Counted>,
     layout: Layout,
-    schema: SchemaRef,
-    /// Ids wanted in the next output batch.
-    target: usize,
 }
 
 impl Walk {
-    /// The next batch of selected ids; `None` at the end (and after an error). Batches grow
-    /// from the first ids found (so `--limit` answers early) to [`BATCH_ROWS`] ids.
-    async fn next_batch(&mut self) -> DfResult<Option<RecordBatch>> {
-        let mut parts: Vec<ArrayRef> = Vec::new();
-        let mut rows = 0;
-        while rows < self.target {
-            match self.next_selected().await {
-                Ok(Some(ids)) => {
-                    rows += ids.len();
-                    parts.push(ids);
-                }
-                Ok(None) => break,
-                Err(e) => {
-                    self.rays = None;
-                    return Err(e);
-                }
-            }
+    /// The selection of the next `rays` batch that selects any ray; `None` at the end (and
+    /// after an error).
+    async fn next_selected(&mut self) -> DfResult<Option<Selected>> {
+        let next = self.next_inner().await;
+        if next.is_err() {
+            self.rays = None;
         }
-        self.target = (self.target * 4).min(BATCH_ROWS);
-        if parts.is_empty() {
-            return Ok(None);
-        }
-        let refs: Vec<&dyn Array> = parts.iter().map(|a| a.as_ref()).collect();
-        let ids = datafusion::arrow::compute::concat(&refs)?;
-        Ok(Some(RecordBatch::try_new(
-            Arc::clone(&self.schema),
-            vec![ids],
-        )?))
+        next
     }
 
-    /// The selected ids of the next `rays` batch that has any.
-    async fn next_selected(&mut self) -> DfResult<Option<ArrayRef>> {
+    async fn next_inner(&mut self) -> DfResult<Option<Selected>> {
         loop {
             let Some(rays) = self.rays.as_mut() else {
                 return Ok(None);
@@ -680,8 +747,12 @@ impl Walk {
             if keep.true_count() == 0 {
                 continue;
             }
+            let (first, last) = (ids.value(0), ids.value(ids.len() - 1));
+            if last - first == ids.len() as u64 - 1 {
+                return Ok(Some(Selected::Mask { first, mask: keep }));
+            }
             let ids: ArrayRef = Arc::new(ids.clone());
-            return Ok(Some(filter(&ids, &keep)?));
+            return Ok(Some(Selected::Ids(filter(&ids, &keep)?)));
         }
     }
 
