@@ -35,14 +35,16 @@ pub struct OpenArgs {
     #[arg(long)]
     pub pushdown: bool,
     /// How criteria run: `per-ray` (one operator decides the tree ray by ray over the sorted
-    /// tables) or `joins` (DataFusion's aggregates and merge joins); both select the same
-    /// rays, the choice is for comparing them.
-    #[arg(long, value_enum, default_value_t = CriterionPlanArg::PerRay)]
+    /// tables), `joins` (DataFusion's aggregates and merge joins) or `auto` (per-ray, except
+    /// joins where one table decides the tree alone); all select the same rays, the choice
+    /// is for comparing them.
+    #[arg(long, value_enum, default_value_t = CriterionPlanArg::Auto)]
     pub plan: CriterionPlanArg,
 }
 
 #[derive(Clone, Copy, Debug, clap::ValueEnum)]
 pub enum CriterionPlanArg {
+    Auto,
     PerRay,
     Joins,
 }
@@ -81,6 +83,7 @@ pub(crate) fn open(map: &Path, a: OpenArgs) -> Result<Selector> {
         memory_limit: a.memory_limit.saturating_mul(1 << 20),
         pushdown: a.pushdown,
         plan: match a.plan {
+            CriterionPlanArg::Auto => raymap_sql::CriterionPlan::Auto,
             CriterionPlanArg::PerRay => raymap_sql::CriterionPlan::PerRay,
             CriterionPlanArg::Joins => raymap_sql::CriterionPlan::Joins,
         },

@@ -301,9 +301,14 @@ fn counts(
 /// Compile the tree to a plan with one column, `ray_id` (u64), ascending; with `limit`,
 /// the first `limit` selected ids. `tables.plan` picks the per-ray evaluator or joins.
 pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<LogicalPlan> {
-    match tables.plan {
-        CriterionPlan::Joins => compile_joins(node, tables, limit),
-        CriterionPlan::PerRay => {
+    let per_ray = match tables.plan {
+        CriterionPlan::Joins => false,
+        CriterionPlan::PerRay => true,
+        CriterionPlan::Auto => !crate::evaluate::one_table_decides(node, tables.ray_faces),
+    };
+    match per_ray {
+        false => compile_joins(node, tables, limit),
+        true => {
             let selection = Arc::new(PerRaySelection::new(node, tables));
             let mut builder =
                 LogicalPlanBuilder::scan("selection", provider_as_source(selection), None)?

@@ -21,6 +21,7 @@ use crate::register::MapTables;
 use arrow_array::cast::AsArray;
 use arrow_array::types::UInt64Type;
 use arrow_array::{Array, ArrayRef, BooleanArray, RecordBatch};
+use arrow_buffer::BooleanBuffer;
 use arrow_schema::{DataType, Field, Schema, SchemaRef};
 use async_trait::async_trait;
 use datafusion::arrow::compute::kernels::boolean::{and_kleene, not, or_kleene};
@@ -79,6 +80,10 @@ struct Layout {
     summary: Vec<Expr>,
     /// Counted inputs: the table and its row tests.
     counted: Vec<(Input, Vec<Expr>)>,
+    /// No summary leaf, one counted input, and the tree is false for a ray without rows
+    /// there: that input alone drives the walk and `rays` is not read (a detector region
+    /// reads `hits` only).
+    driven: bool,
 }
 
 impl Layout {
@@ -88,10 +93,28 @@ impl Layout {
             slots: Vec::new(),
             summary: Vec::new(),
             counted: Vec::new(),
+            driven: false,
         };
         let mut seen: Vec<Leaf> = Vec::new();
         layout.tree = layout.build(node, faces, &mut seen);
+        layout.driven = layout.summary.is_empty()
+            && layout.counted.len() == 1
+            && !layout.holds_without_rows(&layout.tree);
         layout
+    }
+
+    /// The tree's value for a ray with no counted rows (every leaf counted).
+    fn holds_without_rows(&self, tree: &Tree) -> bool {
+        match tree {
+            Tree::Const(b) => *b,
+            Tree::Leaf(i) => match &self.slots[*i] {
+                Slot::Counted { count, .. } => count.holds(0),
+                Slot::Summary(_) => true,
+            },
+            Tree::Not(a) => !self.holds_without_rows(a),
+            Tree::And(args) => args.iter().all(|a| self.holds_without_rows(a)),
+            Tree::Or(args) => args.iter().any(|a| self.holds_without_rows(a)),
+        }
     }
 
     fn build(&mut self, node: &Node, faces: bool, seen: &mut Vec<Leaf>) -> Tree {
@@ -136,6 +159,12 @@ impl Layout {
     }
 }
 
+/// Whether one counted table decides the tree alone: no summary leaf, and false for a ray
+/// without rows in that table (the evaluator then reads that table only).
+pub fn one_table_decides(node: &Node, faces: bool) -> bool {
+    Layout::new(node, faces).driven
+}
+
 /// The schema of a selection: the selected ids.
 pub fn selection_schema() -> SchemaRef {
     Arc::new(Schema::new(vec![Field::new(
@@ -166,7 +195,10 @@ impl PerRaySelection {
 
     /// The map tables the evaluator reads.
     pub fn tables_read(&self) -> Vec<raymap_format::Table> {
-        let mut out = vec![raymap_format::Table::Rays];
+        let mut out = Vec::new();
+        if !self.layout.driven {
+            out.push(raymap_format::Table::Rays);
+        }
         for (t, _) in &self.layout.counted {
             out.push(match t {
                 Input::Hits => raymap_format::Table::Hits,
@@ -220,8 +252,13 @@ impl TableProvider for PerRaySelection {
         _filters: &[Expr],
         _limit: Option<usize>,
     ) -> DfResult<Arc<dyn ExecutionPlan>> {
-        let (rays, summary) = scan_for(state, &self.tables.rays, &self.layout.summary).await?;
-        let mut children = vec![rays];
+        let mut children = Vec::new();
+        let mut summary = Vec::new();
+        if !self.layout.driven {
+            let (rays, tests) = scan_for(state, &self.tables.rays, &self.layout.summary).await?;
+            children.push(rays);
+            summary = tests;
+        }
         let mut row_tests = Vec::new();
         for (table, rows) in &self.layout.counted {
             let provider = match table {
@@ -242,7 +279,8 @@ impl TableProvider for PerRaySelection {
     }
 }
 
-/// The evaluator operator. Child 0 is `rays`; children 1.. are the counted inputs.
+/// The evaluator operator. Child 0 is `rays`; children 1.. are the counted inputs. When the
+/// layout is `driven`, the only child is the one counted input.
 #[derive(Debug)]
 pub struct PerRayExec {
     children: Vec<Arc<dyn ExecutionPlan>>,
@@ -297,6 +335,9 @@ impl DisplayAs for PerRayExec {
                 .join(", ")
         };
         write!(f, "PerRayExec: summary=[{}]", list(&self.summary))?;
+        if self.layout.driven {
+            write!(f, ", driven by counted 1 (rays not read)")?;
+        }
         for (i, tests) in self.row_tests.iter().enumerate() {
             write!(f, ", counted {}=[{}]", i + 1, list(tests))?;
         }
@@ -539,8 +580,15 @@ use crate::register::BATCH_ROWS;
 impl PerRayExec {
     /// The state of input partition `partition`, streams opened.
     fn walk(&self, partition: usize, context: &Arc<TaskContext>) -> DfResult<Walk> {
-        let rays = self.children[0].execute(partition, Arc::clone(context))?;
-        let counted = self.children[1..]
+        let (rays, counted) = if self.layout.driven {
+            (None, &self.children[..])
+        } else {
+            (
+                Some(self.children[0].execute(partition, Arc::clone(context))?),
+                &self.children[1..],
+            )
+        };
+        let counted = counted
             .iter()
             .zip(&self.row_tests)
             .map(|(c, tests)| {
@@ -553,10 +601,12 @@ impl PerRayExec {
             })
             .collect::<DfResult<Vec<_>>>()?;
         Ok(Walk {
-            rays: Some(rays),
+            rays,
             summary: self.summary.clone(),
             counted,
             layout: self.layout.clone(),
+            done: false,
+            carry: None,
         })
     }
 }
@@ -690,21 +740,126 @@ fn as_mask(a: ArrayRef) -> DfResult<BooleanArray> {
 
 /// One running partition.
 struct Walk {
+    /// `None` when the layout is driven by its counted input.
     rays: Option<SendableRecordBatchStream>,
     summary: Vec<Arc<dyn PhysicalExpr>>,
     counted: Vec<Counted>,
     layout: Layout,
+    done: bool,
+    /// Driven walks: the last ray of the previous batch and its counts per test, which the
+    /// next batch may continue.
+    carry: Option<(u64, Vec<u32>)>,
 }
 
 impl Walk {
     /// The selection of the next `rays` batch that selects any ray; `None` at the end (and
     /// after an error).
     async fn next_selected(&mut self) -> DfResult<Option<Selected>> {
-        let next = self.next_inner().await;
-        if next.is_err() {
-            self.rays = None;
+        if self.done {
+            return Ok(None);
+        }
+        let next = if self.layout.driven {
+            self.next_driven().await
+        } else {
+            self.next_inner().await
+        };
+        if !matches!(next, Ok(Some(_))) {
+            self.done = true;
         }
         next
+    }
+
+    /// A driven walk: rays are the runs of equal `ray_id` in the counted input.
+    async fn next_driven(&mut self) -> DfResult<Option<Selected>> {
+        loop {
+            let Some(batch) = self.counted[0].next_input().await? else {
+                // The last ray.
+                let Some((id, counts)) = self.carry.take() else {
+                    return Ok(None);
+                };
+                self.counted[0].counts = counts.into_iter().map(|n| vec![n]).collect();
+                let keep = as_mask(Arc::new(self.eval(&self.layout.tree, &[], 1)?))?;
+                return Ok((keep.value(0))
+                    .then(|| Selected::Ids(Arc::new(arrow_array::UInt64Array::from(vec![id])))));
+            };
+            if batch.num_rows() == 0 {
+                continue;
+            }
+            let rows = batch
+                .column(0)
+                .as_primitive::<UInt64Type>()
+                .values()
+                .clone();
+            let tests = self.counted[0].tests.clone();
+            let masks = tests
+                .iter()
+                .map(|t| as_mask(t.evaluate(&batch)?.into_array(batch.num_rows())?))
+                .collect::<DfResult<Vec<_>>>()?;
+            // The tree is false for a ray without matching rows, so only rays with a matching
+            // row are counted: runs of equal ids among the matching rows.
+            let any = masks
+                .iter()
+                .map(|m| m.values().clone())
+                .reduce(|a, b| &a | &b)
+                .unwrap_or_else(|| BooleanBuffer::new_unset(batch.num_rows()));
+            let mut run_ids: Vec<u64> = Vec::new();
+            let mut counts: Vec<Vec<u32>> = vec![Vec::new(); tests.len()];
+            for r in any.set_indices() {
+                let id = rows[r];
+                match run_ids.last() {
+                    Some(&last) if last == id => {}
+                    Some(&last) if last > id => return out_of_step(id),
+                    _ => {
+                        run_ids.push(id);
+                        counts.iter_mut().for_each(|c| c.push(0));
+                    }
+                }
+                for (m, c) in masks.iter().zip(&mut counts) {
+                    if m.value(r)
+                        && let Some(n) = c.last_mut()
+                    {
+                        *n += 1;
+                    }
+                }
+            }
+            if run_ids.is_empty() {
+                continue;
+            }
+            // The carried ray either continues in this batch or was complete.
+            let mut ids = Vec::with_capacity(run_ids.len());
+            let mut done_counts: Vec<Vec<u32>> = vec![Vec::new(); tests.len()];
+            if let Some((id, carried)) = self.carry.take() {
+                if id == run_ids[0] {
+                    for (c, n) in counts.iter_mut().zip(carried) {
+                        c[0] += n;
+                    }
+                } else if id < run_ids[0] {
+                    ids.push(id);
+                    for (d, n) in done_counts.iter_mut().zip(carried) {
+                        d.push(n);
+                    }
+                } else {
+                    return out_of_step(run_ids[0]);
+                }
+            }
+            let last = run_ids.len() - 1;
+            self.carry = Some((run_ids[last], counts.iter().map(|c| c[last]).collect()));
+            ids.extend_from_slice(&run_ids[..last]);
+            for (d, c) in done_counts.iter_mut().zip(&counts) {
+                d.extend_from_slice(&c[..last]);
+            }
+            if ids.is_empty() {
+                continue;
+            }
+            let n = ids.len();
+            self.counted[0].counts = done_counts;
+            let keep = as_mask(Arc::new(self.eval(&self.layout.tree, &[], n)?))?;
+            if keep.true_count() == 0 {
+                continue;
+            }
+            let ids: ArrayRef = Arc::new(arrow_array::UInt64Array::from(ids));
+            return Ok(Some(Selected::Ids(filter(&ids, &keep)?)));
+        }
     }
 
     async fn next_inner(&mut self) -> DfResult<Option<Selected>> {

@@ -39,13 +39,18 @@ pub struct QueryOptions {
     pub plan: CriterionPlan,
 }
 
-/// The two ways a criterion runs; both select the same rays (the property tests hold both
-/// to the reference evaluator).
+/// How a criterion runs; every choice selects the same rays (the property tests hold the
+/// per-ray evaluator and the joins to the reference evaluator).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub enum CriterionPlan {
-    /// One operator walks `rays` and the counted tables side by side in `ray_id` order and
-    /// decides the tree ray by ray ([`crate::evaluate`]). The default.
+    /// The per-ray evaluator, except where one counted table decides the tree alone (no
+    /// summary leaf, false for a ray without rows there, as for a detector region): there
+    /// DataFusion's filter and sorted aggregate do the same work and measured faster
+    /// (docs/performance.md). The default.
     #[default]
+    Auto,
+    /// One operator walks `rays` and the counted tables side by side in `ray_id` order and
+    /// decides the tree ray by ray ([`crate::evaluate`]).
     PerRay,
     /// DataFusion operators only: per-table aggregates of the counted rows, merge-joined on
     /// `ray_id` and filtered by the tree ([`crate::compile`]).
@@ -64,7 +69,7 @@ impl Default for QueryOptions {
             partitions: 0,
             pushdown: false,
             memory_limit: DEFAULT_MEMORY_LIMIT,
-            plan: CriterionPlan::PerRay,
+            plan: CriterionPlan::Auto,
         }
     }
 }

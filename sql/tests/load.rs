@@ -60,6 +60,7 @@ fn a_query_larger_than_its_memory_budget_completes() {
     // per-ray evaluator, or merge joins.
     let not_common = s_bind(&m, "not refraction(lens)");
     for (plan, shape) in [
+        (CriterionPlan::Auto, "PerRayExec"),
         (CriterionPlan::PerRay, "PerRayExec"),
         (CriterionPlan::Joins, "SortMergeJoin"),
     ] {
@@ -191,4 +192,50 @@ fn progress_reports_rows_of_the_scanned_tables_and_the_same_answer() {
         assert_eq!(t, total);
         assert!(done <= total, "{done} of {total}");
     }
+}
+
+/// `auto` plans the per-ray evaluator, except where one table decides the tree alone (a
+/// detector region): there the joins plan reads `hits` only. Forced per-ray, the evaluator
+/// is then driven by `hits` and does not read `rays`. All three give the same rays.
+#[test]
+fn auto_picks_the_plan_by_what_decides_the_tree() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let m = map(dir.path(), 2_000);
+    let explain = |plan, text: &str| {
+        let s = Selector::new(
+            raymap_format::RayMap::open(m.root()).expect("open"),
+            QueryOptions {
+                plan,
+                ..QueryOptions::default()
+            },
+        )
+        .expect("selector");
+        let node = s.bind(text).expect("bind");
+        let ids = s.select(&node, None).expect("select");
+        (
+            s.explain(s.plan(&node, None).expect("plan"))
+                .expect("explain"),
+            ids,
+        )
+    };
+    let region = "detected(sensor, rect(0, 0, 0.5, 0.5))";
+    let (auto, a) = explain(CriterionPlan::Auto, region);
+    assert!(
+        !auto.contains("PerRayExec") && auto.contains("AggregateExec"),
+        "{auto}"
+    );
+    let (forced, b) = explain(CriterionPlan::PerRay, region);
+    assert!(
+        forced.contains("driven by counted 1") && !forced.contains("/rays/"),
+        "{forced}"
+    );
+    assert_eq!(a, b);
+    let expected = reference::select(&m, &s_bind(&m, region)).expect("reference");
+    assert!(!expected.is_empty());
+    assert_eq!(a, expected);
+    let (auto, _) = explain(CriterionPlan::Auto, WHOLE_TREE);
+    assert!(
+        auto.contains("PerRayExec") && auto.contains("/rays/"),
+        "{auto}"
+    );
 }
