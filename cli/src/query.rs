@@ -36,7 +36,7 @@ pub struct OpenArgs {
     pub pushdown: bool,
     /// How criteria run: `per-ray` (one operator decides the tree ray by ray over the sorted
     /// tables), `joins` (DataFusion's aggregates and merge joins) or `auto` (per-ray, except
-    /// joins where one table decides the tree alone); all select the same rays, the choice
+    /// joins where `hits` decides the tree alone); all select the same rays, the choice
     /// is for comparing them.
     #[arg(long, value_enum, default_value_t = CriterionPlanArg::Auto)]
     pub plan: CriterionPlanArg,

@@ -304,7 +304,7 @@ pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<
     let per_ray = match tables.plan {
         CriterionPlan::Joins => false,
         CriterionPlan::PerRay => true,
-        CriterionPlan::Auto => !crate::evaluate::one_table_decides(node, tables.ray_faces),
+        CriterionPlan::Auto => !crate::evaluate::hits_decide_alone(node, tables.ray_faces),
     };
     match per_ray {
         false => compile_joins(node, tables, limit),

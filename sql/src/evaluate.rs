@@ -159,10 +159,15 @@ impl Layout {
     }
 }
 
-/// Whether one counted table decides the tree alone: no summary leaf, and false for a ray
-/// without rows in that table (the evaluator then reads that table only).
-pub fn one_table_decides(node: &Node, faces: bool) -> bool {
-    Layout::new(node, faces).driven
+/// Whether `hits` decides the tree alone: detector leaves only, and the tree false for a
+/// ray without hits rows (the evaluator would then read `hits` only).
+pub fn hits_decide_alone(node: &Node, faces: bool) -> bool {
+    let layout = Layout::new(node, faces);
+    layout.driven
+        && layout
+            .counted
+            .first()
+            .is_some_and(|(t, _)| *t == Input::Hits)
 }
 
 /// The schema of a selection: the selected ids.

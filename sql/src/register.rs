@@ -43,9 +43,9 @@ pub struct QueryOptions {
 /// per-ray evaluator and the joins to the reference evaluator).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub enum CriterionPlan {
-    /// The per-ray evaluator, except where one counted table decides the tree alone (no
-    /// summary leaf, false for a ray without rows there, as for a detector region): there
-    /// DataFusion's filter and sorted aggregate do the same work and measured faster
+    /// The per-ray evaluator, except where `hits` decides the tree alone (detector leaves
+    /// only, false for a ray without hits, as for a detector region): there DataFusion's
+    /// filter and sorted aggregate over `hits` do the same work and measured faster
     /// (docs/performance.md). The default.
     #[default]
     Auto,
