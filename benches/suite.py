@@ -350,8 +350,9 @@ def report(a, results):
         p(f"Traced in {t['seconds']:.1f} s ({t['rays_per_s']:,.0f} rays/s with saving, "
           f"peak {t['peak_mb']:.0f} MB).")
         p("")
-    p("raymap runs each criterion with its per-ray evaluator (the default) and, in the "
-      "`--plan joins` column, as DataFusion aggregates and merge joins.")
+    p("raymap runs each criterion with its default plan (`auto`: the per-ray evaluator; "
+      "joins for the detector region, which `hits` decides alone) and, in the `--plan joins` "
+      "column, as DataFusion aggregates and merge joins.")
     p("")
     p("| criterion | selected | raymap 1 thread s | raymap 2 threads s | M seg/s | "
       "`--plan joins` 2 threads s | DuckDB 1 thread s | DuckDB 2 threads s | "
