@@ -24,7 +24,11 @@ import sys
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-TARGET = os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target"))
+# The build cache of `.ci/run` and the README, unless the caller names another: a build into
+# ./target would be a cold DataFusion build (about 30 minutes on 2 cores). Set in the
+# environment so that the `cargo build` of the suite uses it too.
+TARGET = os.environ.setdefault("CARGO_TARGET_DIR",
+                               os.path.expanduser("~/.cache/raymap-target"))
 RAYMAP = os.environ.get("RAYMAP", os.path.join(TARGET, "release", "raymap"))
 
 
