@@ -10,9 +10,8 @@ use std::time::Instant;
 use arrow_array::RecordBatch;
 use parquet::arrow::ArrowWriter;
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
-use parquet::basic::{Compression, Encoding, ZstdLevel};
-use parquet::file::properties::{EnabledStatistics, WriterProperties, WriterVersion};
-use parquet::schema::types::ColumnPath;
+use parquet::basic::{Compression, ZstdLevel};
+use parquet::file::properties::{EnabledStatistics, WriterProperties};
 
 /// The row groups of the first `parts` files of a table directory, one batch per group.
 fn load(dir: &str, parts: usize) -> Vec<Vec<RecordBatch>> {
@@ -38,27 +37,23 @@ fn load(dir: &str, parts: usize) -> Vec<Vec<RecordBatch>> {
         .collect()
 }
 
-fn props(
-    level: i32,
-    dictionary: bool,
-    stats: EnabledStatistics,
-    encodings: &[(&str, Encoding)],
+/// The format's own settings of `table` with compression, statistics or dictionaries changed
+/// (`None`: as the format has them).
+fn variant(
+    ours: &WriterProperties,
+    compression: Option<Compression>,
+    stats: Option<EnabledStatistics>,
+    dictionary: Option<bool>,
 ) -> WriterProperties {
-    let compression = if level == 0 {
-        Compression::UNCOMPRESSED
-    } else {
-        Compression::ZSTD(ZstdLevel::try_new(level).expect("zstd level"))
-    };
-    let mut b = WriterProperties::builder()
-        .set_writer_version(WriterVersion::PARQUET_1_0)
-        .set_compression(compression)
-        .set_max_row_group_row_count(None)
-        .set_statistics_enabled(stats)
-        .set_dictionary_enabled(dictionary);
-    for (c, e) in encodings {
-        b = b
-            .set_column_dictionary_enabled(ColumnPath::from(*c), false)
-            .set_column_encoding(ColumnPath::from(*c), *e);
+    let mut b = ours.clone().into_builder();
+    if let Some(c) = compression {
+        b = b.set_compression(c);
+    }
+    if let Some(s) = stats {
+        b = b.set_statistics_enabled(s);
+    }
+    if let Some(d) = dictionary {
+        b = b.set_dictionary_enabled(d);
     }
     b.build()
 }
@@ -100,32 +95,28 @@ fn main() {
         data.iter().map(Vec::len).sum::<usize>()
     );
     let schema = data[0][0].schema();
-    // The format's own choices (format/src/schema.rs).
-    let ours: Vec<_> = [
-        ("ray_id", Encoding::DELTA_BINARY_PACKED),
-        ("seg", Encoding::DELTA_BINARY_PACKED),
-        ("triangle", Encoding::DELTA_BINARY_PACKED),
-        ("x", Encoding::BYTE_STREAM_SPLIT),
-        ("y", Encoding::BYTE_STREAM_SPLIT),
-        ("z", Encoding::BYTE_STREAM_SPLIT),
-        ("flux", Encoding::BYTE_STREAM_SPLIT),
-    ]
-    .into_iter()
-    .filter(|(c, _)| schema.index_of(c).is_ok())
-    .collect();
-    use EnabledStatistics::{Chunk, None as NoStats};
+    let t = raymap_format::Table::from_name(&table).expect("a ray table name");
+    let ours = raymap_format::schema::writer_properties(t, &schema, Vec::new());
+    let zstd1 = Some(Compression::ZSTD(
+        ZstdLevel::try_new(1).expect("zstd level"),
+    ));
+    let plain = Some(Compression::UNCOMPRESSED);
+    let none = Some(EnabledStatistics::None);
     let cases = [
         (
             "the format's (zstd 3, dictionaries, chunk statistics)",
-            props(3, true, Chunk, &ours),
+            ours.clone(),
         ),
-        ("zstd 1", props(1, true, Chunk, &ours)),
-        ("zstd 1, no statistics", props(1, true, NoStats, &ours)),
-        ("zstd 1, no dictionaries", props(1, false, Chunk, &ours)),
-        ("uncompressed", props(0, true, Chunk, &ours)),
+        ("zstd 1", variant(&ours, zstd1, None, None)),
+        ("zstd 1, no statistics", variant(&ours, zstd1, none, None)),
+        (
+            "zstd 1, no dictionaries",
+            variant(&ours, zstd1, None, Some(false)),
+        ),
+        ("uncompressed", variant(&ours, plain, None, None)),
         (
             "uncompressed, no dictionaries, no statistics",
-            props(0, false, NoStats, &ours),
+            variant(&ours, plain, none, Some(false)),
         ),
     ];
     println!("| settings | ns/row | bytes/row |\n|---|---|---|");

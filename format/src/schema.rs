@@ -171,7 +171,7 @@ fn column_encoding(table: Table, column: &str) -> Option<Encoding> {
 pub const ZSTD_LEVEL: i32 = 3;
 
 /// The Parquet writer settings of one table, with the raymap key-value metadata.
-pub(crate) fn writer_properties(
+pub fn writer_properties(
     table: Table,
     schema: &Schema,
     metadata: Vec<(String, String)>,

@@ -246,6 +246,21 @@ fn kleene(node: &Node, known: &impl Fn(&Leaf) -> Option<bool>) -> Option<bool> {
     }
 }
 
+/// Whether the tree is surely false for a ray without rows in `of` (that input's counts
+/// all zero, the other leaves unknown), by three-valued evaluation.
+pub(crate) fn false_without_rows(node: &Node, of: Input, faces: bool) -> bool {
+    kleene(node, &|l: &Leaf| match l {
+        Leaf::Vertices { count, .. } if of == Input::Segments && input_of(l, faces) == of => {
+            Some(count.holds(0))
+        }
+        Leaf::Path(_) if of == Input::Segments => Some(false),
+        Leaf::Hits { count, .. } if of == Input::Hits && input_of(l, faces) == of => {
+            Some(count.holds(0))
+        }
+        _ => None,
+    }) == Some(false)
+}
+
 fn tree_expr(node: &Node, leaf: &impl Fn(&Leaf) -> Expr) -> Expr {
     match node {
         Node::Const(b) => lit(*b),
@@ -306,19 +321,16 @@ pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<
         CriterionPlan::PerRay => true,
         CriterionPlan::Auto => !crate::evaluate::hits_decide_alone(node, tables.ray_faces),
     };
-    match per_ray {
-        false => compile_joins(node, tables, limit),
-        true => {
-            let selection = Arc::new(PerRaySelection::new(node, tables));
-            let mut builder =
-                LogicalPlanBuilder::scan("selection", provider_as_source(selection), None)?
-                    .sort(vec![col("ray_id").sort(true, false)])?;
-            if let Some(n) = limit {
-                builder = builder.limit(0, Some(n))?;
-            }
-            Ok(builder.build()?)
-        }
+    if !per_ray {
+        return compile_joins(node, tables, limit);
     }
+    let selection = Arc::new(PerRaySelection::new(node, tables));
+    let mut builder = LogicalPlanBuilder::scan("selection", provider_as_source(selection), None)?
+        .sort(vec![col("ray_id").sort(true, false)])?;
+    if let Some(n) = limit {
+        builder = builder.limit(0, Some(n))?;
+    }
+    Ok(builder.build()?)
 }
 
 /// [`compile`] with DataFusion's operators: aggregates of the counted tables, merge-joined.
@@ -343,16 +355,7 @@ fn compile_joins(node: &Node, tables: &MapTables, limit: Option<usize>) -> Resul
             _ => &hit,
         }
         .is_empty()
-            && kleene(node, &|l: &Leaf| match l {
-                Leaf::Vertices { count, .. } if of == Input::Segments && input_of(l) == of => {
-                    Some(count.holds(0))
-                }
-                Leaf::Path(_) if of == Input::Segments => Some(false),
-                Leaf::Hits { count, .. } if of == Input::Hits && input_of(l) == of => {
-                    Some(count.holds(0))
-                }
-                _ => None,
-            }) == Some(false)
+            && false_without_rows(node, of, faces)
     };
     let (seg_inner, hit_inner) = (needs_rows(Input::Segments), needs_rows(Input::Hits));
 

@@ -15,7 +15,7 @@
 //! counter per (ray of the batch, counted leaf). A row whose ray is not in `rays` (inputs out
 //! of step) is an error, never a silently wrong answer.
 
-use crate::compile::{Input, input_of, leaf_count, rays_test, row_test};
+use crate::compile::{Input, false_without_rows, input_of, leaf_count, rays_test, row_test};
 use crate::criteria::{Count, Leaf, Node};
 use crate::register::MapTables;
 use arrow_array::cast::AsArray;
@@ -99,22 +99,8 @@ impl Layout {
         layout.tree = layout.build(node, faces, &mut seen);
         layout.driven = layout.summary.is_empty()
             && layout.counted.len() == 1
-            && !layout.holds_without_rows(&layout.tree);
+            && false_without_rows(node, layout.counted[0].0, faces);
         layout
-    }
-
-    /// The tree's value for a ray with no counted rows (every leaf counted).
-    fn holds_without_rows(&self, tree: &Tree) -> bool {
-        match tree {
-            Tree::Const(b) => *b,
-            Tree::Leaf(i) => match &self.slots[*i] {
-                Slot::Counted { count, .. } => count.holds(0),
-                Slot::Summary(_) => true,
-            },
-            Tree::Not(a) => !self.holds_without_rows(a),
-            Tree::And(args) => args.iter().all(|a| self.holds_without_rows(a)),
-            Tree::Or(args) => args.iter().any(|a| self.holds_without_rows(a)),
-        }
     }
 
     fn build(&mut self, node: &Node, faces: bool, seen: &mut Vec<Leaf>) -> Tree {
@@ -679,22 +665,23 @@ impl Counted {
                     let m = as_mask(t.evaluate(&mine)?.into_array(mine.num_rows())?)?;
                     matched.push(m);
                 }
-                let contiguous = last - first == ids.len() as u64 - 1;
                 if matched.iter().any(|m| m.true_count() > 0) {
-                    if contiguous {
-                        // Ids without gaps (the usual case): a row's ray is at `id - first`,
-                        // and every row lies in [first, last] (checked above).
-                        for (m, counts) in matched.iter().zip(&mut self.counts) {
-                            for r in m.values().set_indices() {
-                                counts[(rows[r] - first) as usize] += 1;
-                            }
-                        }
-                    } else {
+                    // Ids without gaps (the usual case): a row's ray is at `id - first`, and
+                    // every row lies in [first, last] (checked above); otherwise merge.
+                    let contiguous = last - first == ids.len() as u64 - 1;
+                    if !contiguous {
                         ray_positions(rows, ids, &mut pos)?;
-                        for (m, counts) in matched.iter().zip(&mut self.counts) {
-                            for r in m.values().set_indices() {
-                                counts[pos[r] as usize] += 1;
-                            }
+                    }
+                    let at = |r: usize| {
+                        if contiguous {
+                            (rows[r] - first) as usize
+                        } else {
+                            pos[r] as usize
+                        }
+                    };
+                    for (m, counts) in matched.iter().zip(&mut self.counts) {
+                        for r in m.values().set_indices() {
+                            counts[at(r)] += 1;
                         }
                     }
                 }
@@ -795,7 +782,7 @@ impl Walk {
                 .as_primitive::<UInt64Type>()
                 .values()
                 .clone();
-            let tests = self.counted[0].tests.clone();
+            let tests = &self.counted[0].tests;
             let masks = tests
                 .iter()
                 .map(|t| as_mask(t.evaluate(&batch)?.into_array(batch.num_rows())?))
