@@ -45,6 +45,7 @@
 //! ```
 
 pub mod detector;
+pub mod encode;
 pub mod error;
 pub mod events;
 pub mod geometry;

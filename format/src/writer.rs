@@ -16,6 +16,7 @@ use std::path::{Path, PathBuf};
 use arrow_array::RecordBatch;
 use parquet::arrow::ArrowWriter;
 
+use crate::encode::FlatWriter;
 use crate::error::{Error, Result};
 use crate::manifest::{Manifest, RunInfo};
 use crate::record::ChunkBatches;
@@ -284,10 +285,42 @@ pub(crate) fn list_names(dir: &Path) -> Result<Vec<String>> {
     Ok(names)
 }
 
+/// The writer of one table file of a part: the format's own encoder for the flat tables,
+/// parquet-rs's Arrow writer for `colours` (its list column).
+#[derive(Debug)]
+enum TableWriter {
+    Flat(FlatWriter<BufWriter<File>>),
+    Arrow(ArrowWriter<BufWriter<File>>),
+}
+
+impl TableWriter {
+    fn write(&mut self, batch: &RecordBatch) -> parquet::errors::Result<()> {
+        match self {
+            TableWriter::Flat(w) => w.write(batch),
+            TableWriter::Arrow(w) => {
+                w.write(batch)?;
+                w.flush()
+            }
+        }
+    }
+
+    fn close_synced(self, path: &Path) -> Result<()> {
+        let buf = match self {
+            TableWriter::Flat(w) => w.into_inner(),
+            TableWriter::Arrow(w) => w.into_inner(),
+        }
+        .map_err(|e| parquet_io(path, e))?;
+        let file = buf
+            .into_inner()
+            .map_err(|e| Error::io(path, e.into_error()))?;
+        file.sync_all().map_err(|e| Error::io(path, e))
+    }
+}
+
 /// Writes the chunks of one part: one Parquet file per table, one row group per chunk.
 #[derive(Debug)]
 pub struct PartWriter {
-    files: Vec<(Table, PathBuf, PathBuf, ArrowWriter<BufWriter<File>>)>,
+    files: Vec<(Table, PathBuf, PathBuf, TableWriter)>,
     chunks: usize,
     dirs: Vec<PathBuf>,
 }
@@ -319,9 +352,16 @@ impl PartWriter {
                 ),
             ];
             let props = writer_properties(t, &schema, meta);
-            let w =
-                ArrowWriter::try_new(BufWriter::with_capacity(1 << 20, file), schema, Some(props))
-                    .map_err(|e| parquet_io(&tmp, e))?;
+            let sink = BufWriter::with_capacity(1 << 20, file);
+            let w = match t {
+                Table::Colours => TableWriter::Arrow(
+                    ArrowWriter::try_new(sink, schema, Some(props))
+                        .map_err(|e| parquet_io(&tmp, e))?,
+                ),
+                _ => TableWriter::Flat(
+                    FlatWriter::try_new(sink, schema, props).map_err(|e| parquet_io(&tmp, e))?,
+                ),
+            };
             files.push((t, tmp, path, w));
             dirs.push(dir);
         }
@@ -341,7 +381,6 @@ impl PartWriter {
                 continue;
             }
             w.write(batch).map_err(|e| parquet_io(tmp, e))?;
-            w.flush().map_err(|e| parquet_io(tmp, e))?;
         }
         self.chunks += 1;
         Ok(())
@@ -358,7 +397,7 @@ impl PartWriter {
         let empty = self.chunks == 0;
         let mut renames = Vec::new();
         for (_, tmp, path, w) in self.files {
-            close_synced(w, &tmp)?;
+            w.close_synced(&tmp)?;
             if empty {
                 std::fs::remove_file(&tmp).map_err(|e| Error::io(&tmp, e))?;
             } else {

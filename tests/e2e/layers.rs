@@ -35,6 +35,10 @@ fn format_depends_on_arrow_parquet_and_serde_only() {
         "parquet",
         "serde",
         "serde_json",
+        // parquet's own page codec and page buffer type, used by the format's column
+        // encoder (format/src/encode.rs): no new library in the build.
+        "zstd",
+        "bytes",
     ];
     for d in dependencies("format") {
         assert!(

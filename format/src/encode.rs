@@ -1,0 +1,906 @@
+//! The ray map's own Parquet column encoder for flat tables (`segments`, `hits`, `rays`).
+//!
+//! parquet-rs's `ArrowWriter` is general: it computes definition levels value by value,
+//! re-checks page sizes every mini-batch, keeps a dictionary behind a generic interner and
+//! creates a zstd context per column chunk. Measured on the lens map (docs/performance.md),
+//! that costs ~134 ns per segment row, more than half the time of tracing the ray. This
+//! encoder writes the same encodings, chosen by the same [`WriterProperties`]
+//! ([`crate::schema::writer_properties`]), straight from the Arrow arrays of a chunk:
+//!
+//! - definition levels are the validity bitmap itself (one bit-packed run, or one RLE run
+//!   when a column has no nulls);
+//! - DELTA_BINARY_PACKED, BYTE_STREAM_SPLIT, PLAIN and dictionary (PLAIN dictionary page,
+//!   RLE/bit-packed hybrid indices) are written by tight loops over the value slices;
+//! - each column chunk is one data page (more when it holds over [`PAGE_ROWS`] rows), and a
+//!   zstd context lives as long as the writer.
+//!
+//! Page headers, column-chunk metadata, the offset index and the footer are written by
+//! parquet-rs (`SerializedPageWriter`, `SerializedRowGroupWriter::append_column`), so the
+//! files are the same standard Parquet that every reader takes, with column-chunk min/max
+//! statistics as before. Tests check every column type, nulls, edge values and page splits
+//! against parquet-rs's own reader and statistics (`format/tests/encoder.rs`), and pyarrow.
+//!
+//! Each encoding is its own `#[inline(never)]` function so that a profile of a trace names
+//! where the writer's time goes.
+
+use std::io::Write;
+use std::sync::Arc;
+
+use arrow_array::{Array, ArrayRef, RecordBatch};
+use arrow_schema::{DataType, SchemaRef};
+use parquet::basic::{Compression, Encoding, EncodingMask, SortOrder, Type as PhysicalType};
+use parquet::column::page::{CompressedPage, Page, PageWriter};
+use parquet::column::writer::ColumnCloseResult;
+use parquet::errors::{ParquetError, Result};
+use parquet::file::metadata::{ColumnChunkMetaData, OffsetIndexBuilder};
+use parquet::file::properties::{EnabledStatistics, WriterProperties};
+use parquet::file::statistics::{Statistics, ValueStatistics};
+use parquet::file::writer::{SerializedFileWriter, SerializedPageWriter, TrackedWrite};
+use parquet::schema::types::{ColumnDescPtr, ColumnPath};
+
+/// Rows per data page at most; a chunk's column is one page below this.
+pub const PAGE_ROWS: usize = 1 << 20;
+
+/// A dictionary is given up for PLAIN values past this many distinct values.
+const DICTIONARY_LIMIT: usize = 1 << 16;
+
+/// DELTA_BINARY_PACKED layout: values per block and miniblocks per block.
+const DELTA_BLOCK: usize = 128;
+const DELTA_MINIBLOCKS: usize = 4;
+const DELTA_MINIBLOCK: usize = DELTA_BLOCK / DELTA_MINIBLOCKS;
+
+/// How one column is written, from the writer properties.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Delta,
+    Split,
+    Plain,
+    Dictionary,
+}
+
+/// How values compare for the column-chunk statistics.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Order {
+    Signed,
+    Unsigned,
+    Float,
+}
+
+#[derive(Debug)]
+struct ColumnPlan {
+    descr: ColumnDescPtr,
+    kind: Kind,
+    compression: Compression,
+    statistics: bool,
+    /// 8-byte physical values (INT64), else 4 (INT32, FLOAT).
+    wide: bool,
+    order: Order,
+}
+
+/// Writes a Parquet file of a flat schema (no nested columns), one row group per
+/// [`FlatWriter::write`], with the encodings and compression that `props` names per column.
+#[derive(Debug)]
+pub struct FlatWriter<W: Write + Send> {
+    file: SerializedFileWriter<W>,
+    schema: SchemaRef,
+    plans: Vec<ColumnPlan>,
+    scratch: Scratch,
+    page_rows: usize,
+}
+
+impl<W: Write + Send> FlatWriter<W> {
+    /// A writer of `schema`'s batches into `sink`. Fails for a column type or a compression
+    /// this encoder does not write (nested columns, codecs other than zstd or none).
+    pub fn try_new(sink: W, schema: SchemaRef, mut props: WriterProperties) -> Result<Self> {
+        let descr = parquet::arrow::ArrowSchemaConverter::new()
+            .with_coerce_types(props.coerce_types())
+            .convert(&schema)?;
+        parquet::arrow::add_encoded_arrow_schema_to_metadata(&schema, &mut props);
+        let mut plans = Vec::with_capacity(schema.fields().len());
+        if descr.num_columns() != schema.fields().len() {
+            return Err(ParquetError::NYI(
+                "the flat writer takes no nested columns".to_string(),
+            ));
+        }
+        let mut zstd_level = None;
+        for (i, field) in schema.fields().iter().enumerate() {
+            let col = descr.column(i);
+            let path = ColumnPath::from(field.name().as_str());
+            let (wide, order) = match (field.data_type(), col.physical_type()) {
+                (DataType::Int64 | DataType::UInt64, PhysicalType::INT64)
+                | (
+                    DataType::Int8
+                    | DataType::Int16
+                    | DataType::Int32
+                    | DataType::UInt8
+                    | DataType::UInt16
+                    | DataType::UInt32,
+                    PhysicalType::INT32,
+                ) => (
+                    col.physical_type() == PhysicalType::INT64,
+                    if col.sort_order() == SortOrder::UNSIGNED {
+                        Order::Unsigned
+                    } else {
+                        Order::Signed
+                    },
+                ),
+                (DataType::Float32, PhysicalType::FLOAT) => (false, Order::Float),
+                (dt, _) => {
+                    return Err(ParquetError::NYI(format!(
+                        "the flat writer does not write column `{}` of type {dt}",
+                        field.name()
+                    )));
+                }
+            };
+            let kind = match props.encoding(&path) {
+                Some(Encoding::DELTA_BINARY_PACKED) if order != Order::Float => Kind::Delta,
+                Some(Encoding::BYTE_STREAM_SPLIT) => Kind::Split,
+                Some(Encoding::PLAIN) => Kind::Plain,
+                None if props.dictionary_enabled(&path) => Kind::Dictionary,
+                None => Kind::Plain,
+                Some(e) => {
+                    return Err(ParquetError::NYI(format!(
+                        "the flat writer does not write {e} for column `{}`",
+                        field.name()
+                    )));
+                }
+            };
+            let compression = props.compression(&path);
+            match compression {
+                Compression::UNCOMPRESSED => {}
+                Compression::ZSTD(level) => match zstd_level {
+                    None => zstd_level = Some(level.compression_level()),
+                    Some(l) if l == level.compression_level() => {}
+                    Some(_) => {
+                        return Err(ParquetError::NYI(
+                            "the flat writer takes one zstd level per file".to_string(),
+                        ));
+                    }
+                },
+                other => {
+                    return Err(ParquetError::NYI(format!(
+                        "the flat writer does not compress with {other}"
+                    )));
+                }
+            }
+            plans.push(ColumnPlan {
+                descr: col,
+                kind,
+                compression,
+                statistics: props.statistics_enabled(&path) != EnabledStatistics::None,
+                wide,
+                order,
+            });
+        }
+        let zstd = match zstd_level {
+            Some(level) => Some(zstd::bulk::Compressor::new(level).map_err(|e| {
+                ParquetError::General(format!("cannot start a zstd compressor: {e}"))
+            })?),
+            None => None,
+        };
+        let file = SerializedFileWriter::new(sink, descr.root_schema_ptr(), Arc::new(props))?;
+        Ok(FlatWriter {
+            file,
+            schema,
+            plans,
+            scratch: Scratch::new(zstd),
+            page_rows: PAGE_ROWS,
+        })
+    }
+
+    /// Cut data pages every `rows` rows instead of [`PAGE_ROWS`] (tests of page splits).
+    pub fn with_page_rows(mut self, rows: usize) -> Self {
+        self.page_rows = rows.max(1);
+        self
+    }
+
+    /// Write `batch` as one row group (nothing for an empty batch).
+    pub fn write(&mut self, batch: &RecordBatch) -> Result<()> {
+        if batch.schema().fields() != self.schema.fields() {
+            return Err(ParquetError::General(
+                "batch schema differs from the writer's".to_string(),
+            ));
+        }
+        if batch.num_rows() == 0 {
+            return Ok(());
+        }
+        let mut rg = self.file.next_row_group()?;
+        for (plan, array) in self.plans.iter().zip(batch.columns()) {
+            let (bytes, close) = self.scratch.column(plan, array, self.page_rows)?;
+            rg.append_column(&bytes, close)?;
+        }
+        rg.close()?;
+        Ok(())
+    }
+
+    /// Write the footer and give back the sink.
+    pub fn into_inner(self) -> Result<W> {
+        self.file.into_inner()
+    }
+}
+
+/// Buffers kept from column to column, so a chunk allocates (and page-faults) nothing new.
+struct Scratch {
+    zstd: Option<zstd::bulk::Compressor<'static>>,
+    /// The non-null values of the column as their physical bits (INT32 sign-extended).
+    bits: Vec<u64>,
+    /// Dictionary index of each non-null value.
+    indices: Vec<u32>,
+    dict: Dictionary,
+    /// The uncompressed page being built, and its compressed form.
+    page: Vec<u8>,
+    packed: Vec<u8>,
+}
+
+impl std::fmt::Debug for Scratch {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Scratch")
+            .field("zstd", &self.zstd.is_some())
+            .finish_non_exhaustive()
+    }
+}
+
+impl Scratch {
+    fn new(zstd: Option<zstd::bulk::Compressor<'static>>) -> Self {
+        Scratch {
+            zstd,
+            bits: Vec::new(),
+            indices: Vec::new(),
+            dict: Dictionary::default(),
+            page: Vec::new(),
+            packed: Vec::new(),
+        }
+    }
+
+    /// Encode one column chunk: its pages in a buffer, and the metadata that
+    /// `append_column` takes.
+    fn column(
+        &mut self,
+        plan: &ColumnPlan,
+        array: &ArrayRef,
+        page_rows: usize,
+    ) -> Result<(bytes::Bytes, ColumnCloseResult)> {
+        let rows = array.len();
+        physical_bits(array, &mut self.bits)?;
+        let statistics = plan.statistics.then(|| statistics(plan, &self.bits, array));
+
+        let mut kind = plan.kind;
+        if kind == Kind::Dictionary {
+            self.dict.build(&self.bits, &mut self.indices);
+            if self.dict.values.len() > DICTIONARY_LIMIT || self.bits.is_empty() {
+                kind = Kind::Plain;
+            }
+        }
+        let data_encoding = match kind {
+            Kind::Delta => Encoding::DELTA_BINARY_PACKED,
+            Kind::Split => Encoding::BYTE_STREAM_SPLIT,
+            Kind::Plain => Encoding::PLAIN,
+            Kind::Dictionary => Encoding::RLE_DICTIONARY,
+        };
+        let mut encodings = vec![data_encoding];
+        if plan.descr.max_def_level() > 0 {
+            encodings.push(Encoding::RLE);
+        }
+
+        let mut sink = TrackedWrite::new(Vec::new());
+        let mut uncompressed_total = 0i64;
+        let mut compressed_total = 0i64;
+        let mut dictionary_offset = None;
+        let mut data_offset = None;
+        let mut offsets = OffsetIndexBuilder::new();
+        {
+            let mut pages = SerializedPageWriter::new(&mut sink);
+            if kind == Kind::Dictionary {
+                encodings.push(Encoding::PLAIN);
+                self.page.clear();
+                plain(&mut self.page, &self.dict.values, plan.wide);
+                let (buf, size) = self.compress(plan.compression)?;
+                let spec = pages.write_page(CompressedPage::new(
+                    Page::DictionaryPage {
+                        buf,
+                        num_values: self.dict.values.len() as u32,
+                        encoding: Encoding::PLAIN,
+                        is_sorted: false,
+                    },
+                    size,
+                ))?;
+                dictionary_offset = Some(spec.offset as i64);
+                uncompressed_total += spec.uncompressed_size as i64;
+                compressed_total += spec.compressed_size as i64;
+            }
+            let mut value_start = 0;
+            let mut row = 0;
+            while row < rows {
+                let n = page_rows.min(rows - row);
+                let slice = array.slice(row, n);
+                let values = n - slice.null_count();
+                let range = value_start..value_start + values;
+                self.page.clear();
+                if plan.descr.max_def_level() > 0 {
+                    definition_levels(&mut self.page, &slice);
+                }
+                match kind {
+                    Kind::Delta => {
+                        delta_binary_packed(&mut self.page, &self.bits[range], plan.wide)
+                    }
+                    Kind::Split => byte_stream_split(&mut self.page, &self.bits[range], plan.wide),
+                    Kind::Plain => plain(&mut self.page, &self.bits[range], plan.wide),
+                    Kind::Dictionary => {
+                        let width = bit_width(self.dict.values.len().saturating_sub(1) as u64);
+                        self.page.push(width);
+                        rle_hybrid(&mut self.page, &self.indices[range], width);
+                    }
+                }
+                let (buf, size) = self.compress(plan.compression)?;
+                let spec = pages.write_page(CompressedPage::new(
+                    Page::DataPage {
+                        buf,
+                        num_values: n as u32,
+                        encoding: data_encoding,
+                        def_level_encoding: Encoding::RLE,
+                        rep_level_encoding: Encoding::RLE,
+                        statistics: None,
+                    },
+                    size,
+                ))?;
+                data_offset.get_or_insert(spec.offset as i64);
+                offsets.append_offset_and_size(spec.offset as i64, spec.compressed_size as i32);
+                offsets.append_row_count(n as i64);
+                uncompressed_total += spec.uncompressed_size as i64;
+                compressed_total += spec.compressed_size as i64;
+                value_start += values;
+                row += n;
+            }
+        }
+        let mut meta = ColumnChunkMetaData::builder(plan.descr.clone())
+            .set_compression(plan.compression)
+            .set_encodings_mask(EncodingMask::new_from_encodings(encodings.iter()))
+            .set_total_compressed_size(compressed_total)
+            .set_total_uncompressed_size(uncompressed_total)
+            .set_num_values(rows as i64)
+            .set_data_page_offset(data_offset.unwrap_or(0))
+            .set_dictionary_page_offset(dictionary_offset);
+        if let Some(s) = statistics {
+            meta = meta.set_statistics(s);
+        }
+        let bytes = bytes::Bytes::from(sink.into_inner()?);
+        let close = ColumnCloseResult {
+            bytes_written: bytes.len() as u64,
+            rows_written: rows as u64,
+            metadata: meta.build()?,
+            bloom_filter: None,
+            column_index: None,
+            offset_index: Some(offsets.build()),
+        };
+        Ok((bytes, close))
+    }
+
+    /// The page in `self.page`, compressed as the column says, and its uncompressed size.
+    #[inline(never)]
+    fn compress(&mut self, compression: Compression) -> Result<(bytes::Bytes, usize)> {
+        let size = self.page.len();
+        let buf = match (compression, self.zstd.as_mut()) {
+            (Compression::ZSTD(_), Some(z)) => {
+                self.packed.clear();
+                self.packed.reserve(zstd::zstd_safe::compress_bound(size));
+                z.compress_to_buffer(&self.page, &mut self.packed)
+                    .map_err(|e| ParquetError::General(format!("zstd: {e}")))?;
+                bytes::Bytes::copy_from_slice(&self.packed)
+            }
+            _ => bytes::Bytes::copy_from_slice(&self.page),
+        };
+        Ok((buf, size))
+    }
+}
+
+/// The non-null values of `array` as physical bits: INT32 columns sign-extended from their
+/// i32 value, INT64 as u64, FLOAT as its bit pattern.
+#[inline(never)]
+fn physical_bits(array: &ArrayRef, out: &mut Vec<u64>) -> Result<()> {
+    use arrow_array::types::*;
+    fn gather<T: ArrowPrimitiveType>(
+        array: &ArrayRef,
+        out: &mut Vec<u64>,
+        f: impl Fn(T::Native) -> u64,
+    ) {
+        let a = array
+            .as_any()
+            .downcast_ref::<arrow_array::PrimitiveArray<T>>()
+            .expect("type checked when the writer was made");
+        out.clear();
+        out.reserve(a.len());
+        match a.nulls().filter(|n| n.null_count() > 0) {
+            None => out.extend(a.values().iter().map(|&v| f(v))),
+            Some(nulls) => out.extend(nulls.valid_indices().map(|i| f(a.values()[i]))),
+        }
+    }
+    match array.data_type() {
+        DataType::Int8 => gather::<Int8Type>(array, out, |v| i64::from(v) as u64),
+        DataType::Int16 => gather::<Int16Type>(array, out, |v| i64::from(v) as u64),
+        DataType::Int32 => gather::<Int32Type>(array, out, |v| i64::from(v) as u64),
+        DataType::UInt8 => gather::<UInt8Type>(array, out, u64::from),
+        DataType::UInt16 => gather::<UInt16Type>(array, out, u64::from),
+        // u32 is stored as the i32 of the same bits.
+        DataType::UInt32 => gather::<UInt32Type>(array, out, |v| i64::from(v as i32) as u64),
+        DataType::Int64 => gather::<Int64Type>(array, out, |v| v as u64),
+        DataType::UInt64 => gather::<UInt64Type>(array, out, |v| v),
+        DataType::Float32 => gather::<Float32Type>(array, out, |v| u64::from(v.to_bits())),
+        dt => {
+            return Err(ParquetError::General(format!(
+                "the flat writer got a {dt} column"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Column-chunk min/max (in the column's sort order) and null count.
+#[inline(never)]
+fn statistics(plan: &ColumnPlan, bits: &[u64], array: &ArrayRef) -> Statistics {
+    let nulls = Some(array.null_count() as u64);
+    if bits.is_empty() {
+        return match (plan.order, plan.wide) {
+            (Order::Float, _) => {
+                Statistics::Float(ValueStatistics::new(None, None, None, nulls, false))
+            }
+            (order, true) => Statistics::Int64(
+                ValueStatistics::new(None, None, None, nulls, false)
+                    .with_backwards_compatible_min_max(order == Order::Signed),
+            ),
+            (order, false) => Statistics::Int32(
+                ValueStatistics::new(None, None, None, nulls, false)
+                    .with_backwards_compatible_min_max(order == Order::Signed),
+            ),
+        };
+    }
+    // Branch-free folds over the whole slice, which the compiler vectorizes.
+    match (plan.order, plan.wide) {
+        (Order::Float, _) => {
+            // NaN left out; -0.0 below +0.0 (IEEE 754 total order), as parquet-rs writes.
+            // The total-order key of a float is its bits with the magnitude bits flipped when
+            // negative; NaNs are the keys beyond the infinities'.
+            let key = |b: u32| {
+                let i = b as i32;
+                i ^ (((i >> 31) as u32) >> 1) as i32
+            };
+            let (kmin, kmax) = (
+                key(f32::NEG_INFINITY.to_bits()),
+                key(f32::INFINITY.to_bits()),
+            );
+            let (lo, hi) = bits.iter().fold((i32::MAX, i32::MIN), |(lo, hi), &b| {
+                let k = key(b as u32);
+                let ok = k >= kmin && k <= kmax;
+                (
+                    lo.min(if ok { k } else { i32::MAX }),
+                    hi.max(if ok { k } else { i32::MIN }),
+                )
+            });
+            let (lo, hi) = if lo <= hi {
+                (
+                    Some(f32::from_bits(key(lo as u32) as u32)),
+                    Some(f32::from_bits(key(hi as u32) as u32)),
+                )
+            } else {
+                (None, None)
+            };
+            Statistics::Float(ValueStatistics::new(lo, hi, None, nulls, false))
+        }
+        (order, true) => {
+            let (lo, hi) = match order {
+                Order::Unsigned => (
+                    bits.iter().copied().fold(u64::MAX, u64::min) as i64,
+                    bits.iter().copied().fold(0, u64::max) as i64,
+                ),
+                _ => (
+                    bits.iter().map(|&b| b as i64).fold(i64::MAX, i64::min),
+                    bits.iter().map(|&b| b as i64).fold(i64::MIN, i64::max),
+                ),
+            };
+            Statistics::Int64(
+                ValueStatistics::new(Some(lo), Some(hi), None, nulls, false)
+                    .with_backwards_compatible_min_max(order == Order::Signed),
+            )
+        }
+        (order, false) => {
+            let (lo, hi) = match order {
+                Order::Unsigned => (
+                    bits.iter().map(|&b| b as u32).fold(u32::MAX, u32::min) as i32,
+                    bits.iter().map(|&b| b as u32).fold(0, u32::max) as i32,
+                ),
+                _ => (
+                    bits.iter().map(|&b| b as i32).fold(i32::MAX, i32::min),
+                    bits.iter().map(|&b| b as i32).fold(i32::MIN, i32::max),
+                ),
+            };
+            Statistics::Int32(
+                ValueStatistics::new(Some(lo), Some(hi), None, nulls, false)
+                    .with_backwards_compatible_min_max(order == Order::Signed),
+            )
+        }
+    }
+}
+
+/// First-appearance dictionary of 64-bit keys: open addressing, generation-stamped slots so
+/// that starting a new column clears nothing.
+#[derive(Default)]
+struct Dictionary {
+    values: Vec<u64>,
+    keys: Vec<u64>,
+    slots: Vec<u32>,
+    stamps: Vec<u32>,
+    stamp: u32,
+    shift: u32,
+    /// Values within [`DIRECT_SPAN`] of the column's minimum: `(generation << 32) | index`
+    /// at `value - min`, one array lookup per value instead of a hash probe.
+    direct: Vec<u64>,
+    direct_generation: u64,
+}
+
+/// Columns whose values span less than this (16-bit ids, bit sets of few bits) take the
+/// direct-mapped dictionary.
+const DIRECT_SPAN: i128 = 1 << 16;
+
+impl Dictionary {
+    #[inline(never)]
+    fn build(&mut self, bits: &[u64], indices: &mut Vec<u32>) {
+        self.values.clear();
+        indices.clear();
+        indices.reserve(bits.len());
+        let lo = bits.iter().map(|&b| b as i64).fold(i64::MAX, i64::min);
+        let hi = bits.iter().map(|&b| b as i64).fold(i64::MIN, i64::max);
+        if !bits.is_empty() && i128::from(hi) - i128::from(lo) < DIRECT_SPAN {
+            self.build_direct(bits, lo, indices);
+            return;
+        }
+        self.next_generation();
+        let mut last: Option<(u64, u32)> = None;
+        for &b in bits {
+            let idx = match last {
+                Some((k, i)) if k == b => i,
+                _ => {
+                    let i = self.insert(b);
+                    last = Some((b, i));
+                    i
+                }
+            };
+            indices.push(idx);
+            if self.values.len() > DICTIONARY_LIMIT {
+                return; // the caller falls back to PLAIN
+            }
+        }
+    }
+
+    fn build_direct(&mut self, bits: &[u64], lo: i64, indices: &mut Vec<u32>) {
+        if self.direct.is_empty() {
+            self.direct = vec![0; DIRECT_SPAN as usize];
+        }
+        self.direct_generation += 1;
+        if self.direct_generation >= 1 << 32 {
+            self.direct.iter_mut().for_each(|e| *e = 0);
+            self.direct_generation = 1;
+        }
+        let generation = self.direct_generation << 32;
+        for &b in bits {
+            let e = &mut self.direct[(b as i64).wrapping_sub(lo) as usize];
+            if *e & !0xFFFF_FFFF != generation {
+                *e = generation | self.values.len() as u64;
+                self.values.push(b);
+            }
+            indices.push(*e as u32);
+        }
+    }
+
+    fn next_generation(&mut self) {
+        if self.slots.is_empty() {
+            self.resize(1 << 10);
+        }
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.stamps.iter_mut().for_each(|s| *s = 0);
+            self.stamp = 1;
+        }
+    }
+
+    fn resize(&mut self, capacity: usize) {
+        self.keys = vec![0; capacity];
+        self.slots = vec![0; capacity];
+        self.stamps = vec![0; capacity];
+        self.shift = 64 - capacity.trailing_zeros();
+        self.stamp = 1;
+        for (i, &v) in self.values.iter().enumerate() {
+            let mut s = self.slot_of(v);
+            while self.stamps[s] == self.stamp {
+                s = (s + 1) & (capacity - 1);
+            }
+            self.keys[s] = v;
+            self.slots[s] = i as u32;
+            self.stamps[s] = self.stamp;
+        }
+    }
+
+    fn slot_of(&self, key: u64) -> usize {
+        (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> self.shift) as usize
+    }
+
+    fn insert(&mut self, key: u64) -> u32 {
+        let mask = self.keys.len() - 1;
+        let mut s = self.slot_of(key);
+        loop {
+            if self.stamps[s] != self.stamp {
+                let i = self.values.len() as u32;
+                self.values.push(key);
+                self.keys[s] = key;
+                self.slots[s] = i;
+                self.stamps[s] = self.stamp;
+                if self.values.len() * 2 > self.keys.len() {
+                    self.resize(self.keys.len() * 2);
+                }
+                return i;
+            }
+            if self.keys[s] == key {
+                return self.slots[s];
+            }
+            s = (s + 1) & mask;
+        }
+    }
+}
+
+/// Bits needed for `max`.
+fn bit_width(max: u64) -> u8 {
+    (64 - max.leading_zeros()) as u8
+}
+
+fn uleb128(out: &mut Vec<u8>, mut v: u64) {
+    while v >= 0x80 {
+        out.push((v as u8) | 0x80);
+        v >>= 7;
+    }
+    out.push(v as u8);
+}
+
+fn zigzag(v: i64) -> u64 {
+    ((v << 1) ^ (v >> 63)) as u64
+}
+
+/// PLAIN: little-endian values, 4 or 8 bytes each.
+#[inline(never)]
+fn plain(out: &mut Vec<u8>, bits: &[u64], wide: bool) {
+    if wide {
+        out.reserve(bits.len() * 8);
+        for &b in bits {
+            out.extend_from_slice(&b.to_le_bytes());
+        }
+    } else {
+        out.reserve(bits.len() * 4);
+        for &b in bits {
+            out.extend_from_slice(&(b as u32).to_le_bytes());
+        }
+    }
+}
+
+/// BYTE_STREAM_SPLIT: byte k of every value, for k = 0.., one stream after another.
+#[inline(never)]
+fn byte_stream_split(out: &mut Vec<u8>, bits: &[u64], wide: bool) {
+    let width = if wide { 8 } else { 4 };
+    let n = bits.len();
+    let start = out.len();
+    out.resize(start + n * width, 0);
+    let streams = &mut out[start..];
+    for (k, stream) in streams.chunks_exact_mut(n.max(1)).enumerate().take(width) {
+        for (dst, &b) in stream.iter_mut().zip(bits) {
+            *dst = (b >> (8 * k)) as u8;
+        }
+    }
+}
+
+/// Definition levels of a flat nullable column in a version 1 page: a 4-byte length, then
+/// one RLE run of 1 when nothing is null, else the validity bitmap as one bit-packed run.
+#[inline(never)]
+fn definition_levels(out: &mut Vec<u8>, array: &dyn Array) {
+    let len_at = out.len();
+    out.extend_from_slice(&[0; 4]);
+    let n = array.len();
+    match array.nulls().filter(|nulls| nulls.null_count() > 0) {
+        None => {
+            uleb128(out, (n as u64) << 1);
+            out.push(1);
+        }
+        Some(nulls) => {
+            let groups = n.div_ceil(8);
+            uleb128(out, ((groups as u64) << 1) | 1);
+            let bitmap = nulls.inner().sliced();
+            let bytes = &bitmap.as_slice()[..groups];
+            out.extend_from_slice(bytes);
+            if !n.is_multiple_of(8) {
+                // Bits past the last value are padding; keep them zero so the file
+                // depends on the values alone.
+                let last = out.len() - 1;
+                out[last] &= (1u8 << (n % 8)) - 1;
+            }
+        }
+    }
+    let len = (out.len() - len_at - 4) as u32;
+    out[len_at..len_at + 4].copy_from_slice(&len.to_le_bytes());
+}
+
+/// Appends `count` values of `width` bits each, least significant bit first.
+struct BitPacker<'a> {
+    out: &'a mut Vec<u8>,
+    acc: u128,
+    bits: u32,
+}
+
+impl<'a> BitPacker<'a> {
+    fn new(out: &'a mut Vec<u8>) -> Self {
+        BitPacker {
+            out,
+            acc: 0,
+            bits: 0,
+        }
+    }
+
+    fn put(&mut self, v: u64, width: u8) {
+        self.acc |= u128::from(v) << self.bits;
+        self.bits += u32::from(width);
+        while self.bits >= 8 {
+            self.out.push(self.acc as u8);
+            self.acc >>= 8;
+            self.bits -= 8;
+        }
+    }
+
+    fn flush(self) {
+        if self.bits > 0 {
+            self.out.push(self.acc as u8);
+        }
+    }
+}
+
+/// The RLE / bit-packing hybrid of Parquet: runs of 8 or more equal values as RLE runs, the
+/// rest bit-packed in groups of 8 (the last group padded with zeros).
+#[inline(never)]
+fn rle_hybrid(out: &mut Vec<u8>, values: &[u32], width: u8) {
+    let n = values.len();
+    let mut literal_start = 0;
+    let mut i = 0;
+    while i < n {
+        let v = values[i];
+        let mut j = i + 1;
+        while j < n && values[j] == v {
+            j += 1;
+        }
+        if j - i >= 8 {
+            // Literal runs hold whole groups of 8: top up the pending ones from this run.
+            let pad = (8 - (i - literal_start) % 8) % 8;
+            if j - i - pad >= 8 {
+                let split = i + pad;
+                if split > literal_start {
+                    bit_packed_run(out, &values[literal_start..split], width);
+                }
+                uleb128(out, ((j - split) as u64) << 1);
+                let bytes = usize::from(width).div_ceil(8);
+                out.extend_from_slice(&v.to_le_bytes()[..bytes]);
+                literal_start = j;
+            }
+        }
+        i = j;
+    }
+    if literal_start < n {
+        bit_packed_run(out, &values[literal_start..], width);
+    }
+}
+
+fn bit_packed_run(out: &mut Vec<u8>, values: &[u32], width: u8) {
+    let groups = values.len().div_ceil(8);
+    uleb128(out, ((groups as u64) << 1) | 1);
+    let mut p = BitPacker::new(out);
+    for &v in values {
+        p.put(u64::from(v), width);
+    }
+    for _ in values.len()..groups * 8 {
+        p.put(0, width);
+    }
+    p.flush();
+}
+
+/// DELTA_BINARY_PACKED with blocks of 128 values in 4 miniblocks, deltas in the physical
+/// type's wrapping arithmetic (i32 for INT32, i64 for INT64).
+#[inline(never)]
+fn delta_binary_packed(out: &mut Vec<u8>, bits: &[u64], wide: bool) {
+    uleb128(out, DELTA_BLOCK as u64);
+    uleb128(out, DELTA_MINIBLOCKS as u64);
+    uleb128(out, bits.len() as u64);
+    let value = |b: u64| if wide { b as i64 } else { i64::from(b as i32) };
+    let Some(&first) = bits.first() else {
+        uleb128(out, 0);
+        return;
+    };
+    uleb128(out, zigzag(value(first)));
+    let delta = |a: u64, b: u64| -> i64 {
+        if wide {
+            (b as i64).wrapping_sub(a as i64)
+        } else {
+            i64::from((b as i32).wrapping_sub(a as i32))
+        }
+    };
+    // (delta - min) in the physical width, as an unsigned number.
+    let offset = |d: i64, min: i64| -> u64 {
+        if wide {
+            d.wrapping_sub(min) as u64
+        } else {
+            u64::from((d as i32).wrapping_sub(min as i32) as u32)
+        }
+    };
+    let mut deltas = [0i64; DELTA_BLOCK];
+    let mut k = 1;
+    while k < bits.len() {
+        let m = DELTA_BLOCK.min(bits.len() - k);
+        for (j, d) in deltas[..m].iter_mut().enumerate() {
+            *d = delta(bits[k + j - 1], bits[k + j]);
+        }
+        let block = &deltas[..m];
+        let min = block.iter().copied().min().unwrap_or(0);
+        uleb128(out, zigzag(min));
+        let mut widths = [0u8; DELTA_MINIBLOCKS];
+        for (w, mb) in widths.iter_mut().zip(block.chunks(DELTA_MINIBLOCK)) {
+            let max = mb.iter().map(|&d| offset(d, min)).max().unwrap_or(0);
+            *w = bit_width(max);
+        }
+        out.extend_from_slice(&widths);
+        for (&w, mb) in widths.iter().zip(block.chunks(DELTA_MINIBLOCK)) {
+            if w == 0 {
+                continue;
+            }
+            let mut p = BitPacker::new(out);
+            for &d in mb {
+                p.put(offset(d, min), w);
+            }
+            for _ in mb.len()..DELTA_MINIBLOCK {
+                p.put(0, w);
+            }
+            p.flush();
+        }
+        k += m;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rle_hybrid_runs_and_groups() {
+        // 3 literals topped up to a group of 8 from the run of 13, then an RLE run of 8.
+        let mut v = vec![1u32, 2, 3];
+        v.extend(std::iter::repeat_n(7, 13));
+        let mut out = Vec::new();
+        rle_hybrid(&mut out, &v, 3);
+        // header: 1 group, bit-packed; 8 values x 3 bits = 3 bytes; then RLE (8 << 1), value 7.
+        assert_eq!(out[0], 0b11);
+        assert_eq!(out.len(), 1 + 3 + 1 + 1);
+        assert_eq!(&out[4..], &[16, 7]);
+        // A run too short to leave 8 after topping up the literals stays bit-packed.
+        let mut short = vec![1u32, 2, 3];
+        short.extend(std::iter::repeat_n(7, 10));
+        let mut out2 = Vec::new();
+        rle_hybrid(&mut out2, &short, 3);
+        assert_eq!(out2[0], (2 << 1) | 1);
+        assert_eq!(out2.len(), 1 + 6);
+        // 1, 2, 3, 7, 7, 7, 7, 7 packed LSB first, 3 bits each.
+        let mut acc = 0u32;
+        for (i, &x) in [1u32, 2, 3, 7, 7, 7, 7, 7].iter().enumerate() {
+            acc |= x << (3 * i);
+        }
+        assert_eq!(&out[1..4], &acc.to_le_bytes()[..3]);
+    }
+
+    #[test]
+    fn delta_header_and_constant_steps() {
+        let bits: Vec<u64> = (100..=105).collect();
+        let mut out = Vec::new();
+        delta_binary_packed(&mut out, &bits, true);
+        // 128, 4, 6 values, zigzag(100) = 200 (two bytes), min delta zigzag(1) = 2,
+        // four zero widths and no miniblock bodies.
+        assert_eq!(out, vec![0x80, 0x01, 4, 6, 0xC8, 0x01, 2, 0, 0, 0, 0]);
+    }
+}
