@@ -1064,7 +1064,9 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             if let Some(part) = part.as_mut()
                 && !builder.is_empty()
             {
-                part.write_chunk(&builder.finish()?)?;
+                let batches = builder.finish()?;
+                part.write_chunk(&batches)?;
+                builder.recycle(batches);
             }
         }
         if let Some(part) = part {

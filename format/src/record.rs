@@ -3,10 +3,12 @@
 
 use std::sync::Arc;
 
-use arrow_array::builder::{
-    Float32Builder, Int16Builder, ListBuilder, UInt16Builder, UInt32Builder, UInt64Builder,
+use arrow_array::builder::{ListBuilder, UInt16Builder, UInt64Builder};
+use arrow_array::types::{
+    ArrowPrimitiveType, Float32Type, Int16Type, UInt16Type, UInt32Type, UInt64Type,
 };
-use arrow_array::{Array, ArrayRef, RecordBatch};
+use arrow_array::{Array, ArrayRef, PrimitiveArray, RecordBatch};
+use arrow_buffer::{NullBuffer, ScalarBuffer};
 
 use crate::error::{Error, Result};
 use crate::schema::Table;
@@ -167,7 +169,97 @@ pub struct ChunkBuilder {
     ray: RayColumns,
 }
 
-/// A struct of Arrow builders, one per column, with `with_capacity(n)`: every builder with
+/// A non-nullable column being filled: a plain vector, extended a ray at a time (one
+/// capacity check per ray and column instead of per value, as Arrow's builders do).
+#[derive(Debug)]
+struct Values<T: ArrowPrimitiveType>(Vec<T::Native>);
+
+impl<T: ArrowPrimitiveType> Default for Values<T> {
+    fn default() -> Self {
+        Values(Vec::new())
+    }
+}
+
+impl<T: ArrowPrimitiveType> Values<T> {
+    fn with_capacity(n: usize) -> Self {
+        Values(Vec::with_capacity(n))
+    }
+
+    fn extend(&mut self, values: impl ExactSizeIterator<Item = T::Native>) {
+        self.0.extend(values);
+    }
+
+    fn append_value(&mut self, v: T::Native) {
+        self.0.push(v);
+    }
+
+    fn finish(&mut self) -> PrimitiveArray<T> {
+        PrimitiveArray::new(ScalarBuffer::from(std::mem::take(&mut self.0)), None)
+    }
+
+    fn reclaim(&mut self, column: ArrayRef) {
+        if let Some(v) = reclaim_values::<T>(column)
+            && v.capacity() >= self.0.capacity()
+        {
+            self.0 = v;
+        }
+    }
+}
+
+/// A nullable column being filled: values (a default where null) and validity.
+#[derive(Debug)]
+struct Nullable<T: ArrowPrimitiveType> {
+    values: Vec<T::Native>,
+    valid: Vec<bool>,
+    nulls: usize,
+}
+
+impl<T: ArrowPrimitiveType> Default for Nullable<T> {
+    fn default() -> Self {
+        Nullable {
+            values: Vec::new(),
+            valid: Vec::new(),
+            nulls: 0,
+        }
+    }
+}
+
+impl<T: ArrowPrimitiveType> Nullable<T> {
+    fn with_capacity(n: usize) -> Self {
+        Nullable {
+            values: Vec::with_capacity(n),
+            valid: Vec::with_capacity(n),
+            nulls: 0,
+        }
+    }
+
+    fn extend(&mut self, values: impl ExactSizeIterator<Item = Option<T::Native>>) {
+        self.values.reserve(values.len());
+        self.valid.reserve(values.len());
+        for v in values {
+            self.values.push(v.unwrap_or_default());
+            self.valid.push(v.is_some());
+            self.nulls += usize::from(v.is_none());
+        }
+    }
+
+    fn finish(&mut self) -> PrimitiveArray<T> {
+        let nulls =
+            (std::mem::take(&mut self.nulls) > 0).then(|| NullBuffer::from(&self.valid[..]));
+        self.valid.clear();
+        PrimitiveArray::new(ScalarBuffer::from(std::mem::take(&mut self.values)), nulls)
+    }
+
+    fn reclaim(&mut self, column: ArrayRef) {
+        if let Some(v) = reclaim_values::<T>(column)
+            && v.capacity() >= self.values.capacity()
+        {
+            self.values = v;
+        }
+    }
+}
+
+/// A struct of column vectors, one per column, with `with_capacity(n)`: every builder with
 /// room for `n` rows, so that filling a chunk does not regrow (and page-fault) its buffers.
 macro_rules! columns {
     ($name:ident { $($field:ident : $ty:ty),* $(,)? }) => {
@@ -180,51 +272,70 @@ macro_rules! columns {
             fn with_capacity(n: usize) -> Self {
                 $name { $($field: <$ty>::with_capacity(n)),* }
             }
+
+            /// Take back the buffers of a finished batch's columns (in field order).
+            fn reclaim(&mut self, columns: Vec<ArrayRef>) {
+                let mut columns = columns.into_iter();
+                $(if let Some(c) = columns.next() {
+                    self.$field.reclaim(c);
+                })*
+            }
         }
     };
 }
 
+/// The values vector of a finished column, emptied, when nothing else holds it.
+fn reclaim_values<T: ArrowPrimitiveType>(column: ArrayRef) -> Option<Vec<T::Native>> {
+    let data = column.to_data();
+    drop(column);
+    let buffer = data.buffers().first()?.clone();
+    drop(data);
+    let mut v = buffer.into_vec::<T::Native>().ok()?;
+    v.clear();
+    Some(v)
+}
+
 columns!(SegmentColumns {
-    ray_id: UInt64Builder,
-    seg: UInt16Builder,
-    source: UInt16Builder,
-    object: UInt16Builder,
-    face: UInt16Builder,
-    triangle: UInt32Builder,
-    x: Float32Builder,
-    y: Float32Builder,
-    z: Float32Builder,
-    nx: Int16Builder,
-    ny: Int16Builder,
-    nz: Int16Builder,
-    events: UInt32Builder,
-    medium: UInt16Builder,
-    flux: Float32Builder,
-    hits: UInt16Builder,
+    ray_id: Values<UInt64Type>,
+    seg: Values<UInt16Type>,
+    source: Values<UInt16Type>,
+    object: Nullable<UInt16Type>,
+    face: Nullable<UInt16Type>,
+    triangle: Nullable<UInt32Type>,
+    x: Values<Float32Type>,
+    y: Values<Float32Type>,
+    z: Values<Float32Type>,
+    nx: Nullable<Int16Type>,
+    ny: Nullable<Int16Type>,
+    nz: Nullable<Int16Type>,
+    events: Values<UInt32Type>,
+    medium: Values<UInt16Type>,
+    flux: Values<Float32Type>,
+    hits: Values<UInt16Type>,
 });
 columns!(HitColumns {
-    ray_id: UInt64Builder,
-    seg: UInt16Builder,
-    detector: UInt16Builder,
-    cell_x: UInt16Builder,
-    cell_y: UInt16Builder,
-    cos: UInt16Builder,
-    u: UInt16Builder,
-    v: UInt16Builder,
-    flux: Float32Builder,
+    ray_id: Values<UInt64Type>,
+    seg: Values<UInt16Type>,
+    detector: Values<UInt16Type>,
+    cell_x: Values<UInt16Type>,
+    cell_y: Values<UInt16Type>,
+    cos: Values<UInt16Type>,
+    u: Values<UInt16Type>,
+    v: Values<UInt16Type>,
+    flux: Values<Float32Type>,
 });
 columns!(RayColumns {
-    ray_id: UInt64Builder,
-    source: UInt16Builder,
-    segments: UInt16Builder,
-    events: UInt32Builder,
-    terminal: UInt32Builder,
-    flux_emitted: Float32Builder,
-    flux_final: Float32Builder,
-    hits: UInt32Builder,
-    objects: UInt64Builder,
-    detectors: UInt64Builder,
-    faces: UInt64Builder,
+    ray_id: Values<UInt64Type>,
+    source: Values<UInt16Type>,
+    segments: Values<UInt16Type>,
+    events: Values<UInt32Type>,
+    terminal: Values<UInt32Type>,
+    flux_emitted: Values<Float32Type>,
+    flux_final: Values<Float32Type>,
+    hits: Values<UInt32Type>,
+    objects: Values<UInt64Type>,
+    detectors: Values<UInt64Type>,
+    faces: Values<UInt64Type>,
 });
 
 /// The four record batches of one chunk, in [`Table::ALL`] order.
@@ -351,33 +462,39 @@ impl ChunkBuilder {
         self.rays += 1;
 
         let s = &mut self.seg;
-        let mut hit_idx = 0;
-        for (k, v) in ray.vertices.iter().enumerate() {
-            s.ray_id.append_value(ray.id);
-            s.seg.append_value(k as u16);
-            s.source.append_value(ray.source);
-            s.object.append_option(v.object);
-            s.face.append_option(v.face);
-            s.triangle.append_option(v.triangle);
-            let p = match self.position_quantum {
-                None => v.position,
-                Some(q) => v.position.map(|c| (c / q).round() * q),
-            };
-            s.x.append_value(p[0]);
-            s.y.append_value(p[1]);
-            s.z.append_value(p[2]);
-            s.nx.append_option(v.normal.map(|n| n[0]));
-            s.ny.append_option(v.normal.map(|n| n[1]));
-            s.nz.append_option(v.normal.map(|n| n[2]));
-            s.events.append_value(v.events);
-            s.medium.append_value(v.medium);
-            s.flux.append_value(v.flux);
-            let start = hit_idx;
-            while hit_idx < ray.hits.len() && usize::from(ray.hits[hit_idx].seg) == k {
-                hit_idx += 1;
+        let vs = &ray.vertices;
+        s.ray_id.extend(std::iter::repeat_n(ray.id, n));
+        s.seg.extend((0..n).map(|k| k as u16));
+        s.source.extend(std::iter::repeat_n(ray.source, n));
+        s.object.extend(vs.iter().map(|v| v.object));
+        s.face.extend(vs.iter().map(|v| v.face));
+        s.triangle.extend(vs.iter().map(|v| v.triangle));
+        match self.position_quantum {
+            None => {
+                s.x.extend(vs.iter().map(|v| v.position[0]));
+                s.y.extend(vs.iter().map(|v| v.position[1]));
+                s.z.extend(vs.iter().map(|v| v.position[2]));
             }
-            s.hits
-                .append_value((hit_idx - start).min(usize::from(u16::MAX)) as u16);
+            Some(q) => {
+                let snap = |c: f32| (c / q).round() * q;
+                s.x.extend(vs.iter().map(|v| snap(v.position[0])));
+                s.y.extend(vs.iter().map(|v| snap(v.position[1])));
+                s.z.extend(vs.iter().map(|v| snap(v.position[2])));
+            }
+        }
+        s.nx.extend(vs.iter().map(|v| v.normal.map(|n| n[0])));
+        s.ny.extend(vs.iter().map(|v| v.normal.map(|n| n[1])));
+        s.nz.extend(vs.iter().map(|v| v.normal.map(|n| n[2])));
+        s.events.extend(vs.iter().map(|v| v.events));
+        s.medium.extend(vs.iter().map(|v| v.medium));
+        s.flux.extend(vs.iter().map(|v| v.flux));
+        // Hits per segment: zeros, then one count per hit (hits are in segment order and
+        // on existing segments, checked above).
+        let first = s.hits.0.len();
+        s.hits.extend(std::iter::repeat_n(0, n));
+        for h in &ray.hits {
+            let c = &mut s.hits.0[first + usize::from(h.seg)];
+            *c = c.saturating_add(1);
         }
 
         let mut previous: Option<&[u16]> = None;
@@ -403,17 +520,16 @@ impl ChunkBuilder {
         }
 
         let h = &mut self.hit;
-        for hit in &ray.hits {
-            h.ray_id.append_value(ray.id);
-            h.seg.append_value(hit.seg);
-            h.detector.append_value(hit.detector);
-            h.cell_x.append_value(hit.cell[0]);
-            h.cell_y.append_value(hit.cell[1]);
-            h.cos.append_value(hit.cos);
-            h.u.append_value(hit.uv[0]);
-            h.v.append_value(hit.uv[1]);
-            h.flux.append_value(hit.flux);
-        }
+        let hs = &ray.hits;
+        h.ray_id.extend(std::iter::repeat_n(ray.id, hs.len()));
+        h.seg.extend(hs.iter().map(|x| x.seg));
+        h.detector.extend(hs.iter().map(|x| x.detector));
+        h.cell_x.extend(hs.iter().map(|x| x.cell[0]));
+        h.cell_y.extend(hs.iter().map(|x| x.cell[1]));
+        h.cos.extend(hs.iter().map(|x| x.cos));
+        h.u.extend(hs.iter().map(|x| x.uv[0]));
+        h.v.extend(hs.iter().map(|x| x.uv[1]));
+        h.flux.extend(hs.iter().map(|x| x.flux));
 
         let sum = ray.summary();
         let r = &mut self.ray;
@@ -498,7 +614,9 @@ impl ChunkBuilder {
                 Arc::new(r.faces.finish()),
             ],
         )?;
-        // Room for a chunk like this one, so the next fills without regrowing.
+        // Room for a chunk like this one, so the next fills without regrowing; a caller that
+        // hands the batches back ([`ChunkBuilder::recycle`]) gives these buffers back too,
+        // and the chunk after touches no new memory.
         self.seg = SegmentColumns::with_capacity(segments.num_rows() + segments.num_rows() / 8);
         self.hit = HitColumns::with_capacity(hits.num_rows() + hits.num_rows() / 8);
         self.ray = RayColumns::with_capacity(rays.num_rows());
@@ -509,6 +627,23 @@ impl ChunkBuilder {
             hits,
             rays,
         })
+    }
+}
+
+impl ChunkBuilder {
+    /// Hand back the batches of the last [`ChunkBuilder::finish`] once written, so that the
+    /// next chunk fills their buffers again instead of new memory (which the kernel must
+    /// zero page by page). Buffers still shared elsewhere are simply left.
+    pub fn recycle(&mut self, batches: ChunkBatches) {
+        let ChunkBatches {
+            segments,
+            hits,
+            rays,
+            ..
+        } = batches;
+        self.seg.reclaim(segments.into_parts().1);
+        self.hit.reclaim(hits.into_parts().1);
+        self.ray.reclaim(rays.into_parts().1);
     }
 }
 
@@ -694,4 +829,62 @@ pub fn single_channel(channels: &[u16]) -> Option<u16> {
         }
     }
     found
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ray(id: u64, n: usize) -> RayRecord {
+        RayRecord {
+            id,
+            vertices: (0..n)
+                .map(|k| Vertex {
+                    object: (k % 2 == 0).then_some(1),
+                    face: None,
+                    triangle: None,
+                    position: [k as f32, 0.0, 1.0],
+                    normal: None,
+                    events: 1,
+                    medium: 0,
+                    flux: 1.0,
+                })
+                .collect(),
+            colours: vec![ColourChange {
+                seg: 0,
+                channels: vec![1, 2, 3],
+            }],
+            ..Default::default()
+        }
+    }
+
+    /// Recycled batches give their buffers back: the next chunk fills the same memory, and
+    /// its batches are the same as without recycling.
+    #[test]
+    fn recycled_buffers_are_reused_and_change_nothing() {
+        let mut a = ChunkBuilder::new(3);
+        let mut b = ChunkBuilder::new(3);
+        for i in 0..100 {
+            a.push(&ray(i, 5)).expect("push");
+            b.push(&ray(i, 5)).expect("push");
+        }
+        let first = a.finish().expect("finish");
+        let _ = b.finish().expect("finish");
+        let x_ptr = first.segments.column(6).to_data().buffers()[0].as_ptr();
+        a.recycle(first);
+        assert_eq!(
+            a.seg.x.0.as_ptr(),
+            x_ptr.cast(),
+            "the x buffer was not taken back"
+        );
+        for i in 100..180 {
+            a.push(&ray(i, 3)).expect("push");
+            b.push(&ray(i, 3)).expect("push");
+        }
+        let (ra, rb) = (a.finish().expect("finish"), b.finish().expect("finish"));
+        assert_eq!(ra.segments, rb.segments);
+        assert_eq!(ra.hits, rb.hits);
+        assert_eq!(ra.rays, rb.rays);
+        assert_eq!(ra.colours, rb.colours);
+    }
 }

@@ -166,9 +166,10 @@ fn column_encoding(table: Table, column: &str) -> Option<Encoding> {
     }
 }
 
-/// zstd level of every column chunk: level 3 costs little more time than 1 on these columns
-/// and is the level zstd itself recommends as default.
-pub const ZSTD_LEVEL: i32 = 3;
+/// zstd level of every column chunk. Level 1: with the format's own encoder zstd is the
+/// largest part of the writer's time, and level 1 writes the segments 12 % faster than 3 for
+/// 3 % more bytes (`writer_costs`, lens map, docs/performance.md).
+pub const ZSTD_LEVEL: i32 = 1;
 
 /// The Parquet writer settings of one table, with the raymap key-value metadata.
 pub fn writer_properties(
