@@ -208,6 +208,8 @@ impl<W: Write + Send> FlatWriter<W> {
         for (plan, array) in self.plans.iter().zip(batch.columns()) {
             let (bytes, close) = self.scratch.column(plan, array, self.page_rows)?;
             rg.append_column(&bytes, close)?;
+            // The chunk's buffer serves the next column (no copy: nothing else holds it).
+            self.scratch.chunk = Vec::from(bytes);
         }
         rg.close()?;
         Ok(())
@@ -230,6 +232,8 @@ struct Scratch {
     /// The uncompressed page being built, and its compressed form.
     page: Vec<u8>,
     packed: Vec<u8>,
+    /// The column chunk's pages with their headers.
+    chunk: Vec<u8>,
 }
 
 impl std::fmt::Debug for Scratch {
@@ -249,6 +253,7 @@ impl Scratch {
             dict: Dictionary::default(),
             page: Vec::new(),
             packed: Vec::new(),
+            chunk: Vec::new(),
         }
     }
 
@@ -282,7 +287,9 @@ impl Scratch {
             encodings.push(Encoding::RLE);
         }
 
-        let mut sink = TrackedWrite::new(Vec::new());
+        let mut buf = std::mem::take(&mut self.chunk);
+        buf.clear();
+        let mut sink = TrackedWrite::new(buf);
         let mut uncompressed_total = 0i64;
         let mut compressed_total = 0i64;
         let mut dictionary_offset = None;

@@ -181,10 +181,6 @@ impl<T: ArrowPrimitiveType> Default for Values<T> {
 }
 
 impl<T: ArrowPrimitiveType> Values<T> {
-    fn with_capacity(n: usize) -> Self {
-        Values(Vec::with_capacity(n))
-    }
-
     fn extend(&mut self, values: impl ExactSizeIterator<Item = T::Native>) {
         self.0.extend(values);
     }
@@ -197,9 +193,13 @@ impl<T: ArrowPrimitiveType> Values<T> {
         PrimitiveArray::new(ScalarBuffer::from(std::mem::take(&mut self.0)), None)
     }
 
-    fn reclaim(&mut self, column: ArrayRef) {
+    fn reserve(&mut self, n: usize) {
+        self.0.reserve(n);
+    }
+
+    fn reclaim(&mut self, column: ArrayRef, need: usize) {
         if let Some(v) = reclaim_values::<T>(column)
-            && v.capacity() >= self.0.capacity()
+            && v.capacity() >= need
         {
             self.0 = v;
         }
@@ -225,14 +225,6 @@ impl<T: ArrowPrimitiveType> Default for Nullable<T> {
 }
 
 impl<T: ArrowPrimitiveType> Nullable<T> {
-    fn with_capacity(n: usize) -> Self {
-        Nullable {
-            values: Vec::with_capacity(n),
-            valid: Vec::with_capacity(n),
-            nulls: 0,
-        }
-    }
-
     fn extend(&mut self, values: impl ExactSizeIterator<Item = Option<T::Native>>) {
         self.values.reserve(values.len());
         self.valid.reserve(values.len());
@@ -250,16 +242,21 @@ impl<T: ArrowPrimitiveType> Nullable<T> {
         PrimitiveArray::new(ScalarBuffer::from(std::mem::take(&mut self.values)), nulls)
     }
 
-    fn reclaim(&mut self, column: ArrayRef) {
+    fn reserve(&mut self, n: usize) {
+        self.values.reserve(n);
+        self.valid.reserve(n);
+    }
+
+    fn reclaim(&mut self, column: ArrayRef, need: usize) {
         if let Some(v) = reclaim_values::<T>(column)
-            && v.capacity() >= self.values.capacity()
+            && v.capacity() >= need
         {
             self.values = v;
         }
     }
 }
 
-/// A struct of column vectors, one per column, with `with_capacity(n)`: every builder with
+/// A struct of column vectors, one per column, with `reserve(n)`: every builder with
 /// room for `n` rows, so that filling a chunk does not regrow (and page-fault) its buffers.
 macro_rules! columns {
     ($name:ident { $($field:ident : $ty:ty),* $(,)? }) => {
@@ -269,15 +266,17 @@ macro_rules! columns {
         }
 
         impl $name {
-            fn with_capacity(n: usize) -> Self {
-                $name { $($field: <$ty>::with_capacity(n)),* }
+            /// Room for `n` more rows in every column.
+            fn reserve(&mut self, n: usize) {
+                $(self.$field.reserve(n);)*
             }
 
-            /// Take back the buffers of a finished batch's columns (in field order).
-            fn reclaim(&mut self, columns: Vec<ArrayRef>) {
+            /// Take back the buffers of a finished batch's columns (in field order) that
+            /// hold at least `need` rows.
+            fn reclaim(&mut self, columns: Vec<ArrayRef>, need: usize) {
                 let mut columns = columns.into_iter();
                 $(if let Some(c) = columns.next() {
-                    self.$field.reclaim(c);
+                    self.$field.reclaim(c, need);
                 })*
             }
         }
@@ -617,9 +616,10 @@ impl ChunkBuilder {
         // Room for a chunk like this one, so the next fills without regrowing; a caller that
         // hands the batches back ([`ChunkBuilder::recycle`]) gives these buffers back too,
         // and the chunk after touches no new memory.
-        self.seg = SegmentColumns::with_capacity(segments.num_rows() + segments.num_rows() / 8);
-        self.hit = HitColumns::with_capacity(hits.num_rows() + hits.num_rows() / 8);
-        self.ray = RayColumns::with_capacity(rays.num_rows());
+        self.seg
+            .reserve(segments.num_rows() + segments.num_rows() / 8);
+        self.hit.reserve(hits.num_rows() + hits.num_rows() / 8);
+        self.ray.reserve(rays.num_rows());
         Ok(ChunkBatches {
             channels: self.channels,
             segments,
@@ -641,9 +641,14 @@ impl ChunkBuilder {
             rays,
             ..
         } = batches;
-        self.seg.reclaim(segments.into_parts().1);
-        self.hit.reclaim(hits.into_parts().1);
-        self.ray.reclaim(rays.into_parts().1);
+        // A chunk like the last one, with a little room to spare, fits the buffers taken.
+        let need = |rows: usize| rows + rows / 16;
+        let n = need(segments.num_rows());
+        self.seg.reclaim(segments.into_parts().1, n);
+        let n = need(hits.num_rows());
+        self.hit.reclaim(hits.into_parts().1, n);
+        let n = need(rays.num_rows());
+        self.ray.reclaim(rays.into_parts().1, n);
     }
 }
 
