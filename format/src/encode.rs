@@ -26,6 +26,7 @@
 use std::io::Write;
 use std::sync::Arc;
 
+use arrow_array::types::ArrowPrimitiveType;
 use arrow_array::{Array, ArrayRef, RecordBatch};
 use arrow_schema::{DataType, SchemaRef};
 use parquet::basic::{Compression, Encoding, EncodingMask, SortOrder, Type as PhysicalType};
@@ -48,6 +49,53 @@ const DICTIONARY_LIMIT: usize = 1 << 16;
 const DELTA_BLOCK: usize = 128;
 const DELTA_MINIBLOCKS: usize = 4;
 const DELTA_MINIBLOCK: usize = DELTA_BLOCK / DELTA_MINIBLOCKS;
+
+/// A physical value as the encoder handles it: the 4 bytes of an INT32 or FLOAT, or the 8
+/// of an INT64. Four-byte columns (most of ours) go through every pass at half the memory
+/// traffic and twice the vector lanes of a common 64-bit form.
+trait Phys: Copy + Send + Sync + 'static {
+    const BYTES: usize;
+    /// The bits, zero-extended.
+    fn raw(self) -> u64;
+    /// The signed value of the physical type.
+    fn value(self) -> i64;
+    /// `b - a` in the physical type's wrapping arithmetic, sign-extended.
+    fn delta(a: Self, b: Self) -> i64;
+    /// `d - min` in the physical type's wrapping arithmetic, as an unsigned number.
+    fn offset(d: i64, min: i64) -> u64;
+}
+
+impl Phys for u32 {
+    const BYTES: usize = 4;
+    fn raw(self) -> u64 {
+        u64::from(self)
+    }
+    fn value(self) -> i64 {
+        i64::from(self as i32)
+    }
+    fn delta(a: Self, b: Self) -> i64 {
+        i64::from((b as i32).wrapping_sub(a as i32))
+    }
+    fn offset(d: i64, min: i64) -> u64 {
+        u64::from((d as i32).wrapping_sub(min as i32) as u32)
+    }
+}
+
+impl Phys for u64 {
+    const BYTES: usize = 8;
+    fn raw(self) -> u64 {
+        self
+    }
+    fn value(self) -> i64 {
+        self as i64
+    }
+    fn delta(a: Self, b: Self) -> i64 {
+        (b as i64).wrapping_sub(a as i64)
+    }
+    fn offset(d: i64, min: i64) -> u64 {
+        d.wrapping_sub(min) as u64
+    }
+}
 
 /// How one column is written, from the writer properties.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -224,8 +272,9 @@ impl<W: Write + Send> FlatWriter<W> {
 /// Buffers kept from column to column, so a chunk allocates (and page-faults) nothing new.
 struct Scratch {
     zstd: Option<zstd::bulk::Compressor<'static>>,
-    /// The non-null values of the column as their physical bits (INT32 sign-extended).
-    bits: Vec<u64>,
+    /// The non-null values of the column as their physical bits, for 4- and 8-byte columns.
+    bits32: Vec<u32>,
+    bits64: Vec<u64>,
     /// Dictionary index of each non-null value.
     indices: Vec<u32>,
     dict: Dictionary,
@@ -248,7 +297,8 @@ impl Scratch {
     fn new(zstd: Option<zstd::bulk::Compressor<'static>>) -> Self {
         Scratch {
             zstd,
-            bits: Vec::new(),
+            bits32: Vec::new(),
+            bits64: Vec::new(),
             indices: Vec::new(),
             dict: Dictionary::default(),
             page: Vec::new(),
@@ -265,14 +315,35 @@ impl Scratch {
         array: &ArrayRef,
         page_rows: usize,
     ) -> Result<(bytes::Bytes, ColumnCloseResult)> {
+        if plan.wide {
+            let mut bits = std::mem::take(&mut self.bits64);
+            let out = physical_bits64(array, &mut bits)
+                .and_then(|()| self.column_of(plan, array, page_rows, &bits));
+            self.bits64 = bits;
+            out
+        } else {
+            let mut bits = std::mem::take(&mut self.bits32);
+            let out = physical_bits32(array, &mut bits)
+                .and_then(|()| self.column_of(plan, array, page_rows, &bits));
+            self.bits32 = bits;
+            out
+        }
+    }
+
+    fn column_of<P: Phys>(
+        &mut self,
+        plan: &ColumnPlan,
+        array: &ArrayRef,
+        page_rows: usize,
+        bits: &[P],
+    ) -> Result<(bytes::Bytes, ColumnCloseResult)> {
         let rows = array.len();
-        physical_bits(array, &mut self.bits)?;
-        let statistics = plan.statistics.then(|| statistics(plan, &self.bits, array));
+        let statistics = plan.statistics.then(|| statistics(plan, bits, array));
 
         let mut kind = plan.kind;
         if kind == Kind::Dictionary {
-            self.dict.build(&self.bits, &mut self.indices);
-            if self.dict.values.len() > DICTIONARY_LIMIT || self.bits.is_empty() {
+            self.dict.build(bits, &mut self.indices);
+            if self.dict.values.len() > DICTIONARY_LIMIT || bits.is_empty() {
                 kind = Kind::Plain;
             }
         }
@@ -300,7 +371,7 @@ impl Scratch {
             if kind == Kind::Dictionary {
                 encodings.push(Encoding::PLAIN);
                 self.page.clear();
-                plain(&mut self.page, &self.dict.values, plan.wide);
+                plain(&mut self.page, &self.dict.values, P::BYTES);
                 let (buf, size) = self.compress(plan.compression)?;
                 let spec = pages.write_page(CompressedPage::new(
                     Page::DictionaryPage {
@@ -327,11 +398,9 @@ impl Scratch {
                     definition_levels(&mut self.page, &slice);
                 }
                 match kind {
-                    Kind::Delta => {
-                        delta_binary_packed(&mut self.page, &self.bits[range], plan.wide)
-                    }
-                    Kind::Split => byte_stream_split(&mut self.page, &self.bits[range], plan.wide),
-                    Kind::Plain => plain(&mut self.page, &self.bits[range], plan.wide),
+                    Kind::Delta => delta_binary_packed(&mut self.page, &bits[range]),
+                    Kind::Split => byte_stream_split(&mut self.page, &bits[range]),
+                    Kind::Plain => plain(&mut self.page, &bits[range], P::BYTES),
                     Kind::Dictionary => {
                         let width = bit_width(self.dict.values.len().saturating_sub(1) as u64);
                         self.page.push(width);
@@ -400,41 +469,56 @@ impl Scratch {
     }
 }
 
-/// The non-null values of `array` as physical bits: INT32 columns sign-extended from their
-/// i32 value, INT64 as u64, FLOAT as its bit pattern.
-#[inline(never)]
-fn physical_bits(array: &ArrayRef, out: &mut Vec<u64>) -> Result<()> {
-    use arrow_array::types::*;
-    fn gather<T: ArrowPrimitiveType>(
-        array: &ArrayRef,
-        out: &mut Vec<u64>,
-        f: impl Fn(T::Native) -> u64,
-    ) {
-        let a = array
-            .as_any()
-            .downcast_ref::<arrow_array::PrimitiveArray<T>>()
-            .expect("type checked when the writer was made");
-        out.clear();
-        out.reserve(a.len());
-        match a.nulls().filter(|n| n.null_count() > 0) {
-            None => out.extend(a.values().iter().map(|&v| f(v))),
-            Some(nulls) => out.extend(nulls.valid_indices().map(|i| f(a.values()[i]))),
-        }
+/// The non-null values of `array`, converted by `f`.
+fn gather<T: ArrowPrimitiveType, O>(
+    array: &ArrayRef,
+    out: &mut Vec<O>,
+    f: impl Fn(T::Native) -> O,
+) {
+    let a = array
+        .as_any()
+        .downcast_ref::<arrow_array::PrimitiveArray<T>>()
+        .expect("type checked when the writer was made");
+    out.clear();
+    out.reserve(a.len());
+    match a.nulls().filter(|n| n.null_count() > 0) {
+        None => out.extend(a.values().iter().map(|&v| f(v))),
+        Some(nulls) => out.extend(nulls.valid_indices().map(|i| f(a.values()[i]))),
     }
+}
+
+/// The non-null values of a 4-byte column as their INT32 or FLOAT bits.
+#[inline(never)]
+fn physical_bits32(array: &ArrayRef, out: &mut Vec<u32>) -> Result<()> {
+    use arrow_array::types::*;
     match array.data_type() {
-        DataType::Int8 => gather::<Int8Type>(array, out, |v| i64::from(v) as u64),
-        DataType::Int16 => gather::<Int16Type>(array, out, |v| i64::from(v) as u64),
-        DataType::Int32 => gather::<Int32Type>(array, out, |v| i64::from(v) as u64),
-        DataType::UInt8 => gather::<UInt8Type>(array, out, u64::from),
-        DataType::UInt16 => gather::<UInt16Type>(array, out, u64::from),
+        DataType::Int8 => gather::<Int8Type, _>(array, out, |v| i32::from(v) as u32),
+        DataType::Int16 => gather::<Int16Type, _>(array, out, |v| i32::from(v) as u32),
+        DataType::Int32 => gather::<Int32Type, _>(array, out, |v| v as u32),
+        DataType::UInt8 => gather::<UInt8Type, _>(array, out, u32::from),
+        DataType::UInt16 => gather::<UInt16Type, _>(array, out, u32::from),
         // u32 is stored as the i32 of the same bits.
-        DataType::UInt32 => gather::<UInt32Type>(array, out, |v| i64::from(v as i32) as u64),
-        DataType::Int64 => gather::<Int64Type>(array, out, |v| v as u64),
-        DataType::UInt64 => gather::<UInt64Type>(array, out, |v| v),
-        DataType::Float32 => gather::<Float32Type>(array, out, |v| u64::from(v.to_bits())),
+        DataType::UInt32 => gather::<UInt32Type, _>(array, out, |v| v),
+        DataType::Float32 => gather::<Float32Type, _>(array, out, f32::to_bits),
         dt => {
             return Err(ParquetError::General(format!(
-                "the flat writer got a {dt} column"
+                "the flat writer got a {dt} column as 4-byte values"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The non-null values of an 8-byte column as their INT64 bits.
+#[inline(never)]
+fn physical_bits64(array: &ArrayRef, out: &mut Vec<u64>) -> Result<()> {
+    use arrow_array::types::*;
+    match array.data_type() {
+        DataType::Int64 => gather::<Int64Type, _>(array, out, |v| v as u64),
+        DataType::UInt64 => gather::<UInt64Type, _>(array, out, |v| v),
+        dt => {
+            return Err(ParquetError::General(format!(
+                "the flat writer got a {dt} column as 8-byte values"
             )));
         }
     }
@@ -443,10 +527,10 @@ fn physical_bits(array: &ArrayRef, out: &mut Vec<u64>) -> Result<()> {
 
 /// Column-chunk min/max (in the column's sort order) and null count.
 #[inline(never)]
-fn statistics(plan: &ColumnPlan, bits: &[u64], array: &ArrayRef) -> Statistics {
+fn statistics<P: Phys>(plan: &ColumnPlan, bits: &[P], array: &ArrayRef) -> Statistics {
     let nulls = Some(array.null_count() as u64);
     if bits.is_empty() {
-        return match (plan.order, plan.wide) {
+        return match (plan.order, P::BYTES == 8) {
             (Order::Float, _) => {
                 Statistics::Float(ValueStatistics::new(None, None, None, nulls, false))
             }
@@ -461,7 +545,7 @@ fn statistics(plan: &ColumnPlan, bits: &[u64], array: &ArrayRef) -> Statistics {
         };
     }
     // Branch-free folds over the whole slice, which the compiler vectorizes.
-    match (plan.order, plan.wide) {
+    match (plan.order, P::BYTES == 8) {
         (Order::Float, _) => {
             // NaN left out; -0.0 below +0.0 (IEEE 754 total order), as parquet-rs writes.
             // The total-order key of a float is its bits with the magnitude bits flipped when
@@ -475,7 +559,7 @@ fn statistics(plan: &ColumnPlan, bits: &[u64], array: &ArrayRef) -> Statistics {
                 key(f32::INFINITY.to_bits()),
             );
             let (lo, hi) = bits.iter().fold((i32::MAX, i32::MIN), |(lo, hi), &b| {
-                let k = key(b as u32);
+                let k = key(b.raw() as u32);
                 let ok = k >= kmin && k <= kmax;
                 (
                     lo.min(if ok { k } else { i32::MAX }),
@@ -495,12 +579,12 @@ fn statistics(plan: &ColumnPlan, bits: &[u64], array: &ArrayRef) -> Statistics {
         (order, true) => {
             let (lo, hi) = match order {
                 Order::Unsigned => (
-                    bits.iter().copied().fold(u64::MAX, u64::min) as i64,
-                    bits.iter().copied().fold(0, u64::max) as i64,
+                    bits.iter().map(|b| b.raw()).fold(u64::MAX, u64::min) as i64,
+                    bits.iter().map(|b| b.raw()).fold(0, u64::max) as i64,
                 ),
                 _ => (
-                    bits.iter().map(|&b| b as i64).fold(i64::MAX, i64::min),
-                    bits.iter().map(|&b| b as i64).fold(i64::MIN, i64::max),
+                    bits.iter().map(|b| b.value()).fold(i64::MAX, i64::min),
+                    bits.iter().map(|b| b.value()).fold(i64::MIN, i64::max),
                 ),
             };
             Statistics::Int64(
@@ -511,12 +595,16 @@ fn statistics(plan: &ColumnPlan, bits: &[u64], array: &ArrayRef) -> Statistics {
         (order, false) => {
             let (lo, hi) = match order {
                 Order::Unsigned => (
-                    bits.iter().map(|&b| b as u32).fold(u32::MAX, u32::min) as i32,
-                    bits.iter().map(|&b| b as u32).fold(0, u32::max) as i32,
+                    bits.iter().map(|b| b.raw() as u32).fold(u32::MAX, u32::min) as i32,
+                    bits.iter().map(|b| b.raw() as u32).fold(0, u32::max) as i32,
                 ),
                 _ => (
-                    bits.iter().map(|&b| b as i32).fold(i32::MAX, i32::min),
-                    bits.iter().map(|&b| b as i32).fold(i32::MIN, i32::max),
+                    bits.iter()
+                        .map(|b| b.value() as i32)
+                        .fold(i32::MAX, i32::min),
+                    bits.iter()
+                        .map(|b| b.value() as i32)
+                        .fold(i32::MIN, i32::max),
                 ),
             };
             Statistics::Int32(
@@ -549,19 +637,36 @@ const DIRECT_SPAN: i128 = 1 << 16;
 
 impl Dictionary {
     #[inline(never)]
-    fn build(&mut self, bits: &[u64], indices: &mut Vec<u32>) {
+    fn build<P: Phys>(&mut self, bits: &[P], indices: &mut Vec<u32>) {
         self.values.clear();
         indices.clear();
         indices.reserve(bits.len());
-        let lo = bits.iter().map(|&b| b as i64).fold(i64::MAX, i64::min);
-        let hi = bits.iter().map(|&b| b as i64).fold(i64::MIN, i64::max);
+        let (lo, hi) = if P::BYTES == 4 {
+            (
+                i64::from(
+                    bits.iter()
+                        .map(|b| b.value() as i32)
+                        .fold(i32::MAX, i32::min),
+                ),
+                i64::from(
+                    bits.iter()
+                        .map(|b| b.value() as i32)
+                        .fold(i32::MIN, i32::max),
+                ),
+            )
+        } else {
+            (
+                bits.iter().map(|b| b.value()).fold(i64::MAX, i64::min),
+                bits.iter().map(|b| b.value()).fold(i64::MIN, i64::max),
+            )
+        };
         if !bits.is_empty() && i128::from(hi) - i128::from(lo) < DIRECT_SPAN {
             self.build_direct(bits, lo, indices);
             return;
         }
         self.next_generation();
         let mut last: Option<(u64, u32)> = None;
-        for &b in bits {
+        for b in bits.iter().map(|b| b.raw()) {
             let idx = match last {
                 Some((k, i)) if k == b => i,
                 _ => {
@@ -577,7 +682,7 @@ impl Dictionary {
         }
     }
 
-    fn build_direct(&mut self, bits: &[u64], lo: i64, indices: &mut Vec<u32>) {
+    fn build_direct<P: Phys>(&mut self, bits: &[P], lo: i64, indices: &mut Vec<u32>) {
         if self.direct.is_empty() {
             self.direct = vec![0; DIRECT_SPAN as usize];
         }
@@ -588,10 +693,10 @@ impl Dictionary {
         }
         let generation = self.direct_generation << 32;
         for &b in bits {
-            let e = &mut self.direct[(b as i64).wrapping_sub(lo) as usize];
+            let e = &mut self.direct[b.value().wrapping_sub(lo) as usize];
             if *e & !0xFFFF_FFFF != generation {
                 *e = generation | self.values.len() as u64;
-                self.values.push(b);
+                self.values.push(b.raw());
             }
             indices.push(*e as u32);
         }
@@ -669,33 +774,29 @@ fn zigzag(v: i64) -> u64 {
     ((v << 1) ^ (v >> 63)) as u64
 }
 
-/// PLAIN: little-endian values, 4 or 8 bytes each.
+/// PLAIN: little-endian values, `bytes` (4 or 8) each.
 #[inline(never)]
-fn plain(out: &mut Vec<u8>, bits: &[u64], wide: bool) {
-    if wide {
-        out.reserve(bits.len() * 8);
-        for &b in bits {
-            out.extend_from_slice(&b.to_le_bytes());
-        }
-    } else {
-        out.reserve(bits.len() * 4);
-        for &b in bits {
-            out.extend_from_slice(&(b as u32).to_le_bytes());
-        }
+fn plain<P: Phys>(out: &mut Vec<u8>, bits: &[P], bytes: usize) {
+    out.reserve(bits.len() * bytes);
+    for b in bits {
+        out.extend_from_slice(&b.raw().to_le_bytes()[..bytes]);
     }
 }
 
 /// BYTE_STREAM_SPLIT: byte k of every value, for k = 0.., one stream after another.
 #[inline(never)]
-fn byte_stream_split(out: &mut Vec<u8>, bits: &[u64], wide: bool) {
-    let width = if wide { 8 } else { 4 };
+fn byte_stream_split<P: Phys>(out: &mut Vec<u8>, bits: &[P]) {
     let n = bits.len();
     let start = out.len();
-    out.resize(start + n * width, 0);
+    out.resize(start + n * P::BYTES, 0);
     let streams = &mut out[start..];
-    for (k, stream) in streams.chunks_exact_mut(n.max(1)).enumerate().take(width) {
-        for (dst, &b) in stream.iter_mut().zip(bits) {
-            *dst = (b >> (8 * k)) as u8;
+    for (k, stream) in streams
+        .chunks_exact_mut(n.max(1))
+        .enumerate()
+        .take(P::BYTES)
+    {
+        for (dst, b) in stream.iter_mut().zip(bits) {
+            *dst = (b.raw() >> (8 * k)) as u8;
         }
     }
 }
@@ -813,44 +914,28 @@ fn bit_packed_run(out: &mut Vec<u8>, values: &[u32], width: u8) {
 /// DELTA_BINARY_PACKED with blocks of 128 values in 4 miniblocks, deltas in the physical
 /// type's wrapping arithmetic (i32 for INT32, i64 for INT64).
 #[inline(never)]
-fn delta_binary_packed(out: &mut Vec<u8>, bits: &[u64], wide: bool) {
+fn delta_binary_packed<P: Phys>(out: &mut Vec<u8>, bits: &[P]) {
     uleb128(out, DELTA_BLOCK as u64);
     uleb128(out, DELTA_MINIBLOCKS as u64);
     uleb128(out, bits.len() as u64);
-    let value = |b: u64| if wide { b as i64 } else { i64::from(b as i32) };
     let Some(&first) = bits.first() else {
         uleb128(out, 0);
         return;
     };
-    uleb128(out, zigzag(value(first)));
-    let delta = |a: u64, b: u64| -> i64 {
-        if wide {
-            (b as i64).wrapping_sub(a as i64)
-        } else {
-            i64::from((b as i32).wrapping_sub(a as i32))
-        }
-    };
-    // (delta - min) in the physical width, as an unsigned number.
-    let offset = |d: i64, min: i64| -> u64 {
-        if wide {
-            d.wrapping_sub(min) as u64
-        } else {
-            u64::from((d as i32).wrapping_sub(min as i32) as u32)
-        }
-    };
+    uleb128(out, zigzag(first.value()));
     let mut deltas = [0i64; DELTA_BLOCK];
     let mut k = 1;
     while k < bits.len() {
         let m = DELTA_BLOCK.min(bits.len() - k);
         for (j, d) in deltas[..m].iter_mut().enumerate() {
-            *d = delta(bits[k + j - 1], bits[k + j]);
+            *d = P::delta(bits[k + j - 1], bits[k + j]);
         }
         let block = &deltas[..m];
         let min = block.iter().copied().min().unwrap_or(0);
         uleb128(out, zigzag(min));
         let mut widths = [0u8; DELTA_MINIBLOCKS];
         for (w, mb) in widths.iter_mut().zip(block.chunks(DELTA_MINIBLOCK)) {
-            let max = mb.iter().map(|&d| offset(d, min)).max().unwrap_or(0);
+            let max = mb.iter().map(|&d| P::offset(d, min)).max().unwrap_or(0);
             *w = bit_width(max);
         }
         out.extend_from_slice(&widths);
@@ -860,7 +945,7 @@ fn delta_binary_packed(out: &mut Vec<u8>, bits: &[u64], wide: bool) {
             }
             let mut p = BitPacker::new(out);
             for &d in mb {
-                p.put(offset(d, min), w);
+                p.put(P::offset(d, min), w);
             }
             for _ in mb.len()..DELTA_MINIBLOCK {
                 p.put(0, w);
@@ -905,7 +990,7 @@ mod tests {
     fn delta_header_and_constant_steps() {
         let bits: Vec<u64> = (100..=105).collect();
         let mut out = Vec::new();
-        delta_binary_packed(&mut out, &bits, true);
+        delta_binary_packed(&mut out, &bits);
         // 128, 4, 6 values, zigzag(100) = 200 (two bytes), min delta zigzag(1) = 2,
         // four zero widths and no miniblock bodies.
         assert_eq!(out, vec![0x80, 0x01, 4, 6, 0xC8, 0x01, 2, 0, 0, 0, 0]);

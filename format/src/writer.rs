@@ -289,8 +289,8 @@ pub(crate) fn list_names(dir: &Path) -> Result<Vec<String>> {
 /// parquet-rs's Arrow writer for `colours` (its list column).
 #[derive(Debug)]
 enum TableWriter {
-    Flat(FlatWriter<BufWriter<File>>),
-    Arrow(ArrowWriter<BufWriter<File>>),
+    Flat(Box<FlatWriter<BufWriter<File>>>),
+    Arrow(Box<ArrowWriter<BufWriter<File>>>),
 }
 
 impl TableWriter {
@@ -354,13 +354,13 @@ impl PartWriter {
             let props = writer_properties(t, &schema, meta);
             let sink = BufWriter::with_capacity(1 << 20, file);
             let w = match t {
-                Table::Colours => TableWriter::Arrow(
+                Table::Colours => TableWriter::Arrow(Box::new(
                     ArrowWriter::try_new(sink, schema, Some(props))
                         .map_err(|e| parquet_io(&tmp, e))?,
-                ),
-                _ => TableWriter::Flat(
+                )),
+                _ => TableWriter::Flat(Box::new(
                     FlatWriter::try_new(sink, schema, props).map_err(|e| parquet_io(&tmp, e))?,
-                ),
+                )),
             };
             files.push((t, tmp, path, w));
             dirs.push(dir);
