@@ -344,7 +344,24 @@ fn sigkill_loses_only_open_parts_and_append_continues() {
     let info: serde_json::Value =
         serde_json::from_slice(&raymap(&["info", m, "--json"]).stdout).expect("json");
     let rays = info["rays"].as_u64().expect("rays");
-    assert!(rays >= 3 * 32768, "{rays} rays in the committed parts");
+    // Only the first 200,000 rays are saved (the scene's `rays`, which `save` defaults to), so
+    // part 6 holds 3,392 and, being short, may commit among the first three: count what each
+    // committed part must hold.
+    let committed: Vec<u64> = std::fs::read_dir(map.join("rays"))
+        .expect("rays dir")
+        .filter_map(Result::ok)
+        .filter_map(|e| {
+            let name = e.file_name().to_string_lossy().into_owned();
+            let index = name.strip_prefix("part-0000-")?.strip_suffix(".parquet")?;
+            index.parse().ok()
+        })
+        .collect();
+    assert!(committed.len() >= 3, "parts committed: {committed:?}");
+    let expected: u64 = committed
+        .iter()
+        .map(|&p| 200_000u64.saturating_sub(p * 32768).min(32768))
+        .sum();
+    assert_eq!(rays, expected, "rays in the committed parts {committed:?}");
     assert_eq!(info["runs"][0]["complete"], false);
 
     // The same run stopped cleanly by a time limit holds the same rays for the same ids.
