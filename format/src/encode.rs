@@ -1,4 +1,5 @@
-//! The ray map's own Parquet column encoder for flat tables (`segments`, `hits`, `rays`).
+//! The ray map's own Parquet column encoder for its tables: columns of primitives and lists
+//! of non-null primitives (`colours.channels`), no structs or maps.
 //!
 //! parquet-rs's `ArrowWriter` is general: it computes definition levels value by value,
 //! re-checks page sizes every mini-batch, keeps a dictionary behind a generic interner and
@@ -8,11 +9,12 @@
 //! ([`crate::schema::writer_properties`]), straight from the Arrow arrays of a chunk:
 //!
 //! - definition levels are the validity bitmap itself (one bit-packed run, or one RLE run
-//!   when a column has no nulls);
+//!   when a column has no nulls); a list's repetition and definition levels come from its
+//!   offsets and validity;
 //! - DELTA_BINARY_PACKED, BYTE_STREAM_SPLIT, PLAIN and dictionary (PLAIN dictionary page,
 //!   RLE/bit-packed hybrid indices) are written by tight loops over the value slices;
-//! - each column chunk is one data page (more when it holds over [`PAGE_ROWS`] rows), and a
-//!   zstd context lives as long as the writer.
+//! - each column chunk is one data page (a flat column's more when it holds over
+//!   [`PAGE_ROWS`] rows), and a zstd context lives as long as the writer.
 //!
 //! Page headers, column-chunk metadata, the offset index and the footer are written by
 //! parquet-rs (`SerializedPageWriter`, `SerializedRowGroupWriter::append_column`), so the
@@ -37,7 +39,7 @@ use parquet::file::metadata::{ColumnChunkMetaData, OffsetIndexBuilder};
 use parquet::file::properties::{EnabledStatistics, WriterProperties};
 use parquet::file::statistics::{Statistics, ValueStatistics};
 use parquet::file::writer::{SerializedFileWriter, SerializedPageWriter, TrackedWrite};
-use parquet::schema::types::{ColumnDescPtr, ColumnPath};
+use parquet::schema::types::ColumnDescPtr;
 
 /// Rows per data page at most; a chunk's column is one page below this.
 pub const PAGE_ROWS: usize = 1 << 20;
@@ -123,9 +125,11 @@ struct ColumnPlan {
     /// 8-byte physical values (INT64), else 4 (INT32, FLOAT).
     wide: bool,
     order: Order,
+    /// A list of non-null primitive items (repetition levels; one page per column chunk).
+    list: bool,
 }
 
-/// Writes a Parquet file of a flat schema (no nested columns), one row group per
+/// Writes a Parquet file of primitive and list-of-primitive columns, one row group per
 /// [`FlatWriter::write`], with the encodings and compression that `props` names per column.
 #[derive(Debug)]
 pub struct FlatWriter<W: Write + Send> {
@@ -147,14 +151,28 @@ impl<W: Write + Send> FlatWriter<W> {
         let mut plans = Vec::with_capacity(schema.fields().len());
         if descr.num_columns() != schema.fields().len() {
             return Err(ParquetError::NYI(
-                "the flat writer takes no nested columns".to_string(),
+                "the flat writer takes no struct or map columns".to_string(),
             ));
         }
         let mut zstd_level = None;
         for (i, field) in schema.fields().iter().enumerate() {
             let col = descr.column(i);
-            let path = ColumnPath::from(field.name().as_str());
-            let (wide, order) = match (field.data_type(), col.physical_type()) {
+            // Settings are looked up by the leaf's path, as parquet-rs does (a list's items
+            // are `name.list.item`).
+            let path = col.path().clone();
+            let (leaf, list) = match field.data_type() {
+                DataType::List(item) if !item.is_nullable() && col.max_rep_level() == 1 => {
+                    (item.data_type(), true)
+                }
+                dt if col.max_rep_level() == 0 => (dt, false),
+                dt => {
+                    return Err(ParquetError::NYI(format!(
+                        "the flat writer does not write column `{}` of type {dt}",
+                        field.name()
+                    )));
+                }
+            };
+            let (wide, order) = match (leaf, col.physical_type()) {
                 (DataType::Int64 | DataType::UInt64, PhysicalType::INT64)
                 | (
                     DataType::Int8
@@ -218,6 +236,7 @@ impl<W: Write + Send> FlatWriter<W> {
                 statistics: props.statistics_enabled(&path) != EnabledStatistics::None,
                 wide,
                 order,
+                list,
             });
         }
         let zstd = match zstd_level {
@@ -236,7 +255,8 @@ impl<W: Write + Send> FlatWriter<W> {
         })
     }
 
-    /// Cut data pages every `rows` rows instead of [`PAGE_ROWS`] (tests of page splits).
+    /// Cut the pages of flat columns every `rows` rows instead of [`PAGE_ROWS`] (tests of page
+    /// splits).
     pub fn with_page_rows(mut self, rows: usize) -> Self {
         self.page_rows = rows.max(1);
         self
@@ -277,6 +297,9 @@ struct Scratch {
     bits64: Vec<u64>,
     /// Dictionary index of each non-null value.
     indices: Vec<u32>,
+    /// Repetition and definition levels of a list column.
+    rep: Vec<u32>,
+    def: Vec<u32>,
     dict: Dictionary,
     /// The uncompressed page being built, and its compressed form.
     page: Vec<u8>,
@@ -300,6 +323,8 @@ impl Scratch {
             bits32: Vec::new(),
             bits64: Vec::new(),
             indices: Vec::new(),
+            rep: Vec::new(),
+            def: Vec::new(),
             dict: Dictionary::default(),
             page: Vec::new(),
             packed: Vec::new(),
@@ -315,15 +340,31 @@ impl Scratch {
         array: &ArrayRef,
         page_rows: usize,
     ) -> Result<(bytes::Bytes, ColumnCloseResult)> {
+        let items;
+        let values = if plan.list {
+            let list = array
+                .as_any()
+                .downcast_ref::<arrow_array::ListArray>()
+                .ok_or_else(|| ParquetError::General("a list column is not a list".to_string()))?;
+            items = list_levels(
+                list,
+                plan.descr.max_def_level(),
+                &mut self.rep,
+                &mut self.def,
+            )?;
+            &items
+        } else {
+            array
+        };
         if plan.wide {
             let mut bits = std::mem::take(&mut self.bits64);
-            let out = physical_bits64(array, &mut bits)
+            let out = physical_bits64(values, &mut bits)
                 .and_then(|()| self.column_of(plan, array, page_rows, &bits));
             self.bits64 = bits;
             out
         } else {
             let mut bits = std::mem::take(&mut self.bits32);
-            let out = physical_bits32(array, &mut bits)
+            let out = physical_bits32(values, &mut bits)
                 .and_then(|()| self.column_of(plan, array, page_rows, &bits));
             self.bits32 = bits;
             out
@@ -338,7 +379,18 @@ impl Scratch {
         bits: &[P],
     ) -> Result<(bytes::Bytes, ColumnCloseResult)> {
         let rows = array.len();
-        let statistics = plan.statistics.then(|| statistics(plan, bits, array));
+        let max_def = plan.descr.max_def_level();
+        let nulls = if plan.list {
+            self.def
+                .iter()
+                .filter(|&&d| d < u32::from(max_def as u8))
+                .count()
+        } else {
+            array.null_count()
+        };
+        let statistics = plan
+            .statistics
+            .then(|| statistics(plan, bits, nulls as u64));
 
         let mut kind = plan.kind;
         if kind == Kind::Dictionary {
@@ -388,15 +440,23 @@ impl Scratch {
             }
             let mut value_start = 0;
             let mut row = 0;
+            // A list column is one page: its pages would have to end on row starts.
+            let page_rows = if plan.list { rows } else { page_rows };
             while row < rows {
                 let n = page_rows.min(rows - row);
-                let slice = array.slice(row, n);
-                let values = n - slice.null_count();
-                let range = value_start..value_start + values;
                 self.page.clear();
-                if plan.descr.max_def_level() > 0 {
-                    definition_levels(&mut self.page, &slice);
-                }
+                let (levels, values) = if plan.list {
+                    level_section(&mut self.page, &self.rep, 1);
+                    level_section(&mut self.page, &self.def, bit_width(max_def as u64));
+                    (self.rep.len(), bits.len())
+                } else {
+                    let slice = array.slice(row, n);
+                    if max_def > 0 {
+                        definition_levels(&mut self.page, &slice);
+                    }
+                    (n, n - slice.null_count())
+                };
+                let range = value_start..value_start + values;
                 match kind {
                     Kind::Delta => delta_binary_packed(&mut self.page, &bits[range]),
                     Kind::Split => byte_stream_split(&mut self.page, &bits[range]),
@@ -411,7 +471,7 @@ impl Scratch {
                 let spec = pages.write_page(CompressedPage::new(
                     Page::DataPage {
                         buf,
-                        num_values: n as u32,
+                        num_values: levels as u32,
                         encoding: data_encoding,
                         def_level_encoding: Encoding::RLE,
                         rep_level_encoding: Encoding::RLE,
@@ -433,7 +493,7 @@ impl Scratch {
             .set_encodings_mask(EncodingMask::new_from_encodings(encodings.iter()))
             .set_total_compressed_size(compressed_total)
             .set_total_uncompressed_size(uncompressed_total)
-            .set_num_values(rows as i64)
+            .set_num_values(if plan.list { self.rep.len() } else { rows } as i64)
             .set_data_page_offset(data_offset.unwrap_or(0))
             .set_dictionary_page_offset(dictionary_offset);
         if let Some(s) = statistics {
@@ -527,8 +587,8 @@ fn physical_bits64(array: &ArrayRef, out: &mut Vec<u64>) -> Result<()> {
 
 /// Column-chunk min/max (in the column's sort order) and null count.
 #[inline(never)]
-fn statistics<P: Phys>(plan: &ColumnPlan, bits: &[P], array: &ArrayRef) -> Statistics {
-    let nulls = Some(array.null_count() as u64);
+fn statistics<P: Phys>(plan: &ColumnPlan, bits: &[P], nulls: u64) -> Statistics {
+    let nulls = Some(nulls);
     if bits.is_empty() {
         return match (plan.order, P::BYTES == 8) {
             (Order::Float, _) => {
@@ -566,15 +626,24 @@ fn statistics<P: Phys>(plan: &ColumnPlan, bits: &[P], array: &ArrayRef) -> Stati
                     hi.max(if ok { k } else { i32::MIN }),
                 )
             });
+            let nans = bits
+                .iter()
+                .filter(|b| f32::from_bits(b.raw() as u32).is_nan())
+                .count() as u64;
             let (lo, hi) = if lo <= hi {
                 (
                     Some(f32::from_bits(key(lo as u32) as u32)),
                     Some(f32::from_bits(key(hi as u32) as u32)),
                 )
             } else {
-                (None, None)
+                // Only NaNs: parquet-rs then writes the first as both min and max, with the
+                // NaN count telling readers what they are.
+                let first = f32::from_bits(bits[0].raw() as u32);
+                (Some(first), Some(first))
             };
-            Statistics::Float(ValueStatistics::new(lo, hi, None, nulls, false))
+            Statistics::Float(
+                ValueStatistics::new(lo, hi, None, nulls, false).with_nan_count(Some(nans)),
+            )
         }
         (order, true) => {
             let (lo, hi) = match order {
@@ -799,6 +868,56 @@ fn byte_stream_split<P: Phys>(out: &mut Vec<u8>, bits: &[P]) {
             *dst = (b.raw() >> (8 * k)) as u8;
         }
     }
+}
+
+/// The levels of a list column (repetition 0 at a row's first item, 1 after; definition
+/// `max_def` for an item, one less for an empty list, two less for a null one) and its
+/// items, those of null rows left out.
+fn list_levels(
+    list: &arrow_array::ListArray,
+    max_def: i16,
+    rep: &mut Vec<u32>,
+    def: &mut Vec<u32>,
+) -> Result<ArrayRef> {
+    let max_def = u32::from(max_def as u16);
+    rep.clear();
+    def.clear();
+    let offsets = list.value_offsets();
+    let mut contiguous = true;
+    for i in 0..list.len() {
+        let (a, b) = (offsets[i] as usize, offsets[i + 1] as usize);
+        if list.is_null(i) {
+            rep.push(0);
+            def.push(max_def.saturating_sub(2));
+            contiguous &= a == b;
+        } else if a == b {
+            rep.push(0);
+            def.push(max_def - 1);
+        } else {
+            rep.push(0);
+            rep.extend(std::iter::repeat_n(1, b - a - 1));
+            def.extend(std::iter::repeat_n(max_def, b - a));
+        }
+    }
+    let (first, last) = (offsets[0] as usize, offsets[list.len()] as usize);
+    if contiguous {
+        return Ok(list.values().slice(first, last - first));
+    }
+    let keep: Vec<u32> = (0..list.len())
+        .filter(|&i| list.is_valid(i))
+        .flat_map(|i| offsets[i] as u32..offsets[i + 1] as u32)
+        .collect();
+    arrow_select::take::take(list.values(), &arrow_array::UInt32Array::from(keep), None)
+        .map_err(|e| ParquetError::General(format!("list items: {e}")))
+}
+
+/// A level section of a version 1 page: a 4-byte length, then the RLE / bit-packed hybrid.
+fn level_section(out: &mut Vec<u8>, levels: &[u32], width: u8) {
+    let len_at = out.len();
+    out.extend_from_slice(&[0; 4]);
+    rle_hybrid(out, levels, width);
+    let len = (out.len() - len_at - 4) as u32;
+    out[len_at..len_at + 4].copy_from_slice(&len.to_le_bytes());
 }
 
 /// Definition levels of a flat nullable column in a version 1 page: a 4-byte length, then

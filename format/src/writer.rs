@@ -285,36 +285,15 @@ pub(crate) fn list_names(dir: &Path) -> Result<Vec<String>> {
     Ok(names)
 }
 
-/// The writer of one table file of a part: the format's own encoder for the flat tables,
-/// parquet-rs's Arrow writer for `colours` (its list column).
-#[derive(Debug)]
-enum TableWriter {
-    Flat(Box<FlatWriter<BufWriter<File>>>),
-    Arrow(Box<ArrowWriter<BufWriter<File>>>),
-}
+/// The writer of one table file of a part: the format's own encoder.
+type TableWriter = FlatWriter<BufWriter<File>>;
 
-impl TableWriter {
-    fn write(&mut self, batch: &RecordBatch) -> parquet::errors::Result<()> {
-        match self {
-            TableWriter::Flat(w) => w.write(batch),
-            TableWriter::Arrow(w) => {
-                w.write(batch)?;
-                w.flush()
-            }
-        }
-    }
-
-    fn close_synced(self, path: &Path) -> Result<()> {
-        let buf = match self {
-            TableWriter::Flat(w) => w.into_inner(),
-            TableWriter::Arrow(w) => w.into_inner(),
-        }
-        .map_err(|e| parquet_io(path, e))?;
-        let file = buf
-            .into_inner()
-            .map_err(|e| Error::io(path, e.into_error()))?;
-        file.sync_all().map_err(|e| Error::io(path, e))
-    }
+fn close_table(w: TableWriter, path: &Path) -> Result<()> {
+    let buf = w.into_inner().map_err(|e| parquet_io(path, e))?;
+    let file = buf
+        .into_inner()
+        .map_err(|e| Error::io(path, e.into_error()))?;
+    file.sync_all().map_err(|e| Error::io(path, e))
 }
 
 /// Writes the chunks of one part: one Parquet file per table, one row group per chunk.
@@ -353,15 +332,7 @@ impl PartWriter {
             ];
             let props = writer_properties(t, &schema, meta);
             let sink = BufWriter::with_capacity(1 << 20, file);
-            let w = match t {
-                Table::Colours => TableWriter::Arrow(Box::new(
-                    ArrowWriter::try_new(sink, schema, Some(props))
-                        .map_err(|e| parquet_io(&tmp, e))?,
-                )),
-                _ => TableWriter::Flat(Box::new(
-                    FlatWriter::try_new(sink, schema, props).map_err(|e| parquet_io(&tmp, e))?,
-                )),
-            };
+            let w = FlatWriter::try_new(sink, schema, props).map_err(|e| parquet_io(&tmp, e))?;
             files.push((t, tmp, path, w));
             dirs.push(dir);
         }
@@ -397,7 +368,7 @@ impl PartWriter {
         let empty = self.chunks == 0;
         let mut renames = Vec::new();
         for (_, tmp, path, w) in self.files {
-            w.close_synced(&tmp)?;
+            close_table(w, &tmp)?;
             if empty {
                 std::fs::remove_file(&tmp).map_err(|e| Error::io(&tmp, e))?;
             } else {

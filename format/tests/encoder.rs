@@ -161,7 +161,13 @@ fn settings(seed: u64, columns: usize) -> (SchemaRef, WriterProperties) {
         let dt = TYPES[g.below(TYPES.len() as u64) as usize].clone();
         let nullable = g.below(2) == 0;
         let name = format!("c{c}");
-        let path = ColumnPath::from(name.as_str());
+        // A quarter of the columns are lists of non-null items (as `colours.channels`).
+        let list = g.below(4) == 0;
+        let path = if list {
+            ColumnPath::new(vec![name.clone(), "list".into(), "item".into()])
+        } else {
+            ColumnPath::from(name.as_str())
+        };
         let float = dt == DataType::Float32;
         props = match g.below(if float { 3 } else { 4 }) {
             0 => props.set_column_dictionary_enabled(path, true),
@@ -175,6 +181,11 @@ fn settings(seed: u64, columns: usize) -> (SchemaRef, WriterProperties) {
                 .set_column_dictionary_enabled(path.clone(), false)
                 .set_column_encoding(path, Encoding::DELTA_BINARY_PACKED),
         };
+        let dt = if list {
+            DataType::List(Arc::new(Field::new("item", dt, false)))
+        } else {
+            dt
+        };
         fields.push(Field::new(name, dt, nullable));
     }
     (Arc::new(Schema::new(fields)), props.build())
@@ -187,9 +198,35 @@ fn data(schema: &SchemaRef, seed: u64, rows: usize) -> RecordBatch {
         .fields()
         .iter()
         .map(|f| {
-            let bits = shape(&mut g, rows);
             let valid = validity(&mut g, rows, f.is_nullable());
-            column(f.data_type(), &bits, valid, &mut g)
+            match f.data_type() {
+                DataType::List(item) => {
+                    // 0-4 items a row; null rows hold none.
+                    let mut offsets = vec![0i32];
+                    for i in 0..rows {
+                        let n = if valid.as_ref().is_none_or(|v| v[i]) {
+                            g.below(5)
+                        } else {
+                            0
+                        };
+                        offsets.push(offsets[i] + n as i32);
+                    }
+                    let items = offsets[rows] as usize;
+                    let bits = shape(&mut g, items);
+                    let values = column(item.data_type(), &bits, None, &mut g);
+                    let nulls = valid.map(arrow_buffer::NullBuffer::from);
+                    Arc::new(arrow_array::ListArray::new(
+                        item.clone(),
+                        arrow_buffer::OffsetBuffer::new(offsets.into()),
+                        values,
+                        nulls,
+                    )) as ArrayRef
+                }
+                dt => {
+                    let bits = shape(&mut g, rows);
+                    column(dt, &bits, valid, &mut g)
+                }
+            }
         })
         .collect();
     RecordBatch::try_new(schema.clone(), arrays).expect("batch")
@@ -231,6 +268,16 @@ fn read(bytes: &Bytes) -> Vec<RecordBatch> {
 
 /// Floats as their bits, so that NaN compares equal to itself.
 fn comparable(a: &ArrayRef) -> ArrayRef {
+    if let Some(l) = a.as_any().downcast_ref::<arrow_array::ListArray>() {
+        let values = comparable(l.values());
+        let item = Arc::new(Field::new("item", values.data_type().clone(), false));
+        return Arc::new(arrow_array::ListArray::new(
+            item,
+            l.offsets().clone(),
+            values,
+            l.nulls().cloned(),
+        ));
+    }
     match a.as_any().downcast_ref::<Float32Array>() {
         Some(f) => Arc::new(
             f.iter()
@@ -297,7 +344,7 @@ fn same_statistics(flat: &Bytes, reference: &Bytes) -> Result<(), TestCaseError>
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 200, .. ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 500, .. ProptestConfig::default() })]
 
     #[test]
     fn flat_writer_matches_the_reference(
@@ -350,8 +397,14 @@ fn pyarrow_reads_what_the_reference_reads() {
     let script = r#"
 import sys
 import pyarrow as pa, pyarrow.parquet as pq
+def view(k):
+    if pa.types.is_float32(k.type):
+        return k.view(pa.uint32())
+    if pa.types.is_list(k.type) and pa.types.is_float32(k.type.value_type):
+        return k.view(pa.list_(pa.field("item", pa.uint32(), nullable=False)))
+    return k
 def bits(t):
-    cols = [pa.chunked_array([k.view(pa.uint32()) for k in c.chunks], pa.uint32()) if pa.types.is_float32(c.type) else c for c in t.columns]
+    cols = [pa.chunked_array([view(k) for k in c.chunks]) if len(c.chunks) else c for c in t.columns]
     return pa.table(cols, names=t.column_names)
 args = sys.argv[1:]
 for flat, ref in zip(args[::2], args[1::2]):
