@@ -4,7 +4,8 @@
 //! `ArrowWriter` and the format's own encoder side by side.
 //!
 //! `cargo run --release -p raymap-format --example writer_costs -- MAP [PARTS] [TABLE]`
-//! (PARTS: how many part files to load, default 4; TABLE: default `segments`).
+//! (PARTS: how many part files to load, default 4; TABLE: default `segments`). With
+//! `WRITER_COSTS_FLAT_ONLY=1` only the format's encoder runs (for profiling it alone).
 
 use std::time::Instant;
 

@@ -388,13 +388,18 @@ impl Scratch {
         } else {
             array.null_count()
         };
+        // One pass for the signed range, which both the statistics and the dictionary use.
+        let range = (plan.kind == Kind::Dictionary
+            || (plan.statistics && plan.order != Order::Float))
+            .then(|| signed_range(bits))
+            .flatten();
         let statistics = plan
             .statistics
-            .then(|| statistics(plan, bits, nulls as u64));
+            .then(|| statistics(plan, bits, nulls as u64, range));
 
         let mut kind = plan.kind;
         if kind == Kind::Dictionary {
-            self.dict.build(bits, &mut self.indices);
+            self.dict.build(bits, range, &mut self.indices);
             if self.dict.values.len() > DICTIONARY_LIMIT || bits.is_empty() {
                 kind = Kind::Plain;
             }
@@ -446,8 +451,9 @@ impl Scratch {
                 let n = page_rows.min(rows - row);
                 self.page.clear();
                 let (levels, values) = if plan.list {
-                    level_section(&mut self.page, &self.rep, 1);
-                    level_section(&mut self.page, &self.def, bit_width(max_def as u64));
+                    let def_width = bit_width(max_def as u64);
+                    level_section(&mut self.page, |out| rle_hybrid(out, &self.rep, 1));
+                    level_section(&mut self.page, |out| rle_hybrid(out, &self.def, def_width));
                     (self.rep.len(), bits.len())
                 } else {
                     let slice = array.slice(row, n);
@@ -587,7 +593,12 @@ fn physical_bits64(array: &ArrayRef, out: &mut Vec<u64>) -> Result<()> {
 
 /// Column-chunk min/max (in the column's sort order) and null count.
 #[inline(never)]
-fn statistics<P: Phys>(plan: &ColumnPlan, bits: &[P], nulls: u64) -> Statistics {
+fn statistics<P: Phys>(
+    plan: &ColumnPlan,
+    bits: &[P],
+    nulls: u64,
+    range: Option<(i64, i64)>,
+) -> Statistics {
     let nulls = Some(nulls);
     if bits.is_empty() {
         return match (plan.order, P::BYTES == 8) {
@@ -645,43 +656,61 @@ fn statistics<P: Phys>(plan: &ColumnPlan, bits: &[P], nulls: u64) -> Statistics 
                 ValueStatistics::new(lo, hi, None, nulls, false).with_nan_count(Some(nans)),
             )
         }
-        (order, true) => {
-            let (lo, hi) = match order {
-                Order::Unsigned => (
+        (order, wide) => {
+            // Unsigned order equals signed order when no value has its sign bit set, so the
+            // signed range (also the dictionary's) serves both then.
+            let (lo, hi) = match range.or_else(|| signed_range(bits)) {
+                Some(r) if order == Order::Signed || r.0 >= 0 => r,
+                _ if wide => (
                     bits.iter().map(|b| b.raw()).fold(u64::MAX, u64::min) as i64,
                     bits.iter().map(|b| b.raw()).fold(0, u64::max) as i64,
                 ),
                 _ => (
-                    bits.iter().map(|b| b.value()).fold(i64::MAX, i64::min),
-                    bits.iter().map(|b| b.value()).fold(i64::MIN, i64::max),
+                    i64::from(bits.iter().map(|b| b.raw() as u32).fold(u32::MAX, u32::min) as i32),
+                    i64::from(bits.iter().map(|b| b.raw() as u32).fold(0, u32::max) as i32),
                 ),
             };
-            Statistics::Int64(
-                ValueStatistics::new(Some(lo), Some(hi), None, nulls, false)
-                    .with_backwards_compatible_min_max(order == Order::Signed),
-            )
-        }
-        (order, false) => {
-            let (lo, hi) = match order {
-                Order::Unsigned => (
-                    bits.iter().map(|b| b.raw() as u32).fold(u32::MAX, u32::min) as i32,
-                    bits.iter().map(|b| b.raw() as u32).fold(0, u32::max) as i32,
-                ),
-                _ => (
-                    bits.iter()
-                        .map(|b| b.value() as i32)
-                        .fold(i32::MAX, i32::min),
-                    bits.iter()
-                        .map(|b| b.value() as i32)
-                        .fold(i32::MIN, i32::max),
-                ),
-            };
-            Statistics::Int32(
-                ValueStatistics::new(Some(lo), Some(hi), None, nulls, false)
-                    .with_backwards_compatible_min_max(order == Order::Signed),
-            )
+            let signed = order == Order::Signed;
+            if wide {
+                Statistics::Int64(
+                    ValueStatistics::new(Some(lo), Some(hi), None, nulls, false)
+                        .with_backwards_compatible_min_max(signed),
+                )
+            } else {
+                Statistics::Int32(
+                    ValueStatistics::new(Some(lo as i32), Some(hi as i32), None, nulls, false)
+                        .with_backwards_compatible_min_max(signed),
+                )
+            }
         }
     }
+}
+
+/// The smallest and largest values in the physical type's signed order, `None` when empty.
+fn signed_range<P: Phys>(bits: &[P]) -> Option<(i64, i64)> {
+    if bits.is_empty() {
+        return None;
+    }
+    // Folded in the physical width, which the compiler vectorizes best.
+    Some(if P::BYTES == 4 {
+        (
+            i64::from(
+                bits.iter()
+                    .map(|b| b.value() as i32)
+                    .fold(i32::MAX, i32::min),
+            ),
+            i64::from(
+                bits.iter()
+                    .map(|b| b.value() as i32)
+                    .fold(i32::MIN, i32::max),
+            ),
+        )
+    } else {
+        (
+            bits.iter().map(|b| b.value()).fold(i64::MAX, i64::min),
+            bits.iter().map(|b| b.value()).fold(i64::MIN, i64::max),
+        )
+    })
 }
 
 /// First-appearance dictionary of 64-bit keys: open addressing, generation-stamped slots so
@@ -705,31 +734,15 @@ struct Dictionary {
 const DIRECT_SPAN: i128 = 1 << 16;
 
 impl Dictionary {
+    /// Index every value; `range` is the values' [`signed_range`].
     #[inline(never)]
-    fn build<P: Phys>(&mut self, bits: &[P], indices: &mut Vec<u32>) {
+    fn build<P: Phys>(&mut self, bits: &[P], range: Option<(i64, i64)>, indices: &mut Vec<u32>) {
         self.values.clear();
         indices.clear();
         indices.reserve(bits.len());
-        let (lo, hi) = if P::BYTES == 4 {
-            (
-                i64::from(
-                    bits.iter()
-                        .map(|b| b.value() as i32)
-                        .fold(i32::MAX, i32::min),
-                ),
-                i64::from(
-                    bits.iter()
-                        .map(|b| b.value() as i32)
-                        .fold(i32::MIN, i32::max),
-                ),
-            )
-        } else {
-            (
-                bits.iter().map(|b| b.value()).fold(i64::MAX, i64::min),
-                bits.iter().map(|b| b.value()).fold(i64::MIN, i64::max),
-            )
-        };
-        if !bits.is_empty() && i128::from(hi) - i128::from(lo) < DIRECT_SPAN {
+        if let Some((lo, hi)) = range
+            && i128::from(hi) - i128::from(lo) < DIRECT_SPAN
+        {
             self.build_direct(bits, lo, indices);
             return;
         }
@@ -911,11 +924,11 @@ fn list_levels(
         .map_err(|e| ParquetError::General(format!("list items: {e}")))
 }
 
-/// A level section of a version 1 page: a 4-byte length, then the RLE / bit-packed hybrid.
-fn level_section(out: &mut Vec<u8>, levels: &[u32], width: u8) {
+/// A level section of a version 1 page: a 4-byte length, then what `body` writes.
+fn level_section(out: &mut Vec<u8>, body: impl FnOnce(&mut Vec<u8>)) {
     let len_at = out.len();
     out.extend_from_slice(&[0; 4]);
-    rle_hybrid(out, levels, width);
+    body(out);
     let len = (out.len() - len_at - 4) as u32;
     out[len_at..len_at + 4].copy_from_slice(&len.to_le_bytes());
 }
@@ -924,8 +937,10 @@ fn level_section(out: &mut Vec<u8>, levels: &[u32], width: u8) {
 /// one RLE run of 1 when nothing is null, else the validity bitmap as one bit-packed run.
 #[inline(never)]
 fn definition_levels(out: &mut Vec<u8>, array: &dyn Array) {
-    let len_at = out.len();
-    out.extend_from_slice(&[0; 4]);
+    level_section(out, |out| validity_levels(out, array));
+}
+
+fn validity_levels(out: &mut Vec<u8>, array: &dyn Array) {
     let n = array.len();
     match array.nulls().filter(|nulls| nulls.null_count() > 0) {
         None => {
@@ -946,8 +961,6 @@ fn definition_levels(out: &mut Vec<u8>, array: &dyn Array) {
             }
         }
     }
-    let len = (out.len() - len_at - 4) as u32;
-    out[len_at..len_at + 4].copy_from_slice(&len.to_le_bytes());
 }
 
 /// Appends `count` values of `width` bits each, least significant bit first.

@@ -171,7 +171,7 @@ impl MapWriter {
         let mut w = ArrowWriter::try_new(BufWriter::new(file), batch.schema(), Some(props))
             .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
         w.write(batch).map_err(|e| parquet_io(&tmp, e))?;
-        close_synced(w, &tmp)?;
+        sync_closed(w.into_inner(), &tmp)?;
         let path = dir.join(name);
         std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))?;
         sync_dir(&dir)
@@ -192,7 +192,7 @@ impl MapWriter {
         let mut w = ArrowWriter::try_new(BufWriter::new(file), batch.schema(), Some(props))
             .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
         w.write(&batch).map_err(|e| parquet_io(&tmp, e))?;
-        close_synced(w, &tmp)?;
+        sync_closed(w.into_inner(), &tmp)?;
         std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))?;
         sync_dir(&self.root)
     }
@@ -227,8 +227,9 @@ fn parquet_io(path: &Path, e: parquet::errors::ParquetError) -> Error {
     }
 }
 
-fn close_synced(w: ArrowWriter<BufWriter<File>>, path: &Path) -> Result<()> {
-    let buf = w.into_inner().map_err(|e| parquet_io(path, e))?;
+/// Sync the file a Parquet writer gave back once closed (its footer written).
+fn sync_closed(closed: parquet::errors::Result<BufWriter<File>>, path: &Path) -> Result<()> {
+    let buf = closed.map_err(|e| parquet_io(path, e))?;
     let file = buf
         .into_inner()
         .map_err(|e| Error::io(path, e.into_error()))?;
@@ -287,14 +288,6 @@ pub(crate) fn list_names(dir: &Path) -> Result<Vec<String>> {
 
 /// The writer of one table file of a part: the format's own encoder.
 type TableWriter = FlatWriter<BufWriter<File>>;
-
-fn close_table(w: TableWriter, path: &Path) -> Result<()> {
-    let buf = w.into_inner().map_err(|e| parquet_io(path, e))?;
-    let file = buf
-        .into_inner()
-        .map_err(|e| Error::io(path, e.into_error()))?;
-    file.sync_all().map_err(|e| Error::io(path, e))
-}
 
 /// Writes the chunks of one part: one Parquet file per table, one row group per chunk.
 #[derive(Debug)]
@@ -368,7 +361,7 @@ impl PartWriter {
         let empty = self.chunks == 0;
         let mut renames = Vec::new();
         for (_, tmp, path, w) in self.files {
-            close_table(w, &tmp)?;
+            sync_closed(w.into_inner(), &tmp)?;
             if empty {
                 std::fs::remove_file(&tmp).map_err(|e| Error::io(&tmp, e))?;
             } else {
