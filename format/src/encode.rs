@@ -1033,14 +1033,40 @@ fn rle_hybrid(out: &mut Vec<u8>, values: &[u32], width: u8) {
 fn bit_packed_run(out: &mut Vec<u8>, values: &[u32], width: u8) {
     let groups = values.len().div_ceil(8);
     uleb128(out, ((groups as u64) << 1) | 1);
-    let mut p = BitPacker::new(out);
-    for &v in values {
-        p.put(u64::from(v), width);
+    pack_groups(
+        out,
+        values.iter().map(|&v| u64::from(v)),
+        values.len(),
+        width,
+    );
+}
+
+/// Bit-packs `n` values of `width` bits each (each must fit), least significant bit first,
+/// in whole groups of 8 (the last padded with zeros): a group is exactly `width` bytes, so
+/// up to 16 bits it is gathered in one register and appended at once.
+#[inline(always)]
+fn pack_groups(out: &mut Vec<u8>, mut values: impl Iterator<Item = u64>, n: usize, width: u8) {
+    let w = u32::from(width);
+    if w == 0 {
+        return;
     }
-    for _ in values.len()..groups * 8 {
-        p.put(0, width);
+    let groups = n.div_ceil(8);
+    if w > 16 {
+        let mut p = BitPacker::new(out);
+        for _ in 0..groups * 8 {
+            p.put(values.next().unwrap_or(0), width);
+        }
+        p.flush();
+        return;
     }
-    p.flush();
+    out.reserve(groups * usize::from(width));
+    for _ in 0..groups {
+        let mut acc = 0u128;
+        for j in 0..8 {
+            acc |= u128::from(values.next().unwrap_or(0)) << (j * w);
+        }
+        out.extend_from_slice(&acc.to_le_bytes()[..usize::from(width)]);
+    }
 }
 
 /// DELTA_BINARY_PACKED with blocks of 128 values in 4 miniblocks, deltas in the physical
@@ -1075,14 +1101,13 @@ fn delta_binary_packed<P: Phys>(out: &mut Vec<u8>, bits: &[P]) {
             if w == 0 {
                 continue;
             }
-            let mut p = BitPacker::new(out);
-            for &d in mb {
-                p.put(P::offset(d, min), w);
-            }
-            for _ in mb.len()..DELTA_MINIBLOCK {
-                p.put(0, w);
-            }
-            p.flush();
+            // A miniblock is whole groups of 8, padded with zeros.
+            pack_groups(
+                out,
+                mb.iter().map(|&d| P::offset(d, min)),
+                DELTA_MINIBLOCK,
+                w,
+            );
         }
         k += m;
     }
