@@ -1,6 +1,6 @@
 //! Where the writer's time goes: re-encode the row groups of an existing ray map's table in
 //! memory with several Parquet writer settings, then each column alone with the format's
-//! own settings, and print nanoseconds and bytes per row (best of 3), for parquet-rs's
+//! own settings, and print nanoseconds and bytes per row (best of 3, or of `WRITER_COSTS_REPEATS`), for parquet-rs's
 //! `ArrowWriter` and the format's own encoder side by side.
 //!
 //! `cargo run --release -p raymap-format --example writer_costs -- MAP [PARTS] [TABLE]`
@@ -65,7 +65,15 @@ fn variant(
     b.build()
 }
 
-/// Best of 3: nanoseconds and bytes per row of writing every part with `p`, by parquet-rs's
+/// Runs per measurement (`WRITER_COSTS_REPEATS`, default 3); the best is kept.
+fn repeats() -> usize {
+    std::env::var("WRITER_COSTS_REPEATS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(3)
+}
+
+/// Best of [`repeats`]: nanoseconds and bytes per row of writing every part with `p`, by parquet-rs's
 /// `ArrowWriter` or (`flat`) the format's own encoder; `None` where the encoder does not
 /// take the table (a list column).
 fn measure(
@@ -77,7 +85,7 @@ fn measure(
     let schema = data[0][0].schema();
     let mut best = f64::MAX;
     let mut bytes = 0;
-    for _ in 0..3 {
+    for _ in 0..repeats() {
         let t = Instant::now();
         bytes = 0;
         for part in data {
@@ -114,7 +122,7 @@ fn cell(m: Option<(f64, f64)>) -> String {
 }
 
 /// Nanoseconds per segment row of turning decoded rays back into a chunk's record batches
-/// (`ChunkBuilder::push` for each ray, then `finish`), best of 3 over the first 16 chunks.
+/// (`ChunkBuilder::push` for each ray, `finish`, then `recycle` as the tracer does), best of [`repeats`] over the first 16 chunks.
 fn push_cost(root: &str) -> f64 {
     let map = raymap_format::RayMap::open(root).expect("ray map");
     let mut chunks = Vec::new();
@@ -127,13 +135,15 @@ fn push_cost(root: &str) -> f64 {
     let rows: usize = chunks.iter().flatten().map(|r| r.vertices.len()).sum();
     let mut b = raymap_format::ChunkBuilder::new(channels);
     let mut best = f64::MAX;
-    for _ in 0..3 {
+    for _ in 0..repeats() {
         let t = Instant::now();
         for rays in &chunks {
             for r in rays {
                 b.push(r).expect("push");
             }
-            std::hint::black_box(b.finish().expect("finish"));
+            // As the tracer does: the written batches' buffers serve the next chunk.
+            let batches = std::hint::black_box(b.finish().expect("finish"));
+            b.recycle(batches);
         }
         best = best.min(t.elapsed().as_secs_f64());
     }

@@ -225,14 +225,14 @@ impl<T: ArrowPrimitiveType> Default for Nullable<T> {
 }
 
 impl<T: ArrowPrimitiveType> Nullable<T> {
-    fn extend(&mut self, values: impl ExactSizeIterator<Item = Option<T::Native>>) {
-        self.values.reserve(values.len());
-        self.valid.reserve(values.len());
-        for v in values {
-            self.values.push(v.unwrap_or_default());
-            self.valid.push(v.is_some());
-            self.nulls += usize::from(v.is_none());
-        }
+    /// Append the values that `get` reads from each item: three tight passes (values,
+    /// validity, null count) over the items, which the compiler turns into straight stores.
+    fn extend<I>(&mut self, items: &[I], get: impl Fn(&I) -> Option<T::Native>) {
+        let start = self.valid.len();
+        self.values
+            .extend(items.iter().map(|i| get(i).unwrap_or_default()));
+        self.valid.extend(items.iter().map(|i| get(i).is_some()));
+        self.nulls += self.valid[start..].iter().filter(|&&v| !v).count();
     }
 
     fn finish(&mut self) -> PrimitiveArray<T> {
@@ -465,9 +465,9 @@ impl ChunkBuilder {
         s.ray_id.extend(std::iter::repeat_n(ray.id, n));
         s.seg.extend((0..n).map(|k| k as u16));
         s.source.extend(std::iter::repeat_n(ray.source, n));
-        s.object.extend(vs.iter().map(|v| v.object));
-        s.face.extend(vs.iter().map(|v| v.face));
-        s.triangle.extend(vs.iter().map(|v| v.triangle));
+        s.object.extend(vs, |v| v.object);
+        s.face.extend(vs, |v| v.face);
+        s.triangle.extend(vs, |v| v.triangle);
         match self.position_quantum {
             None => {
                 s.x.extend(vs.iter().map(|v| v.position[0]));
@@ -481,9 +481,9 @@ impl ChunkBuilder {
                 s.z.extend(vs.iter().map(|v| snap(v.position[2])));
             }
         }
-        s.nx.extend(vs.iter().map(|v| v.normal.map(|n| n[0])));
-        s.ny.extend(vs.iter().map(|v| v.normal.map(|n| n[1])));
-        s.nz.extend(vs.iter().map(|v| v.normal.map(|n| n[2])));
+        s.nx.extend(vs, |v| v.normal.map(|n| n[0]));
+        s.ny.extend(vs, |v| v.normal.map(|n| n[1]));
+        s.nz.extend(vs, |v| v.normal.map(|n| n[2]));
         s.events.extend(vs.iter().map(|v| v.events));
         s.medium.extend(vs.iter().map(|v| v.medium));
         s.flux.extend(vs.iter().map(|v| v.flux));
