@@ -18,7 +18,6 @@ use raymap_format::{
     ChunkBuilder, ColourChange, ColourSpace, Event, Hit, Manifest, MapWriter, RayRecord, RunInfo,
     Vertex,
 };
-use rayon::prelude::*;
 
 use crate::dictionary::dictionary;
 use crate::error::{Error, Result};
@@ -1089,11 +1088,19 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         colour: plan.colour.name().to_string(),
         ..Default::default()
     };
-    // Parts are traced in batches of a few per thread and their results added in part order
-    // as each batch ends: the sums do not depend on the thread count, and only one batch of
-    // detector grids is held at a time (holding every part's grids until the end cost 1.3 GB
-    // on a 50 M-ray trace).
-    let batch = (4 * pool.current_num_threads()).max(1) as u64;
+    // Parts are handed out in order to the tracing threads, and their results are added in
+    // part order as they come in: the sums do not depend on the thread count. A thread takes
+    // a part only within `window` parts of the first one not yet added, so few parts'
+    // detector grids are held at once (holding every part's grids until the end cost 1.3 GB
+    // on a 50 M-ray trace). Unlike batches with a barrier after each, no thread waits for
+    // the slowest part of a batch while parts are left.
+    let threads = pool.current_num_threads().max(1);
+    let window = (4 * threads) as u64;
+    let next = AtomicU64::new(0);
+    let failed = AtomicBool::new(false);
+    // Parts added so far, which bounds the parts a thread may take.
+    let added = std::sync::Mutex::new(0u64);
+    let advanced = std::sync::Condvar::new();
     let traced: Result<()> = std::thread::scope(|scope| {
         if opts.progress {
             let _ = std::thread::Builder::new()
@@ -1102,38 +1109,62 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
                     progress_loop(&done, &finished, plan.rays, start);
                 });
         }
-        let mut first = 0;
-        let outcome = loop {
-            if first >= parts {
-                break Ok(());
-            }
-            let last = (first + batch).min(parts);
-            let results: Vec<Result<PartResult>> =
-                pool.install(|| (first..last).into_par_iter().map(&work).collect());
-            let mut failed = None;
-            for r in results {
-                match r {
-                    Ok(r) => {
-                        grids.add(&r.grids);
-                        summary.rays_traced += r.traced;
-                        summary.rays_saved += r.saved;
-                        summary.segment_rows += r.rows;
-                        summary.hits += r.hits;
-                        summary.non_finite += r.non_finite;
-                        for (a, b) in summary.ends.iter_mut().zip(r.ends) {
-                            *a += b;
+        let (tx, rx) = std::sync::mpsc::channel::<(u64, Result<PartResult>)>();
+        let outcome = pool.in_place_scope(|s| {
+            for _ in 0..threads {
+                let tx = tx.clone();
+                let (next, failed, added, advanced, work) =
+                    (&next, &failed, &added, &advanced, &work);
+                s.spawn(move |_| {
+                    loop {
+                        let p = next.fetch_add(1, Ordering::Relaxed);
+                        if p >= parts || failed.load(Ordering::Relaxed) {
+                            break;
+                        }
+                        let mut n = added.lock().unwrap_or_else(|e| e.into_inner());
+                        while p >= *n + window && !failed.load(Ordering::Relaxed) {
+                            n = advanced.wait(n).unwrap_or_else(|e| e.into_inner());
+                        }
+                        drop(n);
+                        if failed.load(Ordering::Relaxed) || tx.send((p, work(p))).is_err() {
+                            break;
                         }
                     }
-                    Err(e) => {
-                        failed.get_or_insert(e);
+                });
+            }
+            drop(tx);
+            let mut pending = std::collections::BTreeMap::new();
+            let mut first = 0u64;
+            let mut error = None;
+            for (p, r) in rx {
+                pending.insert(p, r);
+                while let Some(r) = pending.remove(&first) {
+                    match r {
+                        Ok(r) => {
+                            grids.add(&r.grids);
+                            summary.rays_traced += r.traced;
+                            summary.rays_saved += r.saved;
+                            summary.segment_rows += r.rows;
+                            summary.hits += r.hits;
+                            summary.non_finite += r.non_finite;
+                            for (a, b) in summary.ends.iter_mut().zip(r.ends) {
+                                *a += b;
+                            }
+                        }
+                        Err(e) => {
+                            // The first failure in part order; the threads stop taking parts.
+                            error.get_or_insert(e);
+                            failed.store(true, Ordering::Relaxed);
+                        }
                     }
+                    first += 1;
+                    *added.lock().unwrap_or_else(|e| e.into_inner()) = first;
+                    advanced.notify_all();
                 }
             }
-            if let Some(e) = failed {
-                break Err(e);
-            }
-            first = last;
-        };
+            // A failure ends the run; parts after it that finished are not added.
+            error.map_or(Ok(()), Err)
+        });
         finished.store(true, Ordering::Relaxed);
         outcome
     });

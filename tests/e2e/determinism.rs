@@ -21,7 +21,7 @@ fn one_and_two_threads_write_identical_files() {
     let scene = prism();
     let dir = tempfile::tempdir().expect("tmp");
     let mut maps = Vec::new();
-    for threads in [1, 2] {
+    for threads in [1, 2, 3] {
         let out = dir.path().join(format!("t{threads}.raymap"));
         let opts = TraceOptions {
             threads: Some(threads),
@@ -31,15 +31,23 @@ fn one_and_two_threads_write_identical_files() {
         assert_eq!(s.rays_traced, 30_000);
         maps.push(files(&out));
     }
-    assert_eq!(maps[0].len(), maps[1].len());
     assert!(
         maps[0].len() >= 4 * 10,
         "10 parts of 4 tables expected, got {}",
         maps[0].len()
     );
-    for (a, b) in maps[0].iter().zip(&maps[1]) {
-        assert_eq!(a.0, b.0);
-        assert!(a.1 == b.1, "{} differs between 1 and 2 threads", a.0);
+    // Parts finish out of order with several threads; the files (detector sums included)
+    // must not show it.
+    for (threads, map) in [2, 3].iter().zip(&maps[1..]) {
+        assert_eq!(maps[0].len(), map.len());
+        for (a, b) in maps[0].iter().zip(map) {
+            assert_eq!(a.0, b.0);
+            assert!(
+                a.1 == b.1,
+                "{} differs between 1 and {threads} threads",
+                a.0
+            );
+        }
     }
 }
 
