@@ -295,6 +295,10 @@ struct RayState {
     single: Option<usize>,
     stack: Vec<u16>,
     quantized: Vec<u16>,
+    /// The colour in f32 for quantizing, and the channel vectors of the last ray's colour
+    /// changes: kept from ray to ray so that recording a colour allocates nothing.
+    colour32: Vec<f32>,
+    spare: Vec<Vec<u16>>,
     /// Set when the ray's position or direction stopped being finite (it is then ended).
     non_finite: bool,
 }
@@ -512,6 +516,7 @@ impl Setup<'_> {
         rec: &mut RayRecord,
         grids: &mut DetectorGrids,
     ) {
+        st.spare.extend(rec.colours.drain(..).map(|c| c.channels));
         rec.clear();
         let (source, mut pos, mut dir, on_face) = self.sample_source(rng);
         let flux = self.flux_per_ray;
@@ -715,8 +720,9 @@ impl Setup<'_> {
     }
 
     fn push_colour(&self, seg: usize, st: &mut RayState, rec: &mut RayRecord) {
-        let c32: Vec<f32> = st.colour.iter().map(|&c| c as f32).collect();
-        quantize_colour(&c32, &mut st.quantized);
+        st.colour32.clear();
+        st.colour32.extend(st.colour.iter().map(|&c| c as f32));
+        quantize_colour(&st.colour32, &mut st.quantized);
         if rec
             .colours
             .last()
@@ -724,9 +730,12 @@ impl Setup<'_> {
         {
             return;
         }
+        let mut channels = st.spare.pop().unwrap_or_default();
+        channels.clear();
+        channels.extend_from_slice(&st.quantized);
         rec.colours.push(ColourChange {
             seg: seg as u16,
-            channels: st.quantized.clone(),
+            channels,
         });
     }
 
@@ -1031,6 +1040,8 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             single: None,
             stack: Vec::new(),
             quantized: Vec::new(),
+            colour32: Vec::new(),
+            spare: Vec::new(),
             non_finite: false,
         };
         let mut rec = RayRecord::default();
