@@ -110,6 +110,12 @@ pub struct Grid {
     pub flux: Vec<f64>,
     pub flux_sq: Vec<f64>,
     pub hits: Vec<u64>,
+    /// Cells registered on since the last reset (each once, first registration first), and
+    /// a flag per cell: a part's grid is added and cleared cell by cell over these alone,
+    /// not over the whole grid (40,000 cells x 7 channels on the lens sensor, against a few
+    /// thousand cells hit per part).
+    touched: Vec<u32>,
+    is_touched: Vec<bool>,
 }
 
 impl DetectorGrids {
@@ -124,19 +130,43 @@ impl DetectorGrids {
                     flux: vec![0.0; n],
                     flux_sq: vec![0.0; n],
                     hits: vec![0; n],
+                    touched: Vec::new(),
+                    is_touched: vec![false; n / channels.max(1)],
                 }
             })
             .collect();
         DetectorGrids { channels, grids }
     }
 
+    /// Add `other`'s sums. Only its touched cells can be non-zero, and adding the zeros of
+    /// the others would change nothing (no sum here is ever -0.0), so the result is the
+    /// same as adding every cell.
     fn add(&mut self, other: &DetectorGrids) {
+        let ch = self.channels;
         for (a, b) in self.grids.iter_mut().zip(&other.grids) {
-            for i in 0..a.flux.len() {
-                a.flux[i] += b.flux[i];
-                a.flux_sq[i] += b.flux_sq[i];
-                a.hits[i] += b.hits[i];
+            for &cell in &b.touched {
+                let base = cell as usize * ch;
+                for i in base..base + ch {
+                    a.flux[i] += b.flux[i];
+                    a.flux_sq[i] += b.flux_sq[i];
+                    a.hits[i] += b.hits[i];
+                }
             }
+        }
+    }
+
+    /// Back to all zeros, clearing only the touched cells, for the next part.
+    fn reset(&mut self) {
+        let ch = self.channels;
+        for g in &mut self.grids {
+            for &cell in &g.touched {
+                let base = cell as usize * ch;
+                g.flux[base..base + ch].fill(0.0);
+                g.flux_sq[base..base + ch].fill(0.0);
+                g.hits[base..base + ch].fill(0);
+                g.is_touched[cell as usize] = false;
+            }
+            g.touched.clear();
         }
     }
 }
@@ -494,8 +524,12 @@ impl Setup<'_> {
             flux: flux as f32,
         });
         let g = &mut grids.grids[usize::from(di)];
-        let base =
-            (usize::from(cy) * usize::from(det.resolution[0]) + usize::from(cx)) * self.channels;
+        let cell = usize::from(cy) * usize::from(det.resolution[0]) + usize::from(cx);
+        if !g.is_touched[cell] {
+            g.is_touched[cell] = true;
+            g.touched.push(cell as u32);
+        }
+        let base = cell * self.channels;
         for (k, c) in st.colour.iter().enumerate() {
             let f = flux * c;
             g.flux[base + k] += f;
@@ -1016,9 +1050,17 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
     let stop = AtomicBool::new(false);
     let finished = AtomicBool::new(false);
 
+    // Grids of parts already added, cleared for reuse: a new grid per part would be
+    // page-faulted and zeroed whole (6.7 MB for the lens sensor) and added cell by cell.
+    let spare_grids = std::sync::Mutex::new(Vec::<DetectorGrids>::new());
     let work = |p: u64| -> Result<PartResult> {
         let mut res = PartResult {
-            grids: DetectorGrids::new(scene, setup.channels),
+            // A grid of a part already added, cleared, or a new one.
+            grids: spare_grids
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .pop()
+                .unwrap_or_else(|| DetectorGrids::new(scene, setup.channels)),
             ends: [0; TERMINALS.len()],
             non_finite: 0,
             traced: 0,
@@ -1151,8 +1193,13 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
                 pending.insert(p, r);
                 while let Some(r) = pending.remove(&first) {
                     match r {
-                        Ok(r) => {
+                        Ok(mut r) => {
                             grids.add(&r.grids);
+                            r.grids.reset();
+                            spare_grids
+                                .lock()
+                                .unwrap_or_else(|e| e.into_inner())
+                                .push(r.grids);
                             summary.rays_traced += r.traced;
                             summary.rays_saved += r.saved;
                             summary.segment_rows += r.rows;

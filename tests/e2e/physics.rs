@@ -462,7 +462,10 @@ fn detector_grid_totals_and_run_combination() {
         resolution = [5, 5]
         [simulation]
         colour = "rgb"
+        chunk_rays = 1000
+        part_chunks = 2
         "#;
+    // 15 parts, so that parts' detector grids are cleared and reused for later parts.
     let dir = tempfile::tempdir().expect("tmp");
     let out = dir.path().join("m");
     let s = scene(text);
