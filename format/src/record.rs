@@ -3,11 +3,10 @@
 
 use std::sync::Arc;
 
-use arrow_array::builder::{ListBuilder, UInt16Builder, UInt64Builder};
 use arrow_array::types::{
     ArrowPrimitiveType, Float32Type, Int16Type, UInt16Type, UInt32Type, UInt64Type,
 };
-use arrow_array::{Array, ArrayRef, PrimitiveArray, RecordBatch};
+use arrow_array::{Array, ArrayRef, PrimitiveArray, RecordBatch, UInt16Array};
 use arrow_buffer::{NullBuffer, ScalarBuffer};
 
 use crate::error::{Error, Result};
@@ -159,12 +158,7 @@ pub struct ChunkBuilder {
     rays: usize,
     last_id: Option<u64>,
     seg: SegmentColumns,
-    col: (
-        UInt64Builder,
-        UInt16Builder,
-        UInt16Builder,
-        ListBuilder<UInt16Builder>,
-    ),
+    col: ColourColumns,
     hit: HitColumns,
     ray: RayColumns,
 }
@@ -225,6 +219,12 @@ impl<T: ArrowPrimitiveType> Default for Nullable<T> {
 }
 
 impl<T: ArrowPrimitiveType> Nullable<T> {
+    fn push(&mut self, v: Option<T::Native>) {
+        self.values.push(v.unwrap_or_default());
+        self.valid.push(v.is_some());
+        self.nulls += usize::from(v.is_none());
+    }
+
     /// Append the values that `get` reads from each item: three tight passes (values,
     /// validity, null count) over the items, which the compiler turns into straight stores.
     fn extend<I>(&mut self, items: &[I], get: impl Fn(&I) -> Option<T::Native>) {
@@ -337,6 +337,64 @@ columns!(RayColumns {
     faces: Values<UInt64Type>,
 });
 
+/// The `colours` columns being filled; `channels` is a list column (offsets, items,
+/// validity), whose rows are null where `channel` holds a single channel.
+#[derive(Debug)]
+struct ColourColumns {
+    ray_id: Values<UInt64Type>,
+    seg: Values<UInt16Type>,
+    channel: Nullable<UInt16Type>,
+    channels_offsets: Vec<i32>,
+    channels: Vec<u16>,
+    channels_valid: Vec<bool>,
+}
+
+impl Default for ColourColumns {
+    fn default() -> Self {
+        ColourColumns {
+            ray_id: Values::default(),
+            seg: Values::default(),
+            channel: Nullable::default(),
+            channels_offsets: vec![0],
+            channels: Vec::new(),
+            channels_valid: Vec::new(),
+        }
+    }
+}
+
+impl ColourColumns {
+    /// Room for `rows` more rows and `items` more list items.
+    fn reserve(&mut self, rows: usize, items: usize) {
+        self.ray_id.reserve(rows);
+        self.seg.reserve(rows);
+        self.channel.reserve(rows);
+        self.channels_offsets.reserve(rows);
+        self.channels_valid.reserve(rows);
+        self.channels.reserve(items);
+    }
+
+    /// The `channels` list column; its vectors are left empty for the next chunk.
+    fn finish_channels(&mut self) -> arrow_array::ListArray {
+        let nulls = self
+            .channels_valid
+            .contains(&false)
+            .then(|| NullBuffer::from(&self.channels_valid[..]));
+        self.channels_valid.clear();
+        let offsets = std::mem::replace(&mut self.channels_offsets, vec![0]);
+        let items = UInt16Array::new(ScalarBuffer::from(std::mem::take(&mut self.channels)), None);
+        arrow_array::ListArray::new(
+            Arc::new(arrow_schema::Field::new(
+                "item",
+                arrow_schema::DataType::UInt16,
+                false,
+            )),
+            arrow_buffer::OffsetBuffer::new(ScalarBuffer::from(offsets)),
+            Arc::new(items),
+            nulls,
+        )
+    }
+}
+
 /// The four record batches of one chunk, in [`Table::ALL`] order.
 #[derive(Debug, Clone)]
 pub struct ChunkBatches {
@@ -369,14 +427,7 @@ impl ChunkBuilder {
             rays: 0,
             last_id: None,
             seg: SegmentColumns::default(),
-            col: (
-                UInt64Builder::new(),
-                UInt16Builder::new(),
-                UInt16Builder::new(),
-                ListBuilder::new(UInt16Builder::new()).with_field(Arc::new(
-                    arrow_schema::Field::new("item", arrow_schema::DataType::UInt16, false),
-                )),
-            ),
+            col: ColourColumns::default(),
             hit: HitColumns::default(),
             ray: RayColumns::default(),
         }
@@ -501,20 +552,17 @@ impl ChunkBuilder {
             if previous == Some(c.channels.as_slice()) {
                 continue; // store nothing twice: an unchanged colour is implied
             }
-            self.col.0.append_value(ray.id);
-            self.col.1.append_value(c.seg);
-            match single_channel(&c.channels) {
-                // A single wavelength (or primary) is stored as its index alone.
-                Some(k) => {
-                    self.col.2.append_value(k);
-                    self.col.3.append_null();
-                }
-                None => {
-                    self.col.2.append_null();
-                    self.col.3.values().append_slice(&c.channels);
-                    self.col.3.append(true);
-                }
+            let col = &mut self.col;
+            col.ray_id.append_value(ray.id);
+            col.seg.append_value(c.seg);
+            let single = single_channel(&c.channels);
+            // A single wavelength (or primary) is stored as its index alone.
+            col.channel.push(single);
+            col.channels_valid.push(single.is_none());
+            if single.is_none() {
+                col.channels.extend_from_slice(&c.channels);
             }
+            col.channels_offsets.push(col.channels.len() as i32);
             previous = Some(&c.channels);
         }
 
@@ -575,10 +623,10 @@ impl ChunkBuilder {
         let colours = batch(
             Table::Colours,
             vec![
-                Arc::new(self.col.0.finish()),
-                Arc::new(self.col.1.finish()),
-                Arc::new(self.col.2.finish()),
-                Arc::new(self.col.3.finish()),
+                Arc::new(self.col.ray_id.finish()),
+                Arc::new(self.col.seg.finish()),
+                Arc::new(self.col.channel.finish()),
+                Arc::new(self.col.finish_channels()),
             ],
         )?;
         let h = &mut self.hit;
@@ -619,6 +667,15 @@ impl ChunkBuilder {
         self.seg
             .reserve(segments.num_rows() + segments.num_rows() / 8);
         self.hit.reserve(hits.num_rows() + hits.num_rows() / 8);
+        let items = colours
+            .column(3)
+            .as_any()
+            .downcast_ref::<arrow_array::ListArray>()
+            .map_or(0, |l| l.values().len());
+        self.col.reserve(
+            colours.num_rows() + colours.num_rows() / 8,
+            items + items / 8,
+        );
         self.ray.reserve(rays.num_rows());
         Ok(ChunkBatches {
             channels: self.channels,
