@@ -998,30 +998,41 @@ impl<'a> BitPacker<'a> {
 
 /// The RLE / bit-packing hybrid of Parquet: runs of 8 or more equal values as RLE runs, the
 /// rest bit-packed in groups of 8 (the last group padded with zeros).
+///
+/// Runs are looked for 8 values at a time: where the 8 values from a run's start are not all
+/// equal, no run of 8 starts before the last change among them, so the scan jumps there.
+/// Scanning value by value mispredicted a branch at every short run's end, which made this
+/// the largest part of encoding the `rays` table.
 #[inline(never)]
 fn rle_hybrid(out: &mut Vec<u8>, values: &[u32], width: u8) {
     let n = values.len();
     let mut literal_start = 0;
+    // Always the start of a run of equal values.
     let mut i = 0;
-    while i < n {
-        let v = values[i];
-        let mut j = i + 1;
+    while i + 8 <= n {
+        let w = &values[i..i + 8];
+        // Bit k set where value k differs from value k - 1.
+        let changes = (1..8).fold(0u32, |m, k| m | (u32::from(w[k] != w[k - 1]) << k));
+        if changes != 0 {
+            i += (31 - changes.leading_zeros()) as usize;
+            continue;
+        }
+        let v = w[0];
+        let mut j = i + 8;
         while j < n && values[j] == v {
             j += 1;
         }
-        if j - i >= 8 {
-            // Literal runs hold whole groups of 8: top up the pending ones from this run.
-            let pad = (8 - (i - literal_start) % 8) % 8;
-            if j - i - pad >= 8 {
-                let split = i + pad;
-                if split > literal_start {
-                    bit_packed_run(out, &values[literal_start..split], width);
-                }
-                uleb128(out, ((j - split) as u64) << 1);
-                let bytes = usize::from(width).div_ceil(8);
-                out.extend_from_slice(&v.to_le_bytes()[..bytes]);
-                literal_start = j;
+        // Literal runs hold whole groups of 8: top up the pending ones from this run.
+        let pad = (8 - (i - literal_start) % 8) % 8;
+        if j - i - pad >= 8 {
+            let split = i + pad;
+            if split > literal_start {
+                bit_packed_run(out, &values[literal_start..split], width);
             }
+            uleb128(out, ((j - split) as u64) << 1);
+            let bytes = usize::from(width).div_ceil(8);
+            out.extend_from_slice(&v.to_le_bytes()[..bytes]);
+            literal_start = j;
         }
         i = j;
     }
@@ -1141,6 +1152,59 @@ mod tests {
             acc |= x << (3 * i);
         }
         assert_eq!(&out[1..4], &acc.to_le_bytes()[..3]);
+    }
+
+    /// The value-by-value scan that `rle_hybrid` replaced: at each run's start, find its end.
+    fn rle_hybrid_by_value(out: &mut Vec<u8>, values: &[u32], width: u8) {
+        let n = values.len();
+        let (mut literal_start, mut i) = (0, 0);
+        while i < n {
+            let v = values[i];
+            let mut j = i + 1;
+            while j < n && values[j] == v {
+                j += 1;
+            }
+            let pad = (8 - (i - literal_start) % 8) % 8;
+            if j - i >= 8 && j - i - pad >= 8 {
+                let split = i + pad;
+                if split > literal_start {
+                    bit_packed_run(out, &values[literal_start..split], width);
+                }
+                uleb128(out, ((j - split) as u64) << 1);
+                out.extend_from_slice(&v.to_le_bytes()[..usize::from(width).div_ceil(8)]);
+                literal_start = j;
+            }
+            i = j;
+        }
+        if literal_start < n {
+            bit_packed_run(out, &values[literal_start..], width);
+        }
+    }
+
+    #[test]
+    fn rle_hybrid_jumps_give_the_same_bytes_as_a_scan_by_value() {
+        // Runs of 1..20 equal values (short ones common), from a fixed pseudo-random stream.
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for case in 0..2000 {
+            let mut values = Vec::new();
+            let len = (next() % 200) as usize;
+            while values.len() < len {
+                let r = next();
+                let run = if r % 4 == 0 { 8 + r % 12 } else { 1 + r % 7 } as usize;
+                let v = (next() % 5) as u32;
+                values.extend(std::iter::repeat_n(v, run.min(len - values.len())));
+            }
+            let (mut fast, mut slow) = (Vec::new(), Vec::new());
+            rle_hybrid(&mut fast, &values, 3);
+            rle_hybrid_by_value(&mut slow, &values, 3);
+            assert_eq!(fast, slow, "case {case}: {values:?}");
+        }
     }
 
     #[test]
