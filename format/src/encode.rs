@@ -774,14 +774,20 @@ impl Dictionary {
             self.direct_generation = 1;
         }
         let generation = self.direct_generation << 32;
-        for &b in bits {
-            let e = &mut self.direct[b.value().wrapping_sub(lo) as usize];
+        // Locals, a fixed-length table and a masked index (a no-op: the values span less
+        // than DIRECT_SPAN from `lo`) let the loop keep everything in registers, with no
+        // bounds check and no capacity check per value.
+        const MASK: usize = DIRECT_SPAN as usize - 1;
+        let direct = &mut self.direct[..=MASK];
+        let values = &mut self.values;
+        indices.extend(bits.iter().map(|&b| {
+            let e = &mut direct[b.value().wrapping_sub(lo) as usize & MASK];
             if *e & !0xFFFF_FFFF != generation {
-                *e = generation | self.values.len() as u64;
-                self.values.push(b.raw());
+                *e = generation | values.len() as u64;
+                values.push(b.raw());
             }
-            indices.push(*e as u32);
-        }
+            *e as u32
+        }));
     }
 
     fn next_generation(&mut self) {
