@@ -333,6 +333,13 @@ struct RayState {
     non_finite: bool,
 }
 
+/// What a tracing thread keeps from part to part (see `trace`).
+struct PartScratch {
+    builder: ChunkBuilder,
+    st: RayState,
+    rec: RayRecord,
+}
+
 /// The (object, face, triangle) a ray was emitted from.
 type EmittingFace = (u16, u16, Option<u32>);
 
@@ -1053,7 +1060,26 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
     // Grids of parts already added, cleared for reuse: a new grid per part would be
     // page-faulted and zeroed whole (6.7 MB for the lens sensor) and added cell by cell.
     let spare_grids = std::sync::Mutex::new(Vec::<DetectorGrids>::new());
-    let work = |p: u64| -> Result<PartResult> {
+    // A tracing thread's memory from part to part: the chunk's columns (megabytes, which a
+    // new builder per part would page-fault again) and the ray being traced.
+    let new_scratch = || -> Result<PartScratch> {
+        let mut builder = ChunkBuilder::new(setup.channels);
+        builder.set_position_quantum(quantum)?;
+        Ok(PartScratch {
+            builder,
+            st: RayState {
+                colour: Vec::new(),
+                single: None,
+                stack: Vec::new(),
+                quantized: Vec::new(),
+                colour32: Vec::new(),
+                spare: Vec::new(),
+                non_finite: false,
+            },
+            rec: RayRecord::default(),
+        })
+    };
+    let work = |p: u64, scratch: &mut PartScratch| -> Result<PartResult> {
         let mut res = PartResult {
             // A grid of a part already added, cleared, or a new one.
             grids: spare_grids
@@ -1075,18 +1101,10 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             (Some(w), true) => Some(w.part(p as u32)?),
             _ => None,
         };
-        let mut builder = ChunkBuilder::new(setup.channels);
-        builder.set_position_quantum(quantum)?;
-        let mut st = RayState {
-            colour: Vec::new(),
-            single: None,
-            stack: Vec::new(),
-            quantized: Vec::new(),
-            colour32: Vec::new(),
-            spare: Vec::new(),
-            non_finite: false,
-        };
-        let mut rec = RayRecord::default();
+        let PartScratch { builder, st, rec } = scratch;
+        if !builder.is_empty() {
+            builder.finish()?; // left by a part that failed; its rays are not this part's
+        }
         for c in first_chunk..last_chunk {
             if stop.load(Ordering::Relaxed) {
                 break;
@@ -1101,11 +1119,11 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             let lo = c * chunk_rays;
             let hi = (lo + chunk_rays).min(plan.rays);
             for i in lo..hi {
-                setup.trace_ray(first_id + i, &mut rng, &mut st, &mut rec, &mut res.grids);
-                res.ends[terminal_index(&rec)] += 1;
+                setup.trace_ray(first_id + i, &mut rng, st, rec, &mut res.grids);
+                res.ends[terminal_index(rec)] += 1;
                 res.non_finite += u64::from(st.non_finite);
                 if i < plan.save && part.is_some() {
-                    builder.push(&rec)?;
+                    builder.push(rec)?;
                     res.saved += 1;
                     res.rows += rec.vertices.len() as u64;
                     res.hits += rec.hits.len() as u64;
@@ -1166,9 +1184,10 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         let outcome = pool.in_place_scope(|s| {
             for _ in 0..threads {
                 let tx = tx.clone();
-                let (next, failed, added, advanced, work) =
-                    (&next, &failed, &added, &advanced, &work);
+                let (next, failed, added, advanced, work, new_scratch) =
+                    (&next, &failed, &added, &advanced, &work, &new_scratch);
                 s.spawn(move |_| {
+                    let mut scratch: Option<PartScratch> = None;
                     loop {
                         let p = next.fetch_add(1, Ordering::Relaxed);
                         if p >= parts || failed.load(Ordering::Relaxed) {
@@ -1179,7 +1198,14 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
                             n = advanced.wait(n).unwrap_or_else(|e| e.into_inner());
                         }
                         drop(n);
-                        if failed.load(Ordering::Relaxed) || tx.send((p, work(p))).is_err() {
+                        if failed.load(Ordering::Relaxed) {
+                            break;
+                        }
+                        let result = match scratch.as_mut() {
+                            Some(sc) => work(p, sc),
+                            None => new_scratch().and_then(|sc| work(p, scratch.insert(sc))),
+                        };
+                        if tx.send((p, result)).is_err() {
                             break;
                         }
                     }

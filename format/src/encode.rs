@@ -143,7 +143,19 @@ pub struct FlatWriter<W: Write + Send> {
 impl<W: Write + Send> FlatWriter<W> {
     /// A writer of `schema`'s batches into `sink`. Fails for a column type or a compression
     /// this encoder does not write (nested columns, codecs other than zstd or none).
-    pub fn try_new(sink: W, schema: SchemaRef, mut props: WriterProperties) -> Result<Self> {
+    pub fn try_new(sink: W, schema: SchemaRef, props: WriterProperties) -> Result<Self> {
+        Self::try_new_reusing(sink, schema, props, None)
+    }
+
+    /// [`FlatWriter::try_new`] with the buffers (and zstd context, at the same level) of a
+    /// writer closed by [`FlatWriter::into_inner_and_buffers`], so that a new file starts
+    /// with memory already sized and mapped instead of growing and page-faulting its own.
+    pub fn try_new_reusing(
+        sink: W,
+        schema: SchemaRef,
+        mut props: WriterProperties,
+        buffers: Option<EncoderBuffers>,
+    ) -> Result<Self> {
         let descr = parquet::arrow::ArrowSchemaConverter::new()
             .with_coerce_types(props.coerce_types())
             .convert(&schema)?;
@@ -239,18 +251,22 @@ impl<W: Write + Send> FlatWriter<W> {
                 list,
             });
         }
-        let zstd = match zstd_level {
-            Some(level) => Some(zstd::bulk::Compressor::new(level).map_err(|e| {
-                ParquetError::General(format!("cannot start a zstd compressor: {e}"))
-            })?),
-            None => None,
-        };
+        let mut scratch = buffers.map_or_else(|| Scratch::new(None, None), |b| b.0);
+        if scratch.zstd_level != zstd_level {
+            scratch.zstd = match zstd_level {
+                Some(level) => Some(zstd::bulk::Compressor::new(level).map_err(|e| {
+                    ParquetError::General(format!("cannot start a zstd compressor: {e}"))
+                })?),
+                None => None,
+            };
+            scratch.zstd_level = zstd_level;
+        }
         let file = SerializedFileWriter::new(sink, descr.root_schema_ptr(), Arc::new(props))?;
         Ok(FlatWriter {
             file,
             schema,
             plans,
-            scratch: Scratch::new(zstd),
+            scratch,
             page_rows: PAGE_ROWS,
         })
     }
@@ -287,11 +303,23 @@ impl<W: Write + Send> FlatWriter<W> {
     pub fn into_inner(self) -> Result<W> {
         self.file.into_inner()
     }
+
+    /// Write the footer and give back the sink and the buffers, for
+    /// [`FlatWriter::try_new_reusing`].
+    pub fn into_inner_and_buffers(self) -> Result<(W, EncoderBuffers)> {
+        Ok((self.file.into_inner()?, EncoderBuffers(self.scratch)))
+    }
 }
+
+/// The working memory of a closed [`FlatWriter`] (value, index, level and page buffers,
+/// dictionary tables, zstd context), for the next writer.
+#[derive(Debug)]
+pub struct EncoderBuffers(Scratch);
 
 /// Buffers kept from column to column, so a chunk allocates (and page-faults) nothing new.
 struct Scratch {
     zstd: Option<zstd::bulk::Compressor<'static>>,
+    zstd_level: Option<i32>,
     /// The non-null values of the column as their physical bits, for 4- and 8-byte columns.
     bits32: Vec<u32>,
     bits64: Vec<u64>,
@@ -317,9 +345,10 @@ impl std::fmt::Debug for Scratch {
 }
 
 impl Scratch {
-    fn new(zstd: Option<zstd::bulk::Compressor<'static>>) -> Self {
+    fn new(zstd: Option<zstd::bulk::Compressor<'static>>, zstd_level: Option<i32>) -> Self {
         Scratch {
             zstd,
+            zstd_level,
             bits32: Vec::new(),
             bits64: Vec::new(),
             indices: Vec::new(),

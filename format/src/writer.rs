@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 use arrow_array::RecordBatch;
 use parquet::arrow::ArrowWriter;
 
-use crate::encode::FlatWriter;
+use crate::encode::{EncoderBuffers, FlatWriter};
 use crate::error::{Error, Result};
 use crate::manifest::{Manifest, RunInfo};
 use crate::record::ChunkBatches;
@@ -65,7 +65,14 @@ pub struct MapWriter {
     root: PathBuf,
     manifest: Manifest,
     run: u32,
+    spares: Spares,
 }
+
+/// Encoder buffers and file buffers of finished parts, for the parts after them: each part
+/// file's writer grows several megabytes of buffers, and freeing them with the part gave
+/// them back to the system, to be page-faulted and zeroed again by the next part (~30,000
+/// page faults in a 2 M-ray trace).
+type Spares = std::sync::Arc<std::sync::Mutex<Vec<(EncoderBuffers, Vec<u8>)>>>;
 
 impl MapWriter {
     /// Create a new ray map at `root` (which must not exist or be an empty directory) and
@@ -99,6 +106,7 @@ impl MapWriter {
             root: root.to_path_buf(),
             run: manifest.runs.len() as u32 - 1,
             manifest,
+            spares: Spares::default(),
         })
     }
 
@@ -119,6 +127,7 @@ impl MapWriter {
             root: root.to_path_buf(),
             run: manifest.runs.len() as u32 - 1,
             manifest,
+            spares: Spares::default(),
         })
     }
 
@@ -157,7 +166,7 @@ impl MapWriter {
 
     /// A writer of part `index` of this run. Distinct indices may be written concurrently.
     pub fn part(&self, index: u32) -> Result<PartWriter> {
-        PartWriter::new(&self.root, self.run().clone(), index)
+        PartWriter::new(&self.root, self.run().clone(), index, self.spares.clone())
     }
 
     /// Write this run's accumulated detector results (schema
@@ -287,7 +296,53 @@ pub(crate) fn list_names(dir: &Path) -> Result<Vec<String>> {
 }
 
 /// The writer of one table file of a part: the format's own encoder.
-type TableWriter = FlatWriter<BufWriter<File>>;
+type TableWriter = FlatWriter<FileSink>;
+
+/// Bytes a table file collects before writing them to the file.
+const SINK_BYTES: usize = 1 << 20;
+
+/// A buffered file whose buffer can be handed on to the next file (`BufWriter` keeps its
+/// own).
+#[derive(Debug)]
+struct FileSink {
+    file: File,
+    buf: Vec<u8>,
+}
+
+impl FileSink {
+    fn write_buffer(&mut self) -> std::io::Result<()> {
+        if !self.buf.is_empty() {
+            self.file.write_all(&self.buf)?;
+            self.buf.clear();
+        }
+        Ok(())
+    }
+
+    /// Write what is buffered, and give back the file and the (empty) buffer.
+    fn into_parts(mut self) -> std::io::Result<(File, Vec<u8>)> {
+        self.write_buffer()?;
+        Ok((self.file, self.buf))
+    }
+}
+
+impl Write for FileSink {
+    fn write(&mut self, data: &[u8]) -> std::io::Result<usize> {
+        if self.buf.len() + data.len() > SINK_BYTES {
+            self.write_buffer()?;
+        }
+        if data.len() >= SINK_BYTES {
+            self.file.write_all(data)?;
+        } else {
+            self.buf.extend_from_slice(data);
+        }
+        Ok(data.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.write_buffer()?;
+        self.file.flush()
+    }
+}
 
 /// Writes the chunks of one part: one Parquet file per table, one row group per chunk.
 #[derive(Debug)]
@@ -295,10 +350,11 @@ pub struct PartWriter {
     files: Vec<(Table, PathBuf, PathBuf, TableWriter)>,
     chunks: usize,
     dirs: Vec<PathBuf>,
+    spares: Spares,
 }
 
 impl PartWriter {
-    fn new(root: &Path, run: RunInfo, index: u32) -> Result<Self> {
+    fn new(root: &Path, run: RunInfo, index: u32, spares: Spares) -> Result<Self> {
         let name = part_file_name(run.run, index);
         let mut files = Vec::new();
         let mut dirs = Vec::new();
@@ -324,8 +380,13 @@ impl PartWriter {
                 ),
             ];
             let props = writer_properties(t, &schema, meta);
-            let sink = BufWriter::with_capacity(1 << 20, file);
-            let w = FlatWriter::try_new(sink, schema, props).map_err(|e| parquet_io(&tmp, e))?;
+            let spare = spares.lock().unwrap_or_else(|e| e.into_inner()).pop();
+            let (buffers, mut buf) = spare.map_or((None, Vec::new()), |(e, b)| (Some(e), b));
+            buf.clear();
+            buf.reserve(SINK_BYTES);
+            let sink = FileSink { file, buf };
+            let w = FlatWriter::try_new_reusing(sink, schema, props, buffers)
+                .map_err(|e| parquet_io(&tmp, e))?;
             files.push((t, tmp, path, w));
             dirs.push(dir);
         }
@@ -333,6 +394,7 @@ impl PartWriter {
             files,
             chunks: 0,
             dirs,
+            spares,
         })
     }
 
@@ -361,7 +423,15 @@ impl PartWriter {
         let empty = self.chunks == 0;
         let mut renames = Vec::new();
         for (_, tmp, path, w) in self.files {
-            sync_closed(w.into_inner(), &tmp)?;
+            let (sink, buffers) = w
+                .into_inner_and_buffers()
+                .map_err(|e| parquet_io(&tmp, e))?;
+            let (file, buf) = sink.into_parts().map_err(|e| Error::io(&tmp, e))?;
+            file.sync_all().map_err(|e| Error::io(&tmp, e))?;
+            self.spares
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .push((buffers, buf));
             if empty {
                 std::fs::remove_file(&tmp).map_err(|e| Error::io(&tmp, e))?;
             } else {
@@ -375,5 +445,37 @@ impl PartWriter {
             sync_dir(d)?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn file_sink_writes_every_byte_in_order_and_hands_back_its_buffer() {
+        let dir = tempfile::tempdir().expect("tmp");
+        let path = dir.path().join("f");
+        let mut sink = FileSink {
+            file: File::create(&path).expect("create"),
+            buf: Vec::new(),
+        };
+        // Small writes that fill the buffer past its size, one larger than the buffer
+        // (written through), and a tail left buffered until the end.
+        let mut expected = Vec::new();
+        let pieces: Vec<Vec<u8>> = vec![
+            vec![1; 1000],
+            vec![2; SINK_BYTES - 500],
+            vec![3; 2 * SINK_BYTES + 7],
+            vec![4; 10],
+        ];
+        for p in &pieces {
+            sink.write_all(p).expect("write");
+            expected.extend_from_slice(p);
+        }
+        let (file, buf) = sink.into_parts().expect("close");
+        drop(file);
+        assert!(buf.is_empty());
+        assert_eq!(std::fs::read(&path).expect("read"), expected);
     }
 }
