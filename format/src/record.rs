@@ -596,6 +596,7 @@ impl ChunkBuilder {
 
     /// The chunk's record batches; the builder is empty afterwards and can be reused.
     pub fn finish(&mut self) -> Result<ChunkBatches> {
+        let colour_items = self.col.channels.len();
         self.rays = 0;
         self.last_id = None;
         let s = &mut self.seg;
@@ -664,18 +665,11 @@ impl ChunkBuilder {
         // Room for a chunk like this one, so the next fills without regrowing; a caller that
         // hands the batches back ([`ChunkBuilder::recycle`]) gives these buffers back too,
         // and the chunk after touches no new memory.
-        self.seg
-            .reserve(segments.num_rows() + segments.num_rows() / 8);
-        self.hit.reserve(hits.num_rows() + hits.num_rows() / 8);
-        let items = colours
-            .column(3)
-            .as_any()
-            .downcast_ref::<arrow_array::ListArray>()
-            .map_or(0, |l| l.values().len());
-        self.col.reserve(
-            colours.num_rows() + colours.num_rows() / 8,
-            items + items / 8,
-        );
+        let room = |n: usize| n + n / 8;
+        self.seg.reserve(room(segments.num_rows()));
+        self.hit.reserve(room(hits.num_rows()));
+        self.col
+            .reserve(room(colours.num_rows()), room(colour_items));
         self.ray.reserve(rays.num_rows());
         Ok(ChunkBatches {
             channels: self.channels,
