@@ -68,6 +68,7 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
             json!({
                 "run": r.run, "first_ray_id": r.first_ray_id, "rays_requested": r.rays_requested,
                 "rays_traced": r.rays_traced, "save_limit": r.save_limit, "seed": r.seed,
+                "params": r.params,
                 "colour": r.colour, "chunk_rays": r.chunk_rays, "complete": r.complete,
             })
         })
@@ -115,15 +116,26 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
                 wavelengths_nm
             ),
         };
+        // How the seed came about: derived for an appended run, or an explicit one that
+        // repeats the histories of earlier runs (the tracer warned then).
+        let mut seed = r.seed.to_string();
+        if let Some(d) = r.params.get("seed_derived_from") {
+            seed += &format!(
+                " (derived from the scene's seed {} and first ray id {})",
+                d["scene_seed"], d["first_ray_id"]
+            );
+        }
+        if let Some(runs) = r.params.get("repeats_runs") {
+            seed += &format!(" (the seed of run(s) {runs}: repeats their histories)");
+        }
         outln!(
-            "run {}: ids {}..{}, {} requested, {} traced, {} saved at most, seed {}, {colour}{}",
+            "run {}: ids {}..{}, {} requested, {} traced, {} saved at most, seed {seed}, {colour}{}",
             r.run,
             r.first_ray_id,
             r.first_ray_id + r.rays_requested,
             r.rays_requested,
             r.rays_traced.map_or("?".into(), |n| n.to_string()),
             r.save_limit,
-            r.seed,
             if r.complete { "" } else { " (interrupted)" }
         );
     }

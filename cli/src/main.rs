@@ -70,7 +70,9 @@ enum Command {
         /// Tracing threads (default: all cores).
         #[arg(long)]
         threads: Option<usize>,
-        /// Random seed (default: the scene's); chunk c draws from the stream (seed, c).
+        /// Random seed (default: the scene's for a new map; for --append, one derived from the
+        /// scene's and the run's first ray id, so that the run draws new samples). Chunk c of
+        /// the run draws from the stream (seed, c).
         #[arg(long)]
         seed: Option<u64>,
         /// Colour mode (default: the scene's; `auto` is spectral when a medium is dispersive).
@@ -312,6 +314,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 no_save: false,
                 position_quantum,
                 progress: std::io::stderr().is_terminal(),
+                on_warning: Some(|w| eprintln!("warning: {w}")),
             };
             let s = raymap_engine::trace(&scene, &output, &opts).with_context(|| {
                 format!("tracing {} into {}", scene.path.display(), output.display())
@@ -343,6 +346,16 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 .map(|(e, n)| format!("{} {n}", e.name()))
                 .collect();
             outln!("rays ended: {}", ends.join(", "));
+            if append && seed.is_none() {
+                outln!(
+                    "seed {} (new samples: derived from the scene's seed {} and first ray id {})",
+                    s.seed,
+                    scene.simulation.seed,
+                    s.first_ray_id
+                );
+            } else {
+                outln!("seed {}", s.seed);
+            }
             if s.non_finite > 0 {
                 eprintln!(
                     "warning: {} rays reached a non-finite position or direction and were ended at their last finite vertex (path_limit); please report the scene",

@@ -658,3 +658,57 @@ fn unwritable_query_output_is_a_clear_error_and_writes_nothing() {
     // The map itself is untouched by failed queries.
     assert!(raymap(&["verify", m]).status.success());
 }
+
+/// An append draws new samples and says from which seed; an explicit seed of an earlier
+/// run warns before tracing that its histories repeat, and `info` shows both (issue 21).
+#[test]
+fn append_derives_a_new_seed_and_a_repeated_seed_warns() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "2000");
+    let m = map.to_str().expect("utf8");
+    let lens = example("lens.toml");
+    let append = |extra: &[&str]| {
+        let mut args = vec![
+            "trace",
+            lens.to_str().expect("utf8"),
+            "-o",
+            m,
+            "--append",
+            "--rays",
+            "1000",
+        ];
+        args.extend_from_slice(extra);
+        let o = raymap(&args);
+        assert!(o.status.success(), "{}", text(&o));
+        o
+    };
+    let o = append(&[]);
+    let seed = raymap_engine::rng::appended_run_seed(1, 2000);
+    assert!(
+        String::from_utf8_lossy(&o.stdout).contains(&format!(
+            "seed {seed} (new samples: derived from the scene's seed 1 and first ray id 2000)"
+        )),
+        "{}",
+        text(&o)
+    );
+    assert!(!text(&o).contains("warning"), "{}", text(&o));
+    let o = append(&["--seed", "1"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("warning: ")
+            && err.contains("--seed 1 is the seed of run 0 (ids 0..2000)")
+            && err.contains(
+                "its first 1000 rays (ids 3000..4000) repeat the histories of rays 0..1000"
+            ),
+        "{err}"
+    );
+    let info = text(&raymap(&["info", m]));
+    assert!(
+        info.contains("derived from the scene's seed 1 and first ray id 2000"),
+        "{info}"
+    );
+    assert!(
+        info.contains("the seed of run(s) [0]: repeats their histories"),
+        "{info}"
+    );
+}

@@ -2,6 +2,12 @@
 //!
 //! Each chunk of rays draws from its own stream, so a chunk traces the same whichever
 //! thread runs it and whenever: the ray map is identical for any thread count.
+//!
+//! The rule for a whole map (`docs/format.md`, "Random streams"): chunk `c` of a run draws
+//! from stream (run seed, `c`). A new map's run seed is `--seed` or the scene's; an appended
+//! run without `--seed` gets [`appended_run_seed`] of the scene's seed and its first ray id,
+//! so every run of a map draws new samples, and the chunks of one run (whichever thread,
+//! process or machine traces them) draw those of the run traced whole.
 
 /// PCG-XSH-RR 32-bit generator (O'Neill 2014) with a per-chunk stream.
 #[derive(Debug, Clone)]
@@ -17,6 +23,13 @@ fn splitmix(mut x: u64) -> u64 {
     x = (x ^ (x >> 30)).wrapping_mul(0xBF58476D1CE4E5B9);
     x = (x ^ (x >> 27)).wrapping_mul(0x94D049BB133111EB);
     x ^ (x >> 31)
+}
+
+/// The seed of a run appended at `first_ray_id` to a map of a scene seeded `scene_seed`,
+/// when the user gives none. Distinct first ray ids give unrelated seeds (splitmix64 is a
+/// bijection, so two first ids never give the same seed for one scene seed).
+pub fn appended_run_seed(scene_seed: u64, first_ray_id: u64) -> u64 {
+    splitmix(scene_seed ^ splitmix(first_ray_id ^ 0x5851_F42D_4C95_7F2D))
 }
 
 impl Rng {
@@ -86,6 +99,15 @@ mod tests {
         assert_eq!(a, b);
         assert_ne!(a, c);
         assert_ne!(a, d);
+    }
+
+    #[test]
+    fn appended_seeds_differ_by_first_ray_id_and_scene_seed() {
+        let seeds: std::collections::HashSet<u64> = (0..1000u64)
+            .flat_map(|first| [appended_run_seed(1, first), appended_run_seed(2, first)])
+            .collect();
+        assert_eq!(seeds.len(), 2000);
+        assert_ne!(appended_run_seed(1, 5_000_000), 1);
     }
 
     #[test]

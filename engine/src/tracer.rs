@@ -23,7 +23,7 @@ use crate::dictionary::dictionary;
 use crate::error::{Error, Result};
 use crate::media::D_LINE_NM;
 use crate::optics::{fresnel_dielectric, reflect, refract};
-use crate::rng::Rng;
+use crate::rng::{Rng, appended_run_seed};
 use crate::sampling::{
     sample_concentric_disc, sample_cosine_hemisphere, sample_uniform_cone, sample_uniform_sphere,
     to_world,
@@ -60,6 +60,9 @@ pub struct TraceOptions {
     /// Snap stored positions to this fraction of the scene's diameter (rounded down to a
     /// power of two in mm); `None` stores exact f32 positions.
     pub position_quantum: Option<f64>,
+    /// Called with each warning as it arises, before any ray is traced (the same texts end
+    /// up in [`TraceSummary::warnings`]).
+    pub on_warning: Option<fn(&str)>,
 }
 
 /// The terminal events counted in [`TraceSummary::ends`], in order.
@@ -94,6 +97,11 @@ pub struct TraceSummary {
     /// at its last finite vertex with `path_limit`, so no non-finite value reaches the map.
     /// Zero in every stability test; reported by `raymap trace` when not.
     pub non_finite: u64,
+    /// The seed the run's chunks drew from (see [`crate::rng`] for the rule).
+    pub seed: u64,
+    /// What the user should know before trusting the run (an explicit seed that repeats an
+    /// earlier run's histories).
+    pub warnings: Vec<String>,
 }
 
 /// Accumulated detector grids: `[detector][cell_y][cell_x][channel]`.
@@ -969,6 +977,43 @@ fn terminal_index(rec: &RayRecord) -> usize {
         .unwrap_or(TERMINALS.len() - 1)
 }
 
+/// Warnings for a run about to be appended to the map `m` at `out` when it shares its seed
+/// with earlier runs: chunk `c` of both draws from stream (seed, `c`), so with the same chunk
+/// size ray `i` of the one repeats the history of ray `i` of the other (only an explicit
+/// `--seed` can do that; see [`crate::rng`]).
+fn repeated_histories(m: &Manifest, run: &RunInfo, out: &Path) -> Vec<String> {
+    m.runs
+        .iter()
+        .filter(|r| r.seed == run.seed)
+        .map(|r| {
+            let earlier = r.rays_traced.unwrap_or(r.rays_requested);
+            let what = if r.chunk_rays == run.chunk_rays {
+                let n = earlier.min(run.rays_requested);
+                format!(
+                    "its first {n} rays (ids {}..{}) repeat the histories of rays {}..{}",
+                    run.first_ray_id,
+                    run.first_ray_id + n,
+                    r.first_ray_id,
+                    r.first_ray_id + n
+                )
+            } else {
+                format!(
+                    "its chunks draw the same random numbers as that run's (chunks of {} and {} rays)",
+                    run.chunk_rays, r.chunk_rays
+                )
+            };
+            format!(
+                "{}: --seed {} is the seed of run {} (ids {}..{}): {what}, and detector results combined over both runs are less accurate than their standard error says; leave --seed out to draw new samples",
+                out.display(),
+                run.seed,
+                r.run,
+                r.first_ray_id,
+                r.first_ray_id + earlier,
+            )
+        })
+        .collect()
+}
+
 /// Result of one part: its detector sums and counts.
 struct PartResult {
     grids: DetectorGrids,
@@ -1021,21 +1066,42 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         }
     };
     let created_by = format!("raymap {}", env!("CARGO_PKG_VERSION"));
+    let mut warnings = Vec::new();
     let writer = if opts.no_save {
         None
     } else if opts.append {
-        Some(MapWriter::append(out, run, |m| {
+        Some(MapWriter::append(out, run, |m, run| {
             if m.scene != dict {
-                Err(raymap_format::Error::InvalidInput {
+                return Err(raymap_format::Error::InvalidInput {
                     detail: format!(
                         "{}: traced from a different scene than {} (names, geometry or materials differ); append only continues the same scene",
                         out.display(),
                         scene.path.display()
                     ),
-                })
-            } else {
-                Ok(())
+                });
             }
+            if opts.seed.is_none() {
+                run.seed = appended_run_seed(scene.simulation.seed, run.first_ray_id);
+                run.params.insert(
+                    "seed_derived_from".into(),
+                    serde_json::json!({
+                        "scene_seed": scene.simulation.seed,
+                        "first_ray_id": run.first_ray_id,
+                    }),
+                );
+            }
+            warnings = repeated_histories(m, run, out);
+            let repeated: Vec<u32> = m
+                .runs
+                .iter()
+                .filter(|r| r.seed == run.seed)
+                .map(|r| r.run)
+                .collect();
+            if !repeated.is_empty() {
+                run.params
+                    .insert("repeats_runs".into(), serde_json::json!(repeated));
+            }
+            Ok(())
         })?)
     } else {
         Some(MapWriter::create(
@@ -1048,6 +1114,10 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         w.write_geometry(&crate::tessellate::scene_facets(scene))?;
     }
     let first_id = writer.as_ref().map_or(0, |w| w.run().first_ray_id);
+    let seed = writer.as_ref().map_or(plan.seed, |w| w.run().seed);
+    if let Some(warn) = opts.on_warning {
+        warnings.iter().for_each(|w| warn(w));
+    }
 
     let chunk_rays = u64::from(plan.chunk_rays);
     let chunks = plan.rays.div_ceil(chunk_rays);
@@ -1115,7 +1185,7 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
                 stop.store(true, Ordering::Relaxed);
                 break;
             }
-            let mut rng = Rng::for_chunk(plan.seed, c);
+            let mut rng = Rng::for_chunk(seed, c);
             let lo = c * chunk_rays;
             let hi = (lo + chunk_rays).min(plan.rays);
             for i in lo..hi {
@@ -1157,6 +1227,8 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         rays_requested: plan.rays,
         first_ray_id: first_id,
         colour: plan.colour.name().to_string(),
+        seed,
+        warnings,
         ..Default::default()
     };
     // Parts are handed out in order to the tracing threads, and their results are added in

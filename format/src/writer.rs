@@ -112,15 +112,20 @@ impl MapWriter {
 
     /// Open the existing map at `root` and start a new run in it, with ray ids after every
     /// earlier run's. Files left by a killed writer (temporary files, parts without their
-    /// commit marker) are removed first. `check` sees the existing manifest and may refuse
-    /// the run (for example when the scene differs).
+    /// commit marker) are removed first. `prepare` sees the existing manifest and the new
+    /// run, with its `run` index and `first_ray_id` already set: it may refuse the run (for
+    /// example when the scene differs) or settle what depends on the earlier runs (the
+    /// tracer derives an appended run's seed from its first ray id).
     pub fn append(
         root: &Path,
-        run: RunInfo,
-        check: impl FnOnce(&Manifest) -> Result<()>,
+        mut run: RunInfo,
+        prepare: impl FnOnce(&Manifest, &mut RunInfo) -> Result<()>,
     ) -> Result<Self> {
         let mut manifest = Manifest::read(root)?;
-        check(&manifest)?;
+        run.run = u32::try_from(manifest.runs.len())
+            .map_err(|_| Error::invalid("too many runs in one map"))?;
+        run.first_ray_id = manifest.next_ray_id();
+        prepare(&manifest, &mut run)?;
         remove_leftovers(root)?;
         Self::start(root, &mut manifest, run)?;
         Ok(MapWriter {

@@ -146,8 +146,8 @@ fn uncommitted_part_is_invisible_and_removed_by_append() {
     let map = RayMap::open(&root).expect("open");
     assert_eq!(map.ray_count(), 20);
     assert_eq!(map.uncommitted().len(), 3, "{:?}", map.uncommitted());
-    let w =
-        MapWriter::append(&root, RunInfo::new(ColourSpace::Rgb, 2, 5), |_| Ok(())).expect("append");
+    let w = MapWriter::append(&root, RunInfo::new(ColourSpace::Rgb, 2, 5), |_, _| Ok(()))
+        .expect("append");
     assert_eq!(
         w.run().first_ray_id,
         30,

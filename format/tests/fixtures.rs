@@ -121,7 +121,7 @@ fn regenerate_fixture() -> Result<()> {
                 info,
             )?
         } else {
-            MapWriter::append(&root, info, |_| Ok(()))?
+            MapWriter::append(&root, info, |_, _| Ok(()))?
         };
         let mut b = ChunkBuilder::new(colour.channels());
         for (p, part) in rays.chunks(8).enumerate() {

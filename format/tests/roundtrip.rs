@@ -109,7 +109,7 @@ fn write_run(
     info.chunk_rays = chunk_rays as u32;
     info.part_chunks = part_chunks as u32;
     let writer = if append {
-        MapWriter::append(dir, info, |_| Ok(()))?
+        MapWriter::append(dir, info, |_, _| Ok(()))?
     } else {
         MapWriter::create(dir, Manifest::new(SceneDictionary::default(), "test"), info)?
     };

@@ -85,6 +85,99 @@ fn uncoated_slab_transmits_0_919083() {
     );
 }
 
+/// The slab traced as `runs` runs of `n` rays into one map (later runs appended without a
+/// seed, as `raymap trace --append` does): the detector's combined flux and its standard
+/// error as the map reports them (`raymap detector`).
+fn slab_in_runs(seed: u64, n: u64, runs: usize) -> (f64, f64) {
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("m");
+    let scene = scene(&slab_scene(1.0, 0.0, "rgb", seed));
+    for run in 0..runs {
+        let s = trace(
+            &scene,
+            &out,
+            &TraceOptions {
+                rays: Some(n),
+                append: run > 0,
+                ..Default::default()
+            },
+        )
+        .expect("trace");
+        assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+    }
+    let map = RayMap::open(&out).expect("open");
+    let grid = raymap_format::detector::detector_grid(&map, "behind").expect("grid");
+    (grid.flux_w.iter().sum(), grid.total_std_error_w)
+}
+
+/// Issue 21: a map traced as 2 x N rays in two runs gives the detector result of one 2N-ray
+/// run within error, and its standard error is that of 2N rays (1 / sqrt(2N)), not of N.
+#[test]
+fn two_appended_runs_equal_one_run_of_twice_the_rays() {
+    let n = 20_000;
+    let expected = 2.0 * 1.5168 / (1.5168f64 * 1.5168 + 1.0);
+    let (two, two_se) = slab_in_runs(7, n, 2);
+    let (half, half_se) = slab_in_runs(7, n, 1);
+    let (whole, whole_se) = slab_in_runs(7, 2 * n, 1);
+    eprintln!("2 x N: {two} +- {two_se}; 2N: {whole} +- {whole_se}; N: {half} +- {half_se}");
+    // Had the second run repeated the first's histories, the combined estimate would be the
+    // first run's to the last bit.
+    assert_ne!(two, half, "the appended run adds new samples");
+    // The standard errors come from each map's own sums: sample standard deviations of
+    // N = 20,000 near-Bernoulli weights (p = 0.92), each good to ~1.1 %, so 5 % is 3 to 4
+    // of their standard errors.
+    assert!(
+        (two_se / whole_se - 1.0).abs() < 0.05,
+        "2 x N: {two_se}, 2N: {whole_se}"
+    );
+    assert!(
+        (half_se / two_se / 2f64.sqrt() - 1.0).abs() < 0.05,
+        "N: {half_se}, 2 x N: {two_se}"
+    );
+    // The 2N run shares its first N rays with the first run (same seed and chunks), so the
+    // two estimates are correlated and the independent-sum tolerance is conservative.
+    let sigma = (two_se * two_se + whole_se * whole_se).sqrt();
+    assert!(
+        (two - whole).abs() < 4.0 * sigma,
+        "2 x N: {two}, 2N: {whole} +- {sigma}"
+    );
+    for (t, se) in [(two, two_se), (whole, whole_se), (half, half_se)] {
+        assert!(
+            (t - expected).abs() < 4.0 * se,
+            "{t} +- {se}, exact {expected}"
+        );
+    }
+}
+
+/// The standard error of appended runs is true, not only small: over 100 independent maps of
+/// two appended 500-ray runs, the combined estimates' squared deviations from the exact
+/// transmittance in units of their reported standard errors sum to a chi-square with 100
+/// degrees of freedom. Had the second run repeated the first's histories (issue 21), the
+/// true variance would be twice the reported one and the sum ~200.
+#[test]
+fn appended_runs_standard_error_is_the_estimates_real_spread() {
+    let expected = 2.0 * 1.5168 / (1.5168f64 * 1.5168 + 1.0);
+    let k = 100;
+    let chi2: f64 = (1..=k)
+        .map(|seed| {
+            let (t, se) = slab_in_runs(seed, 500, 2);
+            ((t - expected) / se).powi(2)
+        })
+        .sum();
+    // Wilson-Hilferty quantiles of chi-square(k) at 0.1 % and 99.9 % (z = 3.09).
+    let q = |z: f64| {
+        let k = k as f64;
+        k * (1.0 - 2.0 / (9.0 * k) + z * (2.0 / (9.0 * k)).sqrt()).powi(3)
+    };
+    eprintln!("appended runs: chi-square {chi2:.1} for {k} maps");
+    assert!(
+        (q(-3.09)..q(3.09)).contains(&chi2),
+        "chi-square {chi2} outside [{}, {}] for {k} maps",
+        q(-3.09),
+        q(3.09)
+    );
+}
+
 /// A 60 degree N-BK7 prism at minimum deviation for each Fraunhofer line: incidence
 /// asin(n sin 30 deg) and deviation 2 asin(n sin 30 deg) - 60 deg: F 39.138109, d 38.646699,
 /// C 38.429137 degrees. Each run traces its line alone (a one-wavelength spectral run) and
