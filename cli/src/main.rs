@@ -255,10 +255,28 @@ fn main() -> ExitCode {
     match run(cli) {
         Ok(code) => code,
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", error_chain(&e));
             ExitCode::from(1)
         }
     }
+}
+
+/// The error and its causes, outermost first, joined by ": " as `{:#}` does, but without a
+/// cause whose text an outer message already shows: our errors and DataFusion's print their
+/// source in their own message, and `{:#}` repeated it once per level of the chain.
+fn error_chain(e: &anyhow::Error) -> String {
+    let mut out = String::new();
+    for cause in e.chain() {
+        let text = cause.to_string();
+        if out.contains(text.as_str()) {
+            continue;
+        }
+        if !out.is_empty() {
+            out += ": ";
+        }
+        out += &text;
+    }
+    out
 }
 
 fn run(cli: Cli) -> Result<ExitCode> {

@@ -251,13 +251,18 @@ pub fn select(a: SelectArgs) -> Result<()> {
     // Parsed once: the tree is bound here and printed in its JSON form below.
     let criterion = raymap_sql::parse_any(a.criterion)?;
     let node = criterion.bind(&s.map().manifest().scene, a.criterion)?;
-    let plan: LogicalPlan = s.plan(&node, a.limit)?;
+    let counting = a.count && a.output.is_none();
+    let plan: LogicalPlan = if counting {
+        s.count_plan(&node, a.limit)?
+    } else {
+        s.plan(&node, a.limit)?
+    };
     if a.explain {
         outln!("{}", s.explain(plan)?.trim_end());
         return Ok(());
     }
     let start = Instant::now();
-    if a.count && a.output.is_none() {
+    if counting {
         // Counted as the ids stream by: constant memory however many rays are selected.
         let n = s.count(&node, a.limit)?;
         let total = say_selected(&s, n, start);

@@ -60,3 +60,45 @@ bad! {
     sql_syntax: ["sql", "SELEC 1"] => ["found: SELEC at Line: 1, Column: 1"];
     sql_bad_criterion_inside: ["sql", "SELECT count(*) FROM select_rays('crossed(lens9)')"] => ["column 9", "unknown object `lens9`"];
 }
+
+/// DataFusion's message is printed once, not once per level of the error chain (issue 21).
+#[test]
+fn sql_error_is_printed_once() {
+    let o = raymap(&["sql", map(), "SELECT nope FROM rays"]);
+    let t = text(&o);
+    assert_eq!(o.status.code(), Some(1), "{t}");
+    assert_eq!(t.matches("No field named nope").count(), 1, "{t}");
+    assert_eq!(
+        t.lines().filter(|l| l.starts_with("error: ")).count(),
+        1,
+        "{t}"
+    );
+}
+
+/// `select --count` runs a plan without the sort that listing ids needs (issue 21); the
+/// count is the same.
+#[test]
+fn count_plans_no_sort() {
+    for criterion in ["refraction(lens1) >= 2 and not tir", "detected(sensor)"] {
+        let explain = |count: bool| {
+            let mut args = vec!["select", map(), criterion, "--explain"];
+            if count {
+                args.push("--count");
+            }
+            let o = raymap(&args);
+            assert!(o.status.success(), "{}", text(&o));
+            String::from_utf8_lossy(&o.stdout).into_owned()
+        };
+        assert!(explain(false).contains("Sort"), "{}", explain(false));
+        assert!(!explain(true).contains("Sort"), "{}", explain(true));
+        let ids = raymap(&["select", map(), criterion]);
+        let n = raymap(&["select", map(), criterion, "--count"]);
+        assert_eq!(
+            String::from_utf8_lossy(&ids.stdout)
+                .lines()
+                .count()
+                .to_string(),
+            String::from_utf8_lossy(&n.stdout).trim()
+        );
+    }
+}

@@ -313,20 +313,42 @@ fn counts(
         .build()?)
 }
 
+/// In what order a plan yields the selected ids.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Order {
+    /// Ascending; with a limit, the first `limit` selected ids.
+    Ascending,
+    /// As the partitions produce them: for counting, which needs no order (with a limit,
+    /// some `limit` of the selected ids).
+    Any,
+}
+
 /// Compile the tree to a plan with one column, `ray_id` (u64), ascending; with `limit`,
 /// the first `limit` selected ids. `tables.plan` picks the per-ray evaluator or joins.
 pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<LogicalPlan> {
+    compile_in(node, tables, limit, Order::Ascending)
+}
+
+/// [`compile`] with the ids in the given order.
+pub fn compile_in(
+    node: &Node,
+    tables: &MapTables,
+    limit: Option<usize>,
+    order: Order,
+) -> Result<LogicalPlan> {
     let per_ray = match tables.plan {
         CriterionPlan::Joins => false,
         CriterionPlan::PerRay => true,
         CriterionPlan::Auto => !crate::evaluate::hits_decide_alone(node, tables.ray_faces),
     };
     if !per_ray {
-        return compile_joins(node, tables, limit);
+        return compile_joins(node, tables, limit, order);
     }
     let selection = Arc::new(PerRaySelection::new(node, tables));
-    let mut builder = LogicalPlanBuilder::scan("selection", provider_as_source(selection), None)?
-        .sort(vec![col("ray_id").sort(true, false)])?;
+    let mut builder = LogicalPlanBuilder::scan("selection", provider_as_source(selection), None)?;
+    if order == Order::Ascending {
+        builder = builder.sort(vec![col("ray_id").sort(true, false)])?;
+    }
     if let Some(n) = limit {
         builder = builder.limit(0, Some(n))?;
     }
@@ -334,7 +356,12 @@ pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<
 }
 
 /// [`compile`] with DataFusion's operators: aggregates of the counted tables, merge-joined.
-fn compile_joins(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<LogicalPlan> {
+fn compile_joins(
+    node: &Node,
+    tables: &MapTables,
+    limit: Option<usize>,
+    order: Order,
+) -> Result<LogicalPlan> {
     let mut seg: Vec<&Leaf> = Vec::new();
     let mut hit: Vec<&Leaf> = Vec::new();
     let mut uses_rays = false;
@@ -427,8 +454,10 @@ fn compile_joins(node: &Node, tables: &MapTables, limit: Option<usize>) -> Resul
     let key_col = col(format!("{key}.ray_id"));
     builder = builder
         .filter(filter)?
-        .project(vec![key_col.clone().alias("ray_id")])?
-        .sort(vec![col("ray_id").sort(true, false)])?;
+        .project(vec![key_col.clone().alias("ray_id")])?;
+    if order == Order::Ascending {
+        builder = builder.sort(vec![col("ray_id").sort(true, false)])?;
+    }
     if let Some(n) = limit {
         builder = builder.limit(0, Some(n))?;
     }

@@ -1,6 +1,6 @@
 //! Running queries on one map: SQL, criteria, and `select_rays` inside SQL.
 
-use crate::compile::compile;
+use crate::compile::{Order, compile, compile_in};
 use crate::criteria::{Criterion, Node, parse};
 use crate::error::{Error, Result};
 use crate::register::{MapTables, QueryOptions, describe_tables, register, session};
@@ -82,6 +82,12 @@ impl Selector {
         compile(node, &self.tables, limit)
     }
 
+    /// The plan [`Selector::count`] runs: the ids in no particular order, since a count
+    /// needs none (sorting them cost a sort of the whole selection).
+    pub fn count_plan(&self, node: &Node, limit: Option<usize>) -> Result<LogicalPlan> {
+        compile_in(node, &self.tables, limit, Order::Any)
+    }
+
     /// Ids of the selected rays, ascending (the first `limit` of them).
     pub fn select(&self, node: &Node, limit: Option<usize>) -> Result<Vec<u64>> {
         let plan = self.plan(node, limit)?;
@@ -92,7 +98,7 @@ impl Selector {
     /// How many rays are selected (at most `limit`), counted as the ids stream by: memory
     /// does not grow with the selection.
     pub fn count(&self, node: &Node, limit: Option<usize>) -> Result<u64> {
-        let plan = self.plan(node, limit)?;
+        let plan = self.count_plan(node, limit)?;
         let mut n = 0u64;
         self.try_for_each_batch(plan, |b| -> Result<()> {
             n += b.num_rows() as u64;
