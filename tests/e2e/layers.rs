@@ -85,3 +85,57 @@ fn view_knows_the_format_only() {
         );
     }
 }
+
+/// The README's example (`cargo run --release -p raymap-cli`) and its tests (`cargo test
+/// --workspace --release`) resolve every shared package with the same features, so that a
+/// newcomer compiles Arrow and DataFusion once (issue 22). A test dependency that turns on a
+/// feature of a shared package fails here, naming it; the fix is to name that feature in the
+/// workspace manifest for normal builds too.
+#[test]
+fn example_and_test_builds_resolve_the_same_features() {
+    // Package -> the feature sets it is built with (a package built for the host, as a
+    // build-script or proc-macro dependency, may have a second one).
+    type Features = std::collections::BTreeMap<String, std::collections::BTreeSet<String>>;
+    let tree = |args: &[&str]| -> Features {
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let o = std::process::Command::new(cargo)
+            .current_dir(root())
+            .args([
+                "tree",
+                "--offline",
+                "--locked",
+                "--prefix",
+                "none",
+                "-f",
+                "{p}|{f}",
+            ])
+            .args(args)
+            .output()
+            .expect("run cargo tree");
+        assert!(
+            o.status.success(),
+            "cargo tree {args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let mut out = Features::new();
+        for l in String::from_utf8_lossy(&o.stdout).lines() {
+            if let Some((p, f)) = l.trim_end_matches(" (*)").split_once('|') {
+                out.entry(p.to_string())
+                    .or_default()
+                    .insert(f.trim().to_string());
+            }
+        }
+        out
+    };
+    let example = tree(&["-p", "raymap-cli", "-e", "no-dev"]);
+    let tests = tree(&["--workspace"]);
+    assert!(example.len() > 100, "{} packages", example.len());
+    for (package, features) in &example {
+        let in_tests = tests.get(package);
+        assert_eq!(
+            in_tests,
+            Some(features),
+            "{package}: features {features:?} in the example build, {in_tests:?} in the test build"
+        );
+    }
+}
