@@ -25,7 +25,7 @@ pub struct OpenArgs {
     #[arg(long)]
     pub threads: Option<usize>,
     /// Memory budget of the query in MiB; operators spill or fail above it.
-    #[arg(long, value_name = "MIB", default_value_t = raymap_sql::register::DEFAULT_MEMORY_LIMIT >> 20)]
+    #[arg(long, value_name = "MIB", default_value_t = raymap_sql::tables::DEFAULT_MEMORY_LIMIT >> 20)]
     pub memory_limit: usize,
     /// Leave damaged parts out (and say how many rays that leaves out) instead of failing.
     #[arg(long)]

@@ -11,10 +11,10 @@ use raymap_format::{
 use serde_json::json;
 
 use crate::error::{Error, Result};
+use crate::grids::DetectorGrids;
 use crate::media::{D_LINE_NM, IndexModel};
 use crate::scene::{Aperture, Scene, SourceKind, SurfaceKind};
 use crate::shapes::{LocalGeometry, Shape};
-use crate::tracer::DetectorGrids;
 
 fn v3(v: glam::DVec3) -> [f64; 3] {
     v.to_array()

@@ -20,6 +20,7 @@
 
 pub mod dictionary;
 pub mod error;
+pub mod grids;
 pub mod media;
 pub mod mesh;
 pub mod optics;

@@ -21,6 +21,7 @@ use raymap_format::{
 
 use crate::dictionary::dictionary;
 use crate::error::{Error, Result};
+pub use crate::grids::{DetectorGrids, Grid};
 use crate::media::D_LINE_NM;
 use crate::optics::{fresnel_dielectric, reflect, refract};
 use crate::rng::{Rng, appended_run_seed};
@@ -102,81 +103,6 @@ pub struct TraceSummary {
     /// What the user should know before trusting the run (an explicit seed that repeats an
     /// earlier run's histories).
     pub warnings: Vec<String>,
-}
-
-/// Accumulated detector grids: `[detector][cell_y][cell_x][channel]`.
-#[derive(Debug, Clone)]
-pub struct DetectorGrids {
-    pub channels: usize,
-    pub grids: Vec<Grid>,
-}
-
-/// One detector's sums.
-#[derive(Debug, Clone)]
-pub struct Grid {
-    pub resolution: [u16; 2],
-    pub flux: Vec<f64>,
-    pub flux_sq: Vec<f64>,
-    pub hits: Vec<u64>,
-    /// Cells registered on since the last reset (each once, first registration first), and
-    /// a flag per cell: a part's grid is added and cleared cell by cell over these alone,
-    /// not over the whole grid (40,000 cells x 7 channels on the lens sensor, against a few
-    /// thousand cells hit per part).
-    touched: Vec<u32>,
-    is_touched: Vec<bool>,
-}
-
-impl DetectorGrids {
-    fn new(scene: &Scene, channels: usize) -> Self {
-        let grids = scene
-            .detectors
-            .iter()
-            .map(|d| {
-                let n = usize::from(d.resolution[0]) * usize::from(d.resolution[1]) * channels;
-                Grid {
-                    resolution: d.resolution,
-                    flux: vec![0.0; n],
-                    flux_sq: vec![0.0; n],
-                    hits: vec![0; n],
-                    touched: Vec::new(),
-                    is_touched: vec![false; n / channels.max(1)],
-                }
-            })
-            .collect();
-        DetectorGrids { channels, grids }
-    }
-
-    /// Add `other`'s sums. Only its touched cells can be non-zero, and adding the zeros of
-    /// the others would change nothing (no sum here is ever -0.0), so the result is the
-    /// same as adding every cell.
-    fn add(&mut self, other: &DetectorGrids) {
-        let ch = self.channels;
-        for (a, b) in self.grids.iter_mut().zip(&other.grids) {
-            for &cell in &b.touched {
-                let base = cell as usize * ch;
-                for i in base..base + ch {
-                    a.flux[i] += b.flux[i];
-                    a.flux_sq[i] += b.flux_sq[i];
-                    a.hits[i] += b.hits[i];
-                }
-            }
-        }
-    }
-
-    /// Back to all zeros, clearing only the touched cells, for the next part.
-    fn reset(&mut self) {
-        let ch = self.channels;
-        for g in &mut self.grids {
-            for &cell in &g.touched {
-                let base = cell as usize * ch;
-                g.flux[base..base + ch].fill(0.0);
-                g.flux_sq[base..base + ch].fill(0.0);
-                g.hits[base..base + ch].fill(0);
-                g.is_touched[cell as usize] = false;
-            }
-            g.touched.clear();
-        }
-    }
 }
 
 /// Precomputed per-run tables.
@@ -540,10 +466,7 @@ impl Setup<'_> {
         });
         let g = &mut grids.grids[usize::from(di)];
         let cell = usize::from(cy) * usize::from(det.resolution[0]) + usize::from(cx);
-        if !g.is_touched[cell] {
-            g.is_touched[cell] = true;
-            g.touched.push(cell as u32);
-        }
+        g.touch(cell);
         let base = cell * self.channels;
         for (k, c) in st.colour.iter().enumerate() {
             let f = flux * c;

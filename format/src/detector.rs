@@ -173,7 +173,7 @@ pub fn detector_grid(map: &RayMap, name: &str) -> Result<DetectorGrid> {
             let c = usize::from(cy.value(i)) * nx + usize::from(cx.value(i));
             if c >= cells {
                 return Err(Error::Corrupt {
-                    path: map.root().join(crate::writer::DETECTOR_RESULTS_DIR),
+                    path: map.root().join(crate::files::DETECTOR_RESULTS_DIR),
                     detail: format!(
                         "cell ({}, {}) outside detector `{name}`",
                         cx.value(i),

@@ -48,6 +48,7 @@ pub mod detector;
 pub mod encode;
 pub mod error;
 pub mod events;
+pub(crate) mod files;
 pub mod geometry;
 pub mod manifest;
 pub mod names;

@@ -115,9 +115,9 @@ impl Manifest {
         let tmp = map.join(format!(".{MANIFEST_FILE}.tmp"));
         let text = serde_json::to_string_pretty(self)
             .map_err(|e| Error::invalid(format!("manifest cannot be serialized: {e}")))?;
-        crate::writer::write_synced(&tmp, text.as_bytes())?;
+        crate::files::write_synced(&tmp, text.as_bytes())?;
         std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))?;
-        crate::writer::sync_dir(map)
+        crate::files::sync_dir(map)
     }
 }
 

@@ -14,10 +14,10 @@ use parquet::file::statistics::Statistics;
 
 use crate::FORMAT_MAJOR;
 use crate::error::{Error, Result};
+use crate::files::{DETECTOR_RESULTS_DIR, list_names, parse_part_file_name};
 use crate::manifest::Manifest;
 use crate::record::{ChunkBatches, RayRecord, decode_rays};
 use crate::schema::{Table, detector_results_schema};
-use crate::writer::{DETECTOR_RESULTS_DIR, list_names, parse_part_file_name};
 
 /// How to treat damaged parts when opening.
 #[derive(Debug, Clone, Copy, Default)]

@@ -18,46 +18,11 @@ use parquet::arrow::ArrowWriter;
 
 use crate::encode::{EncoderBuffers, FlatWriter};
 use crate::error::{Error, Result};
+pub use crate::files::{DETECTOR_RESULTS_DIR, parse_part_file_name, part_file_name};
+use crate::files::{list_names, sync_dir, tmp_name};
 use crate::manifest::{Manifest, RunInfo};
 use crate::record::ChunkBatches;
 use crate::schema::{Table, detector_results_properties, writer_properties};
-
-/// Directory of the per-run detector results.
-pub const DETECTOR_RESULTS_DIR: &str = "detector_results";
-
-/// The file name of part `index` of run `run` (the same in every table directory).
-pub fn part_file_name(run: u32, index: u32) -> String {
-    format!("part-{run:04}-{index:06}.parquet")
-}
-
-/// Parse a [`part_file_name`] back to `(run, index)`.
-pub fn parse_part_file_name(name: &str) -> Option<(u32, u32)> {
-    let rest = name.strip_prefix("part-")?.strip_suffix(".parquet")?;
-    let (run, index) = rest.split_once('-')?;
-    if run.len() != 4 || index.len() != 6 {
-        return None;
-    }
-    Some((run.parse().ok()?, index.parse().ok()?))
-}
-
-fn tmp_name(name: &str) -> String {
-    format!(".{name}.tmp")
-}
-
-pub(crate) fn write_synced(path: &Path, bytes: &[u8]) -> Result<()> {
-    let mut f = File::create(path).map_err(|e| Error::io(path, e))?;
-    f.write_all(bytes).map_err(|e| Error::io(path, e))?;
-    f.sync_all().map_err(|e| Error::io(path, e))
-}
-
-pub(crate) fn sync_dir(dir: &Path) -> Result<()> {
-    // Make renames durable. Opening a directory for sync is not supported everywhere;
-    // where it is not, the rename is still atomic, only its durability is the OS's.
-    if let Ok(d) = File::open(dir) {
-        let _ = d.sync_all();
-    }
-    Ok(())
-}
 
 /// Writes one run into a ray map.
 #[derive(Debug)]
@@ -281,23 +246,6 @@ impl MapWriter {
         Manifest::read(root)?;
         remove_leftovers(root)
     }
-}
-
-pub(crate) fn list_names(dir: &Path) -> Result<Vec<String>> {
-    let rd = match std::fs::read_dir(dir) {
-        Ok(rd) => rd,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
-        Err(e) => return Err(Error::io(dir, e)),
-    };
-    let mut names = Vec::new();
-    for entry in rd {
-        let entry = entry.map_err(|e| Error::io(dir, e))?;
-        if let Ok(name) = entry.file_name().into_string() {
-            names.push(name);
-        }
-    }
-    names.sort();
-    Ok(names)
 }
 
 /// The writer of one table file of a part: the format's own encoder.

@@ -15,9 +15,9 @@
 //! counter per (ray of the batch, counted leaf). A row whose ray is not in `rays` (inputs out
 //! of step) is an error, never a silently wrong answer.
 
-use crate::compile::{Input, false_without_rows, input_of, leaf_count, rays_test, row_test};
 use crate::criteria::{Count, Leaf, Node};
-use crate::register::MapTables;
+use crate::leaves::{Input, false_without_rows, input_of, leaf_count, rays_test, row_test};
+use crate::tables::MapTables;
 use arrow_array::cast::AsArray;
 use arrow_array::types::UInt64Type;
 use arrow_array::{Array, ArrayRef, BooleanArray, RecordBatch};
@@ -566,7 +566,7 @@ impl Output {
     }
 }
 
-use crate::register::BATCH_ROWS;
+use crate::tables::BATCH_ROWS;
 
 impl PerRayExec {
     /// The state of input partition `partition`, streams opened.

@@ -2,108 +2,23 @@
 //! dictionary as small dimension tables, plus the SQL helpers of [`crate::udf`].
 
 use crate::error::Result;
+use crate::tables::{BATCH_ROWS, MapTables, QueryOptions, bare, map_tables};
 use arrow_array::builder::{
     BooleanBuilder, Float32Builder, Float64Builder, StringBuilder, UInt8Builder, UInt16Builder,
     UInt32Builder, UInt64Builder,
 };
 use arrow_array::{ArrayRef, RecordBatch};
-use arrow_schema::{Field, Schema, SchemaRef};
+use arrow_schema::{Field, Schema};
 use datafusion::catalog::TableProvider;
-use datafusion::common::{ScalarValue, SplitPoint};
 use datafusion::datasource::MemTable;
 use datafusion::datasource::file_format::parquet::ParquetFormat;
 use datafusion::datasource::listing::{
     ListingOptions, ListingTable, ListingTableConfig, ListingTableUrl,
 };
 use datafusion::execution::runtime_env::RuntimeEnvBuilder;
-use datafusion::logical_expr::{Partitioning, RangePartitioning, col};
 use datafusion::prelude::{SessionConfig, SessionContext};
-use raymap_format::{ColourSpace, Event, RayMap, Table, detector_results_schema};
-use std::path::Path;
+use raymap_format::{ColourSpace, Event, RayMap, detector_results_schema};
 use std::sync::Arc;
-
-/// How queries run. The defaults are what the command line uses.
-#[derive(Debug, Clone, Copy)]
-pub struct QueryOptions {
-    /// Parallel partitions of every scan (0: one per core).
-    pub partitions: usize,
-    /// Evaluate filters inside the Parquet decoder (late materialization). Off by default:
-    /// on our files it was slower for every criterion of `benches/selection.py` (the
-    /// predicates are cheap bit and id tests, and decoding the other columns of a row group
-    /// at once costs less than selecting rows inside the decoder; docs/performance.md).
-    pub pushdown: bool,
-    /// Memory that query operators may hold (bytes); above it they spill to temporary
-    /// files or fail with "resources exhausted", never take the machine's memory.
-    pub memory_limit: usize,
-    /// How criteria are planned.
-    pub plan: CriterionPlan,
-}
-
-/// How a criterion runs; every choice selects the same rays (the property tests hold the
-/// per-ray evaluator and the joins to the reference evaluator).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub enum CriterionPlan {
-    /// The per-ray evaluator, except where `hits` decides the tree alone (detector leaves
-    /// only, false for a ray without hits, as for a detector region): there DataFusion's
-    /// filter and sorted aggregate over `hits` do the same work and measured faster
-    /// (docs/performance.md). The default.
-    #[default]
-    Auto,
-    /// One operator walks `rays` and the counted tables side by side in `ray_id` order and
-    /// decides the tree ray by ray ([`crate::evaluate`]).
-    PerRay,
-    /// DataFusion operators only: per-table aggregates of the counted rows, merge-joined on
-    /// `ray_id` and filtered by the tree ([`crate::compile`]).
-    Joins,
-}
-
-/// Rows per record batch in query execution.
-pub const BATCH_ROWS: usize = 65536;
-
-/// The default memory budget of a query: 2 GiB.
-pub const DEFAULT_MEMORY_LIMIT: usize = 2 << 30;
-
-impl Default for QueryOptions {
-    fn default() -> Self {
-        QueryOptions {
-            partitions: 0,
-            pushdown: false,
-            memory_limit: DEFAULT_MEMORY_LIMIT,
-            plan: CriterionPlan::Auto,
-        }
-    }
-}
-
-impl QueryOptions {
-    pub fn partition_count(&self) -> usize {
-        if self.partitions > 0 {
-            self.partitions
-        } else {
-            std::thread::available_parallelism().map_or(1, |n| n.get())
-        }
-    }
-
-    /// Partitions of a plan: at least two, even on one thread. DataFusion plans a
-    /// sort-merge join only for two or more partitions; with one it builds a hash table of the
-    /// left input, which for criteria joined from `rays` is every ray (1.9 GB at 50 M rays:
-    /// `not refraction(lens1)` on one thread failed at the 2 GiB memory limit).
-    pub fn plan_partitions(&self) -> usize {
-        self.partition_count().max(2)
-    }
-}
-
-/// The providers of one map's ray tables, which criteria compile against.
-#[derive(Debug, Clone)]
-pub struct MapTables {
-    pub segments: Arc<dyn TableProvider>,
-    pub colours: Arc<dyn TableProvider>,
-    pub hits: Arc<dyn TableProvider>,
-    pub rays: Arc<dyn TableProvider>,
-    /// Every `rays` file has the `faces` mask (maps of format 1.2 and later).
-    pub ray_faces: bool,
-    /// How criteria over these tables are planned.
-    pub plan: CriterionPlan,
-}
 
 /// Names of the dimension tables, in the order `raymap sql` lists them.
 pub const DIMENSION_TABLES: [&str; 9] = [
@@ -143,76 +58,6 @@ pub fn session(options: QueryOptions) -> Result<SessionContext> {
     Ok(SessionContext::new_with_config_rt(config, runtime))
 }
 
-/// The providers of the map's ray tables: only committed parts (never a killed writer's
-/// leftovers), sorted by `ray_id` and declared range-partitioned on it, because a ray
-/// never spans files. Partition `i` holds whole files, in path order, which is ray-id order.
-pub fn map_tables(map: &RayMap, options: QueryOptions) -> Result<MapTables> {
-    let parts = options.plan_partitions();
-    let table = |t: Table| listing_table(map, t, parts);
-    Ok(MapTables {
-        segments: table(Table::Segments)?,
-        colours: table(Table::Colours)?,
-        hits: table(Table::Hits)?,
-        rays: table(Table::Rays)?,
-        ray_faces: map.has_column(Table::Rays, "faces"),
-        plan: options.plan,
-    })
-}
-
-/// The schema of a table without the writer's key-value metadata.
-fn bare(schema: SchemaRef) -> SchemaRef {
-    Arc::new(Schema::new(schema.fields().clone()))
-}
-
-fn listing_table(map: &RayMap, table: Table, partitions: usize) -> Result<Arc<dyn TableProvider>> {
-    let schema = bare(table.schema());
-    let mut files: Vec<(&Path, u64)> = map
-        .parts()
-        .iter()
-        .map(|p| {
-            let first = p
-                .file(Table::Rays)
-                .row_groups
-                .first()
-                .map_or(0, |g| g.first_ray);
-            (p.file(table).path.as_path(), first)
-        })
-        .collect();
-    if files.is_empty() {
-        return Ok(Arc::new(MemTable::try_new(schema, vec![vec![]])?));
-    }
-    files.sort();
-    let urls = files
-        .iter()
-        .map(|(p, _)| ListingTableUrl::parse(p.to_string_lossy()))
-        .collect::<datafusion::error::Result<Vec<_>>>()?;
-    let sort: Vec<_> = table
-        .sort_columns()
-        .iter()
-        .map(|c| col(*c).sort(true, false))
-        .collect();
-    // DataFusion splits the path-ordered files into `partitions` groups of
-    // ceil(n / partitions) files; partition i starts at the first ray of its first file.
-    // Trailing empty groups get split points past every id.
-    let group = files.len().div_ceil(partitions);
-    let last = map.ray_count() + files.last().map_or(0, |f| f.1);
-    let splits = (1..partitions)
-        .map(|i| {
-            let id = files.get(i * group).map_or(last + i as u64, |f| f.1);
-            SplitPoint::new(vec![ScalarValue::UInt64(Some(id))])
-        })
-        .collect();
-    let partitioning = RangePartitioning::try_new(vec![col("ray_id").sort(true, false)], splits)?;
-    let options = ListingOptions::new(Arc::new(ParquetFormat::default()))
-        .with_file_extension(".parquet")
-        .with_file_sort_order(vec![sort])
-        .with_output_partitioning(Some(Partitioning::Range(partitioning)));
-    let config = ListingTableConfig::new_with_multi_paths(urls)
-        .with_listing_options(options)
-        .with_schema(schema);
-    Ok(Arc::new(ListingTable::try_new(config)?))
-}
-
 /// Register every table of the map, the SQL helpers and `select_rays` in `ctx`.
 pub fn register(
     ctx: &SessionContext,
@@ -232,7 +77,7 @@ pub fn register(
     crate::udf::register(ctx);
     ctx.register_udtf(
         "select_rays",
-        Arc::new(crate::select::SelectRays::new(map, tables.clone())),
+        Arc::new(crate::select_rays::SelectRays::new(map, tables.clone())),
     );
     Ok(tables)
 }

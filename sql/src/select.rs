@@ -1,16 +1,14 @@
 //! Running queries on one map: SQL, criteria, and `select_rays` inside SQL.
 
 use crate::compile::{Order, compile, compile_in};
-use crate::criteria::{Criterion, Node, parse};
+use crate::criteria::{Node, parse_any};
 use crate::error::{Error, Result};
-use crate::register::{MapTables, QueryOptions, describe_tables, register, session};
+use crate::register::{describe_tables, register, session};
+use crate::tables::{MapTables, QueryOptions};
 use arrow_array::RecordBatch;
 use arrow_array::cast::AsArray;
 use arrow_array::types::UInt64Type;
-use datafusion::catalog::{TableFunctionArgs, TableFunctionImpl, TableProvider};
-use datafusion::common::{ScalarValue, plan_err};
-use datafusion::datasource::{ViewTable, provider_as_source};
-use datafusion::logical_expr::{Expr, JoinType, LogicalPlan, LogicalPlanBuilder, col};
+use datafusion::logical_expr::LogicalPlan;
 use datafusion::physical_plan::SendableRecordBatchStream;
 use datafusion::prelude::{DataFrame, SessionContext};
 use futures::StreamExt;
@@ -31,15 +29,6 @@ impl std::fmt::Debug for Selector {
         f.debug_struct("Selector")
             .field("map", &self.map.root())
             .finish_non_exhaustive()
-    }
-}
-
-/// Parse a criterion in either form: JSON when it starts with `{`, text otherwise.
-pub fn parse_any(input: &str) -> Result<Criterion> {
-    if input.trim_start().starts_with('{') {
-        Criterion::from_json(input)
-    } else {
-        parse(input)
     }
 }
 
@@ -254,62 +243,4 @@ pub fn ray_ids(batches: &[RecordBatch]) -> Vec<u64> {
         .filter_map(|b| b.column_by_name("ray_id"))
         .flat_map(|c| c.as_primitive::<UInt64Type>().values().to_vec())
         .collect()
-}
-
-/// `select_rays('criterion')`: the `rays` rows of the selected rays, for use in SQL.
-#[derive(Debug)]
-pub struct SelectRays {
-    map: Arc<RayMap>,
-    tables: MapTables,
-}
-
-impl SelectRays {
-    pub fn new(map: Arc<RayMap>, tables: MapTables) -> SelectRays {
-        SelectRays { map, tables }
-    }
-}
-
-impl TableFunctionImpl for SelectRays {
-    fn call_with_args(
-        &self,
-        args: TableFunctionArgs,
-    ) -> datafusion::error::Result<Arc<dyn TableProvider>> {
-        let text = match args.exprs() {
-            [Expr::Literal(ScalarValue::Utf8(Some(s)), _)] => s.clone(),
-            _ => return plan_err!("select_rays takes one text argument: a criterion"),
-        };
-        let bound = parse_any(&text)
-            .and_then(|c| c.bind(&self.map.manifest().scene, &text))
-            .map_err(|e| datafusion::error::DataFusionError::Plan(e.to_string()))?;
-        let ids = compile(&bound, &self.tables, None)
-            .map_err(|e| datafusion::error::DataFusionError::Plan(e.to_string()))?;
-        let rays = LogicalPlanBuilder::scan(
-            "rays",
-            provider_as_source(Arc::clone(&self.tables.rays)),
-            None,
-        )?
-        .build()?;
-        let names: Vec<Expr> = self
-            .tables
-            .rays
-            .schema()
-            .fields()
-            .iter()
-            .map(|f| col(format!("rays.{}", f.name())))
-            .collect();
-        let plan = LogicalPlanBuilder::from(ids)
-            .alias("selected")?
-            .join(
-                rays,
-                JoinType::Inner,
-                (vec!["selected.ray_id"], vec!["rays.ray_id"]),
-                None,
-            )?
-            .project(names)?
-            .build()?;
-        Ok(Arc::new(ViewTable::new(
-            plan,
-            Some(format!("select_rays('{text}')")),
-        )))
-    }
 }

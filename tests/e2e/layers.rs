@@ -139,3 +139,90 @@ fn example_and_test_builds_resolve_the_same_features() {
         );
     }
 }
+
+/// The top-level modules of each crate and the ones they name (`crate::NAME` outside
+/// comments); a module's own files count as the module.
+fn module_graph(
+    krate: &str,
+) -> std::collections::BTreeMap<String, std::collections::BTreeSet<String>> {
+    let src = root().join(krate).join("src");
+    let mut graph = std::collections::BTreeMap::<String, std::collections::BTreeSet<String>>::new();
+    let mut stack = vec![src.clone()];
+    while let Some(dir) = stack.pop() {
+        for e in std::fs::read_dir(&dir).expect("read src") {
+            let p = e.expect("entry").path();
+            if p.is_dir() {
+                stack.push(p);
+                continue;
+            }
+            if p.extension().is_none_or(|x| x != "rs") {
+                continue;
+            }
+            let rel = p.strip_prefix(&src).expect("under src");
+            let first = rel.iter().next().expect("name").to_string_lossy();
+            let module = first.trim_end_matches(".rs").to_string();
+            if module == "lib" || module == "main" {
+                continue;
+            }
+            let text = std::fs::read_to_string(&p).expect("read");
+            let uses = graph.entry(module.clone()).or_default();
+            for line in text.lines().filter(|l| !l.trim_start().starts_with("//")) {
+                for (i, _) in line.match_indices("crate::") {
+                    let name: String = line[i + 7..]
+                        .chars()
+                        .take_while(|c| c.is_ascii_lowercase() || *c == '_' || c.is_ascii_digit())
+                        .collect();
+                    if !name.is_empty() && name != module {
+                        uses.insert(name);
+                    }
+                }
+            }
+        }
+    }
+    graph
+}
+
+/// Files inside a crate do not import each other in circles: each crate's modules form a
+/// layered graph (the brief; `sql`'s compile, evaluate, register and select did, and so did
+/// `format`'s reader, writer and manifest and `engine`'s tracer and dictionary).
+#[test]
+fn modules_within_each_crate_do_not_import_in_circles() {
+    for krate in ["format", "engine", "sql", "view", "cli"] {
+        let graph = module_graph(krate);
+        // Depth-first search for a back edge, reporting the cycle it closes.
+        fn visit(
+            n: &str,
+            graph: &std::collections::BTreeMap<String, std::collections::BTreeSet<String>>,
+            path: &mut Vec<String>,
+            done: &mut std::collections::BTreeSet<String>,
+        ) -> Option<Vec<String>> {
+            if let Some(i) = path.iter().position(|p| p == n) {
+                let mut cycle = path[i..].to_vec();
+                cycle.push(n.to_string());
+                return Some(cycle);
+            }
+            if done.contains(n) {
+                return None;
+            }
+            path.push(n.to_string());
+            for m in graph.get(n).into_iter().flatten() {
+                if let Some(c) = visit(m, graph, path, done) {
+                    return Some(c);
+                }
+            }
+            path.pop();
+            done.insert(n.to_string());
+            None
+        }
+        let mut done = std::collections::BTreeSet::new();
+        for n in graph.keys() {
+            if let Some(cycle) = visit(n, &graph, &mut Vec::new(), &mut done) {
+                panic!(
+                    "{krate}: modules import each other in a circle: {}",
+                    cycle.join(" -> ")
+                );
+            }
+        }
+        assert!(graph.len() >= 4, "{krate}: {graph:?}");
+    }
+}

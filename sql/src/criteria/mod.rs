@@ -546,3 +546,11 @@ impl Node {
         }
     }
 }
+/// Parse a criterion in either form: JSON when it starts with `{`, text otherwise.
+pub fn parse_any(input: &str) -> Result<Criterion> {
+    if input.trim_start().starts_with('{') {
+        Criterion::from_json(input)
+    } else {
+        parse(input)
+    }
+}

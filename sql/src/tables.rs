@@ -1,0 +1,171 @@
+//! How a map's ray tables are opened for queries: the options, the providers criteria
+//! compile against ([`MapTables`]), and how a criterion is planned ([`CriterionPlan`]).
+//! The lowest layer of the crate's query side: it knows the format and DataFusion, none of
+//! the other modules.
+
+use crate::error::Result;
+use arrow_schema::{Schema, SchemaRef};
+use datafusion::catalog::TableProvider;
+use datafusion::common::{ScalarValue, SplitPoint};
+use datafusion::datasource::MemTable;
+use datafusion::datasource::file_format::parquet::ParquetFormat;
+use datafusion::datasource::listing::{
+    ListingOptions, ListingTable, ListingTableConfig, ListingTableUrl,
+};
+use datafusion::logical_expr::{Partitioning, RangePartitioning, col};
+use raymap_format::{RayMap, Table};
+use std::path::Path;
+use std::sync::Arc;
+
+/// How queries run. The defaults are what the command line uses.
+#[derive(Debug, Clone, Copy)]
+pub struct QueryOptions {
+    /// Parallel partitions of every scan (0: one per core).
+    pub partitions: usize,
+    /// Evaluate filters inside the Parquet decoder (late materialization). Off by default:
+    /// on our files it was slower for every criterion of `benches/selection.py` (the
+    /// predicates are cheap bit and id tests, and decoding the other columns of a row group
+    /// at once costs less than selecting rows inside the decoder; docs/performance.md).
+    pub pushdown: bool,
+    /// Memory that query operators may hold (bytes); above it they spill to temporary
+    /// files or fail with "resources exhausted", never take the machine's memory.
+    pub memory_limit: usize,
+    /// How criteria are planned.
+    pub plan: CriterionPlan,
+}
+
+/// How a criterion runs; every choice selects the same rays (the property tests hold the
+/// per-ray evaluator and the joins to the reference evaluator).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum CriterionPlan {
+    /// The per-ray evaluator, except where `hits` decides the tree alone (detector leaves
+    /// only, false for a ray without hits, as for a detector region): there DataFusion's
+    /// filter and sorted aggregate over `hits` do the same work and measured faster
+    /// (docs/performance.md). The default.
+    #[default]
+    Auto,
+    /// One operator walks `rays` and the counted tables side by side in `ray_id` order and
+    /// decides the tree ray by ray ([`crate::evaluate`]).
+    PerRay,
+    /// DataFusion operators only: per-table aggregates of the counted rows, merge-joined on
+    /// `ray_id` and filtered by the tree ([`crate::compile`]).
+    Joins,
+}
+
+/// Rows per record batch in query execution.
+pub const BATCH_ROWS: usize = 65536;
+
+/// The default memory budget of a query: 2 GiB.
+pub const DEFAULT_MEMORY_LIMIT: usize = 2 << 30;
+
+impl Default for QueryOptions {
+    fn default() -> Self {
+        QueryOptions {
+            partitions: 0,
+            pushdown: false,
+            memory_limit: DEFAULT_MEMORY_LIMIT,
+            plan: CriterionPlan::Auto,
+        }
+    }
+}
+
+impl QueryOptions {
+    pub fn partition_count(&self) -> usize {
+        if self.partitions > 0 {
+            self.partitions
+        } else {
+            std::thread::available_parallelism().map_or(1, |n| n.get())
+        }
+    }
+
+    /// Partitions of a plan: at least two, even on one thread. DataFusion plans a
+    /// sort-merge join only for two or more partitions; with one it builds a hash table of the
+    /// left input, which for criteria joined from `rays` is every ray (1.9 GB at 50 M rays:
+    /// `not refraction(lens1)` on one thread failed at the 2 GiB memory limit).
+    pub fn plan_partitions(&self) -> usize {
+        self.partition_count().max(2)
+    }
+}
+
+/// The providers of one map's ray tables, which criteria compile against.
+#[derive(Debug, Clone)]
+pub struct MapTables {
+    pub segments: Arc<dyn TableProvider>,
+    pub colours: Arc<dyn TableProvider>,
+    pub hits: Arc<dyn TableProvider>,
+    pub rays: Arc<dyn TableProvider>,
+    /// Every `rays` file has the `faces` mask (maps of format 1.2 and later).
+    pub ray_faces: bool,
+    /// How criteria over these tables are planned.
+    pub plan: CriterionPlan,
+}
+
+/// The providers of the map's ray tables: only committed parts (never a killed writer's
+/// leftovers), sorted by `ray_id` and declared range-partitioned on it, because a ray
+/// never spans files. Partition `i` holds whole files, in path order, which is ray-id order.
+pub fn map_tables(map: &RayMap, options: QueryOptions) -> Result<MapTables> {
+    let parts = options.plan_partitions();
+    let table = |t: Table| listing_table(map, t, parts);
+    Ok(MapTables {
+        segments: table(Table::Segments)?,
+        colours: table(Table::Colours)?,
+        hits: table(Table::Hits)?,
+        rays: table(Table::Rays)?,
+        ray_faces: map.has_column(Table::Rays, "faces"),
+        plan: options.plan,
+    })
+}
+
+/// The schema of a table without the writer's key-value metadata.
+pub(crate) fn bare(schema: SchemaRef) -> SchemaRef {
+    Arc::new(Schema::new(schema.fields().clone()))
+}
+
+fn listing_table(map: &RayMap, table: Table, partitions: usize) -> Result<Arc<dyn TableProvider>> {
+    let schema = bare(table.schema());
+    let mut files: Vec<(&Path, u64)> = map
+        .parts()
+        .iter()
+        .map(|p| {
+            let first = p
+                .file(Table::Rays)
+                .row_groups
+                .first()
+                .map_or(0, |g| g.first_ray);
+            (p.file(table).path.as_path(), first)
+        })
+        .collect();
+    if files.is_empty() {
+        return Ok(Arc::new(MemTable::try_new(schema, vec![vec![]])?));
+    }
+    files.sort();
+    let urls = files
+        .iter()
+        .map(|(p, _)| ListingTableUrl::parse(p.to_string_lossy()))
+        .collect::<datafusion::error::Result<Vec<_>>>()?;
+    let sort: Vec<_> = table
+        .sort_columns()
+        .iter()
+        .map(|c| col(*c).sort(true, false))
+        .collect();
+    // DataFusion splits the path-ordered files into `partitions` groups of
+    // ceil(n / partitions) files; partition i starts at the first ray of its first file.
+    // Trailing empty groups get split points past every id.
+    let group = files.len().div_ceil(partitions);
+    let last = map.ray_count() + files.last().map_or(0, |f| f.1);
+    let splits = (1..partitions)
+        .map(|i| {
+            let id = files.get(i * group).map_or(last + i as u64, |f| f.1);
+            SplitPoint::new(vec![ScalarValue::UInt64(Some(id))])
+        })
+        .collect();
+    let partitioning = RangePartitioning::try_new(vec![col("ray_id").sort(true, false)], splits)?;
+    let options = ListingOptions::new(Arc::new(ParquetFormat::default()))
+        .with_file_extension(".parquet")
+        .with_file_sort_order(vec![sort])
+        .with_output_partitioning(Some(Partitioning::Range(partitioning)));
+    let config = ListingTableConfig::new_with_multi_paths(urls)
+        .with_listing_options(options)
+        .with_schema(schema);
+    Ok(Arc::new(ListingTable::try_new(config)?))
+}
