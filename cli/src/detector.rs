@@ -153,7 +153,15 @@ pub fn detector(a: DetectorArgs<'_>) -> Result<()> {
         .collect::<Result<Vec<_>, _>>()?;
     let g = match a.criterion {
         Some(c) => selected_grid(a.map, a.name, c, a.open)?,
-        None => detector_grid(&raymap_format::RayMap::open(a.map)?, a.name)?,
+        None => {
+            let map = raymap_format::RayMap::open(a.map)?;
+            for (later, earlier) in map.manifest().runs_sharing_a_seed() {
+                eprintln!(
+                    "warning: runs {earlier} and {later} have the same seed, so run {later} repeats histories of run {earlier}: the standard errors below treat them as independent and are too small"
+                );
+            }
+            detector_grid(&map, a.name)?
+        }
     };
     for path in a.outputs {
         match path.extension().and_then(|e| e.to_str()) {

@@ -125,8 +125,19 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
                 d["scene_seed"], d["first_ray_id"]
             );
         }
-        if let Some(runs) = r.params.get("repeats_runs") {
-            seed += &format!(" (the seed of run(s) {runs}: repeats their histories)");
+        // From the seeds themselves, so that maps appended before seeds were derived (where
+        // every run took the scene's seed) are flagged too.
+        let repeats: Vec<String> = m
+            .runs_sharing_a_seed()
+            .iter()
+            .filter(|(later, _)| *later == r.run)
+            .map(|(_, earlier)| earlier.to_string())
+            .collect();
+        if !repeats.is_empty() {
+            seed += &format!(
+                " (the seed of run {}: repeats its histories)",
+                repeats.join(", ")
+            );
         }
         outln!(
             "run {}: ids {}..{}, {} requested, {} traced, {} saved at most, seed {seed}, {colour}{}",

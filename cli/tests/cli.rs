@@ -708,7 +708,54 @@ fn append_derives_a_new_seed_and_a_repeated_seed_warns() {
         "{info}"
     );
     assert!(
-        info.contains("the seed of run(s) [0]: repeats their histories"),
+        info.contains("the seed of run 0: repeats its histories"),
         "{info}"
+    );
+    // Runs that share a seed are flagged wherever estimates are combined over them.
+    let o = raymap(&["detector", m, "sensor"]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert_eq!(
+        String::from_utf8_lossy(&o.stderr).trim(),
+        "warning: runs 0 and 2 have the same seed, so run 2 repeats histories of run 0: the standard errors below treat them as independent and are too small"
+    );
+}
+
+/// A map appended before seeds were derived (both runs with the scene's seed, as the
+/// manifest of such a map says) is flagged by `info` and `detector` from the seeds alone.
+#[test]
+fn maps_appended_with_a_repeated_seed_before_derivation_are_flagged() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "1000");
+    let m = map.to_str().expect("utf8");
+    let o = raymap(&[
+        "trace",
+        example("lens.toml").to_str().expect("utf8"),
+        "-o",
+        m,
+        "--append",
+        "--rays",
+        "1000",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    // What the old tracer wrote: the scene's seed, no params about it.
+    let path = map.join("raymap.json");
+    let mut manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&path).expect("read")).expect("json");
+    manifest["runs"][1]["seed"] = serde_json::json!(1);
+    manifest["runs"][1]["params"]
+        .as_object_mut()
+        .expect("params")
+        .retain(|k, _| k != "seed_derived_from" && k != "repeats_runs");
+    std::fs::write(&path, manifest.to_string()).expect("write");
+    let info = text(&raymap(&["info", m]));
+    assert!(
+        info.contains("seed 1 (the seed of run 0: repeats its histories)"),
+        "{info}"
+    );
+    let o = raymap(&["detector", m, "sensor"]);
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("warning: runs 0 and 1 have the same seed"),
+        "{}",
+        text(&o)
     );
 }

@@ -54,6 +54,23 @@ impl Manifest {
         }
     }
 
+    /// Pairs `(later, earlier)` of runs with the same seed: chunk `c` of both drew from
+    /// stream (seed, `c`), so their histories repeat (with equal `chunk_rays`, ray `i` of
+    /// the one has the history of ray `i` of the other) and estimates combined over them are
+    /// less accurate than independent runs' would be. Since the tracer derives an appended
+    /// run's seed, only an explicit `--seed` makes such a pair, or an append written before.
+    pub fn runs_sharing_a_seed(&self) -> Vec<(u32, u32)> {
+        let mut out = Vec::new();
+        for (i, later) in self.runs.iter().enumerate() {
+            for earlier in &self.runs[..i] {
+                if earlier.seed == later.seed {
+                    out.push((later.run, earlier.run));
+                }
+            }
+        }
+        out
+    }
+
     /// The first ray id not used by any run.
     pub fn next_ray_id(&self) -> u64 {
         self.runs
