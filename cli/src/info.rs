@@ -60,6 +60,7 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
             }),
         );
     }
+    let index = path_index(&map)?;
     let total = super::info::dir_bytes(path);
     let runs: Vec<_> = m
         .runs
@@ -79,6 +80,10 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
             "rays": rays, "segments": segments, "chunks": chunks, "parts": map.parts().len(),
             "bytes": total, "bytes_per_segment": if segments > 0 { total as f64 / segments as f64 } else { 0.0 },
             "tables": tables, "runs": runs, "scene": m.scene,
+            "path_index": {
+                "parts": index.parts, "paths": index.paths, "rays_indexed": index.rays,
+                "bytes": index.bytes, "cap_per_part": raymap_format::paths::PATHS_PER_PART,
+            },
             "uncommitted_files": map.uncommitted(),
         });
         outln!("{}", serde_json::to_string_pretty(&v)?);
@@ -150,6 +155,17 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
             if r.complete { "" } else { " (interrupted)" }
         );
     }
+    outln!(
+        "path index: {} of {rays} rays ({:.1}%) on {} unique paths in {} of {} parts (at most {} paths a part), {} bytes ({:.3} per segment row)",
+        index.rays,
+        100.0 * index.rays as f64 / rays.max(1) as f64,
+        index.paths,
+        index.parts,
+        map.parts().len(),
+        raymap_format::paths::PATHS_PER_PART,
+        index.bytes,
+        index.bytes as f64 / segments.max(1) as f64
+    );
     outln!(
         "{:<10} {:>12} {:>14} {:>10}",
         "table",
@@ -229,4 +245,40 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// What the map's path index (format 1.3) covers.
+struct PathIndexInfo {
+    parts: usize,
+    paths: u64,
+    rays: u64,
+    bytes: u64,
+}
+
+/// Parts with a path table, the paths in them and the rays they index (the sum of each
+/// path's ray count, read from its first step), and the tables' bytes.
+fn path_index(map: &RayMap) -> Result<PathIndexInfo> {
+    use raymap_sql::datafusion::arrow::array::AsArray;
+    use raymap_sql::datafusion::arrow::datatypes::{UInt16Type, UInt64Type};
+    let mut out = PathIndexInfo {
+        parts: 0,
+        paths: 0,
+        rays: 0,
+        bytes: 0,
+    };
+    for path in map.parts().iter().filter_map(|p| p.paths.as_ref()) {
+        out.parts += 1;
+        out.bytes += std::fs::metadata(path).map_or(0, |m| m.len());
+        for b in raymap_format::reader::read_paths_file(path)? {
+            let rays = b.column(1).as_primitive::<UInt64Type>();
+            let seg = b.column(2).as_primitive::<UInt16Type>();
+            for i in 0..b.num_rows() {
+                if seg.value(i) == 0 {
+                    out.paths += 1;
+                    out.rays += rays.value(i);
+                }
+            }
+        }
+    }
+    Ok(out)
 }

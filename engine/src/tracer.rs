@@ -1098,6 +1098,9 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         if !builder.is_empty() {
             builder.finish()?; // left by a part that failed; its rays are not this part's
         }
+        if let (Some(w), Some(_)) = (&writer, &part) {
+            builder.start_part(w.run().run, p as u32);
+        }
         for c in first_chunk..last_chunk {
             if stop.load(Ordering::Relaxed) {
                 break;
@@ -1132,7 +1135,10 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
                 builder.recycle(batches);
             }
         }
-        if let Some(part) = part {
+        if let Some(mut part) = part {
+            if let Some(paths) = builder.take_paths()? {
+                part.set_paths(paths);
+            }
             part.finish()?;
         }
         Ok(res)

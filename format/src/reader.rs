@@ -16,6 +16,7 @@ use crate::FORMAT_MAJOR;
 use crate::error::{Error, Result};
 use crate::files::{DETECTOR_RESULTS_DIR, list_names, parse_part_file_name};
 use crate::manifest::Manifest;
+use crate::paths::PATHS_DIR;
 use crate::record::{ChunkBatches, RayRecord, decode_rays};
 use crate::schema::{Table, detector_results_schema};
 
@@ -51,6 +52,8 @@ pub struct Part {
     pub run: u32,
     pub index: u32,
     pub files: BTreeMap<Table, TableFile>,
+    /// The part's path table (`paths/`, format 1.3), when it has one.
+    pub paths: Option<PathBuf>,
 }
 
 impl Part {
@@ -112,8 +115,11 @@ impl RayMap {
             .filter_map(|n| parse_part_file_name(&n).map(|(r, i)| (r, i, n)))
             .collect();
         let mut uncommitted = Vec::new();
-        for t in [Table::Segments, Table::Colours, Table::Hits] {
-            let dir = root.join(t.name());
+        let dirs = [Table::Segments, Table::Colours, Table::Hits]
+            .map(|t| root.join(t.name()))
+            .into_iter()
+            .chain(std::iter::once(root.join(PATHS_DIR)));
+        for dir in dirs {
             for n in list_names(&dir)? {
                 if parse_part_file_name(&n).is_some() && !committed.iter().any(|c| c.2 == n) {
                     uncommitted.push(dir.join(n));
@@ -407,8 +413,36 @@ impl RayMap {
                 }
             }
         }
+        for (i, p) in self.parts.iter().enumerate() {
+            if let (false, Some(path)) = (bad_parts.contains(&i), &p.paths)
+                && let Err(e) = read_paths_file(path)
+            {
+                problems.push(e);
+            }
+        }
         (problems, rays)
     }
+}
+
+/// Every row of a part's path table, checked against [`crate::paths::paths_schema`].
+pub fn read_paths_file(path: &Path) -> Result<Vec<RecordBatch>> {
+    let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+    let reader = parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(file)
+        .and_then(|b| b.build())
+        .map_err(|e| Error::corrupt(path, e.to_string()))?;
+    let expected = crate::paths::paths_schema();
+    let mut out = Vec::new();
+    for batch in reader {
+        let batch = batch.map_err(|e| Error::corrupt(path, e.to_string()))?;
+        if batch.schema().fields() != expected.fields() {
+            return Err(Error::corrupt(
+                path,
+                format!("path table columns {:?}", batch.schema().fields()),
+            ));
+        }
+        out.push(batch);
+    }
+    Ok(out)
 }
 
 fn arrow_select_concat(
@@ -445,7 +479,13 @@ fn open_part(root: &Path, run: u32, index: u32, name: &str, manifest: &Manifest)
         }
         files.insert(t, open_table_file(&path, t)?);
     }
-    Ok(Part { run, index, files })
+    let paths = Some(root.join(PATHS_DIR).join(name)).filter(|p| p.exists());
+    Ok(Part {
+        run,
+        index,
+        files,
+        paths,
+    })
 }
 
 /// The Parquet reader asserts (panics) on column chunks with negative offsets or sizes; a

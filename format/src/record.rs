@@ -10,6 +10,7 @@ use arrow_array::{Array, ArrayRef, PrimitiveArray, RecordBatch, UInt16Array};
 use arrow_buffer::{NullBuffer, ScalarBuffer};
 
 use crate::error::{Error, Result};
+use crate::paths::{PathIndex, PathStep};
 use crate::schema::Table;
 
 /// One vertex of a ray: row `seg` of the `segments` table. Vertex `k` is the start of
@@ -157,6 +158,10 @@ pub struct ChunkBuilder {
     position_quantum: Option<f32>,
     rays: usize,
     last_id: Option<u64>,
+    /// The path table of the part being written (format 1.3), and whether one is being
+    /// kept (the table's allocations stay between parts).
+    paths: PathIndex,
+    indexing: bool,
     seg: SegmentColumns,
     col: ColourColumns,
     hit: HitColumns,
@@ -335,6 +340,7 @@ columns!(RayColumns {
     objects: Values<UInt64Type>,
     detectors: Values<UInt64Type>,
     faces: Values<UInt64Type>,
+    path: Nullable<UInt64Type>,
 });
 
 /// The `colours` columns being filled; `channels` is a list column (offsets, items,
@@ -426,6 +432,8 @@ impl ChunkBuilder {
             position_quantum: None,
             rays: 0,
             last_id: None,
+            paths: PathIndex::default(),
+            indexing: false,
             seg: SegmentColumns::default(),
             col: ColourColumns::default(),
             hit: HitColumns::default(),
@@ -448,6 +456,24 @@ impl ChunkBuilder {
             }
         };
         Ok(self.position_quantum)
+    }
+
+    /// Start indexing the paths of part `part` of run `run` ([`crate::paths`]): from now on
+    /// every pushed ray gets its path's key in `rays.path`, until [`ChunkBuilder::take_paths`]
+    /// hands over the table at the part's end. Without it `rays.path` is null.
+    pub fn start_part(&mut self, run: u32, part: u32) {
+        self.paths.start(run, part);
+        self.indexing = true;
+    }
+
+    /// The path table of the part started by [`ChunkBuilder::start_part`], if one was
+    /// started; indexing stops until the next start.
+    pub fn take_paths(&mut self) -> Result<Option<RecordBatch>> {
+        if !self.indexing {
+            return Ok(None);
+        }
+        self.indexing = false;
+        self.paths.batch().map(Some)
     }
 
     /// Rays pushed since the last [`ChunkBuilder::finish`].
@@ -591,6 +617,17 @@ impl ChunkBuilder {
         r.objects.append_value(sum.objects);
         r.detectors.append_value(sum.detectors);
         r.faces.append_value(sum.faces);
+        let path = if self.indexing {
+            self.paths.key_of(ray.vertices.iter().map(|v| PathStep {
+                events: v.events,
+                object: v.object,
+                face: v.face,
+                medium: v.medium,
+            }))
+        } else {
+            None
+        };
+        self.ray.path.push(path);
         Ok(())
     }
 
@@ -660,6 +697,7 @@ impl ChunkBuilder {
                 Arc::new(r.objects.finish()),
                 Arc::new(r.detectors.finish()),
                 Arc::new(r.faces.finish()),
+                Arc::new(r.path.finish()),
             ],
         )?;
         // Room for a chunk like this one, so the next fills without regrowing; a caller that

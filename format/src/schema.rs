@@ -133,6 +133,9 @@ fn rays_schema() -> SchemaRef {
         f("detectors", UInt64, false),
         // Format 1.2: nullable, because maps written before it lack the column.
         f("faces", UInt64, true),
+        // Format 1.3: the key of the ray's path in its part's path table (`paths/`); null
+        // past the table's cap and in maps written before 1.3.
+        f("path", UInt64, true),
     ]))
 }
 

@@ -21,6 +21,7 @@ use crate::error::{Error, Result};
 pub use crate::files::{DETECTOR_RESULTS_DIR, parse_part_file_name, part_file_name};
 use crate::files::{list_names, sync_dir, tmp_name};
 use crate::manifest::{Manifest, RunInfo};
+use crate::paths::PATHS_DIR;
 use crate::record::ChunkBatches;
 use crate::schema::{Table, detector_results_properties, writer_properties};
 
@@ -223,7 +224,10 @@ fn remove_leftovers(root: &Path) -> Result<Vec<PathBuf>> {
         .filter(|n| parse_part_file_name(n).is_some())
         .collect();
     let mut removed = Vec::new();
-    let dirs = Table::ALL.iter().map(|t| (root.join(t.name()), true));
+    let dirs = Table::ALL
+        .iter()
+        .map(|t| (root.join(t.name()), true))
+        .chain(std::iter::once((root.join(PATHS_DIR), true)));
     for (dir, parts) in dirs.chain(std::iter::once((root.join(DETECTOR_RESULTS_DIR), false))) {
         for name in list_names(&dir)? {
             let stale = (name.starts_with('.') && name.ends_with(".tmp"))
@@ -304,6 +308,10 @@ pub struct PartWriter {
     chunks: usize,
     dirs: Vec<PathBuf>,
     spares: Spares,
+    /// The map's directory and the part's file name, for its path table.
+    root: PathBuf,
+    name: String,
+    paths: Option<RecordBatch>,
 }
 
 impl PartWriter {
@@ -348,7 +356,16 @@ impl PartWriter {
             chunks: 0,
             dirs,
             spares,
+            root: root.to_path_buf(),
+            name,
+            paths: None,
         })
+    }
+
+    /// The part's path table ([`crate::paths`]), written when the part is committed, before
+    /// its `rays` file.
+    pub fn set_paths(&mut self, batch: RecordBatch) {
+        self.paths = Some(batch);
     }
 
     /// Write one chunk: a row group in each table (none in a table where the chunk has no
@@ -391,10 +408,26 @@ impl PartWriter {
                 renames.push((tmp, path));
             }
         }
+        let mut dirs = self.dirs;
+        if let Some(batch) = self.paths.filter(|_| !empty) {
+            // Written whole before any rename, and renamed before `rays`: a committed part of
+            // 1.3 always has its table, an uncommitted one's is a leftover.
+            let dir = self.root.join(PATHS_DIR);
+            std::fs::create_dir_all(&dir).map_err(|e| Error::io(&dir, e))?;
+            let tmp = dir.join(tmp_name(&self.name));
+            let file = File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
+            let props = crate::schema::table_properties(PATHS_DIR);
+            let mut w = ArrowWriter::try_new(BufWriter::new(file), batch.schema(), Some(props))
+                .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
+            w.write(&batch).map_err(|e| parquet_io(&tmp, e))?;
+            sync_closed(w.into_inner(), &tmp)?;
+            renames.insert(0, (tmp, dir.join(&self.name)));
+            dirs.push(dir);
+        }
         for (tmp, path) in renames {
             std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))?;
         }
-        for d in &self.dirs {
+        for d in &dirs {
             sync_dir(d)?;
         }
         Ok(())

@@ -2,7 +2,7 @@
 //! dictionary as small dimension tables, plus the SQL helpers of [`crate::udf`].
 
 use crate::error::Result;
-use crate::tables::{BATCH_ROWS, MapTables, QueryOptions, bare, map_tables};
+use crate::tables::{BATCH_ROWS, MapTables, QueryOptions, bare, map_tables, parquet_files};
 use arrow_array::builder::{
     BooleanBuilder, Float32Builder, Float64Builder, StringBuilder, UInt8Builder, UInt16Builder,
     UInt32Builder, UInt64Builder,
@@ -11,10 +11,6 @@ use arrow_array::{ArrayRef, RecordBatch};
 use arrow_schema::{Field, Schema};
 use datafusion::catalog::TableProvider;
 use datafusion::datasource::MemTable;
-use datafusion::datasource::file_format::parquet::ParquetFormat;
-use datafusion::datasource::listing::{
-    ListingOptions, ListingTable, ListingTableConfig, ListingTableUrl,
-};
 use datafusion::execution::runtime_env::RuntimeEnvBuilder;
 use datafusion::prelude::{SessionConfig, SessionContext};
 use raymap_format::{ColourSpace, Event, RayMap, detector_results_schema};
@@ -69,6 +65,7 @@ pub fn register(
     ctx.register_table("colours", tables.colours.clone())?;
     ctx.register_table("hits", tables.hits.clone())?;
     ctx.register_table("rays", tables.rays.clone())?;
+    ctx.register_table("paths", tables.paths.clone())?;
     ctx.register_table("detector_results", detector_results(&map)?)?;
     for (name, batch) in dimension_batches(&map)? {
         let table = MemTable::try_new(batch.schema(), vec![vec![batch]])?;
@@ -85,7 +82,7 @@ pub fn register(
 fn detector_results(map: &RayMap) -> Result<Arc<dyn TableProvider>> {
     let schema = bare(detector_results_schema());
     let dir = map.root().join("detector_results");
-    let mut files: Vec<String> = std::fs::read_dir(&dir)
+    let files: Vec<String> = std::fs::read_dir(&dir)
         .map(|entries| {
             entries
                 .filter_map(|e| e.ok())
@@ -100,20 +97,7 @@ fn detector_results(map: &RayMap) -> Result<Arc<dyn TableProvider>> {
                 .collect()
         })
         .unwrap_or_default();
-    if files.is_empty() {
-        return Ok(Arc::new(MemTable::try_new(schema, vec![vec![]])?));
-    }
-    files.sort();
-    let urls = files
-        .iter()
-        .map(ListingTableUrl::parse)
-        .collect::<datafusion::error::Result<Vec<_>>>()?;
-    let options =
-        ListingOptions::new(Arc::new(ParquetFormat::default())).with_file_extension(".parquet");
-    let config = ListingTableConfig::new_with_multi_paths(urls)
-        .with_listing_options(options)
-        .with_schema(schema);
-    Ok(Arc::new(ListingTable::try_new(config)?))
+    parquet_files(schema, files)
 }
 
 fn batch(columns: Vec<(&str, ArrayRef, bool)>) -> Result<RecordBatch> {
@@ -379,11 +363,18 @@ pub fn describe_tables(ctx: &SessionContext) -> String {
         .map(|s| s.table_names())
         .unwrap_or_default();
     let order = |n: &str| {
-        ["segments", "colours", "hits", "rays", "detector_results"]
-            .iter()
-            .chain(DIMENSION_TABLES.iter())
-            .position(|t| *t == n)
-            .unwrap_or(usize::MAX)
+        [
+            "segments",
+            "colours",
+            "hits",
+            "rays",
+            "paths",
+            "detector_results",
+        ]
+        .iter()
+        .chain(DIMENSION_TABLES.iter())
+        .position(|t| *t == n)
+        .unwrap_or(usize::MAX)
     };
     names.sort_by_key(|n| order(n));
     for name in names {

@@ -94,6 +94,9 @@ pub struct MapTables {
     pub colours: Arc<dyn TableProvider>,
     pub hits: Arc<dyn TableProvider>,
     pub rays: Arc<dyn TableProvider>,
+    /// The parts' path tables (format 1.3; empty for older maps): one row per step of each
+    /// unique path, joined to `rays` on `path`.
+    pub paths: Arc<dyn TableProvider>,
     /// Every `rays` file has the `faces` mask (maps of format 1.2 and later).
     pub ray_faces: bool,
     /// How criteria over these tables are planned.
@@ -111,9 +114,43 @@ pub fn map_tables(map: &RayMap, options: QueryOptions) -> Result<MapTables> {
         colours: table(Table::Colours)?,
         hits: table(Table::Hits)?,
         rays: table(Table::Rays)?,
+        paths: path_tables(map)?,
         ray_faces: map.has_column(Table::Rays, "faces"),
         plan: options.plan,
     })
+}
+
+/// The path tables of the committed parts that have one, in part order.
+fn path_tables(map: &RayMap) -> Result<Arc<dyn TableProvider>> {
+    let schema = raymap_format::paths::paths_schema();
+    let files: Vec<String> = map
+        .parts()
+        .iter()
+        .filter_map(|p| p.paths.as_ref())
+        .map(|p| p.to_string_lossy().into_owned())
+        .collect();
+    parquet_files(schema, files)
+}
+
+/// A table of whole Parquet files (in path order), or an empty one when there are none.
+pub(crate) fn parquet_files(
+    schema: SchemaRef,
+    mut files: Vec<String>,
+) -> Result<Arc<dyn TableProvider>> {
+    if files.is_empty() {
+        return Ok(Arc::new(MemTable::try_new(schema, vec![vec![]])?));
+    }
+    files.sort();
+    let urls = files
+        .iter()
+        .map(ListingTableUrl::parse)
+        .collect::<datafusion::error::Result<Vec<_>>>()?;
+    let options =
+        ListingOptions::new(Arc::new(ParquetFormat::default())).with_file_extension(".parquet");
+    let config = ListingTableConfig::new_with_multi_paths(urls)
+        .with_listing_options(options)
+        .with_schema(schema);
+    Ok(Arc::new(ListingTable::try_new(config)?))
 }
 
 /// The schema of a table without the writer's key-value metadata.

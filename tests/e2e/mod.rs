@@ -1,6 +1,7 @@
 mod determinism;
 mod known_answers;
 mod layers;
+mod path_index;
 mod physics;
 mod stability;
 

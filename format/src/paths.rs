@@ -1,0 +1,215 @@
+//! The index of unique paths (format 1.3): per part, the distinct step sequences of its rays,
+//! and on every `rays` row the key of its path.
+//!
+//! In an optical system most rays follow one of few histories, and almost every criterion is
+//! a function of that history alone. A part's path table lists each distinct sequence once,
+//! one row per step with the columns a criterion tests on `segments` (`seg`, `events`,
+//! `object`, `face`, `medium`), so a question can be decided once per path instead of once
+//! per segment row and joined back to the rays by `rays.path`.
+//!
+//! A path's key is unique in the whole map: `run << 48 | part << 24 | local`, `local` the
+//! path's index in its part's table (in order of first appearance). Parts whose rays rarely
+//! share a history (diffuse scenes) must not pay for the index: a part's table takes at most
+//! [`PATHS_PER_PART`] paths, and rays on further paths get a null key.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use arrow_array::{ArrayRef, RecordBatch, UInt16Array, UInt32Array, UInt64Array};
+use arrow_schema::{DataType, Field, Schema, SchemaRef};
+
+use crate::error::{Error, Result};
+
+/// Directory of the path tables, one file per committed part (`paths/part-RRRR-IIIIII.parquet`).
+pub const PATHS_DIR: &str = "paths";
+
+/// Distinct paths a part's table takes at most (measured, 2026-12-16, docs/format.md "Paths"):
+/// the lens example's largest part of 786,432 rays has 2,399 paths, and 1,024 of them hold
+/// 99.8 % of its rays, for 0.06 bytes per segment row (table and `rays.path` together); the
+/// keypad's diffuse light guide, 200,000 rays in parts of 32,768, gets 77 % of its rays
+/// indexed for 0.13 bytes per segment row, where a cap of 4,096 indexed 95 % for 0.32.
+pub const PATHS_PER_PART: usize = 1024;
+
+/// One step of a path: what a criterion can ask of a vertex except its triangle and
+/// position.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct PathStep {
+    pub events: u32,
+    pub object: Option<u16>,
+    pub face: Option<u16>,
+    /// Medium of the segment that starts at the vertex.
+    pub medium: u16,
+}
+
+/// The key of path `local` of part `part` of run `run`; `None` when the numbers do not fit
+/// (more than 65,535 runs or 16,777,215 parts in a run).
+pub fn path_key(run: u32, part: u32, local: u32) -> Option<u64> {
+    (run < 1 << 16 && part < 1 << 24 && local < 1 << 24)
+        .then(|| u64::from(run) << 48 | u64::from(part) << 24 | u64::from(local))
+}
+
+/// `(run, part, local)` of a path key.
+pub fn split_path_key(key: u64) -> (u32, u32, u32) {
+    (
+        (key >> 48) as u32,
+        ((key >> 24) & 0xFF_FFFF) as u32,
+        (key & 0xFF_FFFF) as u32,
+    )
+}
+
+/// Schema of a part's path table: one row per step, sorted by `path`, then `seg`.
+pub fn paths_schema() -> SchemaRef {
+    use DataType::*;
+    Arc::new(Schema::new(vec![
+        Field::new("path", UInt64, false),
+        Field::new("rays", UInt64, false),
+        Field::new("seg", UInt16, false),
+        Field::new("events", UInt32, false),
+        Field::new("object", UInt16, true),
+        Field::new("face", UInt16, true),
+        Field::new("medium", UInt16, false),
+    ]))
+}
+
+/// A multiply-rotate hash (the one rustc uses for its own tables) for the step sequences:
+/// std's SipHash, which resists chosen keys we do not have here, cost ~5 % of a trace with
+/// saving on the lens example, hashing ~100 bytes per saved ray.
+#[derive(Debug, Default, Clone, Copy)]
+struct StepHasher(u64);
+
+impl StepHasher {
+    fn add(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+}
+
+impl std::hash::Hasher for StepHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for b in bytes {
+            self.add(u64::from(*b));
+        }
+    }
+    fn write_u8(&mut self, x: u8) {
+        self.add(u64::from(x));
+    }
+    fn write_u16(&mut self, x: u16) {
+        self.add(u64::from(x));
+    }
+    fn write_u32(&mut self, x: u32) {
+        self.add(u64::from(x));
+    }
+    fn write_u64(&mut self, x: u64) {
+        self.add(x);
+    }
+    fn write_usize(&mut self, x: usize) {
+        self.add(x as u64);
+    }
+    fn write_isize(&mut self, x: isize) {
+        self.add(x as u64);
+    }
+}
+
+type StepMap = HashMap<Vec<PathStep>, u32, std::hash::BuildHasherDefault<StepHasher>>;
+
+/// The distinct paths of the part being written.
+#[derive(Debug, Default)]
+pub struct PathIndex {
+    run: u32,
+    part: u32,
+    ids: StepMap,
+    /// Paths by local id, with their ray counts.
+    paths: Vec<(Vec<PathStep>, u64)>,
+    key: Vec<PathStep>,
+}
+
+impl PathIndex {
+    /// Start the table of part `part` of run `run`, empty.
+    pub fn start(&mut self, run: u32, part: u32) {
+        self.run = run;
+        self.part = part;
+        self.ids.clear();
+        self.paths.clear();
+    }
+
+    /// The key of the path of a ray with these steps (one per vertex), adding the path
+    /// while the table has room.
+    pub fn key_of(&mut self, steps: impl Iterator<Item = PathStep>) -> Option<u64> {
+        self.key.clear();
+        self.key.extend(steps);
+        let local = match self.ids.get(&self.key) {
+            Some(&id) => id,
+            None if self.paths.len() < PATHS_PER_PART => {
+                let id = self.paths.len() as u32;
+                self.ids.insert(self.key.clone(), id);
+                self.paths.push((self.key.clone(), 0));
+                id
+            }
+            None => return None,
+        };
+        let key = path_key(self.run, self.part, local)?;
+        self.paths[local as usize].1 += 1;
+        Some(key)
+    }
+
+    /// Distinct paths so far.
+    pub fn len(&self) -> usize {
+        self.paths.len()
+    }
+
+    /// No path yet.
+    pub fn is_empty(&self) -> bool {
+        self.paths.is_empty()
+    }
+
+    /// The part's path table (schema [`paths_schema`]).
+    pub fn batch(&self) -> Result<RecordBatch> {
+        let rows: usize = self.paths.iter().map(|p| p.0.len()).sum();
+        let mut path = Vec::with_capacity(rows);
+        let mut rays = Vec::with_capacity(rows);
+        let mut seg = Vec::with_capacity(rows);
+        let mut events = Vec::with_capacity(rows);
+        let mut object = Vec::with_capacity(rows);
+        let mut face = Vec::with_capacity(rows);
+        let mut medium = Vec::with_capacity(rows);
+        for (local, (steps, n)) in self.paths.iter().enumerate() {
+            let key = path_key(self.run, self.part, local as u32)
+                .ok_or_else(|| Error::invalid("internal: path key out of range"))?;
+            for (k, s) in steps.iter().enumerate() {
+                path.push(key);
+                rays.push(*n);
+                seg.push(k as u16);
+                events.push(s.events);
+                object.push(s.object);
+                face.push(s.face);
+                medium.push(s.medium);
+            }
+        }
+        let columns: Vec<ArrayRef> = vec![
+            Arc::new(UInt64Array::from(path)),
+            Arc::new(UInt64Array::from(rays)),
+            Arc::new(UInt16Array::from(seg)),
+            Arc::new(UInt32Array::from(events)),
+            Arc::new(UInt16Array::from(object)),
+            Arc::new(UInt16Array::from(face)),
+            Arc::new(UInt16Array::from(medium)),
+        ];
+        RecordBatch::try_new(paths_schema(), columns)
+            .map_err(|e| Error::invalid(format!("internal: path table: {e}")))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keys_round_trip_and_refuse_what_does_not_fit() {
+        let k = path_key(3, 70_000, 4095).expect("fits");
+        assert_eq!(split_path_key(k), (3, 70_000, 4095));
+        assert_eq!(path_key(1 << 16, 0, 0), None);
+        assert_eq!(path_key(0, 1 << 24, 0), None);
+    }
+}

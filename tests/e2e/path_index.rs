@@ -1,0 +1,199 @@
+//! The index of unique paths (format 1.3) is exact: every indexed ray's key leads to its
+//! own step sequence, each path's ray count is the number of rays that carry its key, and a
+//! ray is left unindexed only when its part's table was full and did not hold its path.
+
+use std::collections::HashMap;
+
+use arrow_array::Array;
+use arrow_array::cast::AsArray;
+use arrow_array::types::{UInt16Type, UInt32Type, UInt64Type};
+use raymap_engine::{Scene, TraceOptions, trace};
+use raymap_format::paths::{PATHS_PER_PART, PathStep, split_path_key};
+use raymap_format::{RayMap, Table};
+
+use super::root;
+
+fn example(path: &str, replace: &[(&str, &str)]) -> Scene {
+    let path = root().join(path);
+    let mut text = std::fs::read_to_string(&path).expect("example");
+    for (a, b) in replace {
+        assert!(text.contains(a), "{a}");
+        text = text.replacen(a, b, 1);
+    }
+    Scene::parse(&path, &text).expect("scene")
+}
+
+/// Per part: its path table as key -> (steps, rays), and every ray's key.
+type Index = Vec<(HashMap<u64, (Vec<PathStep>, u64)>, Vec<(u64, Option<u64>)>)>;
+
+fn index_of(map: &RayMap) -> Index {
+    map.parts()
+        .iter()
+        .map(|p| {
+            let mut table: HashMap<u64, (Vec<PathStep>, u64)> = HashMap::new();
+            let file = p
+                .paths
+                .as_ref()
+                .expect("every part of a 1.3 trace has a path table");
+            for b in raymap_format::reader::read_paths_file(file).expect("paths") {
+                let key = b.column(0).as_primitive::<UInt64Type>();
+                let rays = b.column(1).as_primitive::<UInt64Type>();
+                let seg = b.column(2).as_primitive::<UInt16Type>();
+                let events = b.column(3).as_primitive::<UInt32Type>();
+                let object = b.column(4).as_primitive::<UInt16Type>();
+                let face = b.column(5).as_primitive::<UInt16Type>();
+                let medium = b.column(6).as_primitive::<UInt16Type>();
+                for i in 0..b.num_rows() {
+                    let e = table.entry(key.value(i)).or_default();
+                    assert_eq!(usize::from(seg.value(i)), e.0.len(), "steps in order");
+                    e.0.push(PathStep {
+                        events: events.value(i),
+                        object: object.is_valid(i).then(|| object.value(i)),
+                        face: face.is_valid(i).then(|| face.value(i)),
+                        medium: medium.value(i),
+                    });
+                    e.1 = rays.value(i);
+                }
+            }
+            let f = std::fs::File::open(&p.file(Table::Rays).path).expect("rays file");
+            let reader = parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(f)
+                .expect("reader")
+                .build()
+                .expect("reader");
+            let mut keys = Vec::new();
+            for b in reader {
+                let b = b.expect("batch");
+                let id = b.column_by_name("ray_id").expect("ray_id");
+                let path = b.column_by_name("path").expect("path");
+                let (id, path) = (
+                    id.as_primitive::<UInt64Type>(),
+                    path.as_primitive::<UInt64Type>(),
+                );
+                for i in 0..b.num_rows() {
+                    keys.push((id.value(i), path.is_valid(i).then(|| path.value(i))));
+                }
+            }
+            (table, keys)
+        })
+        .collect()
+}
+
+/// Check the index of `map` against the rays themselves; returns (indexed, all) rays.
+fn check(map: &RayMap) -> (u64, u64) {
+    let index = index_of(map);
+    // Every saved ray's steps, decoded once in id order.
+    let steps_of: HashMap<u64, Vec<PathStep>> = map
+        .rays()
+        .map(|r| {
+            let r = r.expect("ray");
+            let steps = r
+                .vertices
+                .iter()
+                .map(|v| PathStep {
+                    events: v.events,
+                    object: v.object,
+                    face: v.face,
+                    medium: v.medium,
+                })
+                .collect();
+            (r.id, steps)
+        })
+        .collect();
+    let (mut indexed, mut all) = (0, 0);
+    for ((table, keys), part) in index.iter().zip(map.parts()) {
+        assert!(table.len() <= PATHS_PER_PART);
+        let mut counts: HashMap<u64, u64> = HashMap::new();
+        for &(id, key) in keys {
+            all += 1;
+            let steps = &steps_of[&id];
+            match key {
+                Some(k) => {
+                    indexed += 1;
+                    let (run, p, _) = split_path_key(k);
+                    assert_eq!((run, p), (part.run, part.index), "ray {id}: key {k}");
+                    assert_eq!(&table[&k].0, steps, "ray {id}: its path's steps");
+                    *counts.entry(k).or_default() += 1;
+                }
+                None => {
+                    assert_eq!(
+                        table.len(),
+                        PATHS_PER_PART,
+                        "ray {id} unindexed below the cap"
+                    );
+                    assert!(
+                        !table.values().any(|(s, _)| s == steps),
+                        "ray {id}: unindexed although its path is in the table"
+                    );
+                }
+            }
+        }
+        for (k, (_, rays)) in table {
+            assert_eq!(counts.get(k), Some(rays), "path {k}: its ray count");
+        }
+    }
+    (indexed, all)
+}
+
+#[test]
+fn the_lens_index_is_exact_and_covers_every_ray() {
+    let scene = example(
+        "examples/lens.toml",
+        &[(
+            "rays = 500000",
+            "rays = 20000\nchunk_rays = 1000\npart_chunks = 4",
+        )],
+    );
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("lens.raymap");
+    trace(&scene, &out, &TraceOptions::default()).expect("trace");
+    let map = RayMap::open(&out).expect("open");
+    assert_eq!(map.parts().len(), 5);
+    assert_eq!(check(&map), (20_000, 20_000));
+
+    // A damaged path table is reported by verify, naming its file.
+    let file = map.parts()[1].paths.clone().expect("table");
+    let bytes = std::fs::read(&file).expect("read");
+    std::fs::write(&file, &bytes[..bytes.len() / 2]).expect("truncate");
+    let (problems, _) = RayMap::open(&out).expect("open").verify();
+    assert_eq!(problems.len(), 1, "{problems:?}");
+    assert!(
+        problems[0]
+            .to_string()
+            .contains(&file.display().to_string()),
+        "{}",
+        problems[0]
+    );
+}
+
+/// The keypad's diffuse light guide gives most rays a path of their own: one part of
+/// 30,000 rays fills its table, and the rest are left unindexed, exactly those whose path
+/// the table does not hold.
+#[test]
+fn a_diffuse_part_fills_its_table_and_indexes_no_more() {
+    let scene = example(
+        "examples/keypad/keypad.toml",
+        &[(
+            "[simulation]",
+            "[simulation]\nchunk_rays = 1000\npart_chunks = 30",
+        )],
+    );
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("keypad.raymap");
+    trace(
+        &scene,
+        &out,
+        &TraceOptions {
+            rays: Some(30_000),
+            ..Default::default()
+        },
+    )
+    .expect("trace");
+    let map = RayMap::open(&out).expect("open");
+    assert_eq!(map.parts().len(), 1);
+    let (indexed, all) = check(&map);
+    assert_eq!(all, 30_000);
+    assert!(
+        indexed < all && indexed > all / 2,
+        "{indexed} of {all} indexed"
+    );
+}
