@@ -186,6 +186,10 @@ enum Command {
         detector: Option<String>,
         #[arg(long)]
         json: bool,
+        /// Rebuild every selected ray instead of reading the path index (slower; the
+        /// reference the index is tested against).
+        #[arg(long)]
+        decode: bool,
         #[command(flatten)]
         open: query::OpenArgs,
     },
@@ -450,6 +454,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             top,
             detector,
             json,
+            decode,
             open,
         } => {
             paths::paths(paths::PathsArgs {
@@ -458,6 +463,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 top,
                 detector: detector.as_deref(),
                 json,
+                decode,
                 open,
             })?;
             Ok(ExitCode::SUCCESS)

@@ -5,9 +5,13 @@
 use std::collections::HashMap;
 use std::path::Path;
 
-use anyhow::Result;
+use anyhow::{Context, Result};
+use parquet::arrow::ProjectionMask;
+use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use raymap_format::detector::{SavedSample, detector_grid};
-use raymap_format::{RayRecord, event_names};
+use raymap_format::{RayMap, RayRecord, Table, event_names};
+use raymap_sql::datafusion::arrow::array::{Array, AsArray};
+use raymap_sql::datafusion::arrow::datatypes::{Float32Type, UInt16Type, UInt32Type, UInt64Type};
 
 use crate::export::for_each_selected;
 use crate::outln;
@@ -20,6 +24,9 @@ pub struct PathsArgs<'a> {
     pub top: usize,
     pub detector: Option<&'a str>,
     pub json: bool,
+    /// Rebuild every selected ray instead of reading the path index (the reference the
+    /// index is tested against).
+    pub decode: bool,
     pub open: OpenArgs,
 }
 
@@ -53,28 +60,11 @@ pub fn paths(a: PathsArgs<'_>) -> Result<()> {
     };
     // Saved hits scaled to an estimate over every traced ray, as `detector --where` does.
     let sample = SavedSample::new(manifest);
-    let mut groups: HashMap<Vec<Step>, Tally> = HashMap::new();
-    let mut selected = 0u64;
-    for_each_selected(&selector, a.criterion, None, |ray: &RayRecord| {
-        let key: Vec<Step> = ray
-            .vertices
-            .iter()
-            .map(|v| (v.events, v.object, v.face))
-            .collect();
-        let t = groups.entry(key).or_default();
-        t.rays += 1;
-        if let Some(d) = det_id {
-            let f: f64 = ray
-                .hits
-                .iter()
-                .filter(|h| h.detector == d)
-                .map(|h| f64::from(h.flux))
-                .sum();
-            t.detector_w += f * sample.weight(ray.id);
-        }
-        selected += 1;
-        Ok(())
-    })?;
+    let (groups, selected) = if a.decode {
+        tally_by_decoding(&selector, a.criterion, det_id, &sample)?
+    } else {
+        tally_from_index(&selector, a.criterion, det_id, &sample)?
+    };
     let mut list: Vec<(Vec<Step>, Tally)> = groups.into_iter().collect();
     list.sort_by(|x, y| {
         y.1.detector_w
@@ -162,4 +152,167 @@ pub fn paths(a: PathsArgs<'_>) -> Result<()> {
         outln!("     {}", criterion_of(steps));
     }
     Ok(())
+}
+
+/// Per path, the selected rays and their flux onto detector `det` (scaled by `sample`).
+type Groups = HashMap<Vec<Step>, Tally>;
+
+fn add_ray(groups: &mut Groups, ray: &RayRecord, det: Option<u16>, sample: &SavedSample) {
+    let key: Vec<Step> = ray
+        .vertices
+        .iter()
+        .map(|v| (v.events, v.object, v.face))
+        .collect();
+    let t = groups.entry(key).or_default();
+    t.rays += 1;
+    if let Some(d) = det {
+        let f: f64 = ray
+            .hits
+            .iter()
+            .filter(|h| h.detector == d)
+            .map(|h| f64::from(h.flux))
+            .sum();
+        t.detector_w += f * sample.weight(ray.id);
+    }
+}
+
+/// Every selected ray rebuilt from `segments` and `hits` and grouped by its steps.
+fn tally_by_decoding(
+    selector: &raymap_sql::Selector,
+    criterion: Option<&str>,
+    det: Option<u16>,
+    sample: &SavedSample,
+) -> Result<(Groups, u64)> {
+    let mut groups = Groups::new();
+    let mut selected = 0u64;
+    for_each_selected(selector, criterion, None, |ray: &RayRecord| {
+        add_ray(&mut groups, ray, det, sample);
+        selected += 1;
+        Ok(())
+    })?;
+    Ok((groups, selected))
+}
+
+/// The same tally from the path index (format 1.3): per part, the path table gives each
+/// key's steps, `rays.path` each ray's key and `hits` its flux, so no ray is rebuilt. Rays
+/// without a key (past a part's cap, or in parts written before 1.3) are rebuilt as in
+/// [`tally_by_decoding`], chunk by chunk.
+fn tally_from_index(
+    selector: &raymap_sql::Selector,
+    criterion: Option<&str>,
+    det: Option<u16>,
+    sample: &SavedSample,
+) -> Result<(Groups, u64)> {
+    let map = selector.map();
+    let chosen: Option<Vec<u64>> = match criterion {
+        Some(text) => Some(selector.select(&selector.bind(text)?, None)?),
+        None => None,
+    };
+    let wanted = |id: u64| {
+        chosen
+            .as_ref()
+            .is_none_or(|ids| ids.binary_search(&id).is_ok())
+    };
+    let mut groups = Groups::new();
+    let mut selected = 0u64;
+    for (pi, part) in map.parts().iter().enumerate() {
+        let mut steps: HashMap<u64, Vec<Step>> = HashMap::new();
+        if let Some(file) = &part.paths {
+            for b in raymap_format::reader::read_paths_file(file)? {
+                let key = b.column(0).as_primitive::<UInt64Type>();
+                let events = b.column(3).as_primitive::<UInt32Type>();
+                let object = b.column(4).as_primitive::<UInt16Type>();
+                let face = b.column(5).as_primitive::<UInt16Type>();
+                for i in 0..b.num_rows() {
+                    steps.entry(key.value(i)).or_default().push((
+                        events.value(i),
+                        object.is_valid(i).then(|| object.value(i)),
+                        face.is_valid(i).then(|| face.value(i)),
+                    ));
+                }
+            }
+        }
+        let flux = match det {
+            Some(d) => detector_flux(map, pi, d)?,
+            None => HashMap::new(),
+        };
+        let mut unindexed: Vec<u64> = Vec::new();
+        for (id, key) in ray_keys(map, pi)? {
+            if !wanted(id) {
+                continue;
+            }
+            selected += 1;
+            match key.and_then(|k| steps.get(&k)) {
+                Some(s) => {
+                    let t = groups.entry(s.clone()).or_default();
+                    t.rays += 1;
+                    if let Some(f) = flux.get(&id) {
+                        t.detector_w += f * sample.weight(id);
+                    }
+                }
+                None => unindexed.push(id),
+            }
+        }
+        if unindexed.is_empty() {
+            continue;
+        }
+        for chunk in map.chunks().iter().filter(|c| c.part == pi) {
+            let lo = unindexed.partition_point(|&id| id < chunk.first_ray);
+            if unindexed.get(lo).is_none_or(|&id| id > chunk.last_ray) {
+                continue;
+            }
+            for ray in map.chunk_rays(chunk)? {
+                if unindexed.binary_search(&ray.id).is_ok() {
+                    add_ray(&mut groups, &ray, det, sample);
+                }
+            }
+        }
+    }
+    Ok((groups, selected))
+}
+
+/// Part `pi`'s rays in id order with their path keys (none in files before 1.3).
+fn ray_keys(map: &RayMap, pi: usize) -> Result<Vec<(u64, Option<u64>)>> {
+    let path = &map.parts()[pi].file(Table::Rays).path;
+    let file = std::fs::File::open(path).with_context(|| path.display().to_string())?;
+    let builder = ParquetRecordBatchReaderBuilder::try_new(file)?;
+    let has_path = builder.schema().column_with_name("path").is_some();
+    let columns: &[&str] = if has_path {
+        &["ray_id", "path"]
+    } else {
+        &["ray_id"]
+    };
+    let mask = ProjectionMask::columns(builder.parquet_schema(), columns.iter().copied());
+    let mut out = Vec::new();
+    for b in builder.with_projection(mask).build()? {
+        let b = b.with_context(|| path.display().to_string())?;
+        let id = b.column(0).as_primitive::<UInt64Type>();
+        let key = has_path.then(|| b.column(1).as_primitive::<UInt64Type>());
+        for i in 0..b.num_rows() {
+            let k = key.filter(|k| k.is_valid(i)).map(|k| k.value(i));
+            out.push((id.value(i), k));
+        }
+    }
+    Ok(out)
+}
+
+/// Per ray of part `pi`, the flux it registered on detector `det` (W).
+fn detector_flux(map: &RayMap, pi: usize, det: u16) -> Result<HashMap<u64, f64>> {
+    let path = &map.parts()[pi].file(Table::Hits).path;
+    let file = std::fs::File::open(path).with_context(|| path.display().to_string())?;
+    let builder = ParquetRecordBatchReaderBuilder::try_new(file)?;
+    let mask = ProjectionMask::columns(builder.parquet_schema(), ["ray_id", "detector", "flux"]);
+    let mut out: HashMap<u64, f64> = HashMap::new();
+    for b in builder.with_projection(mask).build()? {
+        let b = b.with_context(|| path.display().to_string())?;
+        let id = b.column(0).as_primitive::<UInt64Type>();
+        let d = b.column(1).as_primitive::<UInt16Type>();
+        let f = b.column(2).as_primitive::<Float32Type>();
+        for i in 0..b.num_rows() {
+            if d.value(i) == det {
+                *out.entry(id.value(i)).or_default() += f64::from(f.value(i));
+            }
+        }
+    }
+    Ok(out)
 }

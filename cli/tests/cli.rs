@@ -759,3 +759,78 @@ fn maps_appended_with_a_repeated_seed_before_derivation_are_flagged() {
         text(&o)
     );
 }
+
+/// `raymap paths` reads the path index (format 1.3) and gives what rebuilding every ray
+/// gives (`--decode`, the reference): the same paths, ray counts and detector flux, with and
+/// without `--where`, on the lens (every ray indexed) and on the diffuse keypad, whose first
+/// part fills its table so that the rest of its rays are rebuilt (issue 18).
+#[test]
+fn paths_from_the_index_equal_paths_from_every_ray() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let lens = traced_lens(dir.path(), "20000");
+    let keypad = dir.path().join("keypad.raymap");
+    let o = raymap(&[
+        "trace",
+        example("keypad/keypad.toml").to_str().expect("utf8"),
+        "-o",
+        keypad.to_str().expect("utf8"),
+        "--rays",
+        "40000",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let info = text(&raymap(&["info", keypad.to_str().expect("utf8")]));
+    assert!(
+        info.contains("path index: ") && !info.contains("(100.0%)"),
+        "the keypad should overflow a table: {info}"
+    );
+    for map in [&lens, &keypad] {
+        let m = map.to_str().expect("utf8");
+        for extra in [&[][..], &["--where", "tir"][..]] {
+            let run = |decode: bool| -> serde_json::Value {
+                let mut args = vec!["paths", m, "--json", "--top", "100000"];
+                args.extend_from_slice(extra);
+                if decode {
+                    args.push("--decode");
+                }
+                let o = raymap(&args);
+                assert!(o.status.success(), "{}", text(&o));
+                serde_json::from_slice(&o.stdout).expect("json")
+            };
+            let (index, decoded) = (run(false), run(true));
+            assert_eq!(
+                index["selected_rays"], decoded["selected_rays"],
+                "{m} {extra:?}"
+            );
+            assert_eq!(index["distinct_paths"], decoded["distinct_paths"]);
+            let rows = |v: &serde_json::Value| -> Vec<(String, u64, f64)> {
+                let mut r: Vec<_> = v["paths"]
+                    .as_array()
+                    .expect("paths")
+                    .iter()
+                    .map(|p| {
+                        (
+                            p["criterion"].as_str().expect("criterion").to_string(),
+                            p["rays"].as_u64().expect("rays"),
+                            p["detector_flux_w"].as_f64().unwrap_or(0.0),
+                        )
+                    })
+                    .collect();
+                r.sort_by(|a, b| a.0.cmp(&b.0));
+                r
+            };
+            let (a, b) = (rows(&index), rows(&decoded));
+            assert_eq!(a.len(), b.len());
+            for (x, y) in a.iter().zip(&b) {
+                assert_eq!((&x.0, x.1), (&y.0, y.1), "{m} {extra:?}");
+                // The same hit fluxes summed in another order.
+                assert!(
+                    (x.2 - y.2).abs() <= 1e-12 * y.2.abs(),
+                    "{}: {} against {}",
+                    x.0,
+                    x.2,
+                    y.2
+                );
+            }
+        }
+    }
+}
