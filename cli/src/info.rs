@@ -267,9 +267,19 @@ fn path_index(map: &RayMap) -> Result<PathIndexInfo> {
         bytes: 0,
     };
     for path in map.parts().iter().filter_map(|p| p.paths.as_ref()) {
+        // A damaged table costs its part the index, not the whole description.
+        let batches = match raymap_format::reader::read_paths_file(path) {
+            Ok(b) => b,
+            Err(e) => {
+                eprintln!(
+                    "warning: {e} (its rays count as not indexed; `raymap verify` lists damage)"
+                );
+                continue;
+            }
+        };
         out.parts += 1;
         out.bytes += std::fs::metadata(path).map_or(0, |m| m.len());
-        for b in raymap_format::reader::read_paths_file(path)? {
+        for b in batches {
             let rays = b.column(1).as_primitive::<UInt64Type>();
             let seg = b.column(2).as_primitive::<UInt16Type>();
             for i in 0..b.num_rows() {

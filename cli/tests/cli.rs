@@ -834,3 +834,32 @@ fn paths_from_the_index_equal_paths_from_every_ray() {
         }
     }
 }
+
+/// A damaged path table is a warning in `info` (its part counts as not indexed) and damage
+/// in `verify`; the rest of the description is still printed.
+#[test]
+fn info_survives_a_damaged_path_table() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "5000");
+    let table = std::fs::read_dir(map.join("paths"))
+        .expect("paths dir")
+        .next()
+        .expect("a table")
+        .expect("entry")
+        .path();
+    std::fs::write(&table, b"not parquet").expect("damage");
+    let o = raymap(&["info", map.to_str().expect("utf8")]);
+    assert!(o.status.success(), "{}", text(&o));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("warning: ") && err.contains(&*table.to_string_lossy()),
+        "{err}"
+    );
+    assert!(
+        String::from_utf8_lossy(&o.stdout).contains("path index: 0 of 5000 rays"),
+        "{}",
+        text(&o)
+    );
+    let o = raymap(&["verify", map.to_str().expect("utf8")]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+}
