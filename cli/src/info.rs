@@ -82,7 +82,8 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
             "tables": tables, "runs": runs, "scene": m.scene,
             "path_index": {
                 "parts": index.parts, "paths": index.paths, "rays_indexed": index.rays,
-                "bytes": index.bytes, "cap_per_part": raymap_format::paths::PATHS_PER_PART,
+                "bytes": index.bytes, "min_cap_per_part": raymap_format::paths::PATHS_PER_PART,
+                "rays_per_path_of_cap": raymap_format::paths::RAYS_PER_PATH,
             },
             "uncommitted_files": map.uncommitted(),
         });
@@ -156,13 +157,14 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
         );
     }
     outln!(
-        "path index: {} of {rays} rays ({:.1}%) on {} unique paths in {} of {} parts (at most {} paths a part), {} bytes ({:.3} per segment row)",
+        "path index: {} of {rays} rays ({:.1}%) on {} unique paths in {} of {} parts (at most max({}, rays / {}) paths a part), {} bytes ({:.3} per segment row)",
         index.rays,
         100.0 * index.rays as f64 / rays.max(1) as f64,
         index.paths,
         index.parts,
         map.parts().len(),
         raymap_format::paths::PATHS_PER_PART,
+        raymap_format::paths::RAYS_PER_PATH,
         index.bytes,
         index.bytes as f64 / segments.max(1) as f64
     );

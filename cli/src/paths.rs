@@ -216,7 +216,9 @@ fn tally_from_index(
     let mut groups = Groups::new();
     let mut selected = 0u64;
     for (pi, part) in map.parts().iter().enumerate() {
-        let mut steps: HashMap<u64, Vec<Step>> = HashMap::new();
+        // The part's paths by local id (keys are `run << 48 | part << 24 | local`).
+        let mut steps: Vec<Vec<Step>> = Vec::new();
+        let mut part_key: Option<u64> = None;
         if let Some(file) = &part.paths {
             for b in raymap_format::reader::read_paths_file(file)? {
                 let key = b.column(0).as_primitive::<UInt64Type>();
@@ -224,7 +226,13 @@ fn tally_from_index(
                 let object = b.column(4).as_primitive::<UInt16Type>();
                 let face = b.column(5).as_primitive::<UInt16Type>();
                 for i in 0..b.num_rows() {
-                    steps.entry(key.value(i)).or_default().push((
+                    let k = key.value(i);
+                    part_key = Some(k >> 24);
+                    let local = (k & 0xFF_FFFF) as usize;
+                    if steps.len() <= local {
+                        steps.resize(local + 1, Vec::new());
+                    }
+                    steps[local].push((
                         events.value(i),
                         object.is_valid(i).then(|| object.value(i)),
                         face.is_valid(i).then(|| face.value(i)),
@@ -232,25 +240,44 @@ fn tally_from_index(
                 }
             }
         }
+        // Detector flux per ray, in ray-id order like the rays, walked alongside them.
         let flux = match det {
             Some(d) => detector_flux(map, pi, d)?,
-            None => HashMap::new(),
+            None => Vec::new(),
         };
+        let mut next_hit = 0;
+        let mut tally = vec![Tally::default(); steps.len()];
         let mut unindexed: Vec<u64> = Vec::new();
         for (id, key) in ray_keys(map, pi)? {
+            while next_hit < flux.len() && flux[next_hit].0 < id {
+                next_hit += 1;
+            }
             if !wanted(id) {
                 continue;
             }
             selected += 1;
-            match key.and_then(|k| steps.get(&k)) {
-                Some(s) => {
-                    let t = groups.entry(s.clone()).or_default();
+            let local = key
+                .filter(|k| Some(k >> 24) == part_key)
+                .map(|k| (k & 0xFF_FFFF) as usize)
+                .filter(|&l| l < steps.len() && !steps[l].is_empty());
+            match local {
+                Some(l) => {
+                    let t = &mut tally[l];
                     t.rays += 1;
-                    if let Some(f) = flux.get(&id) {
+                    if let Some(&(hit_id, f)) = flux.get(next_hit)
+                        && hit_id == id
+                    {
                         t.detector_w += f * sample.weight(id);
                     }
                 }
                 None => unindexed.push(id),
+            }
+        }
+        for (path, t) in steps.into_iter().zip(tally) {
+            if t.rays > 0 {
+                let g = groups.entry(path).or_default();
+                g.rays += t.rays;
+                g.detector_w += t.detector_w;
             }
         }
         if unindexed.is_empty() {
@@ -296,21 +323,26 @@ fn ray_keys(map: &RayMap, pi: usize) -> Result<Vec<(u64, Option<u64>)>> {
     Ok(out)
 }
 
-/// Per ray of part `pi`, the flux it registered on detector `det` (W).
-fn detector_flux(map: &RayMap, pi: usize, det: u16) -> Result<HashMap<u64, f64>> {
+/// Per ray of part `pi` that registered on detector `det`, in id order: its flux there (W).
+fn detector_flux(map: &RayMap, pi: usize, det: u16) -> Result<Vec<(u64, f64)>> {
     let path = &map.parts()[pi].file(Table::Hits).path;
     let file = std::fs::File::open(path).with_context(|| path.display().to_string())?;
     let builder = ParquetRecordBatchReaderBuilder::try_new(file)?;
     let mask = ProjectionMask::columns(builder.parquet_schema(), ["ray_id", "detector", "flux"]);
-    let mut out: HashMap<u64, f64> = HashMap::new();
+    let mut out: Vec<(u64, f64)> = Vec::new();
     for b in builder.with_projection(mask).build()? {
         let b = b.with_context(|| path.display().to_string())?;
         let id = b.column(0).as_primitive::<UInt64Type>();
         let d = b.column(1).as_primitive::<UInt16Type>();
         let f = b.column(2).as_primitive::<Float32Type>();
         for i in 0..b.num_rows() {
-            if d.value(i) == det {
-                *out.entry(id.value(i)).or_default() += f64::from(f.value(i));
+            if d.value(i) != det {
+                continue;
+            }
+            let (id, f) = (id.value(i), f64::from(f.value(i)));
+            match out.last_mut() {
+                Some(last) if last.0 == id => last.1 += f,
+                _ => out.push((id, f)),
             }
         }
     }

@@ -1099,7 +1099,8 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             builder.finish()?; // left by a part that failed; its rays are not this part's
         }
         if let (Some(w), Some(_)) = (&writer, &part) {
-            builder.start_part(w.run().run, p as u32);
+            let rays = (last_chunk * chunk_rays).min(plan.rays) - first_chunk * chunk_rays;
+            builder.start_part(w.run().run, p as u32, rays);
         }
         for c in first_chunk..last_chunk {
             if stop.load(Ordering::Relaxed) {

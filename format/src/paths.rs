@@ -10,7 +10,7 @@
 //! A path's key is unique in the whole map: `run << 48 | part << 24 | local`, `local` the
 //! path's index in its part's table (in order of first appearance). Parts whose rays rarely
 //! share a history (diffuse scenes) must not pay for the index: a part's table takes at most
-//! [`PATHS_PER_PART`] paths, and rays on further paths get a null key.
+//! [`path_cap`] paths, and rays on further paths get a null key.
 
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -23,12 +23,24 @@ use crate::error::{Error, Result};
 /// Directory of the path tables, one file per committed part (`paths/part-RRRR-IIIIII.parquet`).
 pub const PATHS_DIR: &str = "paths";
 
-/// Distinct paths a part's table takes at most (measured, 2026-12-16, docs/format.md "Paths"):
-/// the lens example's largest part of 786,432 rays has 2,399 paths, and 1,024 of them hold
-/// 99.8 % of its rays, for 0.06 bytes per segment row (table and `rays.path` together); the
-/// keypad's diffuse light guide, 200,000 rays in parts of 32,768, gets 77 % of its rays
-/// indexed for 0.13 bytes per segment row, where a cap of 4,096 indexed 95 % for 0.32.
+/// Distinct paths a part's table takes at least room for; a larger part gets one path per
+/// [`RAYS_PER_PATH`] rays ([`path_cap`]). Measured (2026-12-16, docs/format.md "paths"): the
+/// lens example's parts of 786,432 rays (a 50 M-ray map) have about 2,400 paths each, which a
+/// flat cap of 1,024 cut to 99.8 % of the rays indexed, and the rays left out sat in every
+/// chunk, so rebuilding them cost as much as rebuilding every ray; the keypad's diffuse light
+/// guide (parts of 32,768 rays) gets 77 % indexed for 0.13 bytes per segment row at 1,024,
+/// where 4,096 gave 95 % for 0.32.
 pub const PATHS_PER_PART: usize = 1024;
+
+/// Rays per path of room in a large part's table: the table holds at most one path per 256
+/// rays, so its steps are at most 1/256 of the part's segment rows.
+pub const RAYS_PER_PATH: u64 = 256;
+
+/// The most paths the table of a part of `rays` rays takes.
+pub fn path_cap(rays: u64) -> usize {
+    let scaled = usize::try_from(rays / RAYS_PER_PATH).unwrap_or(usize::MAX);
+    scaled.clamp(PATHS_PER_PART, (1 << 24) - 1)
+}
 
 /// One step of a path: what a criterion can ask of a vertex except its triangle and
 /// position.
@@ -119,6 +131,7 @@ type StepMap = HashMap<Vec<PathStep>, u32, std::hash::BuildHasherDefault<StepHas
 pub struct PathIndex {
     run: u32,
     part: u32,
+    cap: usize,
     ids: StepMap,
     /// Paths by local id, with their ray counts.
     paths: Vec<(Vec<PathStep>, u64)>,
@@ -126,10 +139,11 @@ pub struct PathIndex {
 }
 
 impl PathIndex {
-    /// Start the table of part `part` of run `run`, empty.
-    pub fn start(&mut self, run: u32, part: u32) {
+    /// Start the table of part `part` of run `run`, empty, with room for `cap` paths.
+    pub fn start(&mut self, run: u32, part: u32, cap: usize) {
         self.run = run;
         self.part = part;
+        self.cap = cap;
         self.ids.clear();
         self.paths.clear();
     }
@@ -141,7 +155,7 @@ impl PathIndex {
         self.key.extend(steps);
         let local = match self.ids.get(&self.key) {
             Some(&id) => id,
-            None if self.paths.len() < PATHS_PER_PART => {
+            None if self.paths.len() < self.cap => {
                 let id = self.paths.len() as u32;
                 self.ids.insert(self.key.clone(), id);
                 self.paths.push((self.key.clone(), 0));
@@ -152,6 +166,11 @@ impl PathIndex {
         let key = path_key(self.run, self.part, local)?;
         self.paths[local as usize].1 += 1;
         Some(key)
+    }
+
+    /// The most paths this part's table takes.
+    pub fn cap(&self) -> usize {
+        self.cap
     }
 
     /// Distinct paths so far.

@@ -458,11 +458,12 @@ impl ChunkBuilder {
         Ok(self.position_quantum)
     }
 
-    /// Start indexing the paths of part `part` of run `run` ([`crate::paths`]): from now on
+    /// Start indexing the paths of part `part` of run `run`, of at most `rays` rays
+    /// ([`crate::paths`], which sizes the table from it): from now on
     /// every pushed ray gets its path's key in `rays.path`, until [`ChunkBuilder::take_paths`]
     /// hands over the table at the part's end. Without it `rays.path` is null.
-    pub fn start_part(&mut self, run: u32, part: u32) {
-        self.paths.start(run, part);
+    pub fn start_part(&mut self, run: u32, part: u32, rays: u64) {
+        self.paths.start(run, part, crate::paths::path_cap(rays));
         self.indexing = true;
     }
 

@@ -55,7 +55,7 @@ fn a_1_3_run_appended_to_a_1_0_map_indexes_only_its_own_rays() {
         .expect("append");
     let first = w.run().first_ray_id;
     let mut b = ChunkBuilder::new(3);
-    b.start_part(w.run().run, 0);
+    b.start_part(w.run().run, 0, 6);
     for i in 0..6u64 {
         let v = Vertex {
             object: None,

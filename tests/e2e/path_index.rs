@@ -8,7 +8,7 @@ use arrow_array::Array;
 use arrow_array::cast::AsArray;
 use arrow_array::types::{UInt16Type, UInt32Type, UInt64Type};
 use raymap_engine::{Scene, TraceOptions, trace};
-use raymap_format::paths::{PATHS_PER_PART, PathStep, split_path_key};
+use raymap_format::paths::{PathStep, path_cap, split_path_key};
 use raymap_format::{RayMap, Table};
 
 use super::root;
@@ -101,7 +101,8 @@ fn check(map: &RayMap) -> (u64, u64) {
         .collect();
     let (mut indexed, mut all) = (0, 0);
     for ((table, keys), part) in index.iter().zip(map.parts()) {
-        assert!(table.len() <= PATHS_PER_PART);
+        let cap = path_cap(part.rays());
+        assert!(table.len() <= cap);
         let mut counts: HashMap<u64, u64> = HashMap::new();
         for &(id, key) in keys {
             all += 1;
@@ -115,11 +116,7 @@ fn check(map: &RayMap) -> (u64, u64) {
                     *counts.entry(k).or_default() += 1;
                 }
                 None => {
-                    assert_eq!(
-                        table.len(),
-                        PATHS_PER_PART,
-                        "ray {id} unindexed below the cap"
-                    );
+                    assert_eq!(table.len(), cap, "ray {id} unindexed below the cap");
                     assert!(
                         !table.values().any(|(s, _)| s == steps),
                         "ray {id}: unindexed although its path is in the table"
