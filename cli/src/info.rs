@@ -258,10 +258,8 @@ struct PathIndexInfo {
 }
 
 /// Parts with a path table, the paths in them and the rays they index (the sum of each
-/// path's ray count, read from its first step), and the tables' bytes.
+/// path's ray count), and the tables' bytes.
 fn path_index(map: &RayMap) -> Result<PathIndexInfo> {
-    use raymap_sql::datafusion::arrow::array::AsArray;
-    use raymap_sql::datafusion::arrow::datatypes::{UInt16Type, UInt64Type};
     let mut out = PathIndexInfo {
         parts: 0,
         paths: 0,
@@ -270,8 +268,8 @@ fn path_index(map: &RayMap) -> Result<PathIndexInfo> {
     };
     for path in map.parts().iter().filter_map(|p| p.paths.as_ref()) {
         // A damaged table costs its part the index, not the whole description.
-        let batches = match raymap_format::reader::read_paths_file(path) {
-            Ok(b) => b,
+        let table = match raymap_format::reader::read_path_table(path) {
+            Ok(t) => t,
             Err(e) => {
                 eprintln!(
                     "warning: {e} (its rays count as not indexed; `raymap verify` lists damage)"
@@ -281,16 +279,8 @@ fn path_index(map: &RayMap) -> Result<PathIndexInfo> {
         };
         out.parts += 1;
         out.bytes += std::fs::metadata(path).map_or(0, |m| m.len());
-        for b in batches {
-            let rays = b.column(1).as_primitive::<UInt64Type>();
-            let seg = b.column(2).as_primitive::<UInt16Type>();
-            for i in 0..b.num_rows() {
-                if seg.value(i) == 0 {
-                    out.paths += 1;
-                    out.rays += rays.value(i);
-                }
-            }
-        }
+        out.paths += table.len() as u64;
+        out.rays += table.iter().map(|p| p.rays).sum::<u64>();
     }
     Ok(out)
 }

@@ -11,7 +11,7 @@ use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use raymap_format::detector::{SavedSample, detector_grid};
 use raymap_format::{RayMap, RayRecord, Table, event_names};
 use raymap_sql::datafusion::arrow::array::{Array, AsArray};
-use raymap_sql::datafusion::arrow::datatypes::{Float32Type, UInt16Type, UInt32Type, UInt64Type};
+use raymap_sql::datafusion::arrow::datatypes::{Float32Type, UInt16Type, UInt64Type};
 
 use crate::export::for_each_selected;
 use crate::outln;
@@ -220,24 +220,17 @@ fn tally_from_index(
         let mut steps: Vec<Vec<Step>> = Vec::new();
         let mut part_key: Option<u64> = None;
         if let Some(file) = &part.paths {
-            for b in raymap_format::reader::read_paths_file(file)? {
-                let key = b.column(0).as_primitive::<UInt64Type>();
-                let events = b.column(3).as_primitive::<UInt32Type>();
-                let object = b.column(4).as_primitive::<UInt16Type>();
-                let face = b.column(5).as_primitive::<UInt16Type>();
-                for i in 0..b.num_rows() {
-                    let k = key.value(i);
-                    part_key = Some(k >> 24);
-                    let local = (k & 0xFF_FFFF) as usize;
-                    if steps.len() <= local {
-                        steps.resize(local + 1, Vec::new());
-                    }
-                    steps[local].push((
-                        events.value(i),
-                        object.is_valid(i).then(|| object.value(i)),
-                        face.is_valid(i).then(|| face.value(i)),
-                    ));
+            for p in raymap_format::reader::read_path_table(file)? {
+                part_key = Some(p.key >> 24);
+                let local = (p.key & 0xFF_FFFF) as usize;
+                if steps.len() <= local {
+                    steps.resize(local + 1, Vec::new());
                 }
+                steps[local] = p
+                    .steps
+                    .iter()
+                    .map(|s| (s.events, s.object, s.face))
+                    .collect();
             }
         }
         // Detector flux per ray, in ray-id order like the rays, walked alongside them.

@@ -900,11 +900,11 @@ fn terminal_index(rec: &RayRecord) -> usize {
         .unwrap_or(TERMINALS.len() - 1)
 }
 
-/// Warnings for a run about to be appended to the map `m` at `out` when it shares its seed
-/// with earlier runs: chunk `c` of both draws from stream (seed, `c`), so with the same chunk
-/// size ray `i` of the one repeats the history of ray `i` of the other (only an explicit
-/// `--seed` can do that; see [`crate::rng`]).
-fn repeated_histories(m: &Manifest, run: &RunInfo, out: &Path) -> Vec<String> {
+/// The earlier runs of the map `m` at `out` that share the seed of a run about to be
+/// appended, each with a warning: chunk `c` of both draws from stream (seed, `c`), so with the
+/// same chunk size ray `i` of the one repeats the history of ray `i` of the other (only an
+/// explicit `--seed` can do that; see [`crate::rng`]).
+fn repeated_histories(m: &Manifest, run: &RunInfo, out: &Path) -> (Vec<u32>, Vec<String>) {
     m.runs
         .iter()
         .filter(|r| r.seed == run.seed)
@@ -925,16 +925,17 @@ fn repeated_histories(m: &Manifest, run: &RunInfo, out: &Path) -> Vec<String> {
                     run.chunk_rays, r.chunk_rays
                 )
             };
-            format!(
+            let warning = format!(
                 "{}: --seed {} is the seed of run {} (ids {}..{}): {what}, and detector results combined over both runs are less accurate than their standard error says; leave --seed out to draw new samples",
                 out.display(),
                 run.seed,
                 r.run,
                 r.first_ray_id,
                 r.first_ray_id + earlier,
-            )
+            );
+            (r.run, warning)
         })
-        .collect()
+        .unzip()
 }
 
 /// Result of one part: its detector sums and counts.
@@ -1013,13 +1014,8 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
                     }),
                 );
             }
-            warnings = repeated_histories(m, run, out);
-            let repeated: Vec<u32> = m
-                .runs
-                .iter()
-                .filter(|r| r.seed == run.seed)
-                .map(|r| r.run)
-                .collect();
+            let repeated;
+            (repeated, warnings) = repeated_histories(m, run, out);
             if !repeated.is_empty() {
                 run.params
                     .insert("repeats_runs".into(), serde_json::json!(repeated));

@@ -5,7 +5,7 @@ use std::fs::File;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use arrow_array::RecordBatch;
+use arrow_array::{Array, RecordBatch, UInt16Array, UInt32Array, UInt64Array};
 use parquet::arrow::ProjectionMask;
 use parquet::arrow::arrow_reader::{
     ArrowReaderMetadata, ArrowReaderOptions, ParquetRecordBatchReaderBuilder,
@@ -16,8 +16,8 @@ use crate::FORMAT_MAJOR;
 use crate::error::{Error, Result};
 use crate::files::{DETECTOR_RESULTS_DIR, list_names, parse_part_file_name};
 use crate::manifest::Manifest;
-use crate::paths::PATHS_DIR;
-use crate::record::{ChunkBatches, RayRecord, decode_rays};
+use crate::paths::{PATHS_DIR, PathStep};
+use crate::record::{ChunkBatches, RayRecord, column, decode_rays};
 use crate::schema::{Table, detector_results_schema};
 
 /// How to treat damaged parts when opening.
@@ -415,7 +415,7 @@ impl RayMap {
         }
         for (i, p) in self.parts.iter().enumerate() {
             if let (false, Some(path)) = (bad_parts.contains(&i), &p.paths)
-                && let Err(e) = read_paths_file(path)
+                && let Err(e) = read_path_table(path)
             {
                 problems.push(e);
             }
@@ -424,14 +424,25 @@ impl RayMap {
     }
 }
 
-/// Every row of a part's path table, checked against [`crate::paths::paths_schema`].
-pub fn read_paths_file(path: &Path) -> Result<Vec<RecordBatch>> {
+/// One path of a part's table ([`crate::paths`]), decoded.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TablePath {
+    /// Its key, as in `rays.path`.
+    pub key: u64,
+    /// Rays of the part on this path.
+    pub rays: u64,
+    pub steps: Vec<PathStep>,
+}
+
+/// A part's path table, path by path in file order; damage (a wrong schema, steps out of
+/// order) is an error naming the file.
+pub fn read_path_table(path: &Path) -> Result<Vec<TablePath>> {
     let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
     let reader = parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(file)
         .and_then(|b| b.build())
         .map_err(|e| Error::corrupt(path, e.to_string()))?;
     let expected = crate::paths::paths_schema();
-    let mut out = Vec::new();
+    let mut out: Vec<TablePath> = Vec::new();
     for batch in reader {
         let batch = batch.map_err(|e| Error::corrupt(path, e.to_string()))?;
         if batch.schema().fields() != expected.fields() {
@@ -440,7 +451,35 @@ pub fn read_paths_file(path: &Path) -> Result<Vec<RecordBatch>> {
                 format!("path table columns {:?}", batch.schema().fields()),
             ));
         }
-        out.push(batch);
+        let key = column::<UInt64Array>(&batch, "path", path)?;
+        let rays = column::<UInt64Array>(&batch, "rays", path)?;
+        let seg = column::<UInt16Array>(&batch, "seg", path)?;
+        let events = column::<UInt32Array>(&batch, "events", path)?;
+        let object = column::<UInt16Array>(&batch, "object", path)?;
+        let face = column::<UInt16Array>(&batch, "face", path)?;
+        let medium = column::<UInt16Array>(&batch, "medium", path)?;
+        for i in 0..batch.num_rows() {
+            if out.last().is_none_or(|p| p.key != key.value(i)) {
+                out.push(TablePath {
+                    key: key.value(i),
+                    rays: rays.value(i),
+                    steps: Vec::new(),
+                });
+            }
+            let Some(p) = out.last_mut() else { continue };
+            if usize::from(seg.value(i)) != p.steps.len() {
+                return Err(Error::corrupt(
+                    path,
+                    format!("path {}: step {} out of order", p.key, seg.value(i)),
+                ));
+            }
+            p.steps.push(PathStep {
+                events: events.value(i),
+                object: object.is_valid(i).then(|| object.value(i)),
+                face: face.is_valid(i).then(|| face.value(i)),
+                medium: medium.value(i),
+            });
+        }
     }
     Ok(out)
 }

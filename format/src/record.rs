@@ -38,6 +38,19 @@ pub struct Vertex {
     pub flux: f32,
 }
 
+impl From<&Vertex> for PathStep {
+    /// The vertex as a step of the path index: what a criterion can ask of it but its
+    /// triangle and position.
+    fn from(v: &Vertex) -> Self {
+        PathStep {
+            events: v.events,
+            object: v.object,
+            face: v.face,
+            medium: v.medium,
+        }
+    }
+}
+
 /// A colour change: from vertex `seg` on, the ray has these normalized, quantized channels.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ColourChange {
@@ -619,12 +632,7 @@ impl ChunkBuilder {
         r.detectors.append_value(sum.detectors);
         r.faces.append_value(sum.faces);
         let path = if self.indexing {
-            self.paths.key_of(ray.vertices.iter().map(|v| PathStep {
-                events: v.events,
-                object: v.object,
-                face: v.face,
-                medium: v.medium,
-            }))
+            self.paths.key_of(ray.vertices.iter().map(PathStep::from))
         } else {
             None
         };

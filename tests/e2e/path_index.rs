@@ -6,7 +6,7 @@ use std::collections::HashMap;
 
 use arrow_array::Array;
 use arrow_array::cast::AsArray;
-use arrow_array::types::{UInt16Type, UInt32Type, UInt64Type};
+use arrow_array::types::UInt64Type;
 use raymap_engine::{Scene, TraceOptions, trace};
 use raymap_format::paths::{PathStep, path_cap, split_path_key};
 use raymap_format::{RayMap, Table};
@@ -30,31 +30,17 @@ fn index_of(map: &RayMap) -> Index {
     map.parts()
         .iter()
         .map(|p| {
-            let mut table: HashMap<u64, (Vec<PathStep>, u64)> = HashMap::new();
             let file = p
                 .paths
                 .as_ref()
                 .expect("every part of a 1.3 trace has a path table");
-            for b in raymap_format::reader::read_paths_file(file).expect("paths") {
-                let key = b.column(0).as_primitive::<UInt64Type>();
-                let rays = b.column(1).as_primitive::<UInt64Type>();
-                let seg = b.column(2).as_primitive::<UInt16Type>();
-                let events = b.column(3).as_primitive::<UInt32Type>();
-                let object = b.column(4).as_primitive::<UInt16Type>();
-                let face = b.column(5).as_primitive::<UInt16Type>();
-                let medium = b.column(6).as_primitive::<UInt16Type>();
-                for i in 0..b.num_rows() {
-                    let e = table.entry(key.value(i)).or_default();
-                    assert_eq!(usize::from(seg.value(i)), e.0.len(), "steps in order");
-                    e.0.push(PathStep {
-                        events: events.value(i),
-                        object: object.is_valid(i).then(|| object.value(i)),
-                        face: face.is_valid(i).then(|| face.value(i)),
-                        medium: medium.value(i),
-                    });
-                    e.1 = rays.value(i);
-                }
-            }
+            // Steps out of order would be an error of the decoder.
+            let table: HashMap<u64, (Vec<PathStep>, u64)> =
+                raymap_format::reader::read_path_table(file)
+                    .expect("paths")
+                    .into_iter()
+                    .map(|t| (t.key, (t.steps, t.rays)))
+                    .collect();
             let f = std::fs::File::open(&p.file(Table::Rays).path).expect("rays file");
             let reader = parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(f)
                 .expect("reader")
@@ -86,16 +72,7 @@ fn check(map: &RayMap) -> (u64, u64) {
         .rays()
         .map(|r| {
             let r = r.expect("ray");
-            let steps = r
-                .vertices
-                .iter()
-                .map(|v| PathStep {
-                    events: v.events,
-                    object: v.object,
-                    face: v.face,
-                    medium: v.medium,
-                })
-                .collect();
+            let steps = r.vertices.iter().map(PathStep::from).collect();
             (r.id, steps)
         })
         .collect();
