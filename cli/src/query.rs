@@ -40,6 +40,11 @@ pub struct OpenArgs {
     /// is for comparing them.
     #[arg(long, value_enum, default_value_t = CriterionPlanArg::Auto)]
     pub plan: CriterionPlanArg,
+    /// Count `segments` rows for every criterion instead of deciding the path-decided
+    /// leaves once per unique path on the path index (format 1.3): the same rays, slower;
+    /// for comparing the two.
+    #[arg(long)]
+    pub no_index: bool,
 }
 
 #[derive(Clone, Copy, Debug, clap::ValueEnum)]
@@ -87,6 +92,7 @@ pub(crate) fn open(map: &Path, a: OpenArgs) -> Result<Selector> {
             CriterionPlanArg::PerRay => raymap_sql::CriterionPlan::PerRay,
             CriterionPlanArg::Joins => raymap_sql::CriterionPlan::Joins,
         },
+        path_index: !a.no_index,
     };
     Ok(Selector::new(m, options)?)
 }

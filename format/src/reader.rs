@@ -63,6 +63,26 @@ impl Part {
         &self.files[&table]
     }
 
+    /// The row groups (chunks) of the part's `rays` file that have a ray without a path key:
+    /// rays past the part's path cap, or every chunk of a part written before format 1.3.
+    /// From the footer's null counts; a row group without them counts as unindexed.
+    pub fn unindexed_chunks(&self) -> Vec<RowGroup> {
+        let file = self.file(Table::Rays);
+        let column = file.meta.schema().index_of("path").ok();
+        let groups = file.meta.metadata().row_groups();
+        file.row_groups
+            .iter()
+            .zip(groups)
+            .filter(|(_, rg)| {
+                column
+                    .and_then(|c| rg.column(c).statistics())
+                    .and_then(|s| s.null_count_opt())
+                    .is_none_or(|n| n > 0)
+            })
+            .map(|(g, _)| *g)
+            .collect()
+    }
+
     /// Rays in the part.
     pub fn rays(&self) -> u64 {
         self.file(Table::Rays)

@@ -16,8 +16,10 @@
 //! of step) is an error, never a silently wrong answer.
 
 use crate::criteria::{Count, Leaf, Node};
-use crate::leaves::{Input, false_without_rows, input_of, leaf_count, rays_test, row_test};
-use crate::tables::MapTables;
+use crate::leaves::{
+    Input, false_without_rows, input_of, leaf_count, path_decides, rays_test, row_test,
+};
+use crate::tables::{IndexCoverage, MapTables};
 use arrow_array::cast::AsArray;
 use arrow_array::types::UInt64Type;
 use arrow_array::{Array, ArrayRef, BooleanArray, RecordBatch};
@@ -43,6 +45,7 @@ use datafusion::physical_plan::{
     DisplayAs, DisplayFormatType, ExecutionPlan, ExecutionPlanProperties, PlanProperties,
 };
 use futures::StreamExt;
+use std::collections::HashMap;
 use std::fmt;
 use std::sync::Arc;
 
@@ -84,22 +87,36 @@ struct Layout {
     /// there: that input alone drives the walk and `rays` is not read (a detector region
     /// reads `hits` only).
     driven: bool,
+    /// The path index decides every `segments` leaf (the map has one, and no leaf is on a
+    /// mesh triangle): their row tests run on the path tables, once per unique path, and
+    /// `segments` is read only for the rays without a path key.
+    indexed: bool,
 }
 
 impl Layout {
-    fn new(node: &Node, faces: bool) -> Layout {
+    /// `index`: the map has a path index that the options allow.
+    fn new(node: &Node, faces: bool, index: bool) -> Layout {
         let mut layout = Layout {
             tree: Tree::Const(false),
             slots: Vec::new(),
             summary: Vec::new(),
             counted: Vec::new(),
             driven: false,
+            indexed: false,
         };
         let mut seen: Vec<Leaf> = Vec::new();
         layout.tree = layout.build(node, faces, &mut seen);
+        let segment_leaves: Vec<&Leaf> = seen
+            .iter()
+            .filter(|l| input_of(l, faces) == Input::Segments)
+            .collect();
+        layout.indexed =
+            index && !segment_leaves.is_empty() && segment_leaves.iter().all(|l| path_decides(l));
+        // An indexed walk reads `rays` for the path keys, so it is never driven by segments.
         layout.driven = layout.summary.is_empty()
             && layout.counted.len() == 1
-            && false_without_rows(node, layout.counted[0].0, faces);
+            && false_without_rows(node, layout.counted[0].0, faces)
+            && !(layout.indexed && layout.counted[0].0 == Input::Segments);
         layout
     }
 
@@ -148,7 +165,7 @@ impl Layout {
 /// Whether `hits` decides the tree alone: detector leaves only, and the tree false for a
 /// ray without hits rows (the evaluator would then read `hits` only).
 pub fn hits_decide_alone(node: &Node, faces: bool) -> bool {
-    let layout = Layout::new(node, faces);
+    let layout = Layout::new(node, faces, false);
     layout.driven
         && layout
             .counted
@@ -177,44 +194,99 @@ pub struct PerRaySelection {
 impl PerRaySelection {
     pub fn new(node: &Node, tables: &MapTables) -> PerRaySelection {
         PerRaySelection {
-            layout: Layout::new(node, tables.ray_faces),
+            layout: Layout::new(node, tables.ray_faces, tables.index.is_some()),
             tables: tables.clone(),
             schema: selection_schema(),
             text: format!("{node:?}"),
         }
     }
 
-    /// The map tables the evaluator reads.
+    /// The map tables the evaluator reads (`segments` only where a ray lacks a path key).
     pub fn tables_read(&self) -> Vec<raymap_format::Table> {
         let mut out = Vec::new();
         if !self.layout.driven {
             out.push(raymap_format::Table::Rays);
         }
         for (t, _) in &self.layout.counted {
-            out.push(match t {
-                Input::Hits => raymap_format::Table::Hits,
-                _ => raymap_format::Table::Segments,
-            });
+            match t {
+                Input::Hits => out.push(raymap_format::Table::Hits),
+                _ if self.index().is_some_and(|c| c.unindexed.is_empty()) => {}
+                _ => out.push(raymap_format::Table::Segments),
+            }
         }
         out
     }
+
+    /// Whether the path index decides the tree's `segments` leaves.
+    pub fn uses_index(&self) -> bool {
+        self.layout.indexed
+    }
+
+    fn index(&self) -> Option<&Arc<IndexCoverage>> {
+        self.tables.index.as_ref().filter(|_| self.layout.indexed)
+    }
 }
 
-/// Scan `provider` with `ray_id` first and the columns `exprs` read; the exprs as physical
-/// expressions over the scan's schema.
+/// The most ray-id ranges the `segments` scan of an indexed walk names in its pruning
+/// predicate; with more it reads every row group (still the same rays: rows of indexed rays
+/// are ignored).
+const PRUNE_RANGES: usize = 256;
+
+/// `plan` (a Parquet scan) skipping the row groups whose `ray_id` range misses `ranges`,
+/// by the footer statistics. The scan is left whole where it cannot be pruned.
+fn pruned_to(
+    plan: Arc<dyn ExecutionPlan>,
+    ranges: &[(u64, u64)],
+    state: &dyn Session,
+) -> DfResult<Arc<dyn ExecutionPlan>> {
+    use datafusion::datasource::source::DataSourceExec;
+    use datafusion::prelude::{col, lit};
+    if ranges.is_empty() || ranges.len() > PRUNE_RANGES {
+        return Ok(plan);
+    }
+    let Some(exec) = plan.downcast_ref::<DataSourceExec>() else {
+        return Ok(plan);
+    };
+    let predicate = ranges
+        .iter()
+        .map(|&(a, b)| col("ray_id").gt_eq(lit(a)).and(col("ray_id").lt_eq(lit(b))))
+        .reduce(Expr::or)
+        .unwrap_or(lit(true));
+    let df_schema = DFSchema::try_from(plan.schema().as_ref().clone())?;
+    let physical = state.create_physical_expr(predicate, &df_schema)?;
+    let pushed = exec
+        .data_source()
+        .try_pushdown_filters(vec![physical], state.config_options())?;
+    Ok(match pushed.updated_node {
+        Some(source) => Arc::new(exec.clone().with_data_source(source)),
+        None => plan,
+    })
+}
+
+/// Scan `provider` with `key` first, then `extra`, then the columns `exprs` read; the exprs
+/// as physical expressions over the scan's schema.
 async fn scan_for(
     state: &dyn Session,
     provider: &Arc<dyn TableProvider>,
+    key: &str,
+    extra: &[&str],
     exprs: &[Expr],
 ) -> DfResult<(Arc<dyn ExecutionPlan>, Vec<Arc<dyn PhysicalExpr>>)> {
     let schema = provider.schema();
-    let mut projection = vec![schema.index_of("ray_id")?];
-    for e in exprs {
-        for c in e.column_refs() {
-            let i = schema.index_of(&c.name)?;
-            if !projection.contains(&i) {
-                projection.push(i);
-            }
+    let mut projection = vec![schema.index_of(key)?];
+    let names = extra
+        .iter()
+        .map(|n| n.to_string())
+        .chain(exprs.iter().flat_map(|e| {
+            e.column_refs()
+                .into_iter()
+                .map(|c| c.name.clone())
+                .collect::<Vec<_>>()
+        }));
+    for name in names {
+        let i = schema.index_of(&name)?;
+        if !projection.contains(&i) {
+            projection.push(i);
         }
     }
     let plan = provider.scan(state, Some(&projection), &[], None).await?;
@@ -245,38 +317,197 @@ impl TableProvider for PerRaySelection {
     ) -> DfResult<Arc<dyn ExecutionPlan>> {
         let mut children = Vec::new();
         let mut summary = Vec::new();
+        let index = self.index();
         if !self.layout.driven {
-            let (rays, tests) = scan_for(state, &self.tables.rays, &self.layout.summary).await?;
+            let extra: &[&str] = if index.is_some() { &["path"] } else { &[] };
+            let (rays, tests) =
+                scan_for(state, &self.tables.rays, "ray_id", extra, &self.layout.summary).await?;
             children.push(rays);
             summary = tests;
         }
-        let mut row_tests = Vec::new();
+        let mut inputs = Vec::new();
         for (table, rows) in &self.layout.counted {
             let provider = match table {
                 Input::Hits => &self.tables.hits,
                 _ => &self.tables.segments,
             };
-            let (plan, tests) = scan_for(state, provider, rows).await?;
-            children.push(plan);
-            row_tests.push(tests);
+            let (plan, tests) = scan_for(state, provider, "ray_id", &[], rows).await?;
+            let (paths, child) = match (table, index) {
+                (Input::Segments, Some(cover)) => {
+                    let (paths, path_tests) =
+                        scan_for(state, &self.tables.paths, "path", &[], rows).await?;
+                    let side = PathSide {
+                        plan: paths,
+                        tests: path_tests,
+                        values: Arc::new(tokio::sync::OnceCell::new()),
+                    };
+                    let child = (!cover.unindexed.is_empty())
+                        .then(|| pruned_to(plan, &cover.unindexed, state))
+                        .transpose()?;
+                    (Some(side), child)
+                }
+                _ => (None, Some(plan)),
+            };
+            let child = child.map(|c| {
+                children.push(c);
+                children.len() - 1
+            });
+            inputs.push(CountedInput { child, tests, paths });
         }
         Ok(Arc::new(PerRayExec::new(
             children,
             summary,
-            row_tests,
+            inputs,
             self.layout.clone(),
             self.text.clone(),
         )?))
     }
 }
 
-/// The evaluator operator. Child 0 is `rays`; children 1.. are the counted inputs. When the
-/// layout is `driven`, the only child is the one counted input.
+/// One counted input of the evaluator.
+#[derive(Debug, Clone)]
+struct CountedInput {
+    /// Which child scans the input's rows; `None` where no row is read because the path
+    /// index decides every ray.
+    child: Option<usize>,
+    /// The row tests, over the child's schema.
+    tests: Vec<Arc<dyn PhysicalExpr>>,
+    /// For `segments` on an indexed map: the same tests on the path tables.
+    paths: Option<PathSide>,
+}
+
+/// The path tables' side of an indexed `segments` input. Not a child of the plan: the
+/// tables are small (at most one path per 256 rays of a part), so they are read whole,
+/// once per query, by the first partition that needs them.
+#[derive(Debug, Clone)]
+struct PathSide {
+    plan: Arc<dyn ExecutionPlan>,
+    tests: Vec<Arc<dyn PhysicalExpr>>,
+    values: Arc<tokio::sync::OnceCell<Arc<PathValues>>>,
+}
+
+/// Each unique path's count per row test, by part.
+#[derive(Debug, Default)]
+struct PathValues {
+    /// By part key (`run << 24 | part`).
+    parts: HashMap<u64, PartValues>,
+    tests: usize,
+    paths: usize,
+}
+
+#[derive(Debug, Default)]
+struct PartValues {
+    /// `counts[local * tests + t]`.
+    counts: Vec<u32>,
+    /// Whether the table has path `local`.
+    present: Vec<bool>,
+}
+
+impl PathSide {
+    async fn values(&self, context: &Arc<TaskContext>) -> DfResult<Arc<PathValues>> {
+        let values = self
+            .values
+            .get_or_try_init(|| async {
+                let batches =
+                    datafusion::physical_plan::collect(Arc::clone(&self.plan), Arc::clone(context))
+                        .await?;
+                let tests = self.tests.len();
+                let mut out = PathValues {
+                    tests,
+                    ..PathValues::default()
+                };
+                for b in &batches {
+                    let keys = b.column(0).as_primitive::<UInt64Type>().values();
+                    let masks = self
+                        .tests
+                        .iter()
+                        .map(|t| as_mask(t.evaluate(b)?.into_array(b.num_rows())?))
+                        .collect::<DfResult<Vec<_>>>()?;
+                    let mut current: Option<(u64, &mut PartValues)> = None;
+                    for (r, &key) in keys.iter().enumerate() {
+                        let part = key >> 24;
+                        let local = (key & 0xFF_FFFF) as usize;
+                        let values = match current.take() {
+                            Some((p, v)) if p == part => v,
+                            _ => out.parts.entry(part).or_default(),
+                        };
+                        if values.present.len() <= local {
+                            values.present.resize(local + 1, false);
+                            values.counts.resize((local + 1) * tests, 0);
+                        }
+                        values.present[local] = true;
+                        for (t, m) in masks.iter().enumerate() {
+                            values.counts[local * tests + t] += u32::from(m.value(r));
+                        }
+                        current = Some((part, values));
+                    }
+                }
+                out.paths = out
+                    .parts
+                    .values()
+                    .map(|p| p.present.iter().filter(|x| **x).count())
+                    .sum();
+                Ok::<_, DataFusionError>(Arc::new(out))
+            })
+            .await?;
+        Ok(Arc::clone(values))
+    }
+}
+
+/// Replace the counts of the rays that have a path key with their path's counts. `rows_read`:
+/// the input's rows were read for the rays without one (their chunk was scanned).
+fn apply_paths(
+    counts: &mut [Vec<u32>],
+    ids: &[u64],
+    keys: &arrow_array::UInt64Array,
+    values: &PathValues,
+    rows_read: bool,
+) -> DfResult<()> {
+    let n = values.tests;
+    let mut cached: Option<(u64, Option<&PartValues>)> = None;
+    for (i, &id) in ids.iter().enumerate() {
+        let part_values = if keys.is_valid(i) {
+            let part = keys.value(i) >> 24;
+            match cached {
+                Some((p, v)) if p == part => v,
+                _ => {
+                    let v = values.parts.get(&part);
+                    cached = Some((part, v));
+                    v
+                }
+            }
+        } else {
+            None
+        };
+        let Some(pv) = part_values else {
+            if rows_read {
+                continue;
+            }
+            return internal_err!(
+                "per-ray evaluator: ray {id} has no path in the path tables and its segments were not read"
+            );
+        };
+        let local = (keys.value(i) & 0xFF_FFFF) as usize;
+        if !pv.present.get(local).copied().unwrap_or(false) {
+            return Err(DataFusionError::Execution(format!(
+                "ray {id}: its path key {} is not in its part's path table (damaged map? `raymap verify` checks it)",
+                keys.value(i)
+            )));
+        }
+        for (t, c) in counts.iter_mut().enumerate().take(n) {
+            c[i] = pv.counts[local * n + t];
+        }
+    }
+    Ok(())
+}
+
+/// The evaluator operator. Child 0 is `rays` (unless the layout is `driven` by its one
+/// counted input); the counted inputs' scans follow, where they read rows.
 #[derive(Debug)]
 pub struct PerRayExec {
     children: Vec<Arc<dyn ExecutionPlan>>,
     summary: Vec<Arc<dyn PhysicalExpr>>,
-    row_tests: Vec<Vec<Arc<dyn PhysicalExpr>>>,
+    inputs: Vec<CountedInput>,
     layout: Layout,
     text: String,
     properties: Arc<PlanProperties>,
@@ -286,7 +517,7 @@ impl PerRayExec {
     fn new(
         children: Vec<Arc<dyn ExecutionPlan>>,
         summary: Vec<Arc<dyn PhysicalExpr>>,
-        row_tests: Vec<Vec<Arc<dyn PhysicalExpr>>>,
+        inputs: Vec<CountedInput>,
         layout: Layout,
         text: String,
     ) -> DfResult<PerRayExec> {
@@ -305,7 +536,7 @@ impl PerRayExec {
         Ok(PerRayExec {
             children,
             summary,
-            row_tests,
+            inputs,
             layout,
             text,
             properties: Arc::new(properties),
@@ -329,8 +560,15 @@ impl DisplayAs for PerRayExec {
         if self.layout.driven {
             write!(f, ", driven by counted 1 (rays not read)")?;
         }
-        for (i, tests) in self.row_tests.iter().enumerate() {
-            write!(f, ", counted {}=[{}]", i + 1, list(tests))?;
+        for (i, input) in self.inputs.iter().enumerate() {
+            write!(f, ", counted {}=[{}]", i + 1, list(&input.tests))?;
+            if input.paths.is_some() {
+                let rows = match input.child {
+                    Some(_) => "segments read for the rays without a path key",
+                    None => "segments not read",
+                };
+                write!(f, " decided per path by the path index ({rows})")?;
+            }
         }
         write!(f, ", tree={}", self.text)
     }
@@ -383,7 +621,13 @@ impl ExecutionPlan for PerRayExec {
         &self,
         f: &mut dyn FnMut(&Arc<dyn PhysicalExpr>) -> DfResult<TreeNodeRecursion>,
     ) -> DfResult<TreeNodeRecursion> {
-        for e in self.summary.iter().chain(self.row_tests.iter().flatten()) {
+        let paths = self
+            .inputs
+            .iter()
+            .filter_map(|i| i.paths.as_ref())
+            .flat_map(|p| p.tests.iter());
+        let rows = self.inputs.iter().flat_map(|i| i.tests.iter());
+        for e in self.summary.iter().chain(rows).chain(paths) {
             if f(e)? == TreeNodeRecursion::Stop {
                 return Ok(TreeNodeRecursion::Stop);
             }
@@ -401,7 +645,7 @@ impl ExecutionPlan for PerRayExec {
         Ok(Arc::new(PerRayExec::new(
             children,
             self.summary.clone(),
-            self.row_tests.clone(),
+            self.inputs.clone(),
             self.layout.clone(),
             self.text.clone(),
         )?))
@@ -571,27 +815,38 @@ use crate::tables::BATCH_ROWS;
 impl PerRayExec {
     /// The state of input partition `partition`, streams opened.
     fn walk(&self, partition: usize, context: &Arc<TaskContext>) -> DfResult<Walk> {
-        let (rays, counted) = if self.layout.driven {
-            (None, &self.children[..])
+        let rays = if self.layout.driven {
+            None
         } else {
-            (
-                Some(self.children[0].execute(partition, Arc::clone(context))?),
-                &self.children[1..],
-            )
+            Some(self.children[0].execute(partition, Arc::clone(context))?)
         };
-        let counted = counted
+        let path_column = match &rays {
+            Some(r) if self.inputs.iter().any(|i| i.paths.is_some()) => {
+                Some(r.schema().index_of("path")?)
+            }
+            _ => None,
+        };
+        let counted = self
+            .inputs
             .iter()
-            .zip(&self.row_tests)
-            .map(|(c, tests)| {
+            .map(|input| {
+                let stream = input
+                    .child
+                    .map(|c| self.children[c].execute(partition, Arc::clone(context)))
+                    .transpose()?;
                 Ok(Counted {
-                    stream: Some(c.execute(partition, Arc::clone(context))?),
-                    tests: tests.clone(),
+                    rows_read: stream.is_some(),
+                    stream,
+                    tests: input.tests.clone(),
+                    paths: input.paths.clone(),
                     pending: None,
                     counts: Vec::new(),
                 })
             })
             .collect::<DfResult<Vec<_>>>()?;
         Ok(Walk {
+            context: Arc::clone(context),
+            path_column,
             rays,
             summary: self.summary.clone(),
             counted,
@@ -605,7 +860,10 @@ impl PerRayExec {
 /// One counted input of a running partition.
 struct Counted {
     stream: Option<SendableRecordBatchStream>,
+    /// Whether the input has a scan (an indexed `segments` input without one reads no row).
+    rows_read: bool,
     tests: Vec<Arc<dyn PhysicalExpr>>,
+    paths: Option<PathSide>,
     /// The rest of a batch whose rows belong to later rays.
     pending: Option<RecordBatch>,
     /// `counts[test][ray]` for the current rays batch.
@@ -732,6 +990,9 @@ fn as_mask(a: ArrayRef) -> DfResult<BooleanArray> {
 
 /// One running partition.
 struct Walk {
+    context: Arc<TaskContext>,
+    /// The `path` column of the `rays` batches, where an input is decided by the index.
+    path_column: Option<usize>,
     /// `None` when the layout is driven by its counted input.
     rays: Option<SendableRecordBatchStream>,
     summary: Vec<Arc<dyn PhysicalExpr>>,
@@ -878,6 +1139,11 @@ impl Walk {
             let ids = batch.column(0).as_primitive::<UInt64Type>();
             for c in &mut self.counted {
                 c.count(ids.values()).await?;
+                if let (Some(side), Some(k)) = (&c.paths, self.path_column) {
+                    let values = side.values(&self.context).await?;
+                    let keys = batch.column(k).as_primitive::<UInt64Type>();
+                    apply_paths(&mut c.counts, ids.values(), keys, &values, c.rows_read)?;
+                }
             }
             let summary = self
                 .summary
@@ -966,7 +1232,7 @@ mod tests {
             Node::Leaf(hit),
             Node::Leaf(Leaf::Source(1)),
         ]);
-        let l = Layout::new(&node, true);
+        let l = Layout::new(&node, true, false);
         assert_eq!(l.slots.len(), 3);
         assert_eq!(l.summary.len(), 1);
         assert_eq!(columns(&l.summary[0]), ["source"]);

@@ -176,6 +176,17 @@ pub(crate) fn row_test(leaf: &Leaf) -> Expr {
     }
 }
 
+/// Whether a leaf that `segments` decides is a function of the ray's path steps (events,
+/// object, face, medium of each vertex), so that a path table decides it: every such leaf
+/// but one on a mesh triangle.
+pub(crate) fn path_decides(leaf: &Leaf) -> bool {
+    match leaf {
+        Leaf::Vertices { place, .. } => place.triangle.is_none(),
+        Leaf::Path(_) => true,
+        Leaf::Source(_) | Leaf::Hits { .. } => false,
+    }
+}
+
 /// How many counted rows make a counted leaf true.
 pub(crate) fn leaf_count(leaf: &Leaf) -> Count {
     match leaf {

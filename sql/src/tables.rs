@@ -32,6 +32,10 @@ pub struct QueryOptions {
     pub memory_limit: usize,
     /// How criteria are planned.
     pub plan: CriterionPlan,
+    /// Decide the leaves that a ray's path decides once per unique path, on the path index
+    /// (format 1.3), where the map has one. Off: every such leaf counts `segments` rows, as
+    /// before the index (the reference the index is measured against).
+    pub path_index: bool,
 }
 
 /// How a criterion runs; every choice selects the same rays (the property tests hold the
@@ -65,6 +69,7 @@ impl Default for QueryOptions {
             pushdown: false,
             memory_limit: DEFAULT_MEMORY_LIMIT,
             plan: CriterionPlan::Auto,
+            path_index: true,
         }
     }
 }
@@ -101,6 +106,49 @@ pub struct MapTables {
     pub ray_faces: bool,
     /// How criteria over these tables are planned.
     pub plan: CriterionPlan,
+    /// What the path index covers, when the map has one and the options use it.
+    pub index: Option<Arc<IndexCoverage>>,
+}
+
+/// What a map's path index covers: the parts with a path table, and the ray-id ranges whose
+/// rays a path table does not decide (chunks with a ray past its part's cap, every chunk
+/// of a part without a path table), merged where adjacent.
+#[derive(Debug, Clone, Default)]
+pub struct IndexCoverage {
+    /// Part keys (`run << 24 | part`, as in a path key) of the parts with a path table.
+    pub parts: Vec<u64>,
+    /// Inclusive `(first, last)` ray ids, ascending, not touching.
+    pub unindexed: Vec<(u64, u64)>,
+}
+
+impl IndexCoverage {
+    fn of(map: &RayMap) -> Option<IndexCoverage> {
+        let mut cover = IndexCoverage::default();
+        for part in map.parts() {
+            let chunks = match &part.paths {
+                Some(_) => {
+                    cover
+                        .parts
+                        .push(u64::from(part.run) << 24 | u64::from(part.index));
+                    part.unindexed_chunks()
+                }
+                None => part.file(Table::Rays).row_groups.clone(),
+            };
+            for g in chunks {
+                match cover.unindexed.last_mut() {
+                    Some(last) if last.1.checked_add(1) == Some(g.first_ray) => last.1 = g.last_ray,
+                    _ => cover.unindexed.push((g.first_ray, g.last_ray)),
+                }
+            }
+        }
+        cover.unindexed.sort_unstable();
+        (!cover.parts.is_empty()).then_some(cover)
+    }
+
+    /// Rays the index decides, of `total`.
+    pub fn rays_indexed(&self, total: u64) -> u64 {
+        total.saturating_sub(self.unindexed.iter().map(|(a, b)| b - a + 1).sum())
+    }
 }
 
 /// The providers of the map's ray tables: only committed parts (never a killed writer's
@@ -117,6 +165,11 @@ pub fn map_tables(map: &RayMap, options: QueryOptions) -> Result<MapTables> {
         paths: path_tables(map)?,
         ray_faces: map.has_column(Table::Rays, "faces"),
         plan: options.plan,
+        index: options
+            .path_index
+            .then(|| IndexCoverage::of(map))
+            .flatten()
+            .map(Arc::new),
     })
 }
 
