@@ -476,7 +476,14 @@ impl ChunkBuilder {
     /// every pushed ray gets its path's key in `rays.path`, until [`ChunkBuilder::take_paths`]
     /// hands over the table at the part's end. Without it `rays.path` is null.
     pub fn start_part(&mut self, run: u32, part: u32, rays: u64) {
-        self.paths.start(run, part, crate::paths::path_cap(rays));
+        self.start_part_capped(run, part, crate::paths::path_cap(rays));
+    }
+
+    /// [`ChunkBuilder::start_part`] with the table's cap given: at most `cap` paths (at
+    /// least 1, at most 2^24 - 1). The tracer sizes it with [`crate::paths::path_cap`];
+    /// tests use small caps to put rays past them.
+    pub fn start_part_capped(&mut self, run: u32, part: u32, cap: usize) {
+        self.paths.start(run, part, cap.clamp(1, (1 << 24) - 1));
         self.indexing = true;
     }
 

@@ -1,5 +1,7 @@
 //! Compiled plans against the reference evaluator, on random maps and random criteria,
-//! with filter pushdown on and off, with 1 and 2 partitions, per-ray evaluator and joins.
+//! with filter pushdown on and off, with 1 and 2 partitions, per-ray evaluator and joins, on
+//! maps with and without the path index (format 1.3), with parts over its cap, and with
+//! parts indexed and parts not (as after appending to a map of an earlier format).
 
 mod common;
 
@@ -16,6 +18,7 @@ proptest! {
         chunk in prop::sample::select(vec![16u32, 50, 1000]),
         criteria in prop::collection::vec(common::criterion(), 6),
         gaps in any::<bool>(),
+        index in 0..4u8,
     ) {
         // Ids with gaps too (as after a damaged part is left out): the evaluator's merge of
         // rows and rays must not rely on consecutive ids.
@@ -26,13 +29,27 @@ proptest! {
             }
         }
         let dir = tempfile::tempdir().expect("tempdir");
-        let map = common::write_map(dir.path(), &rays, chunk, 2);
+        // No index; every path indexed; a cap of 3 paths a part (most rays past it); even
+        // parts indexed with a cap of 4, odd parts without a table.
+        let cap = move |part: u32| match index {
+            0 => None,
+            1 => Some(1000),
+            2 => Some(3),
+            _ => (part % 2 == 0).then_some(4),
+        };
+        let map = common::write_indexed_map(dir.path(), &rays, chunk, 2, cap);
+        prop_assert_eq!(map.parts().iter().any(|p| p.paths.is_some()), index != 0);
         let mut selectors = Vec::new();
         for plan in [CriterionPlan::PerRay, CriterionPlan::Joins] {
             for (partitions, pushdown) in [(1, false), (2, true), (2, false), (1, true)] {
                 let map = raymap_format::RayMap::open(map.root()).expect("open");
                 selectors.push(Selector::new(map, QueryOptions { partitions, pushdown, plan, ..QueryOptions::default() }).expect("selector"));
             }
+        }
+        for partitions in [1, 2] {
+            let map = raymap_format::RayMap::open(map.root()).expect("open");
+            let options = QueryOptions { partitions, plan: CriterionPlan::PerRay, path_index: false, ..QueryOptions::default() };
+            selectors.push(Selector::new(map, options).expect("selector"));
         }
         for text in &criteria {
             let node = selectors[0].bind(text).expect("bind");

@@ -188,6 +188,18 @@ pub fn rays(max: usize) -> impl Strategy<Value = Vec<RayRecord>> {
 
 /// Write `rays` (ids 0..n) as a map of parts of `part_chunks` chunks of `chunk_rays`.
 pub fn write_map(dir: &Path, rays: &[RayRecord], chunk_rays: u32, part_chunks: u32) -> RayMap {
+    write_indexed_map(dir, rays, chunk_rays, part_chunks, |_| None)
+}
+
+/// [`write_map`] with a path index in the parts where `cap(part)` gives its table's cap
+/// (the others are written as before format 1.3: no table, null `rays.path`).
+pub fn write_indexed_map(
+    dir: &Path,
+    rays: &[RayRecord],
+    chunk_rays: u32,
+    part_chunks: u32,
+    cap: impl Fn(u32) -> Option<usize>,
+) -> RayMap {
     let mut run = RunInfo::new(ColourSpace::Rgb, 1, rays.len() as u64);
     run.chunk_rays = chunk_rays;
     run.part_chunks = part_chunks;
@@ -195,13 +207,19 @@ pub fn write_map(dir: &Path, rays: &[RayRecord], chunk_rays: u32, part_chunks: u
     let per_part = (chunk_rays * part_chunks) as usize;
     for (p, part_rays) in rays.chunks(per_part).enumerate() {
         let mut part = writer.part(p as u32).expect("part");
+        let mut b = ChunkBuilder::new(3);
+        if let Some(c) = cap(p as u32) {
+            b.start_part_capped(0, p as u32, c);
+        }
         for chunk in part_rays.chunks(chunk_rays as usize) {
-            let mut b = ChunkBuilder::new(3);
             for r in chunk {
                 b.push(r).expect("push");
             }
             part.write_chunk(&b.finish().expect("finish"))
                 .expect("write");
+        }
+        if let Some(paths) = b.take_paths().expect("paths") {
+            part.set_paths(paths);
         }
         part.finish().expect("part finish");
     }
