@@ -65,3 +65,48 @@ mod tests {
         assert!(none.ends_with("(the scene defines no detector)"), "{none}");
     }
 }
+
+/// Whether `name` matches `pattern`, where `*` in the pattern stands for any run of
+/// characters (none included) and every other character for itself.
+pub fn glob_match(pattern: &str, name: &str) -> bool {
+    let p: Vec<char> = pattern.chars().collect();
+    let n: Vec<char> = name.chars().collect();
+    // Greedy match with backtracking to the last `*` (linear in practice).
+    let (mut i, mut j) = (0, 0);
+    let mut star: Option<(usize, usize)> = None;
+    while j < n.len() {
+        if i < p.len() && p[i] == '*' {
+            star = Some((i, j));
+            i += 1;
+        } else if i < p.len() && p[i] == n[j] {
+            i += 1;
+            j += 1;
+        } else if let Some((si, sj)) = star {
+            i = si + 1;
+            j = sj + 1;
+            star = Some((si, sj + 1));
+        } else {
+            return false;
+        }
+    }
+    p[i..].iter().all(|c| *c == '*')
+}
+
+#[cfg(test)]
+mod glob_tests {
+    use super::glob_match;
+
+    #[test]
+    fn stars_match_any_run_and_nothing_else_is_special() {
+        assert!(glob_match("lens*", "lens1"));
+        assert!(glob_match("lens*", "lens"));
+        assert!(glob_match("*", ""));
+        assert!(glob_match("*2", "lens2"));
+        assert!(glob_match("l*s*", "lens3"));
+        assert!(glob_match("a*b*c", "aXbYbc"));
+        assert!(!glob_match("lens*", "housing"));
+        assert!(!glob_match("lens", "lens1"));
+        assert!(!glob_match("*2", "lens3"));
+        assert!(!glob_match("a*b", "acbc"));
+    }
+}

@@ -108,8 +108,11 @@ pub fn compile_in(
     limit: Option<usize>,
     order: Order,
 ) -> Result<LogicalPlan> {
+    // A path expression runs an automaton over each ray's rows, which only the per-ray
+    // evaluator does: such a tree runs there whatever the plan.
+    let pattern = node.leaves().iter().any(|l| matches!(l, Leaf::Pattern(_)));
     let per_ray = match tables.plan {
-        CriterionPlan::Joins => false,
+        CriterionPlan::Joins => pattern,
         CriterionPlan::PerRay => true,
         CriterionPlan::Auto => !crate::evaluate::hits_decide_alone(node, tables.ray_faces),
     };

@@ -15,9 +15,10 @@
 //! counter per (ray of the batch, counted leaf). A row whose ray is not in `rays` (inputs out
 //! of step) is an error, never a silently wrong answer.
 
+use crate::criteria::pattern::Automaton;
 use crate::criteria::{Count, Leaf, Node};
 use crate::leaves::{
-    Input, false_without_rows, input_of, leaf_count, path_decides, rays_test, row_test,
+    Input, atom_test, false_without_rows, input_of, leaf_count, path_decides, rays_test, row_test,
 };
 use crate::tables::{IndexCoverage, MapTables};
 use arrow_array::cast::AsArray;
@@ -62,6 +63,29 @@ enum Slot {
         row: usize,
         count: Count,
     },
+    /// Automaton `k` of counted input `input` (`segments`): accepted or not.
+    Automaton { input: usize, k: usize },
+}
+
+/// A path expression in a counted input: which of the input's row tests are its atoms.
+#[derive(Debug, Clone)]
+struct AutomatonRun {
+    /// `atoms[a]`: the row test of atom `a`.
+    atoms: Vec<usize>,
+    /// `by_atom[a]`: the automaton's positions that test atom `a`.
+    by_atom: Vec<u64>,
+    automaton: Arc<Automaton>,
+}
+
+impl AutomatonRun {
+    /// The positions a row matches, from the row tests' masks.
+    fn matched(&self, masks: &[BooleanArray], r: usize) -> u64 {
+        self.atoms
+            .iter()
+            .zip(&self.by_atom)
+            .filter(|(t, _)| masks[**t].value(r))
+            .fold(0, |m, (_, p)| m | p)
+    }
 }
 
 /// The criterion tree over slots.
@@ -83,6 +107,8 @@ struct Layout {
     summary: Vec<Expr>,
     /// Counted inputs: the table and its row tests.
     counted: Vec<(Input, Vec<Expr>)>,
+    /// Path expressions, per counted input (only `segments` has any).
+    automata: Vec<Vec<AutomatonRun>>,
     /// No summary leaf, one counted input, and the tree is false for a ray without rows
     /// there: that input alone drives the walk and `rays` is not read (a detector region
     /// reads `hits` only).
@@ -101,6 +127,7 @@ impl Layout {
             slots: Vec::new(),
             summary: Vec::new(),
             counted: Vec::new(),
+            automata: Vec::new(),
             driven: false,
             indexed: false,
         };
@@ -112,8 +139,10 @@ impl Layout {
             .collect();
         layout.indexed =
             index && !segment_leaves.is_empty() && segment_leaves.iter().all(|l| path_decides(l));
-        // An indexed walk reads `rays` for the path keys, so it is never driven by segments.
+        // An indexed walk reads `rays` for the path keys, so it is never driven by segments;
+        // an automaton needs every row of a ray, not only the matching ones.
         layout.driven = layout.summary.is_empty()
+            && layout.automata.iter().all(Vec::is_empty)
             && layout.counted.len() == 1
             && false_without_rows(node, layout.counted[0].0, faces)
             && !(layout.indexed && layout.counted[0].0 == Input::Segments);
@@ -142,15 +171,37 @@ impl Layout {
                             Some(i) => i,
                             None => {
                                 self.counted.push((table, Vec::new()));
+                                self.automata.push(Vec::new());
                                 self.counted.len() - 1
                             }
                         };
                         let rows = &mut self.counted[input].1;
-                        rows.push(row_test(leaf));
-                        Slot::Counted {
-                            input,
-                            row: rows.len() - 1,
-                            count: leaf_count(leaf),
+                        if let Leaf::Pattern(p) = leaf {
+                            let atoms = p
+                                .atoms
+                                .iter()
+                                .map(|a| {
+                                    rows.push(atom_test(a));
+                                    rows.len() - 1
+                                })
+                                .collect();
+                            let automata = &mut self.automata[input];
+                            automata.push(AutomatonRun {
+                                atoms,
+                                by_atom: p.automaton.positions_by_atom(p.atoms.len()),
+                                automaton: Arc::clone(&p.automaton),
+                            });
+                            Slot::Automaton {
+                                input,
+                                k: automata.len() - 1,
+                            }
+                        } else {
+                            rows.push(row_test(leaf));
+                            Slot::Counted {
+                                input,
+                                row: rows.len() - 1,
+                                count: leaf_count(leaf),
+                            }
                         }
                     }
                 };
@@ -320,13 +371,19 @@ impl TableProvider for PerRaySelection {
         let index = self.index();
         if !self.layout.driven {
             let extra: &[&str] = if index.is_some() { &["path"] } else { &[] };
-            let (rays, tests) =
-                scan_for(state, &self.tables.rays, "ray_id", extra, &self.layout.summary).await?;
+            let (rays, tests) = scan_for(
+                state,
+                &self.tables.rays,
+                "ray_id",
+                extra,
+                &self.layout.summary,
+            )
+            .await?;
             children.push(rays);
             summary = tests;
         }
         let mut inputs = Vec::new();
-        for (table, rows) in &self.layout.counted {
+        for ((table, rows), automata) in self.layout.counted.iter().zip(&self.layout.automata) {
             let provider = match table {
                 Input::Hits => &self.tables.hits,
                 _ => &self.tables.segments,
@@ -339,6 +396,7 @@ impl TableProvider for PerRaySelection {
                     let side = PathSide {
                         plan: paths,
                         tests: path_tests,
+                        automata: automata.clone(),
                         values: Arc::new(tokio::sync::OnceCell::new()),
                     };
                     let child = (!cover.unindexed.is_empty())
@@ -352,7 +410,12 @@ impl TableProvider for PerRaySelection {
                 children.push(c);
                 children.len() - 1
             });
-            inputs.push(CountedInput { child, tests, paths });
+            inputs.push(CountedInput {
+                child,
+                tests,
+                paths,
+                automata: automata.clone(),
+            });
         }
         Ok(Arc::new(PerRayExec::new(
             children,
@@ -374,6 +437,7 @@ struct CountedInput {
     tests: Vec<Arc<dyn PhysicalExpr>>,
     /// For `segments` on an indexed map: the same tests on the path tables.
     paths: Option<PathSide>,
+    automata: Vec<AutomatonRun>,
 }
 
 /// The path tables' side of an indexed `segments` input. Not a child of the plan: the
@@ -383,6 +447,7 @@ struct CountedInput {
 struct PathSide {
     plan: Arc<dyn ExecutionPlan>,
     tests: Vec<Arc<dyn PhysicalExpr>>,
+    automata: Vec<AutomatonRun>,
     values: Arc<tokio::sync::OnceCell<Arc<PathValues>>>,
 }
 
@@ -392,6 +457,7 @@ struct PathValues {
     /// By part key (`run << 24 | part`).
     parts: HashMap<u64, PartValues>,
     tests: usize,
+    automata: usize,
     paths: usize,
 }
 
@@ -399,6 +465,8 @@ struct PathValues {
 struct PartValues {
     /// `counts[local * tests + t]`.
     counts: Vec<u32>,
+    /// `states[local * automata + k]`: automaton `k` after the path's last step.
+    states: Vec<u64>,
     /// Whether the table has path `local`.
     present: Vec<bool>,
 }
@@ -412,8 +480,10 @@ impl PathSide {
                     datafusion::physical_plan::collect(Arc::clone(&self.plan), Arc::clone(context))
                         .await?;
                 let tests = self.tests.len();
+                let automata = self.automata.len();
                 let mut out = PathValues {
                     tests,
+                    automata,
                     ..PathValues::default()
                 };
                 for b in &batches {
@@ -434,10 +504,21 @@ impl PathSide {
                         if values.present.len() <= local {
                             values.present.resize(local + 1, false);
                             values.counts.resize((local + 1) * tests, 0);
+                            values.states.resize((local + 1) * automata, 0);
                         }
-                        values.present[local] = true;
+                        if !values.present[local] {
+                            values.present[local] = true;
+                            for (k, a) in self.automata.iter().enumerate() {
+                                values.states[local * automata + k] = a.automaton.start();
+                            }
+                        }
                         for (t, m) in masks.iter().enumerate() {
                             values.counts[local * tests + t] += u32::from(m.value(r));
+                        }
+                        // A path's rows come in step order (the table is sorted by path, seg).
+                        for (k, a) in self.automata.iter().enumerate() {
+                            let s = &mut values.states[local * automata + k];
+                            *s = a.automaton.step(*s, a.matched(&masks, r));
                         }
                         current = Some((part, values));
                     }
@@ -458,6 +539,7 @@ impl PathSide {
 /// the input's rows were read for the rays without one (their chunk was scanned).
 fn apply_paths(
     counts: &mut [Vec<u32>],
+    states: &mut [Vec<u64>],
     ids: &[u64],
     keys: &arrow_array::UInt64Array,
     values: &PathValues,
@@ -496,6 +578,10 @@ fn apply_paths(
         }
         for (t, c) in counts.iter_mut().enumerate().take(n) {
             c[i] = pv.counts[local * n + t];
+        }
+        let na = values.automata;
+        for (k, s) in states.iter_mut().enumerate().take(na) {
+            s[i] = pv.states[local * na + k];
         }
     }
     Ok(())
@@ -839,6 +925,8 @@ impl PerRayExec {
                     stream,
                     tests: input.tests.clone(),
                     paths: input.paths.clone(),
+                    automata: input.automata.clone(),
+                    states: Vec::new(),
                     pending: None,
                     counts: Vec::new(),
                 })
@@ -864,6 +952,9 @@ struct Counted {
     rows_read: bool,
     tests: Vec<Arc<dyn PhysicalExpr>>,
     paths: Option<PathSide>,
+    automata: Vec<AutomatonRun>,
+    /// `states[k][ray]`: automaton `k` after the ray's rows so far.
+    states: Vec<Vec<u64>>,
     /// The rest of a batch whose rows belong to later rays.
     pending: Option<RecordBatch>,
     /// `counts[test][ray]` for the current rays batch.
@@ -891,6 +982,11 @@ impl Counted {
     async fn count(&mut self, ids: &[u64]) -> DfResult<()> {
         self.counts.clear();
         self.counts.resize(self.tests.len(), vec![0; ids.len()]);
+        self.states = self
+            .automata
+            .iter()
+            .map(|a| vec![a.automaton.start(); ids.len()])
+            .collect();
         let (Some(&first), Some(&last)) = (ids.first(), ids.last()) else {
             return Ok(());
         };
@@ -923,7 +1019,7 @@ impl Counted {
                     let m = as_mask(t.evaluate(&mine)?.into_array(mine.num_rows())?)?;
                     matched.push(m);
                 }
-                if matched.iter().any(|m| m.true_count() > 0) {
+                if !self.automata.is_empty() || matched.iter().any(|m| m.true_count() > 0) {
                     // Ids without gaps (the usual case): a row's ray is at `id - first`, and
                     // every row lies in [first, last] (checked above); otherwise merge.
                     let contiguous = last - first == ids.len() as u64 - 1;
@@ -940,6 +1036,13 @@ impl Counted {
                     for (m, counts) in matched.iter().zip(&mut self.counts) {
                         for r in m.values().set_indices() {
                             counts[at(r)] += 1;
+                        }
+                    }
+                    // Every row, in order (a ray's rows are sorted by `seg`).
+                    for (a, states) in self.automata.iter().zip(&mut self.states) {
+                        for r in 0..rows.len() {
+                            let s = &mut states[at(r)];
+                            *s = a.automaton.step(*s, a.matched(&matched, r));
                         }
                     }
                 }
@@ -1142,7 +1245,14 @@ impl Walk {
                 if let (Some(side), Some(k)) = (&c.paths, self.path_column) {
                     let values = side.values(&self.context).await?;
                     let keys = batch.column(k).as_primitive::<UInt64Type>();
-                    apply_paths(&mut c.counts, ids.values(), keys, &values, c.rows_read)?;
+                    apply_paths(
+                        &mut c.counts,
+                        &mut c.states,
+                        ids.values(),
+                        keys,
+                        &values,
+                        c.rows_read,
+                    )?;
                 }
             }
             let summary = self
@@ -1178,6 +1288,13 @@ impl Walk {
                     .iter()
                     .map(|&c| Some(count.holds(u64::from(c))))
                     .collect(),
+                Slot::Automaton { input, k } => {
+                    let a = &self.counted[*input].automata[*k].automaton;
+                    self.counted[*input].states[*k]
+                        .iter()
+                        .map(|&s| Some(a.accepts(s)))
+                        .collect()
+                }
             },
             Tree::Not(a) => not(&self.eval(a, summary, n)?)?,
             Tree::And(args) => {

@@ -67,14 +67,14 @@ pub(crate) fn rays_test(leaf: &Leaf, q: &str, faces: bool) -> Option<Expr> {
         } if *detector < 63 && count.min <= 1 && count.max.is_none() => {
             Some(bits64(c("detectors"), id_bit(*detector)))
         }
-        Leaf::Hits { .. } | Leaf::Path(_) => None,
+        Leaf::Hits { .. } | Leaf::Path(_) | Leaf::Pattern(_) => None,
     }
 }
 
 pub(crate) fn input_of(leaf: &Leaf, faces: bool) -> Input {
     match leaf {
         _ if rays_test(leaf, "r", faces).is_some() => Input::Rays,
-        Leaf::Vertices { .. } | Leaf::Path(_) => Input::Segments,
+        Leaf::Vertices { .. } | Leaf::Path(_) | Leaf::Pattern(_) => Input::Segments,
         Leaf::Hits { .. } => Input::Hits,
         Leaf::Source(_) => Input::Rays,
     }
@@ -96,11 +96,15 @@ pub(crate) fn count_test(n: Expr, count: Count) -> Expr {
     }
 }
 
-/// The row test of a vertex leaf on `segments` columns.
-fn vertex_row(mask: Option<u32>, place: &BoundPlace) -> Expr {
+/// The row test of a vertex leaf on `segments` columns (`all`: every bit of the mask).
+fn vertex_row(mask: Option<u32>, all: bool, place: &BoundPlace) -> Expr {
     let mut terms = Vec::new();
-    if let Some(m) = mask {
-        terms.push(bits(col("events"), m));
+    match mask {
+        Some(m) if all => {
+            terms.push(binary_expr(col("events"), Operator::BitwiseAnd, lit(m)).eq(lit(m)))
+        }
+        Some(m) => terms.push(bits(col("events"), m)),
+        None => {}
     }
     if let Some(o) = place.object {
         terms.push(col("object").eq(lit(o)));
@@ -169,11 +173,17 @@ fn hit_row(leaf: &Leaf) -> Expr {
 /// The row test of a leaf that `segments` or `hits` decides: which rows it counts.
 pub(crate) fn row_test(leaf: &Leaf) -> Expr {
     match leaf {
-        Leaf::Vertices { mask, place, .. } => vertex_row(*mask, place),
+        Leaf::Vertices { mask, place, .. } => vertex_row(*mask, false, place),
         Leaf::Path(steps) => path_rows(steps),
         Leaf::Hits { .. } => hit_row(leaf),
-        Leaf::Source(_) => lit(false),
+        // A path expression tests its atoms row by row (`atom_test`) in an automaton.
+        Leaf::Source(_) | Leaf::Pattern(_) => lit(false),
     }
+}
+
+/// The row test of one atom of a path expression on `segments` (or path table) columns.
+pub(crate) fn atom_test(atom: &crate::criteria::Atom) -> Expr {
+    vertex_row(atom.mask, atom.all, &atom.place)
 }
 
 /// Whether a leaf that `segments` decides is a function of the ray's path steps (events,
@@ -182,7 +192,7 @@ pub(crate) fn row_test(leaf: &Leaf) -> Expr {
 pub(crate) fn path_decides(leaf: &Leaf) -> bool {
     match leaf {
         Leaf::Vertices { place, .. } => place.triangle.is_none(),
-        Leaf::Path(_) => true,
+        Leaf::Path(_) | Leaf::Pattern(_) => true,
         Leaf::Source(_) | Leaf::Hits { .. } => false,
     }
 }
@@ -199,7 +209,7 @@ pub(crate) fn leaf_count(leaf: &Leaf) -> Count {
                 max: Some(n),
             }
         }
-        Leaf::Source(_) => Count::default(),
+        Leaf::Source(_) | Leaf::Pattern(_) => Count::default(),
     }
 }
 

@@ -52,7 +52,12 @@ proptest! {
             selectors.push(Selector::new(map, options).expect("selector"));
         }
         for text in &criteria {
-            let node = selectors[0].bind(text).expect("bind");
+            let node = match selectors[0].bind(text) {
+                Ok(node) => node,
+                // A random path expression may expand past the automaton's size.
+                Err(e) if e.to_string().contains("at most 63 steps") => continue,
+                Err(e) => panic!("bind {text}: {e}"),
+            };
             let expected = reference::select(&map, &node).expect("reference");
             for s in &selectors {
                 let got = s.select(&node, None).expect("select");

@@ -7,6 +7,7 @@
 //! ([`reference`]) work on. Grammar and examples: `docs/criteria.md`.
 
 mod parse;
+pub mod pattern;
 pub mod reference;
 
 pub use parse::{parse, path_text, quote_name};
@@ -35,6 +36,49 @@ pub enum Criterion {
     Ended(EndedPredicate),
     /// The ray's whole history, vertex by vertex: exactly these steps, in this order.
     Path(Vec<Step>),
+    /// The ray's whole history matches a path expression (a regular expression over its
+    /// vertices).
+    Pattern(Pattern),
+}
+
+/// A path expression: a regular expression whose letters are vertex tests.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Pattern {
+    /// Any one vertex.
+    Any,
+    /// One vertex that passes the step's test.
+    Step(PatternStep),
+    /// These, one after the other.
+    Seq(Vec<Pattern>),
+    /// One of these.
+    Alt(Vec<Pattern>),
+    /// `min` to `max` repetitions (`max` open when absent).
+    Repeat(Repeat),
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Repeat {
+    pub of: Box<Pattern>,
+    #[serde(default)]
+    pub min: u32,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<u32>,
+}
+
+/// A vertex test of a path expression: one of `events` (all of them with `all`; any event
+/// when empty) at `at`. Object and face names may hold `*` (any run of characters); a
+/// detector named as the object of `detected` means "registered there".
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PatternStep {
+    #[serde(default)]
+    pub events: Vec<Name>,
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub all: bool,
+    #[serde(default, skip_serializing_if = "Place::is_empty")]
+    pub at: Place,
 }
 
 /// One vertex of a path: exactly these events (all of them, no others), on this object and
@@ -194,6 +238,54 @@ pub enum Leaf {
     },
     /// Vertex `k` matches step `k` for every step (the vertex count is a separate leaf).
     Path(Vec<BoundStep>),
+    /// The vertices, in order, are a word of the automaton over these atoms.
+    Pattern(BoundPattern),
+}
+
+/// A path expression with ids: its atoms (vertex tests) and its automaton.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoundPattern {
+    pub atoms: Vec<Atom>,
+    pub automaton: std::sync::Arc<pattern::Automaton>,
+}
+
+/// A vertex test of a path expression.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Atom {
+    /// Event bits (`None`: any vertex).
+    pub mask: Option<u32>,
+    /// All of `mask`'s bits, not any one.
+    pub all: bool,
+    pub place: BoundPlace,
+}
+
+impl Atom {
+    /// Whether a vertex with these columns passes the test.
+    pub fn matches(
+        &self,
+        events: u32,
+        object: Option<u16>,
+        face: Option<u16>,
+        medium: u16,
+    ) -> bool {
+        let e = match self.mask {
+            None => true,
+            Some(m) if self.all => events & m == m,
+            Some(m) => events & m != 0,
+        };
+        e && self.place.contains(object, face, None, medium)
+    }
+}
+
+impl BoundPattern {
+    /// Whether a ray's vertices (events, object, face, medium) match.
+    pub fn matches(&self, vertices: &[(u32, Option<u16>, Option<u16>, u16)]) -> bool {
+        self.automaton
+            .run(vertices.len(), self.atoms.len(), |v, a| {
+                let (e, o, f, m) = vertices[v];
+                self.atoms[a].matches(e, o, f, m)
+            })
+    }
 }
 
 /// A path step with ids: the exact event bit set, the object (`None`: no object) and the
@@ -486,6 +578,150 @@ impl Binder<'_> {
                     Node::Leaf(Leaf::Path(bound)),
                 ])
             }
+            Criterion::Pattern(p) => {
+                let mut atoms = Vec::new();
+                let regex = self.pattern(p, &mut atoms)?;
+                let automaton = pattern::Automaton::new(&regex).map_err(|m| self.err(None, m))?;
+                Node::Leaf(Leaf::Pattern(BoundPattern {
+                    atoms,
+                    automaton: std::sync::Arc::new(automaton),
+                }))
+            }
+        })
+    }
+
+    fn pattern(&self, p: &Pattern, atoms: &mut Vec<Atom>) -> Result<pattern::Regex> {
+        use pattern::Regex;
+        let atom = |a: Atom, atoms: &mut Vec<Atom>| {
+            let i = match atoms.iter().position(|x| *x == a) {
+                Some(i) => i,
+                None => {
+                    atoms.push(a);
+                    atoms.len() - 1
+                }
+            };
+            Regex::Atom(i)
+        };
+        Ok(match p {
+            Pattern::Any => atom(
+                Atom {
+                    mask: None,
+                    all: false,
+                    place: BoundPlace::default(),
+                },
+                atoms,
+            ),
+            Pattern::Step(step) => atom(self.pattern_step(step)?, atoms),
+            Pattern::Seq(items) | Pattern::Alt(items) if items.is_empty() => {
+                return Err(self.err(None, "an empty sequence or alternation in a path".into()));
+            }
+            Pattern::Seq(items) => Regex::Seq(
+                items
+                    .iter()
+                    .map(|i| self.pattern(i, atoms))
+                    .collect::<Result<_>>()?,
+            ),
+            Pattern::Alt(items) => Regex::Alt(
+                items
+                    .iter()
+                    .map(|i| self.pattern(i, atoms))
+                    .collect::<Result<_>>()?,
+            ),
+            Pattern::Repeat(r) => {
+                Regex::Repeat(Box::new(self.pattern(&r.of, atoms)?), r.min, r.max)
+            }
+        })
+    }
+
+    fn pattern_step(&self, step: &PatternStep) -> Result<Atom> {
+        let d = self.dict;
+        let mask = self.events(&step.events, u32::MAX, "event")?;
+        let mask = (!step.events.is_empty()).then_some(mask);
+        let p = &step.at;
+        if p.triangle.is_some() {
+            return Err(self.err(
+                None,
+                "a path step is not on a triangle (paths record objects and faces)".into(),
+            ));
+        }
+        // `detected(NAME)`: vertices do not record which detector registered them, so a
+        // step can name one only when it is the scene's only detector.
+        if let Some(o) = &p.object
+            && mask == Some(Event::Detected.bit())
+            && p.face.is_none()
+            && !d.objects.iter().any(|x| x.name == o.text)
+            && let Some(det) = d.detectors.iter().position(|x| x.name == o.text)
+        {
+            if d.detectors.len() > 1 {
+                return Err(self.err(
+                    o.at,
+                    format!(
+                        "a path step cannot tell detectors apart (vertices record `detected`, not where): write `detected` in the path and `and detected({})` beside it",
+                        d.detectors[det].name
+                    ),
+                ));
+            }
+            return Ok(Atom {
+                mask,
+                all: false,
+                place: self.place(&Place {
+                    object: None,
+                    ..p.clone()
+                })?,
+            });
+        }
+        let globbed = |n: &Option<Name>| n.as_ref().is_some_and(|n| n.text.contains('*'));
+        let place = if globbed(&p.object) || globbed(&p.face) {
+            // Name patterns: the (object, face) pairs they match, as a surface filter lists.
+            let o = p
+                .object
+                .as_ref()
+                .ok_or_else(|| self.err(None, "a face pattern needs an object".into()))?;
+            let mut pairs = Vec::new();
+            for (oi, obj) in d.objects.iter().enumerate() {
+                if !names::glob_match(&o.text, &obj.name) {
+                    continue;
+                }
+                for (fi, face) in obj.faces.iter().enumerate() {
+                    if p.face
+                        .as_ref()
+                        .is_none_or(|f| names::glob_match(&f.text, &face.name))
+                    {
+                        pairs.push((oi as u16, fi as u16));
+                    }
+                }
+            }
+            if pairs.is_empty() {
+                let what = match &p.face {
+                    Some(f) => format!("`{}.{}`", o.text, f.text),
+                    None => format!("`{}`", o.text),
+                };
+                let objects: Vec<&str> = d.objects.iter().map(|x| x.name.as_str()).collect();
+                return Err(self.err(
+                    o.at,
+                    format!(
+                        "no object face matches {what} (objects: {})",
+                        objects.join(", ")
+                    ),
+                ));
+            }
+            let mut rest = self.place(&Place {
+                object: None,
+                face: None,
+                ..p.clone()
+            })?;
+            rest.faces = Some(match rest.faces {
+                Some(surface) => pairs.into_iter().filter(|x| surface.contains(x)).collect(),
+                None => pairs,
+            });
+            rest
+        } else {
+            self.place(p)?
+        };
+        Ok(Atom {
+            mask,
+            all: step.all,
+            place,
         })
     }
 

@@ -21,8 +21,8 @@
 //! ```
 
 use super::{
-    Count, Criterion, DetectedPredicate, EndedPredicate, EventPredicate, Name, Place,
-    PlacePredicate,
+    Count, Criterion, DetectedPredicate, EndedPredicate, EventPredicate, Name, Pattern,
+    PatternStep, Place, PlacePredicate, Repeat,
 };
 use crate::error::{Error, Result};
 use raymap_format::detector::Region;
@@ -38,8 +38,9 @@ enum Tok {
 
 struct Lexer;
 
-const PUNCT: [&str; 15] = [
-    "..", "==", "!=", ">=", "<=", "(", ")", ",", ".", "#", "|", "=", ">", "<", "+",
+const PUNCT: [&str; 19] = [
+    "..", "==", "!=", ">=", "<=", "(", ")", ",", ".", "#", "|", "=", ">", "<", "+", "*", "?", "{",
+    "}",
 ];
 
 impl Lexer {
@@ -103,6 +104,41 @@ impl Lexer {
         }
         out.push((Tok::End, input.len()));
         Ok(out)
+    }
+}
+
+/// A `(group)` without a repetition is its content.
+fn unwrap_group(p: Pattern) -> Pattern {
+    match p {
+        Pattern::Seq(mut items) if items.len() == 1 => items.remove(0),
+        other => other,
+    }
+}
+
+/// The steps of a path written without any pattern element (no `any`, group, repetition,
+/// alternation, event set, name pattern, surface or medium): the exact path of
+/// [`Criterion::Path`], whose steps are exactly their events, as before path expressions.
+fn exact_steps(p: &Pattern) -> Option<Vec<super::Step>> {
+    let one = |p: &Pattern| match p {
+        Pattern::Step(s)
+            if (s.all || s.events.len() == 1)
+                && s.at.surface.is_none()
+                && s.at.medium.is_none()
+                && s.at.triangle.is_none()
+                && [&s.at.object, &s.at.face]
+                    .iter()
+                    .all(|n| n.as_ref().is_none_or(|n| !n.text.contains('*'))) =>
+        {
+            Some(super::Step {
+                events: s.events.clone(),
+                at: s.at.clone(),
+            })
+        }
+        _ => None,
+    };
+    match p {
+        Pattern::Seq(items) => items.iter().map(one).collect(),
+        p => one(p).map(|s| vec![s]),
     }
 }
 
@@ -329,27 +365,12 @@ impl Parser<'_> {
             "path" if followed_by_paren => {
                 self.bump();
                 self.expect("(")?;
-                let mut steps = Vec::new();
-                loop {
-                    let mut events = vec![self.name("an event name")?];
-                    while self.punct("+") {
-                        events.push(self.name("an event name")?);
-                    }
-                    let mut at = Place::default();
-                    if self.punct("(") {
-                        at.object = Some(self.name("an object name")?);
-                        if self.punct(".") {
-                            at.face = Some(self.name("a face name")?);
-                        }
-                        self.expect(")")?;
-                    }
-                    steps.push(super::Step { events, at });
-                    if !self.punct(",") {
-                        break;
-                    }
-                }
+                let pattern = self.alternation()?;
                 self.expect(")")?;
-                Ok(Criterion::Path(steps))
+                Ok(match exact_steps(&pattern) {
+                    Some(steps) => Criterion::Path(steps),
+                    None => Criterion::Pattern(pattern),
+                })
             }
             "ended" => {
                 self.bump();
@@ -382,6 +403,190 @@ impl Parser<'_> {
                 }))
             }
         }
+    }
+
+    /// `alt := seq { "|" seq }` of a path expression.
+    fn alternation(&mut self) -> Result<Pattern> {
+        let mut items = vec![self.sequence()?];
+        while self.punct("|") {
+            items.push(self.sequence()?);
+        }
+        Ok(if items.len() == 1 {
+            items.remove(0)
+        } else {
+            Pattern::Alt(items)
+        })
+    }
+
+    /// `seq := item { "," item }`.
+    fn sequence(&mut self) -> Result<Pattern> {
+        let mut items = vec![self.pattern_item()?];
+        while self.punct(",") {
+            items.push(self.pattern_item()?);
+        }
+        Ok(if items.len() == 1 {
+            items.remove(0)
+        } else {
+            Pattern::Seq(items)
+        })
+    }
+
+    /// `item := ( "(" alt ")" | "any" | step ) [ "*" | "+" | "?" | "{" m [ "," [ n ] ] "}" ]`.
+    fn pattern_item(&mut self) -> Result<Pattern> {
+        let prim = if self.punct("(") {
+            let inner = self.alternation()?;
+            self.expect(")")?;
+            Pattern::Seq(vec![inner])
+        } else if self.keyword("any") {
+            self.bump();
+            if self.punct("(") {
+                // `any(PLACE)`: one vertex of any events there.
+                let at = self.place_with_globs()?;
+                self.expect(")")?;
+                Pattern::Step(PatternStep {
+                    events: Vec::new(),
+                    all: false,
+                    at,
+                })
+            } else {
+                Pattern::Any
+            }
+        } else {
+            Pattern::Step(self.pattern_step()?)
+        };
+        let repeat = |of: Pattern, min: u32, max: Option<u32>| {
+            Pattern::Repeat(Repeat {
+                of: Box::new(of),
+                min,
+                max,
+            })
+        };
+        Ok(if self.punct("*") {
+            repeat(prim, 0, None)
+        } else if self.punct("?") {
+            repeat(prim, 0, Some(1))
+        } else if matches!(self.peek(), Tok::Punct("+")) {
+            self.bump();
+            repeat(prim, 1, None)
+        } else if self.punct("{") {
+            let min = self.integer("a repetition count")?;
+            let max = if self.punct(",") {
+                match self.peek() {
+                    Tok::Num(_) => Some(self.integer("a repetition count")?),
+                    _ => None,
+                }
+            } else {
+                Some(min)
+            };
+            self.expect("}")?;
+            repeat(prim, min, max)
+        } else {
+            unwrap_group(prim)
+        })
+    }
+
+    /// `step := event { "|" event } | event { "+" event }`, then `[ "(" place ")" ]`; object
+    /// and face names may hold `*`. A `+` not followed by a name is the repetition.
+    fn pattern_step(&mut self) -> Result<PatternStep> {
+        let mut events = vec![self.name("an event name, `any` or `(`")?];
+        let (mut any, mut all) = (false, false);
+        loop {
+            let next_is_name = matches!(
+                self.tokens.get(self.pos + 1).map(|t| &t.0),
+                Some(Tok::Ident(_) | Tok::Str(_))
+            );
+            let at = self.at();
+            match self.peek() {
+                Tok::Punct(p @ ("|" | "+")) if next_is_name => {
+                    let plus = *p == "+";
+                    if (plus && any) || (!plus && all) {
+                        return Err(self.err_at(
+                            at,
+                            "a step's events are joined by `|` (any of them) or `+` (all of them), not both",
+                        ));
+                    }
+                    any |= !plus;
+                    all |= plus;
+                    self.bump();
+                }
+                _ => break,
+            }
+            events.push(self.name("an event name")?);
+        }
+        let mut at = Place::default();
+        if self.punct("(") {
+            at = self.place_with_globs()?;
+            self.expect(")")?;
+        }
+        Ok(PatternStep { events, all, at })
+    }
+
+    /// A place of a path step: `surface NAME`, `medium NAME` and `OBJECT[.FACE]`, comma
+    /// separated, where object and face names may hold `*` (no triangle).
+    fn place_with_globs(&mut self) -> Result<Place> {
+        let mut place = Place::default();
+        loop {
+            let at = self.at();
+            let next_is_name = !matches!(
+                self.tokens.get(self.pos + 1).map(|t| &t.0),
+                None | Some(Tok::Punct(_) | Tok::End)
+            );
+            if self.keyword("surface") && next_is_name {
+                self.bump();
+                place.surface = Some(self.name("a surface name")?);
+            } else if self.keyword("medium") && next_is_name {
+                self.bump();
+                place.medium = Some(self.name("a medium name")?);
+            } else {
+                if place.object.is_some() {
+                    return Err(self.err_at(at, "object given twice"));
+                }
+                place.object =
+                    Some(self.glob_name("an object name, `surface NAME` or `medium NAME`")?);
+                if self.punct(".") {
+                    place.face = Some(self.glob_name("a face name")?);
+                }
+            }
+            if !self.punct(",") {
+                return Ok(place);
+            }
+        }
+    }
+
+    /// A name that may hold `*`: `lens*`, `*`, `*.front`'s `*`, `l*s1`.
+    fn glob_name(&mut self, what: &str) -> Result<Name> {
+        let name = if matches!(self.peek(), Tok::Punct("*")) {
+            let at = self.at();
+            self.bump();
+            Name {
+                text: "*".into(),
+                at: Some(at),
+            }
+        } else {
+            self.name(what)?
+        };
+        Ok(self.glob_rest(name))
+    }
+
+    /// `name` continued by the `*` and name tokens that touch it (`lens*`, `l*s*1`).
+    fn glob_rest(&mut self, mut name: Name) -> Name {
+        let mut end = name.at.map_or(0, |a| a + name.text.len());
+        loop {
+            let (tok, at) = &self.tokens[self.pos];
+            if *at != end {
+                break;
+            }
+            let piece = match tok {
+                Tok::Punct("*") => "*".to_string(),
+                Tok::Ident(t) if name.text.ends_with('*') => t.clone(),
+                Tok::Num(t) if name.text.ends_with('*') => t.clone(),
+                _ => break,
+            };
+            end += piece.len();
+            name.text.push_str(&piece);
+            self.bump();
+        }
+        name
     }
 
     fn events(&mut self) -> Result<Vec<Name>> {

@@ -34,6 +34,14 @@ pub fn matches(node: &Node, ray: &RayRecord) -> bool {
                 .count();
             count.holds(n as u64)
         }
+        Leaf::Pattern(p) => {
+            let vertices: Vec<_> = ray
+                .vertices
+                .iter()
+                .map(|v| (v.events, v.object, v.face, v.medium))
+                .collect();
+            p.matches(&vertices)
+        }
         Leaf::Path(steps) => {
             steps.len() == ray.vertices.len()
                 && steps

@@ -229,6 +229,58 @@ pub fn write_indexed_map(
     RayMap::open(dir).expect("open")
 }
 
+/// Random path expressions (the inside of `path(..)`): steps of event sets at places,
+/// object and face name patterns, `any`, repetitions, groups and alternations.
+pub fn pattern() -> impl Strategy<Value = String> {
+    let event = prop::sample::select(Event::ALL.iter().map(|e| e.name()).collect::<Vec<_>>());
+    let events = prop_oneof![
+        2 => event.clone().prop_map(|e| e.to_string()),
+        1 => prop::collection::vec(event.clone(), 2..3).prop_map(|v| v.join("|")),
+        1 => prop::collection::vec(event, 2..3).prop_map(|v| v.join("+")),
+    ];
+    let object = (0..3usize).prop_flat_map(|o| {
+        let (name, faces) = OBJECTS[o];
+        let stem: String = name.chars().take(2).collect();
+        prop_oneof![
+            Just(name.to_string()),
+            Just(format!("{stem}*")),
+            Just("*".to_string()),
+            (0..faces.len()).prop_map(move |f| format!("{name}.{}", faces[f])),
+            (0..faces.len()).prop_map(move |f| format!("*.{}", faces[f])),
+        ]
+    });
+    let place = prop_oneof![
+        3 => object,
+        1 => prop::sample::select(MEDIA.to_vec()).prop_map(|m| format!("medium {m}")),
+        1 => prop::sample::select(SURFACES.to_vec()).prop_map(|s| format!("surface {s}")),
+    ];
+    let step = prop_oneof![
+        2 => events.clone(),
+        2 => (events, place.clone()).prop_map(|(e, p)| format!("{e}({p})")),
+        1 => Just("any".to_string()),
+        1 => place.prop_map(|p| format!("any({p})")),
+    ];
+    let quant = prop_oneof![
+        3 => Just(String::new()),
+        2 => Just("*".to_string()),
+        1 => Just("+".to_string()),
+        1 => Just("?".to_string()),
+        1 => (0..3u32, 0..3u32).prop_map(|(a, b)| format!("{{{a},{}}}", a + b)),
+        1 => (0..3u32).prop_map(|a| format!("{{{a},}}")),
+    ];
+    let item =
+        (step, quant.clone()).prop_map(|(s, q)| if q.is_empty() { s } else { format!("({s}){q}") });
+    item.prop_recursive(2, 10, 4, move |inner| {
+        prop_oneof![
+            prop::collection::vec(inner.clone(), 1..4).prop_map(|v| v.join(", ")),
+            (prop::collection::vec(inner.clone(), 2..3), quant.clone())
+                .prop_map(|(v, q)| format!("({}){q}", v.join(" | "))),
+            (prop::collection::vec(inner, 2..4), quant.clone())
+                .prop_map(|(v, q)| format!("({}){q}", v.join(", "))),
+        ]
+    })
+}
+
 /// Random criteria in the text syntax, over the names of [`dictionary`].
 pub fn criterion() -> impl Strategy<Value = String> {
     let event = prop::sample::select(
@@ -278,14 +330,15 @@ pub fn criterion() -> impl Strategy<Value = String> {
     ];
     let terminal = prop::sample::select(TERMINAL.iter().map(|e| e.name()).collect::<Vec<_>>());
     let leaf = prop_oneof![
-        prop::sample::select(SOURCES.to_vec()).prop_map(|s| format!("source({s})")),
-        (events.clone(), count.clone()).prop_map(|(e, c)| format!("{e}{c}")),
-        (events_at, place.clone(), count.clone()).prop_map(|(e, p, c)| format!("{e}({p}){c}")),
-        (place.clone(), count.clone()).prop_map(|(p, c)| format!("crossed({p}){c}")),
-        (prop::sample::select(DETECTORS.to_vec()), region, count)
+        2 => pattern().prop_map(|p| format!("path({p})")),
+        1 => prop::sample::select(SOURCES.to_vec()).prop_map(|s| format!("source({s})")),
+        1 => (events.clone(), count.clone()).prop_map(|(e, c)| format!("{e}{c}")),
+        1 => (events_at, place.clone(), count.clone()).prop_map(|(e, p, c)| format!("{e}({p}){c}")),
+        1 => (place.clone(), count.clone()).prop_map(|(p, c)| format!("crossed({p}){c}")),
+        1 => (prop::sample::select(DETECTORS.to_vec()), region, count)
             .prop_map(|(d, r, c)| format!("detected({d}{r}){c}")),
-        terminal.clone().prop_map(|t| format!("ended({t})")),
-        (terminal, place).prop_map(|(t, p)| format!("ended({t}, {p})")),
+        1 => terminal.clone().prop_map(|t| format!("ended({t})")),
+        1 => (terminal, place).prop_map(|(t, p)| format!("ended({t}, {p})")),
     ];
     leaf.prop_recursive(3, 12, 3, |inner| {
         prop_oneof![
