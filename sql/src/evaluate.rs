@@ -245,7 +245,14 @@ pub struct PerRaySelection {
 impl PerRaySelection {
     pub fn new(node: &Node, tables: &MapTables) -> PerRaySelection {
         PerRaySelection {
-            layout: Layout::new(node, tables.ray_faces, tables.index.is_some()),
+            layout: Layout::new(
+                node,
+                tables.ray_faces,
+                tables
+                    .index
+                    .as_ref()
+                    .is_some_and(|c| tables.index_always || c.spares_most()),
+            ),
             tables: tables.clone(),
             schema: selection_schema(),
             text: format!("{node:?}"),

@@ -36,6 +36,10 @@ pub struct QueryOptions {
     /// (format 1.3), where the map has one. Off: every such leaf counts `segments` rows, as
     /// before the index (the reference the index is measured against).
     pub path_index: bool,
+    /// Use the path index even where it spares reading `segments` for few rays
+    /// ([`IndexCoverage::spares_most`]); slower there, the same rays. For tests of the
+    /// indexed walk over maps with many rays past the cap.
+    pub path_index_always: bool,
 }
 
 /// How a criterion runs; every choice selects the same rays (the property tests hold the
@@ -70,6 +74,7 @@ impl Default for QueryOptions {
             memory_limit: DEFAULT_MEMORY_LIMIT,
             plan: CriterionPlan::Auto,
             path_index: true,
+            path_index_always: false,
         }
     }
 }
@@ -108,6 +113,8 @@ pub struct MapTables {
     pub plan: CriterionPlan,
     /// What the path index covers, when the map has one and the options use it.
     pub index: Option<Arc<IndexCoverage>>,
+    /// [`QueryOptions::path_index_always`].
+    pub index_always: bool,
 }
 
 /// What a map's path index covers: the parts with a path table, and the ray-id ranges whose
@@ -119,6 +126,8 @@ pub struct IndexCoverage {
     pub parts: Vec<u64>,
     /// Inclusive `(first, last)` ray ids, ascending, not touching.
     pub unindexed: Vec<(u64, u64)>,
+    /// Rays in the map.
+    pub rays: u64,
 }
 
 impl IndexCoverage {
@@ -142,12 +151,21 @@ impl IndexCoverage {
             }
         }
         cover.unindexed.sort_unstable();
+        cover.rays = map.ray_count();
         (!cover.parts.is_empty()).then_some(cover)
     }
 
-    /// Rays the index decides, of `total`.
-    pub fn rays_indexed(&self, total: u64) -> u64 {
-        total.saturating_sub(self.unindexed.iter().map(|(a, b)| b - a + 1).sum())
+    /// Rays of the chunks whose `segments` rows an indexed walk must still read.
+    pub fn rays_in_unindexed_chunks(&self) -> u64 {
+        self.unindexed.iter().map(|(a, b)| b - a + 1).sum()
+    }
+
+    /// Whether the index spares reading `segments` for most rays. Where it does not (a
+    /// diffuse scene, whose rays past the cap sit in nearly every chunk), an indexed walk
+    /// reads `segments` almost whole and `rays.path` and the path tables too: measured 15 to
+    /// 30 % slower on the keypad (docs/performance.md), so criteria count `segments` there.
+    pub fn spares_most(&self) -> bool {
+        self.rays_in_unindexed_chunks().saturating_mul(2) <= self.rays
     }
 }
 
@@ -170,6 +188,7 @@ pub fn map_tables(map: &RayMap, options: QueryOptions) -> Result<MapTables> {
             .then(|| IndexCoverage::of(map))
             .flatten()
             .map(Arc::new),
+        index_always: options.path_index_always,
     })
 }
 

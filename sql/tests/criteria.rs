@@ -43,7 +43,10 @@ proptest! {
         for plan in [CriterionPlan::PerRay, CriterionPlan::Joins] {
             for (partitions, pushdown) in [(1, false), (2, true), (2, false), (1, true)] {
                 let map = raymap_format::RayMap::open(map.root()).expect("open");
-                selectors.push(Selector::new(map, QueryOptions { partitions, pushdown, plan, ..QueryOptions::default() }).expect("selector"));
+                // The indexed walk even where most rays are past the cap (the default
+                // counts segments there).
+                let path_index_always = pushdown;
+                selectors.push(Selector::new(map, QueryOptions { partitions, pushdown, plan, path_index_always, ..QueryOptions::default() }).expect("selector"));
             }
         }
         for partitions in [1, 2] {
@@ -154,4 +157,39 @@ proptest! {
             }
         }
     }
+}
+
+/// The path expression of `docs/criteria.md` in JSON is the text example, and both forms
+/// read back to themselves.
+#[test]
+fn the_documented_path_expression_is_the_same_in_text_and_json() {
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/criteria.md"))
+        .expect("docs/criteria.md");
+    let after = doc
+        .split("A path expression in JSON, the two-bounce ghost:")
+        .nth(1)
+        .expect("the JSON example's heading");
+    let json = after
+        .split("```json")
+        .nth(1)
+        .and_then(|b| b.split("```").next())
+        .expect("a json block");
+    let text =
+        "path(emitted, any*, specular(lens*), any*, specular(lens*), any*, detected(sensor))";
+    let from_text = raymap_sql::parse(text).expect("text");
+    let from_json = raymap_sql::criteria::Criterion::from_json(json).expect("json");
+    assert!(
+        matches!(from_text, raymap_sql::Criterion::Pattern(_)),
+        "{from_text:?}"
+    );
+    assert_eq!(from_text.to_json(), from_json.to_json());
+    let again =
+        raymap_sql::criteria::Criterion::from_json(&from_text.to_json()).expect("round trip");
+    assert_eq!(again.to_json(), from_text.to_json());
+    // An exact path stays exact.
+    let exact = raymap_sql::parse(
+        "path(emitted, refraction(lens1.front), refraction+dispersion(lens1.back), left)",
+    )
+    .expect("exact");
+    assert!(matches!(exact, raymap_sql::Criterion::Path(_)), "{exact:?}");
 }

@@ -171,3 +171,59 @@ fn a_diffuse_part_fills_its_table_and_indexes_no_more() {
         "{indexed} of {all} indexed"
     );
 }
+
+/// On the lens every ray is indexed: whole-tree criteria and path expressions are decided
+/// on the path tables without reading `segments` (the plan says so), a triangle leaf still
+/// reads `segments`, and every criterion selects what it selects without the index.
+#[test]
+fn criteria_on_the_lens_index_read_no_segments_and_select_the_same_rays() {
+    use raymap_sql::{QueryOptions, Selector};
+    let scene = example(
+        "examples/lens.toml",
+        &[(
+            "rays = 500000",
+            "rays = 20000\nchunk_rays = 1000\npart_chunks = 4",
+        )],
+    );
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("lens.raymap");
+    trace(&scene, &out, &TraceOptions::default()).expect("trace");
+    let open = |path_index| {
+        let options = QueryOptions {
+            path_index,
+            ..QueryOptions::default()
+        };
+        Selector::new(RayMap::open(&out).expect("open"), options).expect("selector")
+    };
+    let (with, without) = (open(true), open(false));
+    let decided = "decided per path by the path index (segments not read)";
+    for (text, on_index) in [
+        ("refraction(lens1) >= 2 and not tir(lens2)", true),
+        (
+            "(specular(lens1) or specular(lens3)) and not crossed(housing)",
+            true,
+        ),
+        ("not refraction(lens1, medium N-SK16)", true),
+        (
+            "path(emitted, any*, specular(lens*), any*, specular(lens*), any*, detected(sensor))",
+            true,
+        ),
+        ("path(emitted, (refraction)+, detected)", true),
+        ("crossed(lens1.front#0) = 0", false),
+    ] {
+        let node = with.bind(text).expect("bind");
+        let explain = with
+            .explain(with.plan(&node, None).expect("plan"))
+            .expect("explain");
+        assert_eq!(explain.contains(decided), on_index, "{text}:\n{explain}");
+        let (a, b) = (
+            with.select(&node, None).expect("select"),
+            without.select(&node, None).expect("select"),
+        );
+        assert_eq!(a, b, "{text}");
+        assert!(
+            !a.is_empty() || text.contains("#0"),
+            "{text} selects no ray"
+        );
+    }
+}

@@ -9,9 +9,16 @@
 //!            | "crossed" "(" place ")" [count]
 //!            | "detected" "(" name [ "," region ] ")" [count]
 //!            | "ended" "(" events [ "," place ] ")"
-//!            | "path" "(" step { "," step } ")"
+//!            | "path" "(" alt ")"
 //!            | events [ "(" place ")" ] [count]
-//! step      := event { "+" event } [ "(" name [ "." name ] ")" ]
+//! alt       := seq { "|" seq }
+//! seq       := piece { "," piece }
+//! piece     := ( "(" alt ")" | "any" [ "(" gplace ")" ] | step ) [ repeat ]
+//! repeat    := "*" | "+" | "?" | "{" integer [ "," [ integer ] ] "}"
+//! step      := event ( { "|" event } | { "+" event } ) [ "(" gplace ")" ]
+//! gplace    := gitem { "," gitem }
+//! gitem     := "surface" name | "medium" name | glob [ "." glob ]
+//! glob      := name or "*" pieces that touch: lens*, *.front, l*s1
 //! events    := event { "|" event }
 //! place     := item { "," item }
 //! item      := "surface" name | "medium" name | name [ "." name [ "#" integer ] ]
