@@ -80,12 +80,49 @@ def cases(manifest):
             f"SELECT count(*) FROM {R} WHERE events & {tir} <> 0 AND detectors & {1 << sensor} <> 0",
         ),
         (
+            "path expression: a two-bounce ghost",
+            "path(emitted, any*, specular(lens*), any*, specular(lens*), any*, detected(sensor))",
+            # Each vertex as a token <...> with E (emitted), S (specular on a lens), D
+            # (detected); the expression as a regular expression over the tokens.
+            f"SELECT count(*) FROM (SELECT ray_id, string_agg('<' || "
+            f"(CASE WHEN events & 1 <> 0 THEN 'E' ELSE '' END) || "
+            f"(CASE WHEN events & {spec} <> 0 AND object IN ({o1}, {o2}, {o3}) THEN 'S' ELSE '' END) || "
+            f"(CASE WHEN events & {1 << 8} <> 0 THEN 'D' ELSE '' END) || '>', '' ORDER BY seg) AS w "
+            f"FROM {S} GROUP BY ray_id) WHERE regexp_full_match(w, "
+            f"'<[^>]*E[^>]*>(<[^>]*>)*<[^>]*S[^>]*>(<[^>]*>)*<[^>]*S[^>]*>(<[^>]*>)*<[^>]*D[^>]*>')",
+        ),
+        (
             "detector region (hits)",
             "detected(sensor, ellipse(0.5, 0.5, 0.1, 0.1))",
             f"SELECT count(DISTINCT ray_id) FROM {H} WHERE detector = {sensor} AND "
             f"((u / 65535.0 - 0.5) / 0.1) ** 2 + ((v / 65535.0 - 0.5) / 0.1) ** 2 <= 1",
         ),
     ]
+
+
+def index_sql(manifest):
+    """criterion -> DuckDB SQL over the path index (format 1.3) counting the same rays: the
+    fair peer of raymap's indexed plan, deciding the tree once per unique path of `paths`
+    and joining `rays.path` to the selected paths. Exact only where every ray has a path
+    key (the lens: 100 % indexed); the keypad's unindexed rays would need `segments`."""
+    obj, face, det = ids(manifest)
+    o1, o2, o3, housing = obj["lens1"], obj["lens2"], obj["lens3"], obj["housing"]
+    refr, tir, spec = 1 << 3, 1 << 5, 1 << 1
+    P = "read_parquet('{m}/paths/*.parquet')"
+    R = "read_parquet('{m}/rays/*.parquet')"
+
+    def join(having):
+        return (f"SELECT count(*) FROM {R} r JOIN (SELECT path FROM {P} GROUP BY path "
+                f"HAVING {having}) p ON r.path = p.path")
+
+    return {
+        "refraction(lens1) >= 2 and not tir(lens2)": join(
+            f"sum(CASE WHEN object = {o1} AND events & {refr} <> 0 THEN 1 ELSE 0 END) >= 2 "
+            f"AND NOT bool_or(object = {o2} AND events & {tir} <> 0)"),
+        "(specular(lens1) or specular(lens3)) and not crossed(housing)": join(
+            f"bool_or((object = {o1} OR object = {o3}) AND events & {spec} <> 0) "
+            f"AND NOT bool_or(coalesce(object = {housing}, false))"),
+    }
 
 
 def run_raymap(args, repeat):
@@ -139,25 +176,38 @@ def main():
     print(f"machine: {a.threads} threads of {os.cpu_count()} cores, {cpu}; {platform.platform()}")
     print(f"map: {a.map}: {rays} rays, {segments} segment rows; duckdb {duckdb.__version__}")
     print()
-    print("| criterion | selected | raymap s (wall) | raymap M seg/s | DuckDB s | DuckDB M seg/s | raymap / DuckDB speed |")
-    print("|---|---|---|---|---|---|---|")
-    results = []
-    for name, crit, sql in cases(manifest):
-        t, wall, out = run_raymap(["select", a.map, crit, "--count", "--threads", str(a.threads)], a.repeat)
-        n = int(out.strip())
-        q = sql.format(m=a.map)
-        d_best = None
+    indexed = info.get("path_index", {}).get("rays_indexed") == rays
+    peers = index_sql(manifest) if indexed else {}
+
+    def duckdb_best(q, n, what):
+        best = None
         for _ in range(a.repeat):
             t0 = time.perf_counter()
             dn = con.execute(q).fetchone()[0]
             dt = time.perf_counter() - t0
-            d_best = dt if d_best is None else min(d_best, dt)
+            best = dt if best is None else min(best, dt)
         if dn != n:
-            sys.exit(f"{crit}: raymap selected {n} rays, DuckDB {dn}")
+            sys.exit(f"{what}: raymap selected {n} rays, DuckDB {dn}")
+        return best
+
+    print("| criterion | selected | raymap s (wall) | raymap `--no-index` s | index speed-up | "
+          "DuckDB over segments s | raymap / DuckDB | DuckDB on the index s | raymap / DuckDB on the index |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    results = []
+    for name, crit, sql in cases(manifest):
+        args = ["select", a.map, crit, "--count", "--threads", str(a.threads)]
+        t, wall, out = run_raymap(args, a.repeat)
+        t_old, _, out_old = run_raymap(args + ["--no-index"], a.repeat)
+        n = int(out.strip())
+        if int(out_old.strip()) != n:
+            sys.exit(f"{crit}: {n} rays with the index, {out_old.strip()} without")
+        d_best = duckdb_best(sql.format(m=a.map), n, crit)
+        d_index = duckdb_best(peers[crit].format(m=a.map), n, crit + " (index)") if crit in peers else None
         results.append(dict(name=name, criterion=crit, selected=n, raymap_s=t, raymap_wall_s=wall,
-                            duckdb_s=d_best))
-        print(f"| {name}: `{crit}` | {n} | {t:.3f} ({wall:.3f}) | {segments / t / 1e6:.0f} | "
-              f"{d_best:.3f} | {segments / d_best / 1e6:.0f} | {d_best / t:.2f}x |")
+                            raymap_no_index_s=t_old, duckdb_s=d_best, duckdb_index_s=d_index))
+        idx = f"{d_index:.3f} | {d_index / t:.2f}x" if d_index else "| "
+        print(f"| {name}: `{crit}` | {n} | {t:.3f} ({wall:.3f}) | {t_old:.3f} | {t_old / t:.1f}x | "
+              f"{d_best:.3f} | {d_best / t:.2f}x | {idx} |")
     # --limit: the paper's requested ray count.
     for crit in ["crossed(lens3.edge)", "refraction(lens1) >= 2 and not tir(lens2)"]:
         t, wall, out = run_raymap(["select", a.map, crit, "--limit", "1000", "--count",

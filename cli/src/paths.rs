@@ -196,7 +196,8 @@ fn tally_by_decoding(
 /// The same tally from the path index (format 1.3): per part, the path table gives each
 /// key's steps, `rays.path` each ray's key and `hits` its flux, so no ray is rebuilt. Rays
 /// without a key (past a part's cap, or in parts written before 1.3) are rebuilt as in
-/// [`tally_by_decoding`], chunk by chunk.
+/// [`tally_by_decoding`], chunk by chunk. Parts are tallied on one thread per core and
+/// merged in part order, so the sums do not depend on the thread count.
 fn tally_from_index(
     selector: &raymap_sql::Selector,
     criterion: Option<&str>,
@@ -208,74 +209,120 @@ fn tally_from_index(
         Some(text) => Some(selector.select(&selector.bind(text)?, None)?),
         None => None,
     };
-    let wanted = |id: u64| {
-        chosen
-            .as_ref()
-            .is_none_or(|ids| ids.binary_search(&id).is_ok())
-    };
+    let parts = map.parts().len();
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(parts.max(1));
+    let chosen = chosen.as_deref();
+    let mut results: Vec<Option<Result<(Groups, u64)>>> = (0..parts).map(|_| None).collect();
+    std::thread::scope(|scope| -> Result<()> {
+        let workers: Vec<_> = (0..threads)
+            .map(|t| {
+                scope.spawn(move || {
+                    (t..parts)
+                        .step_by(threads)
+                        .map(|pi| (pi, tally_part(map, pi, chosen, det, sample)))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        for w in workers {
+            let done = w
+                .join()
+                .map_err(|_| anyhow::anyhow!("a thread tallying paths failed"))?;
+            for (pi, r) in done {
+                results[pi] = Some(r);
+            }
+        }
+        Ok(())
+    })?;
     let mut groups = Groups::new();
     let mut selected = 0u64;
-    for (pi, part) in map.parts().iter().enumerate() {
-        // The part's paths by local id (keys are `run << 48 | part << 24 | local`).
-        let mut steps: Vec<Vec<Step>> = Vec::new();
-        let mut part_key: Option<u64> = None;
-        if let Some(file) = &part.paths {
-            for p in raymap_format::reader::read_path_table(file)? {
-                part_key = Some(p.key >> 24);
-                let local = (p.key & 0xFF_FFFF) as usize;
-                if steps.len() <= local {
-                    steps.resize(local + 1, Vec::new());
-                }
-                steps[local] = p
-                    .steps
-                    .iter()
-                    .map(|s| (s.events, s.object, s.face))
-                    .collect();
-            }
+    for r in results.into_iter().flatten() {
+        let (part_groups, n) = r?;
+        selected += n;
+        let mut sorted: Vec<_> = part_groups.into_iter().collect();
+        sorted.sort_by(|a, b| a.0.cmp(&b.0));
+        for (path, t) in sorted {
+            let g = groups.entry(path).or_default();
+            g.rays += t.rays;
+            g.detector_w += t.detector_w;
         }
-        // Detector flux per ray, in ray-id order like the rays, walked alongside them.
-        let flux = match det {
-            Some(d) => detector_flux(map, pi, d)?,
-            None => Vec::new(),
-        };
-        let mut next_hit = 0;
-        let mut tally = vec![Tally::default(); steps.len()];
-        let mut unindexed: Vec<u64> = Vec::new();
-        for (id, key) in ray_keys(map, pi)? {
-            while next_hit < flux.len() && flux[next_hit].0 < id {
-                next_hit += 1;
+    }
+    Ok((groups, selected))
+}
+
+/// The tally of part `pi`'s selected rays (`chosen`: the selected ids, ascending; all when
+/// `None`).
+fn tally_part(
+    map: &RayMap,
+    pi: usize,
+    chosen: Option<&[u64]>,
+    det: Option<u16>,
+    sample: &SavedSample,
+) -> Result<(Groups, u64)> {
+    let wanted = |id: u64| chosen.is_none_or(|ids| ids.binary_search(&id).is_ok());
+    let mut groups = Groups::new();
+    let mut selected = 0u64;
+    let part = &map.parts()[pi];
+    // The part's paths by local id (keys are `run << 48 | part << 24 | local`).
+    let mut steps: Vec<Vec<Step>> = Vec::new();
+    let mut part_key: Option<u64> = None;
+    if let Some(file) = &part.paths {
+        for p in raymap_format::reader::read_path_table(file)? {
+            part_key = Some(p.key >> 24);
+            let local = (p.key & 0xFF_FFFF) as usize;
+            if steps.len() <= local {
+                steps.resize(local + 1, Vec::new());
             }
-            if !wanted(id) {
-                continue;
-            }
-            selected += 1;
-            let local = key
-                .filter(|k| Some(k >> 24) == part_key)
-                .map(|k| (k & 0xFF_FFFF) as usize)
-                .filter(|&l| l < steps.len() && !steps[l].is_empty());
-            match local {
-                Some(l) => {
-                    let t = &mut tally[l];
-                    t.rays += 1;
-                    if let Some(&(hit_id, f)) = flux.get(next_hit)
-                        && hit_id == id
-                    {
-                        t.detector_w += f * sample.weight(id);
-                    }
-                }
-                None => unindexed.push(id),
-            }
+            steps[local] = p
+                .steps
+                .iter()
+                .map(|s| (s.events, s.object, s.face))
+                .collect();
         }
-        for (path, t) in steps.into_iter().zip(tally) {
-            if t.rays > 0 {
-                let g = groups.entry(path).or_default();
-                g.rays += t.rays;
-                g.detector_w += t.detector_w;
-            }
+    }
+    // Detector flux per ray, in ray-id order like the rays, walked alongside them.
+    let flux = match det {
+        Some(d) => detector_flux(map, pi, d)?,
+        None => Vec::new(),
+    };
+    let mut next_hit = 0;
+    let mut tally = vec![Tally::default(); steps.len()];
+    let mut unindexed: Vec<u64> = Vec::new();
+    for (id, key) in ray_keys(map, pi)? {
+        while next_hit < flux.len() && flux[next_hit].0 < id {
+            next_hit += 1;
         }
-        if unindexed.is_empty() {
+        if !wanted(id) {
             continue;
         }
+        selected += 1;
+        let local = key
+            .filter(|k| Some(k >> 24) == part_key)
+            .map(|k| (k & 0xFF_FFFF) as usize)
+            .filter(|&l| l < steps.len() && !steps[l].is_empty());
+        match local {
+            Some(l) => {
+                let t = &mut tally[l];
+                t.rays += 1;
+                if let Some(&(hit_id, f)) = flux.get(next_hit)
+                    && hit_id == id
+                {
+                    t.detector_w += f * sample.weight(id);
+                }
+            }
+            None => unindexed.push(id),
+        }
+    }
+    for (path, t) in steps.into_iter().zip(tally) {
+        if t.rays > 0 {
+            let g = groups.entry(path).or_default();
+            g.rays += t.rays;
+            g.detector_w += t.detector_w;
+        }
+    }
+    if !unindexed.is_empty() {
         for chunk in map.chunks().iter().filter(|c| c.part == pi) {
             let lo = unindexed.partition_point(|&id| id < chunk.first_ray);
             if unindexed.get(lo).is_none_or(|&id| id > chunk.last_ray) {

@@ -93,6 +93,7 @@ pub(crate) fn open(map: &Path, a: OpenArgs) -> Result<Selector> {
             CriterionPlanArg::Joins => raymap_sql::CriterionPlan::Joins,
         },
         path_index: !a.no_index,
+        path_index_always: false,
     };
     Ok(Selector::new(m, options)?)
 }

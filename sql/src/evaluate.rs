@@ -117,11 +117,16 @@ struct Layout {
     /// mesh triangle): their row tests run on the path tables, once per unique path, and
     /// `segments` is read only for the rays without a path key.
     indexed: bool,
+    /// Every ray has a path key and every leaf is a function of the path (no `source`,
+    /// no detector leaf): the whole tree is decided once per unique path, every leaf on
+    /// the path tables, and the walk reads only `rays.ray_id` and `rays.path`.
+    on_paths: bool,
 }
 
 impl Layout {
-    /// `index`: the map has a path index that the options allow.
-    fn new(node: &Node, faces: bool, index: bool) -> Layout {
+    /// `index`: whether the map has a path index that the options allow, and whether it
+    /// has every ray.
+    fn new(node: &Node, faces: bool, index: IndexUse) -> Layout {
         let mut layout = Layout {
             tree: Tree::Const(false),
             slots: Vec::new(),
@@ -130,9 +135,32 @@ impl Layout {
             automata: Vec::new(),
             driven: false,
             indexed: false,
+            on_paths: false,
         };
         let mut seen: Vec<Leaf> = Vec::new();
-        layout.tree = layout.build(node, faces, &mut seen);
+        // Only where `segments` would be read: a tree that the summary decides alone reads
+        // `rays` either way, and its summary columns cost less than `rays.path`.
+        if index == IndexUse::Whole
+            && node
+                .leaves()
+                .iter()
+                .any(|l| input_of(l, faces) == Input::Segments)
+            && node.leaves().iter().all(|l| {
+                !matches!(l, Leaf::Source(_) | Leaf::Hits { .. })
+                    && (path_decides(l) || {
+                        // Summary leaves (events anywhere, objects, faces, vertex count) are
+                        // functions of the path too.
+                        input_of(l, faces) == Input::Rays
+                    })
+            })
+        {
+            layout.on_paths = true;
+            layout.tree = layout.build(node, faces, true, &mut seen);
+            layout.indexed = true;
+            return layout;
+        }
+        let index = index != IndexUse::No;
+        layout.tree = layout.build(node, faces, false, &mut seen);
         let segment_leaves: Vec<&Leaf> = seen
             .iter()
             .filter(|l| input_of(l, faces) == Input::Segments)
@@ -149,17 +177,28 @@ impl Layout {
         layout
     }
 
-    fn build(&mut self, node: &Node, faces: bool, seen: &mut Vec<Leaf>) -> Tree {
+    /// `paths`: every leaf is counted on `segments` (decided on the path tables), summary
+    /// leaves included.
+    fn build(&mut self, node: &Node, faces: bool, paths: bool, seen: &mut Vec<Leaf>) -> Tree {
+        let mut all = |args: &[Node], s: &mut Self| -> Vec<Tree> {
+            args.iter()
+                .map(|a| s.build(a, faces, paths, seen))
+                .collect()
+        };
         match node {
             Node::Const(b) => Tree::Const(*b),
-            Node::Not(a) => Tree::Not(Box::new(self.build(a, faces, seen))),
-            Node::And(args) => Tree::And(args.iter().map(|a| self.build(a, faces, seen)).collect()),
-            Node::Or(args) => Tree::Or(args.iter().map(|a| self.build(a, faces, seen)).collect()),
+            Node::Not(a) => Tree::Not(Box::new(all(std::slice::from_ref(a), self).remove(0))),
+            Node::And(args) => Tree::And(all(args, self)),
+            Node::Or(args) => Tree::Or(all(args, self)),
             Node::Leaf(leaf) => {
                 if let Some(i) = seen.iter().position(|l| l == leaf) {
                     return Tree::Leaf(i);
                 }
-                let slot = match input_of(leaf, faces) {
+                let input = match input_of(leaf, faces) {
+                    Input::Rays if paths => Input::Segments,
+                    other => other,
+                };
+                let slot = match input {
                     Input::Rays => {
                         self.summary.push(
                             rays_test(leaf, "", faces).unwrap_or(datafusion::prelude::lit(false)),
@@ -213,10 +252,20 @@ impl Layout {
     }
 }
 
+/// What the path index can do for a layout.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum IndexUse {
+    No,
+    /// Decide the `segments` leaves; some rays lack a key.
+    Partial,
+    /// Every ray has a key.
+    Whole,
+}
+
 /// Whether `hits` decides the tree alone: detector leaves only, and the tree false for a
 /// ray without hits rows (the evaluator would then read `hits` only).
 pub fn hits_decide_alone(node: &Node, faces: bool) -> bool {
-    let layout = Layout::new(node, faces, false);
+    let layout = Layout::new(node, faces, IndexUse::No);
     layout.driven
         && layout
             .counted
@@ -248,10 +297,11 @@ impl PerRaySelection {
             layout: Layout::new(
                 node,
                 tables.ray_faces,
-                tables
-                    .index
-                    .as_ref()
-                    .is_some_and(|c| tables.index_always || c.spares_most()),
+                match &tables.index {
+                    Some(c) if c.unindexed.is_empty() => IndexUse::Whole,
+                    Some(c) if tables.index_always || c.spares_most() => IndexUse::Partial,
+                    _ => IndexUse::No,
+                },
             ),
             tables: tables.clone(),
             schema: selection_schema(),
@@ -404,6 +454,9 @@ impl TableProvider for PerRaySelection {
                         plan: paths,
                         tests: path_tests,
                         automata: automata.clone(),
+                        tree: self.layout.on_paths.then(|| {
+                            Arc::new((self.layout.tree.clone(), self.layout.slots.clone()))
+                        }),
                         values: Arc::new(tokio::sync::OnceCell::new()),
                     };
                     let child = (!cover.unindexed.is_empty())
@@ -455,6 +508,8 @@ struct PathSide {
     plan: Arc<dyn ExecutionPlan>,
     tests: Vec<Arc<dyn PhysicalExpr>>,
     automata: Vec<AutomatonRun>,
+    /// The whole tree and its slots, where the layout is decided on the paths.
+    tree: Option<Arc<(Tree, Vec<Slot>)>>,
     values: Arc<tokio::sync::OnceCell<Arc<PathValues>>>,
 }
 
@@ -476,6 +531,19 @@ struct PartValues {
     states: Vec<u64>,
     /// Whether the table has path `local`.
     present: Vec<bool>,
+    /// Whether the tree selects path `local` (layouts decided on the paths).
+    selected: Vec<bool>,
+}
+
+/// A tree's value on one path: `leaf(slot)` gives each leaf's.
+fn eval_path(tree: &Tree, leaf: &impl Fn(usize) -> bool) -> bool {
+    match tree {
+        Tree::Const(b) => *b,
+        Tree::Leaf(i) => leaf(*i),
+        Tree::Not(a) => !eval_path(a, leaf),
+        Tree::And(args) => args.iter().all(|a| eval_path(a, leaf)),
+        Tree::Or(args) => args.iter().any(|a| eval_path(a, leaf)),
+    }
 }
 
 impl PathSide {
@@ -528,6 +596,25 @@ impl PathSide {
                             *s = a.automaton.step(*s, a.matched(&masks, r));
                         }
                         current = Some((part, values));
+                    }
+                }
+                if let Some(t) = &self.tree {
+                    let (tree, slots) = t.as_ref();
+                    for pv in out.parts.values_mut() {
+                        pv.selected = (0..pv.present.len())
+                            .map(|local| {
+                                pv.present[local]
+                                    && eval_path(tree, &|i| match &slots[i] {
+                                        Slot::Counted { row, count, .. } => {
+                                            count.holds(u64::from(pv.counts[local * tests + row]))
+                                        }
+                                        Slot::Automaton { k, .. } => self.automata[*k]
+                                            .automaton
+                                            .accepts(pv.states[local * automata + k]),
+                                        Slot::Summary(_) => false,
+                                    })
+                            })
+                            .collect();
                     }
                 }
                 out.paths = out
@@ -592,6 +679,43 @@ fn apply_paths(
         }
     }
     Ok(())
+}
+
+/// Which rays of a batch the tree selects, by their paths' values (a tree decided on the
+/// paths; every ray has a key).
+fn selected_on_paths(
+    ids: &[u64],
+    keys: &arrow_array::UInt64Array,
+    values: &PathValues,
+) -> DfResult<BooleanArray> {
+    let mut cached: Option<(u64, &PartValues)> = None;
+    let mut out = arrow_buffer::BooleanBufferBuilder::new(ids.len());
+    for (i, &id) in ids.iter().enumerate() {
+        let missing = || {
+            DataFusionError::Execution(format!(
+                "ray {id}: no path for its key in the path tables (damaged map? `raymap verify` checks it)"
+            ))
+        };
+        if keys.is_null(i) {
+            return Err(missing());
+        }
+        let key = keys.value(i);
+        let part = key >> 24;
+        let pv = match cached {
+            Some((p, v)) if p == part => v,
+            _ => {
+                let v = values.parts.get(&part).ok_or_else(missing)?;
+                cached = Some((part, v));
+                v
+            }
+        };
+        let local = (key & 0xFF_FFFF) as usize;
+        if !pv.present.get(local).copied().unwrap_or(false) {
+            return Err(missing());
+        }
+        out.append(pv.selected[local]);
+    }
+    Ok(BooleanArray::new(out.finish(), None))
 }
 
 /// The evaluator operator. Child 0 is `rays` (unless the layout is `driven` by its one
@@ -661,6 +785,9 @@ impl DisplayAs for PerRayExec {
                     None => "segments not read",
                 };
                 write!(f, " decided per path by the path index ({rows})")?;
+                if self.layout.on_paths {
+                    write!(f, ", the whole tree once per path (rays.path read)")?;
+                }
             }
         }
         write!(f, ", tree={}", self.text)
@@ -1247,6 +1374,26 @@ impl Walk {
                 continue;
             }
             let ids = batch.column(0).as_primitive::<UInt64Type>();
+            if self.layout.on_paths {
+                let (Some(side), Some(k)) = (
+                    self.counted.first().and_then(|c| c.paths.as_ref()),
+                    self.path_column,
+                ) else {
+                    return internal_err!("per-ray evaluator: a tree on the paths without them");
+                };
+                let values = side.values(&self.context).await?;
+                let keys = batch.column(k).as_primitive::<UInt64Type>();
+                let keep = selected_on_paths(ids.values(), keys, &values)?;
+                if keep.true_count() == 0 {
+                    continue;
+                }
+                let (first, last) = (ids.value(0), ids.value(ids.len() - 1));
+                if last - first == ids.len() as u64 - 1 {
+                    return Ok(Some(Selected::Mask { first, mask: keep }));
+                }
+                let ids: ArrayRef = Arc::new(ids.clone());
+                return Ok(Some(Selected::Ids(filter(&ids, &keep)?)));
+            }
             for c in &mut self.counted {
                 c.count(ids.values()).await?;
                 if let (Some(side), Some(k)) = (&c.paths, self.path_column) {
@@ -1356,7 +1503,7 @@ mod tests {
             Node::Leaf(hit),
             Node::Leaf(Leaf::Source(1)),
         ]);
-        let l = Layout::new(&node, true, false);
+        let l = Layout::new(&node, true, IndexUse::No);
         assert_eq!(l.slots.len(), 3);
         assert_eq!(l.summary.len(), 1);
         assert_eq!(columns(&l.summary[0]), ["source"]);

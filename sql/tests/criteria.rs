@@ -35,7 +35,7 @@ proptest! {
             0 => None,
             1 => Some(1000),
             2 => Some(3),
-            _ => (part % 2 == 0).then_some(4),
+            _ => part.is_multiple_of(2).then_some(4),
         };
         let map = common::write_indexed_map(dir.path(), &rays, chunk, 2, cap);
         prop_assert_eq!(map.parts().iter().any(|p| p.paths.is_some()), index != 0);

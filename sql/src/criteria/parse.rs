@@ -504,12 +504,14 @@ impl Parser<'_> {
             );
             let at = self.at();
             match self.peek() {
+                // After `a+b`, a `|` is the alternation of steps: `(a+b | c)`.
+                Tok::Punct("|") if all => break,
                 Tok::Punct(p @ ("|" | "+")) if next_is_name => {
                     let plus = *p == "+";
-                    if (plus && any) || (!plus && all) {
+                    if plus && any {
                         return Err(self.err_at(
                             at,
-                            "a step's events are joined by `|` (any of them) or `+` (all of them), not both",
+                            "a step's events are joined by `|` (any of them) or `+` (all of them), not both (group the steps to alternate: `(a | b) | c+d`)",
                         ));
                     }
                     any |= !plus;

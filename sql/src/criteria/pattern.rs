@@ -288,7 +288,11 @@ mod tests {
     #[test]
     fn too_many_positions_and_empty_counts_are_errors() {
         let r = Regex::Repeat(Box::new(atom('a')), 64, Some(64));
-        assert!(Automaton::new(&r).unwrap_err().contains("at most 63"));
+        assert!(
+            Automaton::new(&r)
+                .expect_err("64 positions")
+                .contains("at most 63")
+        );
         let r = Regex::Repeat(Box::new(atom('a')), 3, Some(2));
         assert!(Automaton::new(&r).is_err());
     }
