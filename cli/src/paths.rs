@@ -214,7 +214,7 @@ fn tally_from_index(
         .map_or(1, |n| n.get())
         .min(parts.max(1));
     let chosen = chosen.as_deref();
-    let mut results: Vec<Option<Result<(Groups, u64)>>> = (0..parts).map(|_| None).collect();
+    let mut results: Vec<Option<Result<PartTally>>> = (0..parts).map(|_| None).collect();
     std::thread::scope(|scope| -> Result<()> {
         let workers: Vec<_> = (0..threads)
             .map(|t| {
@@ -238,12 +238,14 @@ fn tally_from_index(
     })?;
     let mut groups = Groups::new();
     let mut selected = 0u64;
+    // In part order, and within a part in local-id order, then the rebuilt rays' groups
+    // sorted: the same sums for any thread count.
     for r in results.into_iter().flatten() {
-        let (part_groups, n) = r?;
+        let (listed, rebuilt, n) = r?;
         selected += n;
-        let mut sorted: Vec<_> = part_groups.into_iter().collect();
-        sorted.sort_by(|a, b| a.0.cmp(&b.0));
-        for (path, t) in sorted {
+        let mut rebuilt: Vec<_> = rebuilt.into_iter().collect();
+        rebuilt.sort_by(|a, b| a.0.cmp(&b.0));
+        for (path, t) in listed.into_iter().chain(rebuilt) {
             let g = groups.entry(path).or_default();
             g.rays += t.rays;
             g.detector_w += t.detector_w;
@@ -253,20 +255,22 @@ fn tally_from_index(
 }
 
 /// The tally of part `pi`'s selected rays (`chosen`: the selected ids, ascending; all when
-/// `None`).
+/// `None`): the table's paths, the rebuilt rays' groups, and the number selected.
 fn tally_part(
     map: &RayMap,
     pi: usize,
     chosen: Option<&[u64]>,
     det: Option<u16>,
     sample: &SavedSample,
-) -> Result<(Groups, u64)> {
+) -> Result<PartTally> {
     let wanted = |id: u64| chosen.is_none_or(|ids| ids.binary_search(&id).is_ok());
     let mut groups = Groups::new();
     let mut selected = 0u64;
     let part = &map.parts()[pi];
-    // The part's paths by local id (keys are `run << 48 | part << 24 | local`).
+    // The part's paths by local id (keys are `run << 48 | part << 24 | local`), with the
+    // table's ray count of each.
     let mut steps: Vec<Vec<Step>> = Vec::new();
+    let mut table_rays: Vec<u64> = Vec::new();
     let mut part_key: Option<u64> = None;
     if let Some(file) = &part.paths {
         for p in raymap_format::reader::read_path_table(file)? {
@@ -274,7 +278,9 @@ fn tally_part(
             let local = (p.key & 0xFF_FFFF) as usize;
             if steps.len() <= local {
                 steps.resize(local + 1, Vec::new());
+                table_rays.resize(local + 1, 0);
             }
+            table_rays[local] = p.rays;
             steps[local] = p
                 .steps
                 .iter()
@@ -282,46 +288,59 @@ fn tally_part(
                 .collect();
         }
     }
-    // Detector flux per ray, in ray-id order like the rays, walked alongside them.
-    let flux = match det {
-        Some(d) => detector_flux(map, pi, d)?,
-        None => Vec::new(),
+    let keys = ray_keys(map, pi)?;
+    let local_of = |key: u64| {
+        (key != NO_KEY && Some(key >> 24) == part_key)
+            .then_some((key & 0xFF_FFFF) as usize)
+            .filter(|&l| l < steps.len() && !steps[l].is_empty())
     };
-    let mut next_hit = 0;
     let mut tally = vec![Tally::default(); steps.len()];
     let mut unindexed: Vec<u64> = Vec::new();
-    for (id, key) in ray_keys(map, pi)? {
-        while next_hit < flux.len() && flux[next_hit].0 < id {
-            next_hit += 1;
-        }
-        if !wanted(id) {
-            continue;
-        }
-        selected += 1;
-        let local = key
-            .filter(|k| Some(k >> 24) == part_key)
-            .map(|k| (k & 0xFF_FFFF) as usize)
-            .filter(|&l| l < steps.len() && !steps[l].is_empty());
-        match local {
-            Some(l) => {
-                let t = &mut tally[l];
-                t.rays += 1;
-                if let Some(&(hit_id, f)) = flux.get(next_hit)
-                    && hit_id == id
-                {
-                    t.detector_w += f * sample.weight(id);
+    match chosen {
+        // Every ray: the table counts each path's rays; only the unindexed are listed.
+        None => {
+            for (l, t) in tally.iter_mut().enumerate() {
+                t.rays = table_rays[l];
+            }
+            selected = keys.keys.len() as u64;
+            for (i, &k) in keys.keys.iter().enumerate() {
+                if local_of(k).is_none() {
+                    unindexed.push(keys.id(i));
                 }
             }
-            None => unindexed.push(id),
+        }
+        Some(ids) => {
+            for (i, &key) in keys.keys.iter().enumerate() {
+                let id = keys.id(i);
+                if ids.binary_search(&id).is_err() {
+                    continue;
+                }
+                selected += 1;
+                match local_of(key) {
+                    Some(l) => tally[l].rays += 1,
+                    None => unindexed.push(id),
+                }
+            }
         }
     }
-    for (path, t) in steps.into_iter().zip(tally) {
-        if t.rays > 0 {
-            let g = groups.entry(path).or_default();
-            g.rays += t.rays;
-            g.detector_w += t.detector_w;
+    // Detector flux, hit ray by hit ray.
+    if let Some(d) = det {
+        for (hit_id, f) in detector_flux(map, pi, d)? {
+            if !wanted(hit_id) {
+                continue;
+            }
+            if let Some(l) = keys.position(hit_id).and_then(|i| local_of(keys.keys[i])) {
+                tally[l].detector_w += f * sample.weight(hit_id);
+            }
         }
     }
+    // Paths of the table that differ only in their media are one path here: the global
+    // merge adds them up.
+    let listed: Vec<(Vec<Step>, Tally)> = steps
+        .into_iter()
+        .zip(tally)
+        .filter(|(_, t)| t.rays > 0)
+        .collect();
     if !unindexed.is_empty() {
         for chunk in map.chunks().iter().filter(|c| c.part == pi) {
             let lo = unindexed.partition_point(|&id| id < chunk.first_ray);
@@ -335,39 +354,106 @@ fn tally_part(
             }
         }
     }
-    Ok((groups, selected))
+    Ok((listed, groups, selected))
 }
 
-/// Part `pi`'s rays in id order with their path keys (none in files before 1.3).
-fn ray_keys(map: &RayMap, pi: usize) -> Result<Vec<(u64, Option<u64>)>> {
-    let path = &map.parts()[pi].file(Table::Rays).path;
+/// A part's tally: its table's paths (local-id order), its rebuilt rays' groups, and how
+/// many of its rays are selected.
+type PartTally = (Vec<(Vec<Step>, Tally)>, Groups, u64);
+
+/// A ray without a path key, in [`PartKeys::keys`].
+const NO_KEY: u64 = u64::MAX;
+
+/// A part's rays in id order and their path keys ([`NO_KEY`] for none).
+struct PartKeys {
+    /// The ids, where they are not `first..first + n` (gaps, or a file written so).
+    ids: Option<Vec<u64>>,
+    first: u64,
+    keys: Vec<u64>,
+}
+
+impl PartKeys {
+    fn id(&self, i: usize) -> u64 {
+        match &self.ids {
+            Some(ids) => ids[i],
+            None => self.first + i as u64,
+        }
+    }
+
+    /// The position of ray `id`, if the part has it.
+    fn position(&self, id: u64) -> Option<usize> {
+        match &self.ids {
+            Some(ids) => ids.binary_search(&id).ok(),
+            None => id
+                .checked_sub(self.first)
+                .map(|i| i as usize)
+                .filter(|&i| i < self.keys.len()),
+        }
+    }
+}
+
+/// Part `pi`'s rays with their path keys (none in files before 1.3). Where the part's ids
+/// run without a gap (as the tracer writes them), only the keys are read.
+fn ray_keys(map: &RayMap, pi: usize) -> Result<PartKeys> {
+    let table = map.parts()[pi].file(Table::Rays);
+    let path = &table.path;
     let file = std::fs::File::open(path).with_context(|| path.display().to_string())?;
-    let builder = ParquetRecordBatchReaderBuilder::try_new(file)?;
+    let builder = ParquetRecordBatchReaderBuilder::try_new(file)?.with_batch_size(BATCH);
     let has_path = builder.schema().column_with_name("path").is_some();
-    let columns: &[&str] = if has_path {
-        &["ray_id", "path"]
-    } else {
-        &["ray_id"]
+    let first = table.row_groups.first().map_or(0, |g| g.first_ray);
+    let mut next = first;
+    let positional = table.row_groups.iter().all(|g| {
+        let ok = g.first_ray == next && g.last_ray - g.first_ray + 1 == g.rows;
+        next = g.last_ray + 1;
+        ok
+    });
+    let columns: &[&str] = match (has_path, positional) {
+        (true, true) => &["path"],
+        (true, false) => &["ray_id", "path"],
+        _ => &["ray_id"],
     };
     let mask = ProjectionMask::columns(builder.parquet_schema(), columns.iter().copied());
-    let mut out = Vec::new();
+    let n = map.parts()[pi].rays() as usize;
+    let mut out = PartKeys {
+        ids: (!positional).then(|| Vec::with_capacity(n)),
+        first,
+        keys: Vec::with_capacity(n),
+    };
     for b in builder.with_projection(mask).build()? {
         let b = b.with_context(|| path.display().to_string())?;
-        let id = b.column(0).as_primitive::<UInt64Type>();
-        let key = has_path.then(|| b.column(1).as_primitive::<UInt64Type>());
-        for i in 0..b.num_rows() {
-            let k = key.filter(|k| k.is_valid(i)).map(|k| k.value(i));
-            out.push((id.value(i), k));
+        if let Some(ids) = &mut out.ids {
+            ids.extend_from_slice(b.column(0).as_primitive::<UInt64Type>().values());
         }
+        match has_path {
+            true => {
+                let k = b.column(b.num_columns() - 1).as_primitive::<UInt64Type>();
+                if k.null_count() == 0 {
+                    out.keys.extend_from_slice(k.values());
+                } else {
+                    out.keys.extend(k.iter().map(|k| k.unwrap_or(NO_KEY)));
+                }
+            }
+            false => out.keys.extend(std::iter::repeat_n(NO_KEY, b.num_rows())),
+        }
+    }
+    if positional && out.keys.len() != n {
+        anyhow::bail!(
+            "{}: {} rows, its row groups say {n}",
+            path.display(),
+            out.keys.len()
+        );
     }
     Ok(out)
 }
+
+/// Rows per batch of this command's own Parquet readers.
+const BATCH: usize = 1 << 16;
 
 /// Per ray of part `pi` that registered on detector `det`, in id order: its flux there (W).
 fn detector_flux(map: &RayMap, pi: usize, det: u16) -> Result<Vec<(u64, f64)>> {
     let path = &map.parts()[pi].file(Table::Hits).path;
     let file = std::fs::File::open(path).with_context(|| path.display().to_string())?;
-    let builder = ParquetRecordBatchReaderBuilder::try_new(file)?;
+    let builder = ParquetRecordBatchReaderBuilder::try_new(file)?.with_batch_size(BATCH);
     let mask = ProjectionMask::columns(builder.parquet_schema(), ["ray_id", "detector", "flux"]);
     let mut out: Vec<(u64, f64)> = Vec::new();
     for b in builder.with_projection(mask).build()? {
