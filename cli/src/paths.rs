@@ -10,7 +10,7 @@ use parquet::arrow::ProjectionMask;
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use raymap_format::detector::{SavedSample, detector_grid};
 use raymap_format::{RayMap, RayRecord, Table, event_names};
-use raymap_sql::datafusion::arrow::array::{Array, AsArray};
+use raymap_sql::datafusion::arrow::array::AsArray;
 use raymap_sql::datafusion::arrow::datatypes::{Float32Type, UInt16Type, UInt64Type};
 
 use crate::export::for_each_selected;
@@ -288,9 +288,9 @@ fn tally_part(
                 .collect();
         }
     }
-    let keys = ray_keys(map, pi)?;
+    let keys = map.parts()[pi].path_keys()?;
     let local_of = |key: u64| {
-        (key != NO_KEY && Some(key >> 24) == part_key)
+        (key != raymap_format::reader::NO_KEY && Some(key >> 24) == part_key)
             .then_some((key & 0xFF_FFFF) as usize)
             .filter(|&l| l < steps.len() && !steps[l].is_empty())
     };
@@ -360,91 +360,6 @@ fn tally_part(
 /// A part's tally: its table's paths (local-id order), its rebuilt rays' groups, and how
 /// many of its rays are selected.
 type PartTally = (Vec<(Vec<Step>, Tally)>, Groups, u64);
-
-/// A ray without a path key, in [`PartKeys::keys`].
-const NO_KEY: u64 = u64::MAX;
-
-/// A part's rays in id order and their path keys ([`NO_KEY`] for none).
-struct PartKeys {
-    /// The ids, where they are not `first..first + n` (gaps, or a file written so).
-    ids: Option<Vec<u64>>,
-    first: u64,
-    keys: Vec<u64>,
-}
-
-impl PartKeys {
-    fn id(&self, i: usize) -> u64 {
-        match &self.ids {
-            Some(ids) => ids[i],
-            None => self.first + i as u64,
-        }
-    }
-
-    /// The position of ray `id`, if the part has it.
-    fn position(&self, id: u64) -> Option<usize> {
-        match &self.ids {
-            Some(ids) => ids.binary_search(&id).ok(),
-            None => id
-                .checked_sub(self.first)
-                .map(|i| i as usize)
-                .filter(|&i| i < self.keys.len()),
-        }
-    }
-}
-
-/// Part `pi`'s rays with their path keys (none in files before 1.3). Where the part's ids
-/// run without a gap (as the tracer writes them), only the keys are read.
-fn ray_keys(map: &RayMap, pi: usize) -> Result<PartKeys> {
-    let table = map.parts()[pi].file(Table::Rays);
-    let path = &table.path;
-    let file = std::fs::File::open(path).with_context(|| path.display().to_string())?;
-    let builder = ParquetRecordBatchReaderBuilder::try_new(file)?.with_batch_size(BATCH);
-    let has_path = builder.schema().column_with_name("path").is_some();
-    let first = table.row_groups.first().map_or(0, |g| g.first_ray);
-    let mut next = first;
-    let positional = table.row_groups.iter().all(|g| {
-        let ok = g.first_ray == next && g.last_ray - g.first_ray + 1 == g.rows;
-        next = g.last_ray + 1;
-        ok
-    });
-    let columns: &[&str] = match (has_path, positional) {
-        (true, true) => &["path"],
-        (true, false) => &["ray_id", "path"],
-        _ => &["ray_id"],
-    };
-    let mask = ProjectionMask::columns(builder.parquet_schema(), columns.iter().copied());
-    let n = map.parts()[pi].rays() as usize;
-    let mut out = PartKeys {
-        ids: (!positional).then(|| Vec::with_capacity(n)),
-        first,
-        keys: Vec::with_capacity(n),
-    };
-    for b in builder.with_projection(mask).build()? {
-        let b = b.with_context(|| path.display().to_string())?;
-        if let Some(ids) = &mut out.ids {
-            ids.extend_from_slice(b.column(0).as_primitive::<UInt64Type>().values());
-        }
-        match has_path {
-            true => {
-                let k = b.column(b.num_columns() - 1).as_primitive::<UInt64Type>();
-                if k.null_count() == 0 {
-                    out.keys.extend_from_slice(k.values());
-                } else {
-                    out.keys.extend(k.iter().map(|k| k.unwrap_or(NO_KEY)));
-                }
-            }
-            false => out.keys.extend(std::iter::repeat_n(NO_KEY, b.num_rows())),
-        }
-    }
-    if positional && out.keys.len() != n {
-        anyhow::bail!(
-            "{}: {} rows, its row groups say {n}",
-            path.display(),
-            out.keys.len()
-        );
-    }
-    Ok(out)
-}
 
 /// Rows per batch of this command's own Parquet readers.
 const BATCH: usize = 1 << 16;

@@ -83,6 +83,64 @@ impl Part {
             .collect()
     }
 
+    /// The part's rays in id order with their path keys ([`NO_KEY`] where a ray has none,
+    /// every ray of a file before 1.3). Where the ids run without a gap through the file (as
+    /// the tracer writes them) only `rays.path` is read, and the ids follow from positions.
+    pub fn path_keys(&self) -> Result<PathKeys> {
+        let table = self.file(Table::Rays);
+        let path = &table.path;
+        let f = File::open(path).map_err(|e| Error::io(path, e))?;
+        let builder = ParquetRecordBatchReaderBuilder::new_with_metadata(f, table.meta.clone())
+            .with_batch_size(1 << 16);
+        let has_path = builder.schema().column_with_name("path").is_some();
+        let first = table.row_groups.first().map_or(0, |g| g.first_ray);
+        let mut next = first;
+        let positional = table.row_groups.iter().all(|g| {
+            let ok = g.first_ray == next && g.last_ray - g.first_ray + 1 == g.rows;
+            next = g.last_ray.saturating_add(1);
+            ok
+        });
+        let columns: &[&str] = match (has_path, positional) {
+            (true, true) => &["path"],
+            (true, false) => &["ray_id", "path"],
+            _ => &["ray_id"],
+        };
+        let mask = ProjectionMask::columns(builder.parquet_schema(), columns.iter().copied());
+        let n = usize::try_from(self.rays()).unwrap_or(0);
+        let mut out = PathKeys {
+            ids: (!positional).then(|| Vec::with_capacity(n)),
+            first,
+            keys: Vec::with_capacity(n),
+        };
+        let reader = builder
+            .with_projection(mask)
+            .build()
+            .map_err(|e| Error::corrupt(path, e.to_string()))?;
+        for b in reader {
+            let b = b.map_err(|e| Error::corrupt(path, e.to_string()))?;
+            if let Some(ids) = &mut out.ids {
+                ids.extend_from_slice(column::<UInt64Array>(&b, "ray_id", path)?.values());
+            }
+            if has_path {
+                let k = column::<UInt64Array>(&b, "path", path)?;
+                if k.null_count() == 0 {
+                    out.keys.extend_from_slice(k.values());
+                } else {
+                    out.keys.extend(k.iter().map(|k| k.unwrap_or(NO_KEY)));
+                }
+            } else {
+                out.keys.extend(std::iter::repeat_n(NO_KEY, b.num_rows()));
+            }
+        }
+        if out.keys.len() != n {
+            return Err(Error::corrupt(
+                path,
+                format!("{} rows, its row groups say {n}", out.keys.len()),
+            ));
+        }
+        Ok(out)
+    }
+
     /// Rays in the part.
     pub fn rays(&self) -> u64 {
         self.file(Table::Rays)
@@ -90,6 +148,40 @@ impl Part {
             .iter()
             .map(|g| g.rows)
             .sum()
+    }
+}
+
+/// A ray without a path key, in [`PathKeys::keys`].
+pub const NO_KEY: u64 = u64::MAX;
+
+/// A part's rays in id order and their path keys ([`Part::path_keys`]).
+#[derive(Debug, Clone)]
+pub struct PathKeys {
+    /// The ids, where they are not `first..first + n`.
+    pub ids: Option<Vec<u64>>,
+    pub first: u64,
+    /// Each ray's key, [`NO_KEY`] for none.
+    pub keys: Vec<u64>,
+}
+
+impl PathKeys {
+    /// The id of the ray at position `i`.
+    pub fn id(&self, i: usize) -> u64 {
+        match &self.ids {
+            Some(ids) => ids[i],
+            None => self.first + i as u64,
+        }
+    }
+
+    /// The position of ray `id`, if the part has it.
+    pub fn position(&self, id: u64) -> Option<usize> {
+        match &self.ids {
+            Some(ids) => ids.binary_search(&id).ok(),
+            None => id
+                .checked_sub(self.first)
+                .and_then(|i| usize::try_from(i).ok())
+                .filter(|&i| i < self.keys.len()),
+        }
     }
 }
 

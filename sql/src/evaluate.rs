@@ -426,7 +426,7 @@ impl TableProvider for PerRaySelection {
         let mut children = Vec::new();
         let mut summary = Vec::new();
         let index = self.index();
-        if !self.layout.driven {
+        if !self.layout.driven && !self.layout.on_paths {
             let extra: &[&str] = if index.is_some() { &["path"] } else { &[] };
             let (rays, tests) = scan_for(
                 state,
@@ -477,10 +477,15 @@ impl TableProvider for PerRaySelection {
                 automata: automata.clone(),
             });
         }
+        let parts = match index {
+            Some(c) if self.layout.on_paths => c.parts.clone(),
+            _ => Vec::new(),
+        };
         Ok(Arc::new(PerRayExec::new(
             children,
             summary,
             inputs,
+            parts,
             self.layout.clone(),
             self.text.clone(),
         )?))
@@ -531,8 +536,9 @@ struct PartValues {
     states: Vec<u64>,
     /// Whether the table has path `local`.
     present: Vec<bool>,
-    /// Whether the tree selects path `local` (layouts decided on the paths).
-    selected: Vec<bool>,
+    /// Whether the tree selects path `local` (layouts decided on the paths): 1 yes, 0 no,
+    /// 2 no such path.
+    selected: Vec<u8>,
 }
 
 /// A tree's value on one path: `leaf(slot)` gives each leaf's.
@@ -603,16 +609,18 @@ impl PathSide {
                     for pv in out.parts.values_mut() {
                         pv.selected = (0..pv.present.len())
                             .map(|local| {
-                                pv.present[local]
-                                    && eval_path(tree, &|i| match &slots[i] {
-                                        Slot::Counted { row, count, .. } => {
-                                            count.holds(u64::from(pv.counts[local * tests + row]))
-                                        }
-                                        Slot::Automaton { k, .. } => self.automata[*k]
-                                            .automaton
-                                            .accepts(pv.states[local * automata + k]),
-                                        Slot::Summary(_) => false,
-                                    })
+                                if !pv.present[local] {
+                                    return 2;
+                                }
+                                u8::from(eval_path(tree, &|i| match &slots[i] {
+                                    Slot::Counted { row, count, .. } => {
+                                        count.holds(u64::from(pv.counts[local * tests + row]))
+                                    }
+                                    Slot::Automaton { k, .. } => self.automata[*k]
+                                        .automaton
+                                        .accepts(pv.states[local * automata + k]),
+                                    Slot::Summary(_) => false,
+                                }))
                             })
                             .collect();
                     }
@@ -681,41 +689,99 @@ fn apply_paths(
     Ok(())
 }
 
-/// Which rays of a batch the tree selects, by their paths' values (a tree decided on the
+/// The rays of a part that the tree selects, by their paths' values (a tree decided on the
 /// paths; every ray has a key).
-fn selected_on_paths(
-    ids: &[u64],
-    keys: &arrow_array::UInt64Array,
-    values: &PathValues,
-) -> DfResult<BooleanArray> {
-    let mut cached: Option<(u64, &PartValues)> = None;
-    let mut out = arrow_buffer::BooleanBufferBuilder::new(ids.len());
-    for (i, &id) in ids.iter().enumerate() {
-        let missing = || {
-            DataFusionError::Execution(format!(
-                "ray {id}: no path for its key in the path tables (damaged map? `raymap verify` checks it)"
-            ))
-        };
-        if keys.is_null(i) {
-            return Err(missing());
-        }
-        let key = keys.value(i);
+fn select_part(part: &raymap_format::Part, values: &PathValues) -> DfResult<Option<Selected>> {
+    let keys = part
+        .path_keys()
+        .map_err(|e| DataFusionError::External(Box::new(e)))?;
+    let n = keys.keys.len();
+    let mut words = vec![0u64; n.div_ceil(64)];
+    let mut cached: Option<(u64, &[u8])> = None;
+    for (i, &key) in keys.keys.iter().enumerate() {
         let part = key >> 24;
-        let pv = match cached {
-            Some((p, v)) if p == part => v,
+        let table = match cached {
+            Some((p, t)) if p == part => t,
             _ => {
-                let v = values.parts.get(&part).ok_or_else(missing)?;
-                cached = Some((part, v));
-                v
+                let t = values
+                    .parts
+                    .get(&part)
+                    .filter(|_| key != raymap_format::reader::NO_KEY)
+                    .map_or(&[][..], |v| &v.selected[..]);
+                cached = Some((part, t));
+                t
             }
         };
-        let local = (key & 0xFF_FFFF) as usize;
-        if !pv.present.get(local).copied().unwrap_or(false) {
-            return Err(missing());
+        match table.get((key & 0xFF_FFFF) as usize) {
+            Some(&v) if v <= 1 => words[i >> 6] |= u64::from(v) << (i & 63),
+            _ => {
+                return Err(DataFusionError::Execution(format!(
+                    "ray {}: no path for its key in the path tables (damaged map? `raymap verify` checks it)",
+                    keys.id(i)
+                )));
+            }
         }
-        out.append(pv.selected[local]);
     }
-    Ok(BooleanArray::new(out.finish(), None))
+    let bits = arrow_buffer::Buffer::from_vec(words);
+    let mask = BooleanArray::new(BooleanBuffer::new(bits, 0, n), None);
+    if mask.true_count() == 0 {
+        return Ok(None);
+    }
+    Ok(Some(match keys.ids {
+        None => Selected::Mask {
+            first: keys.first,
+            mask,
+        },
+        Some(ids) => {
+            let ids: ArrayRef = Arc::new(arrow_array::UInt64Array::from(ids));
+            Selected::Ids(filter(&ids, &mask)?)
+        }
+    }))
+}
+
+/// A tree decided on the paths: every part's keys read on blocking tasks, `threads` at a
+/// time, their selections taken in part order.
+fn on_paths_source(
+    parts: &[raymap_format::Part],
+    side: &PathSide,
+    context: &Arc<TaskContext>,
+    threads: usize,
+) -> Source {
+    let permits = Arc::new(tokio::sync::Semaphore::new(threads.max(1)));
+    let mut receivers = Vec::with_capacity(parts.len());
+    let mut tasks = Vec::with_capacity(parts.len());
+    for part in parts {
+        let (tx, rx) = tokio::sync::mpsc::channel(1);
+        let (part, side, context, permits) = (
+            part.clone(),
+            side.clone(),
+            Arc::clone(context),
+            Arc::clone(&permits),
+        );
+        tasks.push(SpawnedTask::spawn(async move {
+            let result = async {
+                let values = side.values(&context).await?;
+                let _permit = permits
+                    .acquire_owned()
+                    .await
+                    .map_err(|e| DataFusionError::External(Box::new(e)))?;
+                SpawnedTask::spawn_blocking(move || select_part(&part, &values))
+                    .join()
+                    .await
+                    .map_err(|e| DataFusionError::External(Box::new(e)))?
+            }
+            .await;
+            if let Some(r) = result.transpose() {
+                let _ = tx.send(r).await;
+            }
+        }));
+        receivers.push(rx);
+    }
+    Source::Tasks {
+        receivers,
+        current: 0,
+        _tasks: tasks,
+    }
 }
 
 /// The evaluator operator. Child 0 is `rays` (unless the layout is `driven` by its one
@@ -725,6 +791,8 @@ pub struct PerRayExec {
     children: Vec<Arc<dyn ExecutionPlan>>,
     summary: Vec<Arc<dyn PhysicalExpr>>,
     inputs: Vec<CountedInput>,
+    /// The map's parts, for a tree decided on the paths (which has no child).
+    parts: Vec<raymap_format::Part>,
     layout: Layout,
     text: String,
     properties: Arc<PlanProperties>,
@@ -735,6 +803,7 @@ impl PerRayExec {
         children: Vec<Arc<dyn ExecutionPlan>>,
         summary: Vec<Arc<dyn PhysicalExpr>>,
         inputs: Vec<CountedInput>,
+        parts: Vec<raymap_format::Part>,
         layout: Layout,
         text: String,
     ) -> DfResult<PerRayExec> {
@@ -754,6 +823,7 @@ impl PerRayExec {
             children,
             summary,
             inputs,
+            parts,
             layout,
             text,
             properties: Arc::new(properties),
@@ -866,6 +936,7 @@ impl ExecutionPlan for PerRayExec {
             children,
             self.summary.clone(),
             self.inputs.clone(),
+            self.parts.clone(),
             self.layout.clone(),
             self.text.clone(),
         )?))
@@ -878,6 +949,24 @@ impl ExecutionPlan for PerRayExec {
     ) -> DfResult<SendableRecordBatchStream> {
         if partition != 0 {
             return internal_err!("PerRayExec has one output partition, not {partition}");
+        }
+        if self.layout.on_paths {
+            let Some(side) = self.inputs.first().and_then(|i| i.paths.as_ref()) else {
+                return internal_err!("per-ray evaluator: a tree on the paths without them");
+            };
+            let threads = context.session_config().target_partitions();
+            let out = Output {
+                source: on_paths_source(&self.parts, side, &context, threads),
+                target: 1,
+                schema: selection_schema(),
+            };
+            let stream = futures::stream::unfold(out, |mut out| async move {
+                out.next_batch().await.transpose().map(|b| (b, out))
+            });
+            return Ok(Box::pin(RecordBatchStreamAdapter::new(
+                selection_schema(),
+                stream,
+            )));
         }
         let inputs = self.children[0].output_partitioning().partition_count();
         let source = if inputs == 1 {
@@ -1374,26 +1463,6 @@ impl Walk {
                 continue;
             }
             let ids = batch.column(0).as_primitive::<UInt64Type>();
-            if self.layout.on_paths {
-                let (Some(side), Some(k)) = (
-                    self.counted.first().and_then(|c| c.paths.as_ref()),
-                    self.path_column,
-                ) else {
-                    return internal_err!("per-ray evaluator: a tree on the paths without them");
-                };
-                let values = side.values(&self.context).await?;
-                let keys = batch.column(k).as_primitive::<UInt64Type>();
-                let keep = selected_on_paths(ids.values(), keys, &values)?;
-                if keep.true_count() == 0 {
-                    continue;
-                }
-                let (first, last) = (ids.value(0), ids.value(ids.len() - 1));
-                if last - first == ids.len() as u64 - 1 {
-                    return Ok(Some(Selected::Mask { first, mask: keep }));
-                }
-                let ids: ArrayRef = Arc::new(ids.clone());
-                return Ok(Some(Selected::Ids(filter(&ids, &keep)?)));
-            }
             for c in &mut self.counted {
                 c.count(ids.values()).await?;
                 if let (Some(side), Some(k)) = (&c.paths, self.path_column) {

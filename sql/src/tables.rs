@@ -122,8 +122,10 @@ pub struct MapTables {
 /// of a part without a path table), merged where adjacent.
 #[derive(Debug, Clone, Default)]
 pub struct IndexCoverage {
-    /// Part keys (`run << 24 | part`, as in a path key) of the parts with a path table.
-    pub parts: Vec<u64>,
+    /// The committed parts, in id order (a tree decided on the paths reads their keys).
+    pub parts: Vec<raymap_format::Part>,
+    /// Whether some part has a path table.
+    pub any_table: bool,
     /// Inclusive `(first, last)` ray ids, ascending, not touching.
     pub unindexed: Vec<(u64, u64)>,
     /// Rays in the map.
@@ -132,13 +134,14 @@ pub struct IndexCoverage {
 
 impl IndexCoverage {
     fn of(map: &RayMap) -> Option<IndexCoverage> {
-        let mut cover = IndexCoverage::default();
+        let mut cover = IndexCoverage {
+            parts: map.parts().to_vec(),
+            ..IndexCoverage::default()
+        };
         for part in map.parts() {
             let chunks = match &part.paths {
                 Some(_) => {
-                    cover
-                        .parts
-                        .push(u64::from(part.run) << 24 | u64::from(part.index));
+                    cover.any_table = true;
                     part.unindexed_chunks()
                 }
                 None => part.file(Table::Rays).row_groups.clone(),
@@ -152,7 +155,7 @@ impl IndexCoverage {
         }
         cover.unindexed.sort_unstable();
         cover.rays = map.ray_count();
-        (!cover.parts.is_empty()).then_some(cover)
+        cover.any_table.then_some(cover)
     }
 
     /// Rays of the chunks whose `segments` rows an indexed walk must still read.
