@@ -225,5 +225,15 @@ fn criteria_on_the_lens_index_read_no_segments_and_select_the_same_rays() {
             !a.is_empty() || text.contains("#0"),
             "{text} selects no ray"
         );
+        // SQL's select_rays takes every criterion, path expressions included.
+        let sql = format!("SELECT count(*) AS n FROM select_rays('{text}')");
+        let batches = with
+            .collect(with.sql_plan(&sql).expect("sql"))
+            .expect("run");
+        let n = batches[0]
+            .column(0)
+            .as_primitive::<arrow_array::types::Int64Type>()
+            .value(0);
+        assert_eq!(n as usize, a.len(), "{sql}");
     }
 }
