@@ -102,18 +102,18 @@ def cases(manifest):
 
 def index_sql(manifest):
     """criterion -> DuckDB SQL over the path index (format 1.3) counting the same rays: the
-    fair peer of raymap's indexed plan, deciding the tree once per unique path of `paths`
-    and joining `rays.path` to the selected paths. Exact only where every ray has a path
-    key (the lens: 100 % indexed); the keypad's unindexed rays would need `segments`."""
+    fair peer of raymap's indexed count, deciding the tree once per unique path of `paths`
+    and summing the selected paths' ray counts (`paths.rays`), as `raymap select --count`
+    does. Exact only where every ray has a path key (the lens: 100 % indexed); the keypad's
+    unindexed rays would need `segments`."""
     obj, face, det = ids(manifest)
     o1, o2, o3, housing = obj["lens1"], obj["lens2"], obj["lens3"], obj["housing"]
     refr, tir, spec = 1 << 3, 1 << 5, 1 << 1
     P = "read_parquet('{m}/paths/*.parquet')"
-    R = "read_parquet('{m}/rays/*.parquet')"
 
     def join(having):
-        return (f"SELECT count(*) FROM {R} r JOIN (SELECT path FROM {P} GROUP BY path "
-                f"HAVING {having}) p ON r.path = p.path")
+        return (f"SELECT sum(n) FROM (SELECT path, max(rays) AS n FROM {P} GROUP BY path "
+                f"HAVING {having})")
 
     return {
         "refraction(lens1) >= 2 and not tir(lens2)": join(

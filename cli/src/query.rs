@@ -265,6 +265,11 @@ pub fn select(a: SelectArgs) -> Result<()> {
         s.plan(&node, a.limit)?
     };
     if a.explain {
+        if counting && s.count_on_paths(&node)?.is_some() {
+            outln!(
+                "count: the path index decides the whole tree; the count is the sum of the selected paths' ray counts in the path tables (paths.rays), and no ray is read. Selecting the ids runs:"
+            );
+        }
         outln!("{}", s.explain(plan)?.trim_end());
         return Ok(());
     }

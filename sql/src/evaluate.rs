@@ -325,6 +325,49 @@ impl PerRaySelection {
         out
     }
 
+    /// Where the whole tree is decided on the paths: how many rays it selects, the sum of
+    /// the selected paths' ray counts in the path tables, so that no ray is read. `None`
+    /// where the tree is not decided so.
+    pub async fn count_on_paths(
+        &self,
+        state: &dyn Session,
+        context: Arc<TaskContext>,
+    ) -> DfResult<Option<u64>> {
+        let (true, Some((_, rows)), Some(automata)) = (
+            self.layout.on_paths,
+            self.layout.counted.first(),
+            self.layout.automata.first(),
+        ) else {
+            return Ok(None);
+        };
+        let (plan, tests) = scan_for(state, &self.tables.paths, "path", &["rays"], rows).await?;
+        let side = PathSide {
+            plan,
+            tests,
+            automata: automata.clone(),
+            tree: Some(Arc::new((
+                self.layout.tree.clone(),
+                self.layout.slots.clone(),
+            ))),
+            values: Arc::new(tokio::sync::OnceCell::new()),
+        };
+        let values = side.values(&context).await?;
+        Ok(Some(
+            values
+                .parts
+                .values()
+                .map(|p| {
+                    p.selected
+                        .iter()
+                        .zip(&p.rays)
+                        .filter(|(s, _)| **s == 1)
+                        .map(|(_, n)| n)
+                        .sum::<u64>()
+                })
+                .sum(),
+        ))
+    }
+
     /// Whether the path index decides the tree's `segments` leaves.
     pub fn uses_index(&self) -> bool {
         self.layout.indexed
@@ -539,6 +582,8 @@ struct PartValues {
     /// Whether the tree selects path `local` (layouts decided on the paths): 1 yes, 0 no,
     /// 2 no such path.
     selected: Vec<u8>,
+    /// The table's ray count of path `local`, where the scan read `rays`.
+    rays: Vec<u64>,
 }
 
 /// A tree's value on one path: `leaf(slot)` gives each leaf's.
@@ -569,6 +614,11 @@ impl PathSide {
                 };
                 for b in &batches {
                     let keys = b.column(0).as_primitive::<UInt64Type>().values();
+                    let rays = b
+                        .schema()
+                        .index_of("rays")
+                        .ok()
+                        .map(|i| b.column(i).as_primitive::<UInt64Type>().clone());
                     let masks = self
                         .tests
                         .iter()
@@ -586,6 +636,12 @@ impl PathSide {
                             values.present.resize(local + 1, false);
                             values.counts.resize((local + 1) * tests, 0);
                             values.states.resize((local + 1) * automata, 0);
+                        }
+                        if let Some(counts) = &rays {
+                            if values.rays.len() <= local {
+                                values.rays.resize(local + 1, 0);
+                            }
+                            values.rays[local] = counts.value(r);
                         }
                         if !values.present[local] {
                             values.present[local] = true;

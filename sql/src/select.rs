@@ -77,6 +77,19 @@ impl Selector {
         compile_in(node, &self.tables, limit, Order::Any)
     }
 
+    /// [`Selector::count`] from the path tables alone, where the index decides the whole
+    /// tree (not with the `joins` plan, which is kept for comparison).
+    pub fn count_on_paths(&self, node: &Node) -> Result<Option<u64>> {
+        if self.tables.plan == crate::tables::CriterionPlan::Joins {
+            return Ok(None);
+        }
+        let selection = crate::evaluate::PerRaySelection::new(node, &self.tables);
+        Ok(self.runtime.block_on(async {
+            let state = self.ctx.state();
+            selection.count_on_paths(&state, self.ctx.task_ctx()).await
+        })?)
+    }
+
     /// Ids of the selected rays, ascending (the first `limit` of them).
     pub fn select(&self, node: &Node, limit: Option<usize>) -> Result<Vec<u64>> {
         let plan = self.plan(node, limit)?;
@@ -84,9 +97,13 @@ impl Selector {
         Ok(ray_ids(&batches))
     }
 
-    /// How many rays are selected (at most `limit`), counted as the ids stream by: memory
-    /// does not grow with the selection.
+    /// How many rays are selected (at most `limit`). Where the path index decides the whole
+    /// tree, the sum of the selected paths' ray counts (no ray is read); otherwise counted as
+    /// the ids stream by: memory does not grow with the selection.
     pub fn count(&self, node: &Node, limit: Option<usize>) -> Result<u64> {
+        if let Some(n) = self.count_on_paths(node)? {
+            return Ok(limit.map_or(n, |l| n.min(l as u64)));
+        }
         let plan = self.count_plan(node, limit)?;
         let mut n = 0u64;
         self.try_for_each_batch(plan, |b| -> Result<()> {

@@ -193,3 +193,22 @@ fn the_documented_path_expression_is_the_same_in_text_and_json() {
     .expect("exact");
     assert!(matches!(exact, raymap_sql::Criterion::Path(_)), "{exact:?}");
 }
+
+/// Path expressions the random test once found misparsed: a name pattern that starts with
+/// `*`, an alternation after an `a+b` step, and `any` after an event set's `|`.
+#[test]
+fn path_expressions_that_once_failed_to_parse() {
+    for text in [
+        "path((dispersion|bulk_absorbed(lens), (any(*.outer))*, absorbed(surface mirror))+)",
+        "path((absorbed+detected | path_limit|absorbed)+)",
+        "path((roulette_survived|diffuse | any(gu*))*)",
+    ] {
+        let c = raymap_sql::parse(text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        assert!(
+            matches!(c, raymap_sql::Criterion::Pattern(_)),
+            "{text}: {c:?}"
+        );
+    }
+    let e = raymap_sql::parse("path(specular|diffuse+tir)").expect_err("mixed | and +");
+    assert!(e.to_string().contains("not both"), "{e}");
+}

@@ -498,10 +498,12 @@ impl Parser<'_> {
         let mut events = vec![self.name("an event name, `any` or `(`")?];
         let (mut any, mut all) = (false, false);
         loop {
-            let next_is_name = matches!(
-                self.tokens.get(self.pos + 1).map(|t| &t.0),
-                Some(Tok::Ident(_) | Tok::Str(_))
-            );
+            // `any` after a `|` starts the alternative `any`, not an event.
+            let next_is_name = match self.tokens.get(self.pos + 1).map(|t| &t.0) {
+                Some(Tok::Ident(w)) => !w.eq_ignore_ascii_case("any"),
+                Some(Tok::Str(_)) => true,
+                _ => false,
+            };
             let at = self.at();
             match self.peek() {
                 // After `a+b`, a `|` is the alternation of steps: `(a+b | c)`.

@@ -273,8 +273,12 @@ pub fn pattern() -> impl Strategy<Value = String> {
     item.prop_recursive(2, 10, 4, move |inner| {
         prop_oneof![
             prop::collection::vec(inner.clone(), 1..4).prop_map(|v| v.join(", ")),
-            (prop::collection::vec(inner.clone(), 2..3), quant.clone())
-                .prop_map(|(v, q)| format!("({}){q}", v.join(" | "))),
+            // Alternatives in parentheses: inside one step `a | b` is an event set, and
+            // `a | b+c` an error (docs/criteria.md).
+            (prop::collection::vec(inner.clone(), 2..3), quant.clone()).prop_map(|(v, q)| {
+                let alts: Vec<String> = v.iter().map(|a| format!("({a})")).collect();
+                format!("({}){q}", alts.join(" | "))
+            }),
             (prop::collection::vec(inner, 2..4), quant.clone())
                 .prop_map(|(v, q)| format!("({}){q}", v.join(", "))),
         ]
