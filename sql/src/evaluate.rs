@@ -624,6 +624,23 @@ impl PathSide {
                         .iter()
                         .map(|t| as_mask(t.evaluate(b)?.into_array(b.num_rows())?))
                         .collect::<DfResult<Vec<_>>>()?;
+                    // Per automaton, the positions each row matches (from the set bits of its
+                    // atoms' masks); per test, the mask as plain bools.
+                    let matched: Vec<Vec<u64>> = self
+                        .automata
+                        .iter()
+                        .map(|a| {
+                            let mut m = vec![0u64; b.num_rows()];
+                            for (atom, &t) in a.atoms.iter().enumerate() {
+                                for r in masks[t].values().set_indices() {
+                                    m[r] |= a.by_atom[atom];
+                                }
+                            }
+                            m
+                        })
+                        .collect();
+                    let bools: Vec<Vec<bool>> =
+                        masks.iter().map(|m| m.values().iter().collect()).collect();
                     let mut current: Option<(u64, &mut PartValues)> = None;
                     for (r, &key) in keys.iter().enumerate() {
                         let part = key >> 24;
@@ -649,13 +666,13 @@ impl PathSide {
                                 values.states[local * automata + k] = a.automaton.start();
                             }
                         }
-                        for (t, m) in masks.iter().enumerate() {
-                            values.counts[local * tests + t] += u32::from(m.value(r));
+                        for (t, m) in bools.iter().enumerate() {
+                            values.counts[local * tests + t] += u32::from(m[r]);
                         }
                         // A path's rows come in step order (the table is sorted by path, seg).
                         for (k, a) in self.automata.iter().enumerate() {
                             let s = &mut values.states[local * automata + k];
-                            *s = a.automaton.step(*s, a.matched(&masks, r));
+                            *s = a.automaton.step(*s, matched[k][r]);
                         }
                         current = Some((part, values));
                     }

@@ -123,4 +123,38 @@ fn a_1_3_run_appended_to_a_1_0_map_indexes_only_its_own_rays() {
         one("SELECT CAST(sum(n) AS BIGINT) FROM (SELECT max(rays) AS n FROM paths GROUP BY path)"),
         [6]
     );
+
+    // Criteria over the mixed map: the old parts' rays (no `path` column in their files)
+    // count `segments`, the new part's use its table; the same rays as without the index
+    // and as the reference, and the same counts.
+    let map = raymap_format::RayMap::open(&root).expect("open");
+    let options = |path_index, path_index_always| QueryOptions {
+        path_index,
+        path_index_always,
+        ..QueryOptions::default()
+    };
+    let selectors = [
+        options(true, false),
+        options(true, true),
+        options(false, false),
+    ]
+    .map(|o| Selector::new(raymap_format::RayMap::open(&root).expect("open"), o).expect("s"));
+    for text in [
+        "emitted and not left",
+        "left",
+        "path(emitted, any*, left)",
+        "path(emitted, emitted, left)",
+        "not path(emitted, left)",
+    ] {
+        let node = selectors[0].bind(text).expect("bind");
+        let expected = raymap_sql::criteria::reference::select(&map, &node).expect("reference");
+        for s in &selectors {
+            assert_eq!(s.select(&node, None).expect("select"), expected, "{text}");
+            assert_eq!(
+                s.count(&node, None).expect("count"),
+                expected.len() as u64,
+                "{text}"
+            );
+        }
+    }
 }
