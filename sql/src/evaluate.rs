@@ -78,13 +78,15 @@ struct AutomatonRun {
 }
 
 impl AutomatonRun {
-    /// The positions a row matches, from the row tests' masks.
-    fn matched(&self, masks: &[BooleanArray], r: usize) -> u64 {
-        self.atoms
-            .iter()
-            .zip(&self.by_atom)
-            .filter(|(t, _)| masks[**t].value(r))
-            .fold(0, |m, (_, p)| m | p)
+    /// Per row, the positions it matches, from the set bits of the atoms' row-test masks.
+    fn matched(&self, masks: &[BooleanArray], rows: usize) -> Vec<u64> {
+        let mut m = vec![0u64; rows];
+        for (atom, &t) in self.atoms.iter().enumerate() {
+            for r in masks[t].values().set_indices() {
+                m[r] |= self.by_atom[atom];
+            }
+        }
+        m
     }
 }
 
@@ -629,15 +631,7 @@ impl PathSide {
                     let matched: Vec<Vec<u64>> = self
                         .automata
                         .iter()
-                        .map(|a| {
-                            let mut m = vec![0u64; b.num_rows()];
-                            for (atom, &t) in a.atoms.iter().enumerate() {
-                                for r in masks[t].values().set_indices() {
-                                    m[r] |= a.by_atom[atom];
-                                }
-                            }
-                            m
-                        })
+                        .map(|a| a.matched(&masks, b.num_rows()))
                         .collect();
                     let bools: Vec<Vec<bool>> =
                         masks.iter().map(|m| m.values().iter().collect()).collect();
@@ -1336,9 +1330,10 @@ impl Counted {
                     }
                     // Every row, in order (a ray's rows are sorted by `seg`).
                     for (a, states) in self.automata.iter().zip(&mut self.states) {
-                        for r in 0..rows.len() {
+                        let positions = a.matched(&matched, rows.len());
+                        for (r, &p) in positions.iter().enumerate() {
                             let s = &mut states[at(r)];
-                            *s = a.automaton.step(*s, a.matched(&matched, r));
+                            *s = a.automaton.step(*s, p);
                         }
                     }
                 }

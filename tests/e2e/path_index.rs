@@ -108,8 +108,8 @@ fn check(map: &RayMap) -> (u64, u64) {
     (indexed, all)
 }
 
-#[test]
-fn the_lens_index_is_exact_and_covers_every_ray() {
+/// The lens example, 20,000 rays in 5 parts of 4 chunks, traced into `dir/lens.raymap`.
+fn traced_lens(dir: &std::path::Path) -> std::path::PathBuf {
     let scene = example(
         "examples/lens.toml",
         &[(
@@ -117,9 +117,15 @@ fn the_lens_index_is_exact_and_covers_every_ray() {
             "rays = 20000\nchunk_rays = 1000\npart_chunks = 4",
         )],
     );
-    let dir = tempfile::tempdir().expect("tmp");
-    let out = dir.path().join("lens.raymap");
+    let out = dir.join("lens.raymap");
     trace(&scene, &out, &TraceOptions::default()).expect("trace");
+    out
+}
+
+#[test]
+fn the_lens_index_is_exact_and_covers_every_ray() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = traced_lens(dir.path());
     let map = RayMap::open(&out).expect("open");
     assert_eq!(map.parts().len(), 5);
     assert_eq!(check(&map), (20_000, 20_000));
@@ -178,16 +184,8 @@ fn a_diffuse_part_fills_its_table_and_indexes_no_more() {
 #[test]
 fn criteria_on_the_lens_index_read_no_segments_and_select_the_same_rays() {
     use raymap_sql::{QueryOptions, Selector};
-    let scene = example(
-        "examples/lens.toml",
-        &[(
-            "rays = 500000",
-            "rays = 20000\nchunk_rays = 1000\npart_chunks = 4",
-        )],
-    );
     let dir = tempfile::tempdir().expect("tmp");
-    let out = dir.path().join("lens.raymap");
-    trace(&scene, &out, &TraceOptions::default()).expect("trace");
+    let out = traced_lens(dir.path());
     let open = |path_index| {
         let options = QueryOptions {
             path_index,
