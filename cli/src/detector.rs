@@ -5,10 +5,8 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use anyhow::{Context, Result};
-use raymap_format::detector::{DetectorGrid, Region, SelectedGrid, detector_grid};
-use raymap_sql::datafusion::arrow::array::{
-    Array, ArrayRef, Float32Array, Float64Array, RecordBatch, UInt16Array, UInt64Array,
-};
+use raymap_format::detector::{DetectorGrid, Region, detector_grid};
+use raymap_sql::datafusion::arrow::array::{ArrayRef, Float64Array, RecordBatch, UInt16Array};
 
 use crate::outln;
 use crate::query::{OpenArgs, open};
@@ -29,50 +27,6 @@ pub struct DetectorArgs<'a> {
     pub regions: &'a [String],
     pub criterion: Option<&'a str>,
     pub open: OpenArgs,
-}
-
-/// The grid from the saved hits of the rays that satisfy `criterion`.
-fn selected_grid(
-    map: &Path,
-    name: &str,
-    criterion: &str,
-    open_args: OpenArgs,
-) -> Result<DetectorGrid> {
-    let selector = open(map, open_args)?;
-    // Bound here first: a mistake is reported with its column, not from inside SQL.
-    selector.bind(criterion)?;
-    let mut grid = SelectedGrid::new(selector.map(), name)?;
-    let query = format!(
-        "SELECT h.ray_id, h.cell_x, h.cell_y, h.flux FROM hits h \
-         JOIN select_rays('{}') s ON h.ray_id = s.ray_id WHERE h.detector = {}",
-        criterion.replace('\'', "''"),
-        grid.detector_id()
-    );
-    let plan = selector.sql_plan(&query)?;
-    selector.try_for_each_batch(plan, |b| -> Result<()> {
-        let col = |i: usize| -> &dyn Array { b.column(i).as_ref() };
-        let ids = col(0)
-            .as_any()
-            .downcast_ref::<UInt64Array>()
-            .context("ray_id")?;
-        let cx = col(1)
-            .as_any()
-            .downcast_ref::<UInt16Array>()
-            .context("cell_x")?;
-        let cy = col(2)
-            .as_any()
-            .downcast_ref::<UInt16Array>()
-            .context("cell_y")?;
-        let flux = col(3)
-            .as_any()
-            .downcast_ref::<Float32Array>()
-            .context("flux")?;
-        for i in 0..b.num_rows() {
-            grid.add(ids.value(i), [cx.value(i), cy.value(i)], flux.value(i))?;
-        }
-        Ok(())
-    })?;
-    Ok(grid.finish())
 }
 
 fn csv(g: &DetectorGrid) -> String {
@@ -152,7 +106,7 @@ pub fn detector(a: DetectorArgs<'_>) -> Result<()> {
         .map(|r| Region::parse(r))
         .collect::<Result<Vec<_>, _>>()?;
     let g = match a.criterion {
-        Some(c) => selected_grid(a.map, a.name, c, a.open)?,
+        Some(c) => raymap_sql::detector::selected_grid(&open(a.map, a.open)?, a.name, c)?,
         None => {
             let map = raymap_format::RayMap::open(a.map)?;
             for (later, earlier) in map.manifest().runs_sharing_a_seed() {

@@ -12,7 +12,9 @@
 //! - [`register`]: a map's tables (segments, colours, hits, rays, detector results) and its
 //!   scene dictionary (sources, objects, faces, media, surfaces, detectors, wavelengths, runs,
 //!   events) in a DataFusion session, with the helpers of [`udf`] and `select_rays`;
-//! - [`select`]: [`Selector`], a map opened for queries.
+//! - [`select`]: [`Selector`], a map opened for queries;
+//! - [`rays`]: the selected rays rebuilt in id order; [`paths`]: their light paths, ranked;
+//!   [`detector`]: a detector's grid from the saved hits of a selection.
 //!
 //! Each module uses only those above it in this list (and [`udf`], [`error`]); a test in
 //! `tests/e2e/layers.rs` keeps the modules of every crate free of circles.
@@ -28,9 +30,12 @@
 
 pub mod compile;
 pub mod criteria;
+pub mod detector;
 pub mod error;
 pub mod evaluate;
 pub mod leaves;
+pub mod paths;
+pub mod rays;
 pub mod register;
 pub mod select;
 pub mod select_rays;

@@ -4,6 +4,7 @@
 //! ([`table`]). Text is drawn with a built-in 5x7 pixel font, so no font files are needed.
 
 pub mod colour;
+pub mod export;
 mod font;
 pub mod gltf;
 pub mod paint;
