@@ -230,6 +230,26 @@ enum Command {
         #[command(flatten)]
         open: query::OpenArgs,
     },
+    /// Serve a ray map (or a directory of ray maps) to the browser viewer and to scripts: a
+    /// local HTTP API (docs/api.md) and an interactive page. Prints the URL with its token.
+    Serve {
+        /// A ray map, or a directory whose ray maps are all served (new ones are picked up).
+        map: PathBuf,
+        /// Port to listen on (0: any free port).
+        #[arg(long, default_value_t = 7340)]
+        port: u16,
+        /// Address to listen on; anything but loopback exposes the map to the network.
+        #[arg(long, default_value = "127.0.0.1")]
+        bind: std::net::IpAddr,
+        /// Open the viewer in the default browser.
+        #[arg(long)]
+        open: bool,
+        /// Requests that may do work at once; the others wait.
+        #[arg(long, default_value_t = 4)]
+        slots: usize,
+        #[command(flatten)]
+        query: query::OpenArgs,
+    },
     /// Read every byte of a ray map and report damaged parts.
     Verify {
         map: PathBuf,
@@ -573,6 +593,48 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 output: output.as_deref(),
                 json,
                 open,
+            })?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Serve {
+            map,
+            port,
+            bind,
+            open,
+            slots,
+            query,
+        } => {
+            if !bind.is_loopback() {
+                eprintln!(
+                    "warning: --bind {bind}: the map and its API are reachable from other machines (with the token); loopback (127.0.0.1) is the default"
+                );
+            }
+            let options = raymap_serve::Options {
+                path: map.clone(),
+                bind,
+                port,
+                token: std::env::var("RAYMAP_TOKEN").ok(),
+                query: query::options(query)?,
+                slots,
+            };
+            raymap_serve::run(options, |l| {
+                println!("serving {} at {}", map.display(), l.url);
+                println!("token {}", l.token);
+                use std::io::Write as _;
+                let _ = std::io::stdout().flush();
+                if open {
+                    let opener = if cfg!(target_os = "macos") {
+                        "open"
+                    } else {
+                        "xdg-open"
+                    };
+                    if let Err(e) = std::process::Command::new(opener).arg(&l.url).spawn() {
+                        eprintln!(
+                            "warning: could not open a browser ({opener}: {e}); open {} yourself",
+                            l.url
+                        );
+                    }
+                }
             })?;
             Ok(ExitCode::SUCCESS)
         }

@@ -77,6 +77,11 @@ pub(crate) fn open(map: &Path, a: OpenArgs) -> Result<Selector> {
             m.ray_count()
         );
     }
+    Ok(Selector::new(m, options(a)?)?)
+}
+
+/// The query options the flags ask for.
+pub(crate) fn options(a: OpenArgs) -> Result<QueryOptions> {
     if a.threads == Some(0) {
         anyhow::bail!("--threads must be at least 1");
     }
@@ -95,7 +100,7 @@ pub(crate) fn open(map: &Path, a: OpenArgs) -> Result<Selector> {
         path_index: !a.no_index,
         path_index_always: false,
     };
-    Ok(Selector::new(m, options)?)
+    Ok(options)
 }
 
 /// Write batches to a Parquet file: beside it first, renamed when complete, so that a

@@ -288,3 +288,49 @@ impl std::fmt::Display for RayReport {
         Ok(())
     }
 }
+
+/// What happens optically at one vertex: the angle between the arriving ray and the surface
+/// normal, the refractive indices before and after, and the optical path length so far.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct VertexOptics {
+    /// Angle of incidence in degrees, 0 to 90 (none at the first vertex or without a normal).
+    pub incidence_deg: Option<f64>,
+    /// Index of the medium the ray arrives through (none at the first vertex).
+    pub index_before: Option<f64>,
+    /// Index of the medium it leaves through (none at the terminal vertex).
+    pub index_after: Option<f64>,
+    /// Optical path length from the first vertex to this one: the sum of length times index
+    /// over the segments before it (mm).
+    pub optical_path_mm: f64,
+}
+
+impl RayReport {
+    /// The optics of every vertex, in order.
+    pub fn optics(&self) -> Vec<VertexOptics> {
+        let mut out = Vec::with_capacity(self.vertices.len());
+        let mut opl = 0.0;
+        for (k, v) in self.vertices.iter().enumerate() {
+            let before = k
+                .checked_sub(1)
+                .and_then(|p| self.vertices[p].segment.as_ref());
+            if let Some(s) = before {
+                opl += s.length_mm * s.refractive_index;
+            }
+            let incidence_deg = before.zip(v.normal).and_then(|(s, n)| {
+                let d = s.direction;
+                let nn = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+                (nn > 0.0).then(|| {
+                    let c = ((d[0] * n[0] + d[1] * n[1] + d[2] * n[2]) / nn).abs();
+                    c.min(1.0).acos().to_degrees()
+                })
+            });
+            out.push(VertexOptics {
+                incidence_deg,
+                index_before: before.map(|s| s.refractive_index),
+                index_after: v.segment.as_ref().map(|s| s.refractive_index),
+                optical_path_mm: opl,
+            });
+        }
+        out
+    }
+}

@@ -206,12 +206,10 @@ fn tally_from_index(
             })
             .collect();
         for w in workers {
-            let done = w
-                .join()
-                .map_err(|_| Error::Io {
-                    path: map.root().to_path_buf(),
-                    source: std::io::Error::other("a thread tallying paths failed"),
-                })?;
+            let done = w.join().map_err(|_| Error::Io {
+                path: map.root().to_path_buf(),
+                source: std::io::Error::other("a thread tallying paths failed"),
+            })?;
             for (pi, r) in done {
                 results[pi] = Some(r);
             }

@@ -123,12 +123,7 @@ impl Selector {
         mut progress: impl FnMut(u64, u64),
     ) -> Result<Vec<u64>> {
         let plan = self.plan(node, limit)?;
-        let total = self.rows_read_by(&plan);
-        let physical = self.runtime.block_on(async {
-            DataFrame::new(self.ctx.state(), plan)
-                .create_physical_plan()
-                .await
-        })?;
+        let (total, physical) = self.scanned_plan(plan)?;
         let task = self.ctx.task_ctx();
         let run = Arc::clone(&physical);
         let handle = self
@@ -143,6 +138,58 @@ impl Selector {
             .block_on(handle)
             .map_err(|e| datafusion::error::DataFusionError::External(Box::new(e)))??;
         Ok(ray_ids(&batches))
+    }
+
+    /// [`Selector::count`] that calls `progress(rows_scanned, rows_to_scan)` about ten times
+    /// a second while it runs and stops when `progress` returns `false` (the asker has gone):
+    /// `None` then. A count decided on the path index is one step and reports no progress.
+    pub fn count_with_progress(
+        &self,
+        node: &Node,
+        mut progress: impl FnMut(u64, u64) -> bool,
+    ) -> Result<Option<u64>> {
+        if let Some(n) = self.count_on_paths(node)? {
+            return Ok(Some(n));
+        }
+        let plan = self.count_plan(node, None)?;
+        let (total, physical) = self.scanned_plan(plan)?;
+        let task = self.ctx.task_ctx();
+        let run = Arc::clone(&physical);
+        let handle = self.runtime.spawn(async move {
+            let mut stream = datafusion::physical_plan::execute_stream(run, task)?;
+            let mut n = 0u64;
+            while let Some(b) = stream.next().await {
+                n += b?.num_rows() as u64;
+            }
+            Ok::<u64, datafusion::error::DataFusionError>(n)
+        });
+        while !handle.is_finished() {
+            std::thread::sleep(std::time::Duration::from_millis(100));
+            if !progress(rows_scanned(physical.as_ref()), total) {
+                handle.abort();
+                return Ok(None);
+            }
+        }
+        let n = self
+            .runtime
+            .block_on(handle)
+            .map_err(|e| datafusion::error::DataFusionError::External(Box::new(e)))??;
+        Ok(Some(n))
+    }
+
+    /// The physical plan of `plan`, and how many rows of the map's tables it scans (for
+    /// progress).
+    fn scanned_plan(
+        &self,
+        plan: LogicalPlan,
+    ) -> Result<(u64, Arc<dyn datafusion::physical_plan::ExecutionPlan>)> {
+        let total = self.rows_read_by(&plan);
+        let physical = self.runtime.block_on(async {
+            DataFrame::new(self.ctx.state(), plan)
+                .create_physical_plan()
+                .await
+        })?;
+        Ok((total, physical))
     }
 
     /// Rows of the map's tables that a plan scans.

@@ -89,6 +89,22 @@ fn view_knows_the_format_only() {
     }
 }
 
+#[test]
+fn the_server_sits_above_the_libraries_and_below_the_cli() {
+    // The server answers from the query and view libraries; the tracer is not its business.
+    let serve = dependencies("serve");
+    for d in ["raymap-format", "raymap-sql", "raymap-view"] {
+        assert!(serve.iter().any(|x| x == d), "{serve:?}");
+    }
+    assert!(!serve.iter().any(|d| d == "raymap-engine"), "{serve:?}");
+    for krate in ["format", "engine", "sql", "view"] {
+        assert!(
+            !dependencies(krate).iter().any(|d| d == "raymap-serve"),
+            "{krate} must not depend on the server"
+        );
+    }
+}
+
 /// The README's example (`cargo run --release -p raymap-cli`) and its tests (`cargo test
 /// --workspace --release`) resolve every shared package with the same features, so that a
 /// newcomer compiles Arrow and DataFusion once (issue 22). A test dependency that turns on a
@@ -190,7 +206,7 @@ fn module_graph(
 /// `format`'s reader, writer and manifest and `engine`'s tracer and dictionary).
 #[test]
 fn modules_within_each_crate_do_not_import_in_circles() {
-    for krate in ["format", "engine", "sql", "view", "cli"] {
+    for krate in ["format", "engine", "sql", "view", "serve", "cli"] {
         let graph = module_graph(krate);
         // Depth-first search for a back edge, reporting the cycle it closes.
         fn visit(

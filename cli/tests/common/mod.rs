@@ -4,6 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+pub mod server;
+
 pub fn raymap(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_raymap"))
         .args(args)

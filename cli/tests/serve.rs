@@ -1,0 +1,629 @@
+//! `raymap serve` against the command line, on the shipped lens example: every endpoint
+//! answers what the command of the same name prints; bad requests get a 4xx with a clear
+//! message and the server goes on serving; clients that go away, 50 requests at once, and a
+//! map appended to while served.
+
+mod common;
+
+use common::server::{Server, f32s, u32s, u64s};
+use common::{raymap, stdout_line, text, traced_lens};
+use serde_json::{Value, json};
+use std::path::Path;
+
+const CRITERIA: &[&str] = &[
+    "detected(sensor)",
+    "refraction(lens1) >= 2 and not tir(lens2)",
+    "path(emitted, any*, specular(lens*), any*, specular(lens*), any*, detected(sensor))",
+    "detected(sensor, rect(0.4, 0.4, 0.6, 0.6))",
+];
+
+fn select_ids(map: &str, c: &str) -> Vec<u64> {
+    stdout_line(&raymap(&["select", map, c]))
+        .lines()
+        .filter(|l| !l.is_empty())
+        .map(|l| l.parse().expect("id"))
+        .collect()
+}
+
+fn cli_json(args: &[&str]) -> Value {
+    let o = raymap(args);
+    assert!(o.status.success(), "{}", text(&o));
+    serde_json::from_slice(&o.stdout).expect("JSON")
+}
+
+/// The final values of a streamed count, merged.
+fn counted(s: &Server, body: Value) -> Value {
+    let r = s.post("/api/count", &body);
+    assert_eq!(r.status, 200, "{}", r.text());
+    assert_eq!(r.header("content-type"), Some("application/x-ndjson"));
+    let mut out = json!({});
+    for line in r.lines() {
+        assert!(line.get("error").is_none(), "{line}");
+        for (k, v) in line.as_object().expect("object") {
+            out[k] = v.clone();
+        }
+    }
+    assert_eq!(out["done"], true, "the count ends with done: {out}");
+    out
+}
+
+#[test]
+fn every_endpoint_answers_what_the_cli_prints() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "20000");
+    let m = map.to_str().expect("utf8");
+    let s = Server::start(&map);
+
+    // The OpenAPI document lists every route the server has.
+    let doc = s.get("/api/openapi.json");
+    assert_eq!(doc.status, 200);
+    let doc = doc.json();
+    for (_, p) in raymap_serve::assets::ROUTES {
+        let key = if p.ends_with('/') {
+            format!("{p}{{id}}")
+        } else {
+            p.to_string()
+        };
+        assert!(doc["paths"].get(&key).is_some(), "{key} is not documented");
+    }
+
+    let maps = s.get("/api/maps").json();
+    assert_eq!(maps["maps"], json!(["lens.raymap"]));
+    let scene = s.get("/api/scene").json();
+    let info = cli_json(&["info", m, "--json"]);
+    assert_eq!(scene["rays_saved"], info["rays"], "{info}");
+    assert_eq!(scene["detectors"][0]["name"], "sensor");
+
+    // Geometry: every saved facet and two triangles per detector.
+    let g = s.get("/api/geometry");
+    assert_eq!(g.status, 200);
+    let (meta, arrays) = g.wire();
+    let facets = raymap_format::geometry::read_geometry(&map)
+        .expect("geometry")
+        .expect("saved");
+    assert_eq!(meta["triangles"], facets.len() + 2);
+    assert_eq!(f32s(&arrays["positions"]).len(), 9 * (facets.len() + 2));
+    assert_eq!(
+        f32s(&arrays["positions"])[..9],
+        facets[0].corners.concat()[..]
+    );
+
+    for c in CRITERIA {
+        // check: the same JSON form as `select --json`.
+        let checked = s.post("/api/check", &json!({ "criterion": c }));
+        assert_eq!(checked.status, 200, "{}", checked.text());
+        let cli = cli_json(&["select", m, c, "--count", "--json"]);
+        assert_eq!(checked.json()["criterion"], cli["criterion"], "{c}");
+        // count: rays, first ids and the flux of `detector --where`.
+        let n = counted(&s, json!({ "criterion": c, "ids": 25 }));
+        assert_eq!(n["rays"], cli["selected"], "{c}");
+        let ids = select_ids(m, c);
+        assert_eq!(
+            n["ids"],
+            json!(ids.iter().take(25).collect::<Vec<_>>()),
+            "{c}"
+        );
+        let det = cli_json(&["detector", m, "sensor", "--where", c, "--format", "json"]);
+        assert_eq!(n["flux"][0]["flux_w"], det["totals"]["flux_w"], "{c}");
+        let share = n["flux"][0]["share"].as_f64().expect("share");
+        assert!((0.0..=1.0).contains(&share), "{share}");
+    }
+    // No criterion: every saved ray, all of the detector's flux.
+    let all = counted(&s, json!({}));
+    assert_eq!(all["rays"], info["rays"]);
+    assert_eq!(all["flux"][0]["share"], 1.0);
+
+    trajectories_are_the_maps_vertices(&s, m);
+    reports_are_the_clis(&s, m);
+
+    // The detector grid of a selection, as `detector --where`.
+    for c in [None, Some(CRITERIA[1])] {
+        let mut body = json!({ "name": "sensor", "regions": ["ellipse(0.5, 0.5, 0.2, 0.2)"] });
+        let mut args = vec![
+            "detector",
+            m,
+            "sensor",
+            "--format",
+            "json",
+            "--region",
+            "ellipse(0.5, 0.5, 0.2, 0.2)",
+        ];
+        if let Some(c) = c {
+            body["criterion"] = json!(c);
+            args.extend(["--where", c]);
+        }
+        let r = s.post("/api/detector", &body);
+        assert_eq!(r.status, 200, "{}", r.text());
+        assert_eq!(r.json(), cli_json(&args), "{c:?}");
+    }
+
+    // The path table, as `paths --json`.
+    for c in [None, Some(CRITERIA[0])] {
+        let mut body = json!({ "top": 15 });
+        let mut args = vec!["paths", m, "--json", "--top", "15"];
+        if let Some(c) = c {
+            body["criterion"] = json!(c);
+            args.extend(["--where", c]);
+        }
+        let r = s.post("/api/paths", &body);
+        assert_eq!(r.status, 200, "{}", r.text());
+        assert_eq!(r.json(), cli_json(&args), "{c:?}");
+    }
+
+    // SQL, as `sql --format json`, with the row cap.
+    let q = "SELECT ray_id, count(*) AS n FROM segments GROUP BY ray_id ORDER BY ray_id LIMIT 40";
+    let r = s.post("/api/sql", &json!({ "query": q, "limit": 30 }));
+    assert_eq!(r.status, 200, "{}", r.text());
+    let r = r.json();
+    let cli = cli_json(&["sql", m, q, "--format", "json"]);
+    assert_eq!(r["rows"], json!(cli.as_array().expect("rows")[..30]));
+    assert_eq!(r["capped"], true);
+    assert_eq!(r["columns"][1]["name"], "n");
+
+    // Exports: the same bytes as `raymap export` writes.
+    for (format, ext) in [("parquet", "parquet"), ("glb", "glb")] {
+        let path = format!(
+            "/api/export?format={format}&criterion=refraction%28lens1%29+%3E%3D+2&limit=300&colour_by=object"
+        );
+        let r = s.get(&path);
+        assert_eq!(r.status, 200, "{}", r.text());
+        assert!(
+            r.header("content-disposition")
+                .is_some_and(|d| d.contains(&format!("selection.{ext}")))
+        );
+        let out = dir.path().join(format!("cli.{ext}"));
+        let o = raymap(&[
+            "export",
+            m,
+            "-o",
+            out.to_str().expect("utf8"),
+            "--where",
+            "refraction(lens1) >= 2",
+            "--limit",
+            "300",
+            "--colour-by",
+            "object",
+        ]);
+        assert!(o.status.success(), "{}", text(&o));
+        assert!(
+            std::fs::read(&out).expect("export") == r.body,
+            "{format}: the download differs from `raymap export`"
+        );
+    }
+    // A download by link carries the token in the query.
+    let png = s.raw(
+        "GET",
+        &format!("/api/export?format=png&token={}", s.token),
+        &[],
+        None,
+    );
+    assert_eq!(png.status, 200, "{}", png.text());
+    assert_eq!(&png.body[1..4], b"PNG");
+}
+
+/// Trajectories: the selected ids in order, each ray's vertices as the map holds them, and an
+/// even sample of the selection when it is larger than the limit.
+fn trajectories_are_the_maps_vertices(s: &Server, m: &str) {
+    let c = CRITERIA[1];
+    let ids = select_ids(m, c);
+    let r = s.post(
+        "/api/trajectories",
+        &json!({ "criterion": c, "limit": 20000, "colour_by": "event" }),
+    );
+    assert_eq!(r.status, 200, "{}", r.text());
+    let (meta, arrays) = r.wire();
+    assert_eq!(u64s(&arrays["ray_id"]), ids);
+    assert_eq!(meta["rays_selected"], ids.len());
+    assert_eq!(meta["rays_shown"], ids.len());
+    let first = u32s(&arrays["first_vertex"]);
+    let positions = f32s(&arrays["positions"]);
+    assert_eq!(first.len(), ids.len() + 1);
+    assert_eq!(*first.last().expect("end") as usize * 3, positions.len());
+    assert_eq!(arrays["colours"].len(), positions.len());
+    for k in [0, ids.len() / 2, ids.len() - 1] {
+        let report = cli_json(&["report", m, &ids[k].to_string(), "--json"]);
+        let want: Vec<f32> = report["vertices"]
+            .as_array()
+            .expect("vertices")
+            .iter()
+            .flat_map(|v| {
+                v["position"]
+                    .as_array()
+                    .expect("xyz")
+                    .iter()
+                    .map(|x| x.as_f64().expect("f") as f32)
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        let (a, b) = (first[k] as usize * 3, first[k + 1] as usize * 3);
+        assert_eq!(positions[a..b], want[..], "ray {}", ids[k]);
+    }
+    // Sampled: the rays at positions k * n / limit.
+    let limit = 7;
+    let r = s.post(
+        "/api/trajectories",
+        &json!({ "criterion": c, "limit": limit }),
+    );
+    let (meta, arrays) = r.wire();
+    let want: Vec<u64> = (0..limit).map(|k| ids[k * ids.len() / limit]).collect();
+    assert_eq!(u64s(&arrays["ray_id"]), want);
+    assert_eq!(meta["rays_shown"], limit);
+    // Every colour mode answers, with its legend.
+    for mode in [
+        "natural", "source", "event", "object", "flux", "ray", "flux_log", "vertices",
+    ] {
+        let r = s.post(
+            "/api/trajectories",
+            &json!({ "criterion": c, "limit": 50, "colour_by": mode }),
+        );
+        assert_eq!(r.status, 200, "{mode}: {}", r.text());
+        let (meta, arrays) = r.wire();
+        assert!(
+            !meta["legend"].as_array().expect("legend").is_empty(),
+            "{mode}"
+        );
+        assert!(arrays["colours"].iter().any(|&b| b != 0), "{mode}");
+    }
+}
+
+/// A ray's report is `raymap report`'s, JSON and text, plus optics that obey Snell's law.
+fn reports_are_the_clis(s: &Server, m: &str) {
+    let ids = select_ids(m, "refraction(lens1) >= 2 and detected(sensor)");
+    let mut refractions = 0;
+    for &id in ids.iter().take(5) {
+        let r = s.get(&format!("/api/rays/{id}"));
+        assert_eq!(r.status, 200, "{}", r.text());
+        let mut r = r.json();
+        let optics = r["optics"].take();
+        let text_form = r["text"].take();
+        let obj = r.as_object_mut().expect("object");
+        obj.remove("optics");
+        obj.remove("text");
+        assert_eq!(r, cli_json(&["report", m, &id.to_string(), "--json"]));
+        let o = raymap(&["report", m, &id.to_string()]);
+        assert_eq!(
+            text_form.as_str().expect("text").trim_end(),
+            String::from_utf8_lossy(&o.stdout).trim_end()
+        );
+        // Optical path length: sum of length times index, vertex by vertex.
+        let vertices = r["vertices"].as_array().expect("vertices");
+        let optics = optics.as_array().expect("optics");
+        assert_eq!(optics.len(), vertices.len());
+        let mut opl = 0.0;
+        for (k, v) in vertices.iter().enumerate() {
+            if k > 0 {
+                let seg = &vertices[k - 1]["segment"];
+                opl += seg["length_mm"].as_f64().expect("l")
+                    * seg["refractive_index"].as_f64().expect("n");
+            }
+            let got = optics[k]["optical_path_mm"].as_f64().expect("opl");
+            assert!((got - opl).abs() <= 1e-9 * opl.max(1.0), "{got} {opl}");
+            // Snell's law at each refraction: n1 sin(incidence) = n2 sin(refraction).
+            let events = v["events"].as_array().expect("events");
+            if events.iter().any(|e| e == "refraction") && k + 1 < vertices.len() {
+                let n1 = optics[k]["index_before"].as_f64().expect("n1");
+                let n2 = optics[k]["index_after"].as_f64().expect("n2");
+                let i = optics[k]["incidence_deg"]
+                    .as_f64()
+                    .expect("aoi")
+                    .to_radians();
+                let d: Vec<f64> = v["segment"]["direction"]
+                    .as_array()
+                    .expect("d")
+                    .iter()
+                    .map(|x| x.as_f64().expect("f"))
+                    .collect();
+                let nrm: Vec<f64> = v["normal"]
+                    .as_array()
+                    .expect("normal")
+                    .iter()
+                    .map(|x| x.as_f64().expect("f"))
+                    .collect();
+                let len = nrm.iter().map(|x| x * x).sum::<f64>().sqrt();
+                let cos_t = (d.iter().zip(&nrm).map(|(a, b)| a * b).sum::<f64>() / len).abs();
+                let sin_t = (1.0 - cos_t * cos_t).max(0.0).sqrt();
+                // Directions come from f32 positions: about 1e-4 relative.
+                assert!(
+                    (n1 * i.sin() - n2 * sin_t).abs() < 2e-3,
+                    "ray {id} vertex {k}: {n1} sin {i} != {n2} sin t ({sin_t})"
+                );
+                refractions += 1;
+            }
+        }
+    }
+    assert!(refractions >= 5, "{refractions} refractions checked");
+}
+
+fn assert_error(r: &common::server::Reply, status: u16, words: &[&str]) {
+    assert_eq!(r.status, status, "{}", r.text());
+    let e = r.json();
+    let msg = e["error"].as_str().expect("an error message");
+    for w in words {
+        assert!(msg.contains(w), "`{w}` not in: {msg}");
+    }
+}
+
+#[test]
+fn bad_requests_get_a_4xx_that_says_why_and_the_server_goes_on() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "3000");
+    let m = map.to_str().expect("utf8");
+    let s = Server::start(&map);
+    let alive = || assert_eq!(s.get("/api/maps").status, 200, "still serving");
+
+    // A malformed criterion: the column the CLI names.
+    let bad = "refraction(lens1) >= ";
+    let r = s.post("/api/check", &json!({ "criterion": bad }));
+    assert_error(&r, 400, &["column"]);
+    let cli = text(&raymap(&["select", m, bad]));
+    let column = r.json()["column"].as_u64().expect("column");
+    assert!(cli.contains(&format!("column {column}")), "{cli}");
+    alive();
+    // An unknown name, with the close ones.
+    let r = s.post("/api/count", &json!({ "criterion": "crossed(lens7)" }));
+    assert_error(&r, 400, &["lens7", "lens1"]);
+    alive();
+    let r = s.post("/api/sql", &json!({ "query": "SELECT nope FROM segments" }));
+    assert_error(&r, 400, &["nope"]);
+    let r = s.post("/api/sql", &json!({ "query": "SELEC 1" }));
+    assert_error(&r, 400, &[]);
+    alive();
+
+    // Token, Host and Origin.
+    let r = s.raw("GET", "/api/maps", &[], None);
+    assert_error(&r, 401, &["token"]);
+    let r = s.raw(
+        "GET",
+        "/api/maps",
+        &[("Authorization", "Bearer 0123456789abcdef0123456789abcdef")],
+        None,
+    );
+    assert_error(&r, 401, &["token"]);
+    let auth = format!("Bearer {}", s.token);
+    let r = s.raw(
+        "GET",
+        "/api/maps",
+        &[("Authorization", &auth), ("Host", "evil.example:80")],
+        None,
+    );
+    assert_error(&r, 403, &["Host"]);
+    let r = s.raw(
+        "GET",
+        "/api/maps",
+        &[("Authorization", &auth), ("Origin", "http://evil.example")],
+        None,
+    );
+    assert_error(&r, 403, &["cross-origin"]);
+    // The page's own origin is fine.
+    let own = format!("http://{}", s.addr);
+    let r = s.raw(
+        "GET",
+        "/api/maps",
+        &[("Authorization", &auth), ("Origin", &own)],
+        None,
+    );
+    assert_eq!(r.status, 200, "{}", r.text());
+    alive();
+
+    // Huge limits are capped, and say so.
+    let r = s.post("/api/trajectories", &json!({ "limit": 1_000_000_000u64 }));
+    assert_eq!(r.status, 200, "{}", r.text());
+    let (meta, _) = r.wire();
+    assert_eq!(meta["limit_capped"], true);
+    assert!(meta["rays_shown"].as_u64().expect("n") <= 20_000);
+    let n = counted(&s, json!({ "ids": 1_000_000_000u64, "flux": false }));
+    assert_eq!(n["capped"], true);
+    assert!(n["ids"].as_array().expect("ids").len() <= 10_000);
+    let r = s.post(
+        "/api/sql",
+        &json!({ "query": "SELECT * FROM segments", "limit": 1_000_000_000u64 }),
+    );
+    assert_eq!(r.status, 200);
+    assert_eq!(r.json()["rows"].as_array().expect("rows").len(), 10_000);
+    alive();
+
+    // Maps outside the served one.
+    for name in [
+        "../lens.raymap",
+        "..",
+        "/etc",
+        "lens.raymap/../../x",
+        "%2e%2e",
+    ] {
+        let r = s.get(&format!("/api/scene?map={name}"));
+        assert!(
+            r.status == 400 || r.status == 404,
+            "{name}: {} {}",
+            r.status,
+            r.text()
+        );
+    }
+    let r = s.get("/api/scene?map=other.raymap");
+    assert_error(&r, 404, &["lens.raymap"]);
+    let r = s.get("/api/../../etc/passwd");
+    assert!(r.status == 404 || r.status == 400, "{}", r.status);
+    alive();
+
+    // Wrong endpoints, methods, bodies, ids and names.
+    assert_error(&s.get("/api/nothing"), 404, &["openapi"]);
+    let r = s.get("/api/count");
+    assert_error(&r, 405, &["POST"]);
+    assert_eq!(r.header("allow"), Some("POST"));
+    assert_error(
+        &s.call("POST", "/api/count", Some("{not json")),
+        400,
+        &["body"],
+    );
+    // Found by the fuzzer: serde fills a struct from an array of its fields.
+    assert_error(
+        &s.call("POST", "/api/paths", Some("[null, null]")),
+        400,
+        &["object"],
+    );
+    assert_error(
+        &s.post(
+            "/api/count",
+            &json!({ "criterion": "detected(sensor)", "colour": 1 }),
+        ),
+        400,
+        &["colour"],
+    );
+    assert_error(
+        &s.call("POST", "/api/sql", Some(&"x".repeat(2 << 20))),
+        413,
+        &["bytes"],
+    );
+    assert_error(&s.get("/api/rays/99999999"), 404, &["not saved"]);
+    assert_error(&s.get("/api/rays/minus-one"), 400, &["ray id"]);
+    assert_error(
+        &s.post("/api/detector", &json!({ "name": "snsor" })),
+        400,
+        &["snsor", "sensor"],
+    );
+    assert_error(
+        &s.post("/api/trajectories", &json!({ "colour_by": "rainbow" })),
+        400,
+        &["rainbow", "flux_log"],
+    );
+    assert_error(&s.get("/api/export?format=exe"), 400, &["parquet"]);
+    alive();
+}
+
+#[test]
+fn clients_that_go_away_and_fifty_at_once_leave_the_server_serving_in_bounded_memory() {
+    use std::io::{Read, Write};
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "20000");
+    let s = Server::start(&map);
+    // Disconnects in the middle of large answers: a big download, a count's stream.
+    for body in [
+        None,
+        Some(json!({ "criterion": "not detected(sensor)", "ids": 10000 })),
+    ] {
+        for _ in 0..5 {
+            let mut c = std::net::TcpStream::connect(s.addr).expect("connect");
+            let req = match &body {
+                None => format!(
+                    "GET /api/export?format=glb&limit=100000 HTTP/1.1\r\nHost: {}\r\nAuthorization: Bearer {}\r\n\r\n",
+                    s.addr, s.token
+                ),
+                Some(b) => format!(
+                    "POST /api/count HTTP/1.1\r\nHost: {}\r\nAuthorization: Bearer {}\r\nContent-Length: {}\r\n\r\n{b}",
+                    s.addr,
+                    s.token,
+                    b.to_string().len()
+                ),
+            };
+            c.write_all(req.as_bytes()).expect("send");
+            let mut some = [0u8; 64];
+            let _ = c.read(&mut some);
+            drop(c);
+        }
+    }
+    assert_eq!(s.get("/api/maps").status, 200);
+
+    // 50 requests at once: every one answered; the server's peak memory stays bounded
+    // (slots let 4 work at a time; each answer is capped).
+    let before = peak_rss_kib(s.pid());
+    let ok = std::sync::atomic::AtomicUsize::new(0);
+    std::thread::scope(|scope| {
+        for i in 0..50 {
+            let s = &s;
+            let ok = &ok;
+            scope.spawn(move || {
+                let r = match i % 3 {
+                    0 => s.post(
+                        "/api/trajectories",
+                        &json!({ "criterion": "detected(sensor)", "limit": 20000 }),
+                    ),
+                    1 => s.post(
+                        "/api/count",
+                        &json!({ "criterion": CRITERIA[2], "ids": 1000 }),
+                    ),
+                    _ => s.post("/api/paths", &json!({ "criterion": CRITERIA[1] })),
+                };
+                if r.status == 200 {
+                    ok.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                }
+            });
+        }
+    });
+    assert_eq!(ok.into_inner(), 50);
+    let after = peak_rss_kib(s.pid());
+    eprintln!("server peak RSS: {before} KiB before, {after} KiB after 50 concurrent requests");
+    assert!(
+        after < 1_500_000,
+        "peak RSS {after} KiB over 1.5 GiB for 50 requests on a 20,000-ray map"
+    );
+    assert_eq!(s.get("/api/maps").status, 200);
+}
+
+fn peak_rss_kib(pid: u32) -> u64 {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).expect("proc status");
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("VmHWM:"))
+        .and_then(|v| v.split_whitespace().next()?.parse().ok())
+        .expect("VmHWM")
+}
+
+#[test]
+fn maps_appended_to_or_added_while_served_are_picked_up() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let maps = dir.path().join("maps");
+    std::fs::create_dir(&maps).expect("mkdir");
+    let map = traced_lens(&maps, "3000");
+    let s = Server::start(&maps);
+    assert_eq!(s.get("/api/maps").json()["maps"], json!(["lens.raymap"]));
+    let n0 = counted(
+        &s,
+        json!({ "criterion": "detected(sensor)", "flux": false }),
+    )["rays"]
+        .clone();
+    // Append a run: the next request sees it.
+    let o = raymap(&[
+        "trace",
+        common::example("lens.toml").to_str().expect("utf8"),
+        "-o",
+        map.to_str().expect("utf8"),
+        "--rays",
+        "2000",
+        "--append",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let all = counted(&s, json!({ "flux": false }));
+    assert_eq!(all["rays"], 5000);
+    let n1 = counted(
+        &s,
+        json!({ "criterion": "detected(sensor)", "flux": false }),
+    )["rays"]
+        .clone();
+    let cli: u64 = stdout_line(&raymap(&[
+        "select",
+        map.to_str().expect("utf8"),
+        "detected(sensor)",
+        "--count",
+    ]))
+    .parse()
+    .expect("count");
+    assert_eq!(n1, cli);
+    assert!(n1.as_u64() > n0.as_u64());
+    // A second map in the served directory.
+    let second = maps.join("prism.raymap");
+    let o = raymap(&[
+        "trace",
+        common::example("prism.toml").to_str().expect("utf8"),
+        "-o",
+        second.to_str().expect("utf8"),
+        "--rays",
+        "1000",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert_eq!(
+        s.get("/api/maps").json()["maps"],
+        json!(["lens.raymap", "prism.raymap"])
+    );
+    let p = counted(&s, json!({ "map": "prism.raymap", "flux": false }));
+    assert_eq!(p["rays"], 1000);
+    assert!(Path::new(&second).is_dir());
+}

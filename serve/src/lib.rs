@@ -1,0 +1,95 @@
+//! `raymap serve`: a ray map behind a local HTTP API, and the viewer page that uses it.
+//!
+//! - [`error`]: the crate's error and its HTTP status;
+//! - [`wire`]: bulk answers as little-endian arrays behind a JSON header;
+//! - [`maps`]: the served maps, opened again when their committed parts change;
+//! - [`state`]: what requests share (maps, token, accepted hosts, work slots);
+//! - [`reply`]: how answers are sent (JSON, bulk, downloads, streamed lines, errors);
+//! - [`api`]: the endpoints, on the library calls the CLI makes;
+//! - [`http`]: connections, guards (Host, Origin, token, body size), routing, logging;
+//! - [`assets`]: the page, its script and the OpenAPI document, built into the binary.
+//!
+//! Each module uses only those above it in this list. `docs/api.md` documents the API.
+
+pub mod api;
+pub mod assets;
+pub mod error;
+pub mod http;
+pub mod maps;
+pub mod reply;
+pub mod state;
+pub mod wire;
+
+pub use error::{Error, Result};
+
+use std::net::{IpAddr, SocketAddr};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// How to serve.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// A ray map, or a directory of ray maps.
+    pub path: PathBuf,
+    pub bind: IpAddr,
+    /// 0: any free port.
+    pub port: u16,
+    /// The token to require (default: a fresh random one).
+    pub token: Option<String>,
+    pub query: raymap_sql::QueryOptions,
+    /// Requests doing work at once (the rest wait).
+    pub slots: usize,
+}
+
+/// Where the server listens, once it does.
+#[derive(Debug, Clone)]
+pub struct Listening {
+    pub addr: SocketAddr,
+    pub token: String,
+    /// The viewer's address, with the token.
+    pub url: String,
+}
+
+/// Serve until the process ends; `ready` is called once the socket listens.
+pub fn run(options: Options, ready: impl FnOnce(&Listening)) -> Result<()> {
+    let maps = maps::Maps::new(&options.path, options.query)?;
+    let token = match options.token {
+        Some(t) if t.len() >= 16 && t.bytes().all(|b| b.is_ascii_alphanumeric()) => t,
+        Some(_) => {
+            return Err(Error::bad(
+                "--token: at least 16 letters and digits (the default is a fresh random one)",
+            ));
+        }
+        None => state::new_token()?,
+    };
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()?;
+    runtime.block_on(async move {
+        let listener =
+            tokio::net::TcpListener::bind(SocketAddr::new(options.bind, options.port)).await?;
+        let addr = listener.local_addr()?;
+        let port = addr.port();
+        let hosts = match options.bind {
+            IpAddr::V4(ip) if ip.is_loopback() => {
+                vec![format!("{ip}:{port}"), format!("localhost:{port}")]
+            }
+            IpAddr::V6(ip) if ip.is_loopback() => {
+                vec![format!("[{ip}]:{port}"), format!("localhost:{port}")]
+            }
+            IpAddr::V4(ip) => vec![format!("{ip}:{port}")],
+            IpAddr::V6(ip) => vec![format!("[{ip}]:{port}")],
+        };
+        let url = format!("http://{}/?token={token}", hosts[0]);
+        let state = Arc::new(state::State {
+            maps,
+            token: token.clone(),
+            hosts,
+            slots: Arc::new(tokio::sync::Semaphore::new(options.slots.max(1))),
+        });
+        ready(&Listening { addr, token, url });
+        http::serve(listener, state).await?;
+        Ok(())
+    })
+}
