@@ -1,0 +1,127 @@
+//! The viewer page in a real headless Chromium (`serve/web/test/viewer.test.mjs`, Node's test
+//! runner with playwright-core) and the API fuzzed from its OpenAPI document (schemathesis),
+//! both against `raymap serve` on the shipped lens example. The README's test command
+//! installs Chromium, the npm packages and schemathesis; where one is missing these tests
+//! fail and say so: they never pass by skipping.
+
+mod common;
+
+use common::server::Server;
+use common::traced_lens;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+fn web() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../serve/web")
+}
+
+fn need(program: &str, why: &str) {
+    let found = Command::new("sh")
+        .args(["-c", &format!("command -v {program}")])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    assert!(
+        found,
+        "`{program}` is not installed: {why}. Run the README's test command (`.ci/deps` installs it)."
+    );
+}
+
+/// Run `cmd` for at most `limit`, killed beyond it; its output, and whether it succeeded.
+fn bounded(mut cmd: Command, limit: Duration) -> (bool, String) {
+    let out = tempfile::NamedTempFile::new().expect("tmp");
+    let f = out.reopen().expect("reopen");
+    let mut child = cmd
+        .stdout(f.try_clone().expect("clone"))
+        .stderr(f)
+        .spawn()
+        .expect("spawn");
+    let start = Instant::now();
+    let ok = loop {
+        if let Some(status) = child.try_wait().expect("wait") {
+            break status.success();
+        }
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            break false;
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    let text = std::fs::read_to_string(out.path()).unwrap_or_default();
+    (ok, text)
+}
+
+#[test]
+fn the_viewer_in_headless_chromium() {
+    need("node", "the browser tests run on Node's test runner");
+    let chromium = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into());
+    assert!(
+        Path::new(&chromium).exists(),
+        "{chromium} does not exist: the browser tests need Debian's `chromium` package. Run the README's test command (`.ci/deps` installs it)."
+    );
+    assert!(
+        web().join("node_modules/playwright-core").is_dir(),
+        "serve/web/node_modules is missing: run `npm ci --prefix serve/web` (the README's test command does)"
+    );
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "20000");
+    let s = Server::start(&map);
+    let mut cmd = Command::new("node");
+    cmd.current_dir(web())
+        .args([
+            "--test",
+            "--test-concurrency=1",
+            "test/unit.test.mjs",
+            "test/viewer.test.mjs",
+        ])
+        .env("RAYMAP_URL", &s.url)
+        .env("RAYMAP_MAP", &map)
+        .env("RAYMAP_BIN", env!("CARGO_BIN_EXE_raymap"))
+        .env("CHROMIUM", &chromium);
+    let (ok, out) = bounded(cmd, Duration::from_secs(300));
+    println!("{out}");
+    assert!(
+        ok,
+        "the browser tests failed (or ran past 5 minutes):\n{out}"
+    );
+    assert!(out.contains("# fail 0"), "{out}");
+}
+
+#[test]
+fn the_api_fuzzed_from_its_openapi_document() {
+    need(
+        "schemathesis",
+        "the API is fuzzed by schemathesis (from PyPI)",
+    );
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "3000");
+    let s = Server::start(&map);
+    let schema = format!("http://{}/api/openapi.json?token={}", s.addr, s.token);
+    let mut cmd = Command::new("schemathesis");
+    cmd.current_dir(dir.path())
+        .args(["run", &schema])
+        .args(["--url", &format!("http://{}", s.addr)])
+        .args(["-H", &format!("Authorization: Bearer {}", s.token)])
+        // Bounded per CI run: a fixed seed, a few examples per operation, a time budget.
+        .args(["--seed", "17", "--max-examples", "10", "--max-time", "60"])
+        .args(["--workers", "2", "--request-timeout", "60"])
+        // Strings that the schema allows are not all criteria or SQL: a 400 for them is
+        // right, so `positive_data_acceptance` does not apply.
+        .args([
+            "--checks",
+            "all",
+            "--exclude-checks",
+            "positive_data_acceptance",
+        ])
+        .env("SCHEMATHESIS_HOOKS", "")
+        .env("NO_COLOR", "1");
+    let (ok, out) = bounded(cmd, Duration::from_secs(180));
+    println!("{out}");
+    assert!(
+        ok,
+        "schemathesis found problems (or ran past its bound):\n{out}"
+    );
+    // And the server still serves.
+    assert_eq!(s.get("/api/maps").status, 200);
+}

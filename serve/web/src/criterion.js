@@ -1,0 +1,49 @@
+// Criterion bar helpers that need no page: completion candidates, the region text a drag
+// on the detector makes, and how it joins the criterion. Tested in test/unit.test.mjs.
+
+/// The word being typed before `caret` (names may hold dots and `*` patterns).
+export function wordAt(text, caret) {
+  const m = /[A-Za-z_][A-Za-z0-9_.*#]*$/.exec(text.slice(0, caret));
+  return m ? { start: m.index, word: m[0] } : { start: caret, word: '' };
+}
+
+/// Names the scene offers, for completion: keywords, events, sources, objects and their
+/// faces, media, detectors.
+export function sceneNames(scene) {
+  const d = scene.scene;
+  const names = new Set([...(scene.keywords || []), ...(scene.events || []), 'tir', 'specular', 'diffuse', 'left', 'passed']);
+  for (const s of d.sources || []) names.add(s.name);
+  for (const o of d.objects || []) {
+    names.add(o.name);
+    for (const f of o.faces || []) names.add(`${o.name}.${f.name}`);
+  }
+  for (const m of d.media || []) names.add(m.name);
+  for (const x of d.detectors || []) names.add(x.name);
+  return [...names].sort();
+}
+
+export function completions(names, word, max = 8) {
+  if (!word) return [];
+  const w = word.toLowerCase();
+  return names.filter((n) => n.toLowerCase().startsWith(w) && n !== word).slice(0, max);
+}
+
+const r3 = (x) => Math.round(Math.min(1, Math.max(0, x)) * 1000) / 1000;
+
+/// The region of a drag from (u0, v0) to (u1, v1), relative coordinates: the rectangle, or
+/// the ellipse inscribed in it.
+export function regionText(shape, u0, v0, u1, v1) {
+  const [a, b] = [Math.min(u0, u1), Math.max(u0, u1)];
+  const [c, d] = [Math.min(v0, v1), Math.max(v0, v1)];
+  if (shape === 'ellipse') {
+    return `ellipse(${r3((a + b) / 2)}, ${r3((c + d) / 2)}, ${r3((b - a) / 2)}, ${r3((d - c) / 2)})`;
+  }
+  return `rect(${r3(a)}, ${r3(c)}, ${r3(b)}, ${r3(d)})`;
+}
+
+/// `criterion and detected(detector, region)`, the criterion in parentheses when it has one.
+export function withRegion(criterion, detector, region) {
+  const leaf = `detected(${detector}, ${region})`;
+  const c = criterion.trim();
+  return c ? `(${c}) and ${leaf}` : leaf;
+}
