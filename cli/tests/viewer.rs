@@ -125,3 +125,38 @@ fn the_api_fuzzed_from_its_openapi_document() {
     // And the server still serves.
     assert_eq!(s.get("/api/maps").status, 200);
 }
+
+#[test]
+fn the_committed_bundle_is_built_from_the_sources() {
+    // `cargo build` serves serve/web/dist/viewer.js as committed; it must be what
+    // `npm run build` makes of serve/web/src now.
+    assert!(
+        web().join("node_modules/.bin/esbuild").exists(),
+        "serve/web/node_modules is missing: run `npm ci --prefix serve/web` (the README's test command does)"
+    );
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = dir.path().join("viewer.js");
+    let mut cmd = Command::new(web().join("node_modules/.bin/esbuild"));
+    cmd.current_dir(web())
+        .args([
+            "src/main.js",
+            "--bundle",
+            "--minify",
+            "--format=iife",
+            "--target=es2020",
+            "--legal-comments=eof",
+        ])
+        .arg(format!("--outfile={}", out.display()));
+    let (ok, text) = bounded(cmd, Duration::from_secs(60));
+    assert!(ok, "esbuild: {text}");
+    let package = std::fs::read_to_string(web().join("package.json")).expect("package.json");
+    assert!(
+        package.contains("esbuild src/main.js --bundle --minify --format=iife --target=es2020 --legal-comments=eof --outfile=dist/viewer.js"),
+        "the build script in package.json changed: change this test with it"
+    );
+    assert!(
+        std::fs::read(&out).expect("built")
+            == std::fs::read(web().join("dist/viewer.js")).expect("committed"),
+        "serve/web/dist/viewer.js is stale: run `npm run build --prefix serve/web` and commit it"
+    );
+}
