@@ -150,7 +150,7 @@ $('fit').addEventListener('click', fit);
 
 function ownerColour(owner) {
   if (owner >= 0x10000) return new THREE.Color(60 / 255, 200 / 255, 120 / 255);
-  return new THREE.Color().setHSL((owner * 0.13) % 1, 0.35, 0.6);
+  return new THREE.Color().setHSL((owner * 0.13) % 1, 0.3, 0.7);
 }
 
 async function loadGeometry() {
@@ -174,7 +174,7 @@ async function loadGeometry() {
     g.computeVertexNormals();
     const detector = owner >= 0x10000;
     const material = new THREE.MeshLambertMaterial({
-      color: ownerColour(owner), transparent: true, opacity: detector ? 0.5 : 0.25,
+      color: ownerColour(owner), transparent: true, opacity: detector ? 0.5 : 0.35,
       side: THREE.DoubleSide, depthWrite: false, clippingPlanes: clipping,
     });
     const mesh = new THREE.Mesh(g, material);
@@ -630,7 +630,7 @@ function drawDetector() {
   for (let cy = 0; cy < ny; cy++) {
     for (let cx = 0; cx < nx; cx++) {
       const v = e[cy * nx + cx];
-      const t = peak > 0 ? (log ? (v > 0 ? (Math.log10(v / peak) + 4) / 4 : 0) : v / peak) : 0;
+      const t = peak > 0 ? (log ? (v > 0 ? Math.max(0, (Math.log10(v / peak) + 6) / 6) : 0) : v / peak) : 0;
       const c = inferno(t);
       const p = ((ny - 1 - cy) * nx + cx) * 4; // v grows upwards, as in the PNG
       img.data.set([c[0], c[1], c[2], 255], p);
@@ -642,7 +642,7 @@ function drawDetector() {
   ctx.drawImage(off, 0, 0, W, H);
   $('detector-overlay').getContext('2d').clearRect(0, 0, W, H);
   const t = grid.totals;
-  $('detector-info').textContent = `${grid.grid.detector}: ${nx}x${ny} cells, flux ${t.flux_w.toExponential(4)} W ± ${t.flux_std_error_w.toExponential(2)}, peak ${t.peak_irradiance_w_m2.toExponential(3)} W/m² (${log ? 'log, 4 decades' : 'linear'}; ${grid.where ? 'selection' : 'all rays'}). Drag to select.`;
+  $('detector-info').textContent = `${grid.grid.detector}: ${nx}x${ny} cells, flux ${t.flux_w.toExponential(4)} W ± ${t.flux_std_error_w.toExponential(2)}, peak ${t.peak_irradiance_w_m2.toExponential(3)} W/m² (${log ? 'log, 6 decades' : 'linear'}; ${grid.where ? 'selection' : 'all rays'}). Drag to select.`;
 }
 
 let drag = null;
