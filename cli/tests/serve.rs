@@ -551,9 +551,11 @@ fn clients_that_go_away_and_fifty_at_once_leave_the_server_serving_in_bounded_me
     assert_eq!(ok.into_inner(), 50);
     let after = peak_rss_kib(s.pid());
     eprintln!("server peak RSS: {before} KiB before, {after} KiB after 50 concurrent requests");
+    // Measured (2 cores, 2026-12-16): 70 MB before, 197 MB after, so the four slots at work
+    // cost about 125 MB; fifty answers built at once would need about twelve times that.
     assert!(
-        after < 1_500_000,
-        "peak RSS {after} KiB over 1.5 GiB for 50 requests on a 20,000-ray map"
+        after.saturating_sub(before) < 512 * 1024,
+        "peak RSS grew from {before} KiB to {after} KiB for 50 requests on a 20,000-ray map: are the slots bounding the work?"
     );
     assert_eq!(s.get("/api/maps").status, 200);
 }
