@@ -629,3 +629,31 @@ fn maps_appended_to_or_added_while_served_are_picked_up() {
     assert_eq!(p["rays"], 1000);
     assert!(Path::new(&second).is_dir());
 }
+
+#[test]
+fn on_every_address_ip_hosts_are_served_and_names_still_refused() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "1000");
+    let s = Server::start_with(&map, &["--bind", "0.0.0.0"]);
+    let port = s.addr.port();
+    let auth = format!("Bearer {}", s.token);
+    for host in [format!("127.0.0.1:{port}"), format!("localhost:{port}")] {
+        let r = s.raw(
+            "GET",
+            "/api/maps",
+            &[("Authorization", &auth), ("Host", &host)],
+            None,
+        );
+        assert_eq!(r.status, 200, "{host}: {}", r.text());
+    }
+    // A name that a rebinding page would use, and another port.
+    for host in [format!("evil.example:{port}"), "127.0.0.1:1".to_string()] {
+        let r = s.raw(
+            "GET",
+            "/api/maps",
+            &[("Authorization", &auth), ("Host", &host)],
+            None,
+        );
+        assert_error(&r, 403, &["Host"]);
+    }
+}

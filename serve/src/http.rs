@@ -75,7 +75,7 @@ fn guard(state: &State, req: &Request<Incoming>) -> Result<()> {
         .get(header::HOST)
         .and_then(|h| h.to_str().ok())
         .unwrap_or("");
-    if !state.hosts.iter().any(|h| h.eq_ignore_ascii_case(host)) {
+    if !state.host_ok(host) {
         return Err(Error::status(
             403,
             format!(
@@ -86,10 +86,9 @@ fn guard(state: &State, req: &Request<Incoming>) -> Result<()> {
     }
     if let Some(origin) = req.headers().get(header::ORIGIN) {
         let origin = origin.to_str().unwrap_or("");
-        let same = state
-            .hosts
-            .iter()
-            .any(|h| origin.eq_ignore_ascii_case(&format!("http://{h}")));
+        let same = origin
+            .strip_prefix("http://")
+            .is_some_and(|h| h.eq_ignore_ascii_case(host) && state.host_ok(h));
         if !same {
             return Err(Error::status(
                 403,

@@ -81,11 +81,22 @@ pub fn run(options: Options, ready: impl FnOnce(&Listening)) -> Result<()> {
             IpAddr::V4(ip) => vec![format!("{ip}:{port}")],
             IpAddr::V6(ip) => vec![format!("[{ip}]:{port}")],
         };
-        let url = format!("http://{}/?token={token}", hosts[0]);
+        let any_ip_port = options.bind.is_unspecified().then_some(port);
+        let mut hosts = hosts;
+        if any_ip_port.is_some() {
+            hosts.push(format!("localhost:{port}"));
+        }
+        // On every address, the URL names loopback (which is served too).
+        let url = if options.bind.is_unspecified() {
+            format!("http://127.0.0.1:{port}/?token={token}")
+        } else {
+            format!("http://{}/?token={token}", hosts[0])
+        };
         let state = Arc::new(state::State {
             maps,
             token: token.clone(),
             hosts,
+            any_ip_port,
             slots: Arc::new(tokio::sync::Semaphore::new(options.slots.max(1))),
         });
         ready(&Listening { addr, token, url });

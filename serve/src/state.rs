@@ -17,6 +17,9 @@ pub struct State {
     pub token: String,
     /// `Host` values accepted: the address and port served, and `localhost` on loopback.
     pub hosts: Vec<String>,
+    /// Served on every address (`--bind 0.0.0.0`): any IP address with the port is accepted
+    /// as `Host` too. A DNS-rebinding page comes under a name, never an IP literal.
+    pub any_ip_port: Option<u16>,
     /// Queries and decodes running at once; the others wait for a slot. Each answer is
     /// capped, so memory is bounded by the slots times the largest answer.
     pub slots: Arc<Semaphore>,
@@ -43,6 +46,15 @@ impl State {
             .into_iter()
             .flatten()
             .any(|t| same(t.trim().as_bytes(), self.token.as_bytes()))
+    }
+
+    /// Whether `host` (a `Host` header) names this server.
+    pub fn host_ok(&self, host: &str) -> bool {
+        self.hosts.iter().any(|h| h.eq_ignore_ascii_case(host))
+            || self.any_ip_port.is_some_and(|port| {
+                host.parse::<std::net::SocketAddr>()
+                    .is_ok_and(|a| a.port() == port)
+            })
     }
 
     /// Run `work` on a blocking thread once a slot is free.

@@ -19,8 +19,14 @@ pub struct Server {
 impl Server {
     /// Serve `path` (a map or a directory of maps); waits until it listens (30 s at most).
     pub fn start(path: &Path) -> Server {
+        Server::start_with(path, &[])
+    }
+
+    /// [`Server::start`] with more arguments to `raymap serve`.
+    pub fn start_with(path: &Path, extra: &[&str]) -> Server {
         let mut child = Command::new(env!("CARGO_BIN_EXE_raymap"))
             .args(["serve", path.to_str().expect("utf8"), "--port", "0"])
+            .args(extra)
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())
             .spawn()
