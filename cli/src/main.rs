@@ -615,6 +615,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 port,
                 token: std::env::var("RAYMAP_TOKEN").ok(),
                 query: query::options(query)?,
+                skip_damaged: query.skip_damaged,
                 slots,
             };
             raymap_serve::run(options, |l| {

@@ -657,3 +657,29 @@ fn on_every_address_ip_hosts_are_served_and_names_still_refused() {
         assert_error(&r, 403, &["Host"]);
     }
 }
+
+#[test]
+fn a_damaged_part_is_named_or_left_out_with_skip_damaged() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "40000");
+    let part = map.join("segments/part-0000-000001.parquet");
+    let len = std::fs::metadata(&part).expect("part").len();
+    let f = std::fs::OpenOptions::new()
+        .write(true)
+        .open(&part)
+        .expect("open part");
+    f.set_len(len / 2).expect("truncate");
+    drop(f);
+    let strict = Server::start(&map);
+    let r = strict.post("/api/count", &json!({}));
+    assert_eq!(r.status, 500, "{}", r.text());
+    assert!(
+        r.text().contains("part-0000-000001.parquet"),
+        "{}",
+        r.text()
+    );
+    assert_eq!(strict.get("/api/maps").status, 200);
+    let lenient = Server::start_with(&map, &["--skip-damaged"]);
+    let n = counted(&lenient, json!({ "flux": false }));
+    assert_eq!(n["rays"], 32768);
+}

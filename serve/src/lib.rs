@@ -37,6 +37,8 @@ pub struct Options {
     /// The token to require (default: a fresh random one).
     pub token: Option<String>,
     pub query: raymap_sql::QueryOptions,
+    /// Leave damaged parts out instead of failing.
+    pub skip_damaged: bool,
     /// Requests doing work at once (the rest wait).
     pub slots: usize,
 }
@@ -52,7 +54,7 @@ pub struct Listening {
 
 /// Serve until the process ends; `ready` is called once the socket listens.
 pub fn run(options: Options, ready: impl FnOnce(&Listening)) -> Result<()> {
-    let maps = maps::Maps::new(&options.path, options.query)?;
+    let maps = maps::Maps::new(&options.path, options.query, options.skip_damaged)?;
     let token = match options.token {
         Some(t) if t.len() >= 16 && t.bytes().all(|b| b.is_ascii_alphanumeric()) => t,
         Some(_) => {

@@ -47,12 +47,14 @@ pub struct Maps {
     /// Whether only `default` is served (the server was given one map).
     single: bool,
     options: QueryOptions,
+    /// Leave damaged parts out instead of failing (`--skip-damaged`).
+    skip_damaged: bool,
     open: Mutex<HashMap<String, (Fingerprint, Arc<Selector>)>>,
 }
 
 impl Maps {
     /// Serve `path`: a ray map, or a directory whose subdirectories are ray maps.
-    pub fn new(path: &Path, options: QueryOptions) -> Result<Maps> {
+    pub fn new(path: &Path, options: QueryOptions, skip_damaged: bool) -> Result<Maps> {
         let path = path.canonicalize().map_err(|e| {
             Error::Io(std::io::Error::new(
                 e.kind(),
@@ -71,6 +73,7 @@ impl Maps {
                 default: Some(name),
                 single: true,
                 options,
+                skip_damaged,
                 open: Mutex::new(HashMap::new()),
             });
         }
@@ -85,6 +88,7 @@ impl Maps {
             default: None,
             single: false,
             options,
+            skip_damaged,
             open: Mutex::new(HashMap::new()),
         };
         let first = maps.names()?.into_iter().next();
@@ -160,7 +164,12 @@ impl Maps {
         {
             return Ok(Arc::clone(s));
         }
-        let map = raymap_format::RayMap::open(&dir)?;
+        let map = raymap_format::RayMap::open_with(
+            &dir,
+            raymap_format::OpenOptions {
+                skip_damaged: self.skip_damaged,
+            },
+        )?;
         let s = Arc::new(Selector::new(map, self.options)?);
         self.lock().insert(name, (now, Arc::clone(&s)));
         Ok(s)
