@@ -619,6 +619,12 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 slots,
             };
             raymap_serve::run(options, |l| {
+                if l.maps == 0 {
+                    eprintln!(
+                        "note: {} holds no ray map yet; maps written into it are served as they appear",
+                        map.display()
+                    );
+                }
                 println!("serving {} at {}", map.display(), l.url);
                 println!("token {}", l.token);
                 use std::io::Write as _;

@@ -487,6 +487,17 @@ fn bad_requests_get_a_4xx_that_says_why_and_the_server_goes_on() {
     );
     assert_error(&s.get("/api/export?format=exe"), 400, &["parquet"]);
     alive();
+
+    // A port already taken: a clear error, and the first server goes on.
+    let port = s.addr.port().to_string();
+    let o = raymap(&["serve", m, "--port", &port]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+    assert!(
+        text(&o).contains(&format!("listening on 127.0.0.1:{port}")),
+        "{}",
+        text(&o)
+    );
+    alive();
 }
 
 #[test]

@@ -50,11 +50,14 @@ pub struct Listening {
     pub token: String,
     /// The viewer's address, with the token.
     pub url: String,
+    /// Maps served when it started.
+    pub maps: usize,
 }
 
 /// Serve until the process ends; `ready` is called once the socket listens.
 pub fn run(options: Options, ready: impl FnOnce(&Listening)) -> Result<()> {
     let maps = maps::Maps::new(&options.path, options.query, options.skip_damaged)?;
+    let count = maps.names()?.len();
     let token = match options.token {
         Some(t) if t.len() >= 16 && t.bytes().all(|b| b.is_ascii_alphanumeric()) => t,
         Some(_) => {
@@ -69,8 +72,13 @@ pub fn run(options: Options, ready: impl FnOnce(&Listening)) -> Result<()> {
         .enable_all()
         .build()?;
     runtime.block_on(async move {
-        let listener =
-            tokio::net::TcpListener::bind(SocketAddr::new(options.bind, options.port)).await?;
+        let at = SocketAddr::new(options.bind, options.port);
+        let listener = tokio::net::TcpListener::bind(at).await.map_err(|e| {
+            Error::Io(std::io::Error::new(
+                e.kind(),
+                format!("listening on {at}: {e} (another --port, or --port 0 for any free one)"),
+            ))
+        })?;
         let addr = listener.local_addr()?;
         let port = addr.port();
         let hosts = match options.bind {
@@ -101,7 +109,12 @@ pub fn run(options: Options, ready: impl FnOnce(&Listening)) -> Result<()> {
             any_ip_port,
             slots: Arc::new(tokio::sync::Semaphore::new(options.slots.max(1))),
         });
-        ready(&Listening { addr, token, url });
+        ready(&Listening {
+            addr,
+            token,
+            url,
+            maps: count,
+        });
         http::serve(listener, state).await?;
         Ok(())
     })
