@@ -694,3 +694,86 @@ fn a_damaged_part_is_named_or_left_out_with_skip_damaged() {
     let n = counted(&lenient, json!({ "flux": false }));
     assert_eq!(n["rays"], 32768);
 }
+
+#[test]
+fn a_count_stops_when_its_client_goes_away() {
+    use std::io::{BufRead, Write};
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = dir.path().join("lens.raymap");
+    let o = raymap(&[
+        "trace",
+        common::example("lens.toml").to_str().expect("utf8"),
+        "-o",
+        map.to_str().expect("utf8"),
+        "--rays",
+        "2000000",
+        "--save",
+        "2000000",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    // A path expression counted over every segment row on one thread: about a second here,
+    // with progress lines every 100 ms while it scans.
+    let s = Server::start_with(&map, &["--no-index", "--threads", "1"]);
+    let c = "path(emitted, any*, specular(lens*), any*, specular(lens*), any*, detected(sensor))";
+    let body = json!({ "criterion": c, "flux": false }).to_string();
+    let mut stream = std::net::TcpStream::connect(s.addr).expect("connect");
+    stream
+        .set_read_timeout(Some(std::time::Duration::from_secs(60)))
+        .expect("timeout");
+    write!(
+        stream,
+        "POST /api/count HTTP/1.1\r\nHost: {}\r\nAuthorization: Bearer {}\r\nConnection: close\r\nContent-Length: {}\r\n\r\n{body}",
+        s.addr,
+        s.token,
+        body.len()
+    )
+    .expect("send");
+    let mut r = std::io::BufReader::new(stream);
+    let mut line = String::new();
+    r.read_line(&mut line).expect("status line");
+    assert!(line.starts_with("HTTP/1.1 200"), "{line}");
+    let mut progress = false;
+    line.clear();
+    while r.read_line(&mut line).expect("read") > 0 {
+        if line.contains("\"progress\"") {
+            progress = true;
+            break;
+        }
+        assert!(
+            !line.contains("\"rays\""),
+            "the count ended before any progress: {line}"
+        );
+        line.clear();
+    }
+    assert!(progress, "no progress line");
+    drop(r);
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(20);
+    while !s.log().contains("count stopped") && std::time::Instant::now() < deadline {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let log = s.log();
+    assert!(log.contains("count stopped"), "the count ran on: {log}");
+    // The same count, waited for, still answers, and it took longer than the stopped one ran.
+    let n = counted(&s, json!({ "criterion": c, "flux": false }));
+    let cli: u64 = stdout_line(&raymap(&[
+        "select",
+        map.to_str().expect("utf8"),
+        c,
+        "--count",
+    ]))
+    .parse()
+    .expect("count");
+    assert_eq!(n["rays"], cli);
+    let stopped_at: f64 = log
+        .split("count stopped after ")
+        .nth(1)
+        .and_then(|t| t.split(' ').next())
+        .and_then(|t| t.parse().ok())
+        .expect("the stop time");
+    let whole = n["seconds"].as_f64().expect("seconds");
+    eprintln!("stopped after {stopped_at} s; the whole count takes {whole} s");
+    assert!(
+        stopped_at < whole,
+        "stopped after {stopped_at} s, the whole count takes {whole} s"
+    );
+}

@@ -232,8 +232,13 @@ fn count_lines(
             })?;
             match counted {
                 Some(n) => n,
-                // The client has gone.
-                None => return Ok(()),
+                None => {
+                    eprintln!(
+                        "count stopped after {:.3} s: the client went away",
+                        start.elapsed().as_secs_f64()
+                    );
+                    return Ok(());
+                }
             }
         }
         None => map.ray_count(),

@@ -11,6 +11,8 @@ use std::time::Duration;
 
 pub struct Server {
     child: Child,
+    /// What the server wrote to stderr so far (its request log).
+    log: std::sync::Arc<std::sync::Mutex<String>>,
     pub addr: SocketAddr,
     pub token: String,
     pub url: String,
@@ -44,9 +46,17 @@ impl Server {
             .expect("thread");
         // The request log goes to stderr; drain it so the server never blocks on it.
         let stderr = child.stderr.take().expect("stderr");
+        let log = std::sync::Arc::new(std::sync::Mutex::new(String::new()));
+        let sink = std::sync::Arc::clone(&log);
         std::thread::Builder::new()
             .name("serve-log".into())
-            .spawn(move || for _ in BufReader::new(stderr).lines() {})
+            .spawn(move || {
+                for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+                    let mut l = sink.lock().unwrap_or_else(|e| e.into_inner());
+                    l.push_str(&line);
+                    l.push('\n');
+                }
+            })
             .expect("thread");
         let line = match rx.recv_timeout(Duration::from_secs(30)) {
             Ok(Some(l)) => l,
@@ -62,10 +72,16 @@ impl Server {
         let token = query.strip_prefix("?token=").expect("a token").to_string();
         Server {
             child,
+            log,
             addr: host.parse().expect("an address"),
             token,
             url,
         }
+    }
+
+    /// The server's log so far.
+    pub fn log(&self) -> String {
+        self.log.lock().unwrap_or_else(|e| e.into_inner()).clone()
     }
 
     pub fn pid(&self) -> u32 {
