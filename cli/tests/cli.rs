@@ -595,14 +595,7 @@ fn queries_name_a_damaged_part_or_skip_it_when_asked() {
     let dir = tempfile::tempdir().expect("tmp");
     let map = traced_lens(dir.path(), "40000");
     let m = map.to_str().expect("utf8");
-    let part = map.join("segments/part-0000-000001.parquet");
-    let len = std::fs::metadata(&part).expect("part").len();
-    let f = std::fs::OpenOptions::new()
-        .write(true)
-        .open(&part)
-        .expect("open part");
-    f.set_len(len / 2).expect("truncate");
-    drop(f);
+    common::truncate_half(&map.join("segments/part-0000-000001.parquet"));
     for args in [
         vec!["select", m, "tir", "--count"],
         vec!["sql", m, "SELECT count(*) FROM rays"],

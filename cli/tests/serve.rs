@@ -594,16 +594,7 @@ fn maps_appended_to_or_added_while_served_are_picked_up() {
     )["rays"]
         .clone();
     // Append a run: the next request sees it.
-    let o = raymap(&[
-        "trace",
-        common::example("lens.toml").to_str().expect("utf8"),
-        "-o",
-        map.to_str().expect("utf8"),
-        "--rays",
-        "2000",
-        "--append",
-    ]);
-    assert!(o.status.success(), "{}", text(&o));
+    common::trace("lens.toml", &map, &["--rays", "2000", "--append"]);
     let all = counted(&s, json!({ "flux": false }));
     assert_eq!(all["rays"], 5000);
     let n1 = counted(
@@ -623,15 +614,7 @@ fn maps_appended_to_or_added_while_served_are_picked_up() {
     assert!(n1.as_u64() > n0.as_u64());
     // A second map in the served directory.
     let second = maps.join("prism.raymap");
-    let o = raymap(&[
-        "trace",
-        common::example("prism.toml").to_str().expect("utf8"),
-        "-o",
-        second.to_str().expect("utf8"),
-        "--rays",
-        "1000",
-    ]);
-    assert!(o.status.success(), "{}", text(&o));
+    common::trace("prism.toml", &second, &["--rays", "1000"]);
     assert_eq!(
         s.get("/api/maps").json()["maps"],
         json!(["lens.raymap", "prism.raymap"])
@@ -673,14 +656,7 @@ fn on_every_address_ip_hosts_are_served_and_names_still_refused() {
 fn a_damaged_part_is_named_or_left_out_with_skip_damaged() {
     let dir = tempfile::tempdir().expect("tmp");
     let map = traced_lens(dir.path(), "40000");
-    let part = map.join("segments/part-0000-000001.parquet");
-    let len = std::fs::metadata(&part).expect("part").len();
-    let f = std::fs::OpenOptions::new()
-        .write(true)
-        .open(&part)
-        .expect("open part");
-    f.set_len(len / 2).expect("truncate");
-    drop(f);
+    common::truncate_half(&map.join("segments/part-0000-000001.parquet"));
     let strict = Server::start(&map);
     let r = strict.post("/api/count", &json!({}));
     assert_eq!(r.status, 500, "{}", r.text());
@@ -700,17 +676,11 @@ fn a_count_stops_when_its_client_goes_away() {
     use std::io::{BufRead, Write};
     let dir = tempfile::tempdir().expect("tmp");
     let map = dir.path().join("lens.raymap");
-    let o = raymap(&[
-        "trace",
-        common::example("lens.toml").to_str().expect("utf8"),
-        "-o",
-        map.to_str().expect("utf8"),
-        "--rays",
-        "2000000",
-        "--save",
-        "2000000",
-    ]);
-    assert!(o.status.success(), "{}", text(&o));
+    common::trace(
+        "lens.toml",
+        &map,
+        &["--rays", "2000000", "--save", "2000000"],
+    );
     // A path expression counted over every segment row on one thread: about a second here,
     // with progress lines every 100 ms while it scans.
     let s = Server::start_with(&map, &["--no-index", "--threads", "1"]);

@@ -27,6 +27,31 @@ pub fn example(name: &str) -> PathBuf {
         .join(name)
 }
 
+/// Trace the shipped example `scene` into `map` with more arguments; fails the test if the
+/// trace fails.
+pub fn trace(scene: &str, map: &Path, extra: &[&str]) {
+    let mut args = vec![
+        "trace".to_string(),
+        example(scene).to_str().expect("utf8").to_string(),
+        "-o".to_string(),
+        map.to_str().expect("utf8").to_string(),
+    ];
+    args.extend(extra.iter().map(|a| a.to_string()));
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let o = raymap(&args);
+    assert!(o.status.success(), "{}", text(&o));
+}
+
+/// Cut a file to half its length (a damaged part).
+pub fn truncate_half(path: &Path) {
+    let len = std::fs::metadata(path).expect("file").len();
+    let f = std::fs::OpenOptions::new()
+        .write(true)
+        .open(path)
+        .expect("open");
+    f.set_len(len / 2).expect("truncate");
+}
+
 pub fn traced_lens(dir: &Path, rays: &str) -> PathBuf {
     let map = dir.join("lens.raymap");
     let o = raymap(&[
