@@ -227,6 +227,10 @@ enum Command {
         /// Print the criterion's JSON form, the counts and the ids as JSON.
         #[arg(long)]
         json: bool,
+        /// Print the criterion as SQL for another engine (`duckdb`, `postgres`) instead of
+        /// running it (experimental: path expressions are not supported).
+        #[arg(long, value_name = "DIALECT")]
+        sql: Option<String>,
         #[command(flatten)]
         open: query::OpenArgs,
     },
@@ -582,8 +586,15 @@ fn run(cli: Cli) -> Result<ExitCode> {
             explain,
             output,
             json,
+            sql,
             open,
         } => {
+            if let Some(dialect) = sql {
+                let s = query::open(&map, open)?;
+                let node = s.bind(&criterion)?;
+                outln!("{}", s.portable_sql(&node, &dialect)?);
+                return Ok(ExitCode::SUCCESS);
+            }
             query::select(query::SelectArgs {
                 map: &map,
                 criterion: &criterion,

@@ -101,6 +101,19 @@ pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<
     compile_in(node, tables, limit, Order::Ascending)
 }
 
+/// The tree as DataFusion's operators only (the `joins` plan, ids ascending), for turning
+/// into SQL that other engines run. Path expressions need our automaton: an error here.
+pub fn compile_portable(node: &Node, tables: &MapTables) -> Result<LogicalPlan> {
+    if node.leaves().iter().any(|l| matches!(l, Leaf::Pattern(_))) {
+        return Err(crate::error::Error::Criterion {
+            input: String::new(),
+            column: None,
+            message: "path expressions run on raymap's own evaluator and have no portable SQL yet; exact paths (`raymap paths` criteria) do".into(),
+        });
+    }
+    compile_joins(node, tables, None, Order::Ascending)
+}
+
 /// [`compile`] with the ids in the given order.
 pub fn compile_in(
     node: &Node,

@@ -5,7 +5,7 @@
 //! evaluator of [`crate::evaluate`].
 
 use crate::criteria::{BoundPlace, Count, Leaf, Node};
-use datafusion::logical_expr::{Expr, Operator, binary_expr, col, lit};
+use datafusion::logical_expr::{Expr, Operator, binary_expr, cast, col, lit};
 use raymap_format::{face_bit, id_bit};
 
 /// Which input decides a leaf.
@@ -162,11 +162,28 @@ fn hit_row(leaf: &Leaf) -> Expr {
     let on = col("detector").eq(lit(*detector));
     match region {
         None => on,
-        Some(r) => on.and(crate::udf::in_region().call(vec![
-            col("u"),
-            col("v"),
-            lit(crate::udf::region_text(r)),
-        ])),
+        Some(r) => on.and(region_test(r)),
+    }
+}
+
+/// `region_contains` on the stored `u`, `v` (u16 over 0..1) as plain arithmetic in f64, the
+/// same operations in the same order, so that other engines run it from the SQL text too
+/// (`Selector::portable_sql`).
+fn region_test(r: &raymap_format::detector::Region) -> Expr {
+    use datafusion::arrow::datatypes::DataType;
+    use raymap_format::detector::Region;
+    let unit = |c: &str| cast(col(c), DataType::Float64) / lit(65535.0f64);
+    match *r {
+        Region::Rect { u0, v0, u1, v1 } => unit("u")
+            .gt_eq(lit(u0))
+            .and(unit("u").lt_eq(lit(u1)))
+            .and(unit("v").gt_eq(lit(v0)))
+            .and(unit("v").lt_eq(lit(v1))),
+        Region::Ellipse { cu, cv, ru, rv } => {
+            let du = (unit("u") - lit(cu)) / lit(ru);
+            let dv = (unit("v") - lit(cv)) / lit(rv);
+            (du.clone() * du + dv.clone() * dv).lt_eq(lit(1.0f64))
+        }
     }
 }
 

@@ -254,6 +254,29 @@ impl Selector {
         })
     }
 
+    /// The criterion as SQL text for another engine (`duckdb`, `postgres`), over tables named
+    /// as ours (`segments`, `hits`, `rays`).
+    pub fn portable_sql(&self, node: &Node, dialect: &str) -> Result<String> {
+        use datafusion::sql::unparser::Unparser;
+        use datafusion::sql::unparser::dialect::{DuckDBDialect, PostgreSqlDialect};
+        let plan = crate::compile::compile_portable(node, &self.tables)?;
+        let plan = self
+            .runtime
+            .block_on(async { DataFrame::new(self.ctx.state(), plan).into_optimized_plan() })?;
+        let statement = match dialect {
+            "duckdb" => Unparser::new(&DuckDBDialect::new()).plan_to_sql(&plan),
+            "postgres" => Unparser::new(&PostgreSqlDialect {}).plan_to_sql(&plan),
+            other => {
+                return Err(Error::Criterion {
+                    input: other.to_string(),
+                    column: None,
+                    message: format!("no SQL dialect `{other}`: duckdb or postgres"),
+                });
+            }
+        }?;
+        Ok(statement.to_string())
+    }
+
     /// The logical plan of a SQL query; errors carry the list of tables and columns.
     pub fn sql_plan(&self, query: &str) -> Result<LogicalPlan> {
         self.runtime
