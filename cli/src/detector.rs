@@ -177,18 +177,15 @@ pub fn detector(a: DetectorArgs<'_>) -> Result<()> {
         }
         GridFormat::Csv => outln!("{}", csv(&g).trim_end()),
         GridFormat::Json => {
+            let named: Vec<(&str, Region)> = a
+                .regions
+                .iter()
+                .map(String::as_str)
+                .zip(regions.iter().copied())
+                .collect();
             outln!(
                 "{}",
-                serde_json::to_string_pretty(&serde_json::json!({
-                    "where": a.criterion,
-                    "totals": t,
-                    "regions": a.regions.iter().zip(&regions).map(|(text, r)| {
-                        let (f, share) = g.region_flux(r);
-                        serde_json::json!({ "region": text, "shape": r, "flux_w": f, "share": share })
-                    }).collect::<Vec<_>>(),
-                    "grid": g,
-                    "irradiance_w_m2": g.irradiance(),
-                }))?
+                serde_json::to_string_pretty(&g.to_json(a.criterion, &named))?
             );
         }
     }

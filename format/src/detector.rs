@@ -438,6 +438,28 @@ impl Region {
     }
 }
 
+impl DetectorGrid {
+    /// The grid as `raymap detector --format json` prints it (and the server answers): the
+    /// criterion it is of (`None`: all rays), totals, each region's flux and share, the grid
+    /// and its irradiance.
+    pub fn to_json(
+        &self,
+        criterion: Option<&str>,
+        regions: &[(&str, Region)],
+    ) -> serde_json::Value {
+        serde_json::json!({
+            "where": criterion,
+            "totals": self.totals(),
+            "regions": regions.iter().map(|(text, r)| {
+                let (f, share) = self.region_flux(r);
+                serde_json::json!({ "region": text, "shape": r, "flux_w": f, "share": share })
+            }).collect::<Vec<_>>(),
+            "grid": self,
+            "irradiance_w_m2": self.irradiance(),
+        })
+    }
+}
+
 /// Sub-cells per cell side used to split cells cut by a region's edge.
 pub const REGION_SUBSAMPLES: usize = 16;
 

@@ -52,8 +52,7 @@ fn bind(s: &Selector, c: Option<&str>) -> Result<Option<raymap_sql::Node>> {
 }
 
 pub async fn maps(state: Arc<State>) -> Answer {
-    let st = Arc::clone(&state);
-    let names = state.work(move || st.maps.names()).await?;
+    let names = state.work(|st| st.maps.names()).await?;
     Ok(reply::json(&json!({
         "maps": names,
         "default": state.maps.default_name(),
@@ -61,10 +60,9 @@ pub async fn maps(state: Arc<State>) -> Answer {
 }
 
 pub async fn scene(state: Arc<State>, q: Query) -> Answer {
-    let st = Arc::clone(&state);
     let name = q.get("map").map(str::to_string);
     let v = state
-        .work(move || {
+        .work(move |st| {
             let s = st.maps.get(name.as_deref())?;
             let map = s.map();
             let manifest = map.manifest();
@@ -99,10 +97,9 @@ pub async fn scene(state: Arc<State>, q: Query) -> Answer {
 }
 
 pub async fn geometry(state: Arc<State>, q: Query) -> Answer {
-    let st = Arc::clone(&state);
     let name = q.get("map").map(str::to_string);
     let bytes = state
-        .work(move || {
+        .work(move |st| {
             let s = st.maps.get(name.as_deref())?;
             let map = s.map();
             let manifest = map.manifest();
@@ -143,9 +140,8 @@ pub struct CheckRequest {
 }
 
 pub async fn check(state: Arc<State>, r: CheckRequest) -> Answer {
-    let st = Arc::clone(&state);
     let v = state
-        .work(move || {
+        .work(move |st| {
             let s = st.maps.get(r.map.as_deref())?;
             let c = raymap_sql::parse_any(&r.criterion)?;
             c.bind(&s.map().manifest().scene, &r.criterion)?;
@@ -182,14 +178,12 @@ fn yes() -> bool {
 pub async fn count(state: Arc<State>, r: CountRequest) -> Answer {
     let (tx, rx) = tokio::sync::mpsc::channel::<Value>(16);
     let (ready_tx, ready_rx) = tokio::sync::oneshot::channel::<Result<()>>();
-    let st = Arc::clone(&state);
     tokio::spawn(async move {
-        let st2 = Arc::clone(&st);
-        let _ = st
-            .work(move || {
+        let _ = state
+            .work(move |st| {
                 let start = Instant::now();
                 let text = criterion_text(&r.criterion).map(str::to_string);
-                let opened = st2
+                let opened = st
                     .maps
                     .get(r.map.as_deref())
                     .and_then(|s| Ok((bind(&s, text.as_deref())?, s)));
@@ -298,8 +292,17 @@ fn all_ids(s: &Selector, limit: Option<usize>) -> Result<Vec<u64>> {
 }
 
 /// Hand every saved ray id, ascending, to `each` until it returns `false`.
-fn for_each_saved_id(s: &Selector, mut each: impl FnMut(u64) -> bool) -> Result<()> {
+fn for_each_saved_id(s: &Selector, each: impl FnMut(u64) -> bool) -> Result<()> {
     let plan = s.sql_plan("SELECT ray_id FROM rays ORDER BY ray_id")?;
+    for_each_id(s, plan, each)
+}
+
+/// Hand the ids a plan yields (its first column) to `each` until it returns `false`.
+fn for_each_id(
+    s: &Selector,
+    plan: raymap_sql::datafusion::logical_expr::LogicalPlan,
+    mut each: impl FnMut(u64) -> bool,
+) -> Result<()> {
     let mut going = true;
     s.try_for_each_batch(plan, |b: RecordBatch| -> Result<()> {
         if going {
@@ -360,9 +363,8 @@ pub async fn trajectories(state: Arc<State>, r: TrajectoriesRequest) -> Answer {
     let colour = colouring(r.colour_by.as_deref())?;
     let asked = r.limit.unwrap_or(DEFAULT_TRAJECTORIES);
     let limit = asked.min(MAX_TRAJECTORIES);
-    let st = Arc::clone(&state);
     let bytes = state
-        .work(move || {
+        .work(move |st| {
             let s = st.maps.get(r.map.as_deref())?;
             let text = criterion_text(&r.criterion);
             let node = bind(&s, text)?;
@@ -374,7 +376,7 @@ pub async fn trajectories(state: Arc<State>, r: TrajectoriesRequest) -> Answer {
             let mut picked: Vec<u64> = Vec::with_capacity(shown);
             let target = |k: usize| (k as u128 * u128::from(n) / shown.max(1) as u128) as u64;
             let mut pos = 0u64;
-            let mut take = |id: u64| -> bool {
+            let take = |id: u64| -> bool {
                 if picked.len() < shown && pos == target(picked.len()) {
                     picked.push(id);
                 }
@@ -383,21 +385,7 @@ pub async fn trajectories(state: Arc<State>, r: TrajectoriesRequest) -> Answer {
             };
             if shown > 0 {
                 match &node {
-                    Some(node) => {
-                        let plan = s.plan(node, None)?;
-                        let mut going = true;
-                        s.try_for_each_batch(plan, |b: RecordBatch| -> Result<()> {
-                            if going {
-                                for &id in b.column(0).as_primitive::<UInt64Type>().values() {
-                                    if !take(id) {
-                                        going = false;
-                                        break;
-                                    }
-                                }
-                            }
-                            Ok(())
-                        })?;
-                    }
+                    Some(node) => for_each_id(&s, s.plan(node, None)?, take)?,
                     None => for_each_saved_id(&s, take)?,
                 }
             }
@@ -508,10 +496,9 @@ fn draw(
 }
 
 pub async fn ray(state: Arc<State>, q: Query, id: u64) -> Answer {
-    let st = Arc::clone(&state);
     let name = q.get("map").map(str::to_string);
     let v = state
-        .work(move || {
+        .work(move |st| {
             let s = st.maps.get(name.as_deref())?;
             let Some(r) = report::report(s.map(), id)? else {
                 let chunks = s.map().chunks();
@@ -563,9 +550,8 @@ pub struct DetectorRequest {
 /// A detector's grid and totals: what `raymap detector NAME --format json [--where C]`
 /// prints.
 pub async fn detector(state: Arc<State>, r: DetectorRequest) -> Answer {
-    let st = Arc::clone(&state);
     let v = state
-        .work(move || {
+        .work(move |st| {
             let regions = r
                 .regions
                 .iter()
@@ -577,16 +563,9 @@ pub async fn detector(state: Arc<State>, r: DetectorRequest) -> Answer {
                 Some(c) => raymap_sql::detector::selected_grid(&s, &r.name, c)?,
                 None => detector_grid(s.map(), &r.name)?,
             };
-            Ok(json!({
-                "where": text,
-                "totals": g.totals(),
-                "regions": r.regions.iter().zip(&regions).map(|(t, reg)| {
-                    let (f, share) = g.region_flux(reg);
-                    json!({ "region": t, "shape": reg, "flux_w": f, "share": share })
-                }).collect::<Vec<_>>(),
-                "grid": g,
-                "irradiance_w_m2": g.irradiance(),
-            }))
+            let named: Vec<(&str, Region)> =
+                r.regions.iter().map(String::as_str).zip(regions).collect();
+            Ok(g.to_json(text, &named))
         })
         .await?;
     Ok(reply::json(&v))
@@ -607,9 +586,8 @@ pub struct PathsRequest {
 
 /// The path table: what `raymap paths --json` prints.
 pub async fn paths(state: Arc<State>, r: PathsRequest) -> Answer {
-    let st = Arc::clone(&state);
     let v = state
-        .work(move || {
+        .work(move |st| {
             let s = st.maps.get(r.map.as_deref())?;
             let text = criterion_text(&r.criterion);
             let node = bind(&s, text)?;
@@ -644,9 +622,8 @@ pub struct SqlRequest {
 /// A SQL query's first rows (`raymap sql --format json`), with the columns' names and types.
 pub async fn sql(state: Arc<State>, r: SqlRequest) -> Answer {
     let limit = r.limit.unwrap_or(DEFAULT_SQL_ROWS).min(MAX_SQL_ROWS);
-    let st = Arc::clone(&state);
     let v = state
-        .work(move || {
+        .work(move |st| {
             let s = st.maps.get(r.map.as_deref())?;
             let plan = s.sql_plan(&r.query)?;
             let columns: Vec<Value> = plan
@@ -708,10 +685,9 @@ pub async fn export(state: Arc<State>, q: Query) -> Answer {
     let limit = q.number("limit")?.unwrap_or(DEFAULT_EXPORT).min(MAX_EXPORT);
     let name = q.get("map").map(str::to_string);
     let criterion = q.get("criterion").map(str::to_string);
-    let st = Arc::clone(&state);
     let fmt = format.clone();
     let bytes = state
-        .work(move || {
+        .work(move |st| {
             let s = st.maps.get(name.as_deref())?;
             let text = criterion_text(&criterion);
             let node = bind(&s, text)?;

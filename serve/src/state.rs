@@ -57,17 +57,18 @@ impl State {
             })
     }
 
-    /// Run `work` on a blocking thread once a slot is free.
+    /// Run `work` on a blocking thread once a slot is free; it gets the state.
     pub async fn work<T: Send + 'static>(
-        &self,
-        work: impl FnOnce() -> Result<T> + Send + 'static,
+        self: &Arc<Self>,
+        work: impl FnOnce(&State) -> Result<T> + Send + 'static,
     ) -> Result<T> {
         let permit = tokio::time::timeout(SLOT_WAIT, Arc::clone(&self.slots).acquire_owned())
             .await
             .map_err(|_| Error::status(503, "the server is busy: try again"))?
             .map_err(|_| Error::status(503, "the server is shutting down"))?;
+        let state = Arc::clone(self);
         tokio::task::spawn_blocking(move || {
-            let out = work();
+            let out = work(&state);
             drop(permit);
             out
         })
