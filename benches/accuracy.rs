@@ -382,8 +382,8 @@ fn glass_in_beam(shape: &str, beam: f64, extra: &str, colour: &str) -> Scene {
 /// crosses the plane `z = zp` (None if it misses or is reflected).
 fn exact_crossing(o: DVec3, d: DVec3, zp: f64) -> Option<DVec3> {
     let lens = Shape::Lens {
-        r1: Some(R),
-        r2: Some(-R),
+        front: raymap_engine::asphere::Profile::spherical(Some(R), APERTURE),
+        back: raymap_engine::asphere::Profile::spherical(Some(-R), APERTURE),
         thickness: T,
         aperture: APERTURE,
     };

@@ -7,6 +7,7 @@ use std::path::Path;
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec3;
+use raymap_engine::asphere::Profile;
 use raymap_engine::rng::Rng;
 use raymap_engine::sampling::{sample_cosine_hemisphere, sample_uniform_sphere};
 use raymap_engine::shapes::Shape;
@@ -50,13 +51,79 @@ fn traces(c: &mut Criterion) {
     }
 }
 
+/// An imported 21-element lens (U.S. patent 5,831,776, `examples/lenses/us5831776.zmx`,
+/// fused silica, `raymap import --fit-edges`) against the Cooke triplet example, per surface
+/// crossed: the throughput is in segment rows (one per vertex), so the two lines' elements/s
+/// compare the cost of a vertex in a 21-element and a 3-element lens. Both saving, 2 threads.
+fn imported_lens(c: &mut Criterion) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = tempfile::tempdir().expect("tmp");
+    let options = raymap_import::Options {
+        glasses: vec![("SILICA".into(), "F_SILICA".into())],
+        fit_edges: true,
+        ..Default::default()
+    };
+    let scene_path = dir.path().join("us5831776.toml");
+    let imported = raymap_import::import(
+        &root.join("examples/lenses/us5831776.zmx"),
+        &scene_path,
+        &options,
+    )
+    .expect("import");
+    let big = Scene::parse(&scene_path, &imported.toml).expect("scene");
+    let lens = Scene::load(&root.join("examples/lens.toml")).expect("scene");
+    let mut g = c.benchmark_group("trace_per_vertex");
+    g.sample_size(10);
+    for (name, scene) in [("lens_3_elements", &lens), ("us5831776_21_elements", &big)] {
+        let out = dir.path().join(name);
+        let opts = TraceOptions {
+            rays: Some(RAYS),
+            threads: Some(2),
+            ..Default::default()
+        };
+        let _ = std::fs::remove_dir_all(&out);
+        trace(scene, &out, &opts).expect("trace");
+        let rows = raymap_format::RayMap::open(&out)
+            .expect("map")
+            .row_count(raymap_format::Table::Segments);
+        println!(
+            "{name}: {rows} segment rows for {RAYS} rays ({:.2} vertices a ray)",
+            rows as f64 / RAYS as f64
+        );
+        g.throughput(Throughput::Elements(rows));
+        g.bench_function(name, |b| {
+            b.iter_batched(
+                || {
+                    let _ = std::fs::remove_dir_all(&out);
+                },
+                |()| trace(scene, &out, &opts).expect("trace"),
+                BatchSize::PerIteration,
+            )
+        });
+    }
+    g.finish();
+}
+
 fn hot_paths(c: &mut Criterion) {
     let mut g = c.benchmark_group("hot_paths");
     let n = 100_000u64;
     g.throughput(Throughput::Elements(n));
     let lens = Shape::Lens {
-        r1: Some(22.0),
-        r2: Some(-435.0),
+        front: Profile::spherical(Some(22.0), 8.0),
+        back: Profile::spherical(Some(-435.0), 8.0),
+        thickness: 3.26,
+        aperture: 8.0,
+    };
+    // The same element with an even-asphere front (the Thorlabs ACL3026U's conic and r^4
+    // term on the triplet's radius): the cost of the certified search against the
+    // sphere's closed form, side by side.
+    let asphere = Shape::Lens {
+        front: Profile {
+            conic: -0.6301,
+            aspheric: [0.0, 5.513e-6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            ..Profile::spherical(Some(22.0), 8.0)
+        },
+        back: Profile::spherical(Some(-435.0), 8.0),
         thickness: 3.26,
         aperture: 8.0,
     };
@@ -72,6 +139,13 @@ fn hot_paths(c: &mut Criterion) {
         b.iter(|| {
             rays.iter()
                 .filter_map(|(o, d)| lens.intersect(*o, *d, 1e-6, f64::INFINITY))
+                .count()
+        })
+    });
+    g.bench_function("lens_intersect_asphere", |b| {
+        b.iter(|| {
+            rays.iter()
+                .filter_map(|(o, d)| asphere.intersect(*o, *d, 1e-6, f64::INFINITY))
                 .count()
         })
     });
@@ -94,5 +168,5 @@ fn hot_paths(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, traces, hot_paths);
+criterion_group!(benches, traces, imported_lens, hot_paths);
 criterion_main!(benches);

@@ -128,6 +128,19 @@ pub fn dictionary(scene: &Scene) -> SceneDictionary {
                                 origin: v3(o.translation),
                                 axis: v3(o.rotation * glam::DVec3::Z),
                             },
+                            LocalGeometry::Asphere {
+                                vertex_z,
+                                profile,
+                                plus_z,
+                            } => FaceGeometry::Asphere {
+                                vertex: v3(o.rotation * glam::DVec3::new(0.0, 0.0, vertex_z)
+                                    + o.translation),
+                                axis: v3(o.rotation * glam::DVec3::Z),
+                                curvature: profile.curvature(),
+                                conic: profile.conic,
+                                aspheric: profile.aspheric,
+                                sign: if plus_z { 1.0 } else { -1.0 },
+                            },
                         }),
                     })
                     .collect(),
@@ -145,7 +158,15 @@ pub fn dictionary(scene: &Scene) -> SceneDictionary {
                         p.insert("sellmeier_b".into(), json!(b));
                         p.insert("sellmeier_c".into(), json!(c))
                     }
+                    IndexModel::Catalogue { coefficients, .. } => {
+                        p.insert("coefficients".into(), json!(coefficients))
+                    }
                 };
+                if !m.absorption_table.is_empty() {
+                    let (nm, a): (Vec<f64>, Vec<f64>) = m.absorption_table.iter().copied().unzip();
+                    p.insert("absorption_nm".into(), json!(nm));
+                    p.insert("absorption_per_mm".into(), json!(a));
+                }
                 MediumEntry {
                     name: m.name.clone(),
                     model: m.index.name().into(),

@@ -18,8 +18,10 @@
 //! # Ok::<(), raymap_engine::Error>(())
 //! ```
 
+pub mod asphere;
 pub mod dictionary;
 pub mod error;
+pub mod glass;
 pub mod grids;
 pub mod media;
 pub mod mesh;

@@ -1,4 +1,7 @@
 //! Optical media: refractive index models, a small glass catalogue, bulk absorption.
+//! The vendors' catalogues are in [`crate::glass`].
+
+use raymap_format::dispersion::{Formula, absorption_at};
 
 /// How a medium's refractive index depends on wavelength. Wavelengths in nanometres.
 #[derive(Debug, Clone, PartialEq)]
@@ -9,6 +12,11 @@ pub enum IndexModel {
     Cauchy { a: f64, b: f64, c: f64 },
     /// `n^2 = 1 + sum b_i l^2 / (l^2 - c_i)`, `l` in micrometres, `c_i` in um^2.
     Sellmeier { b: [f64; 3], c: [f64; 3] },
+    /// A glass catalogue's formula with its coefficients in catalogue order.
+    Catalogue {
+        formula: Formula,
+        coefficients: Vec<f64>,
+    },
 }
 
 /// Wavelength of the Fraunhofer d line (helium), nm: where catalogues quote n_d.
@@ -20,6 +28,10 @@ impl IndexModel {
         let l = nm * 1e-3;
         let l2 = l * l;
         match *self {
+            IndexModel::Catalogue {
+                formula,
+                ref coefficients,
+            } => formula.index(coefficients, nm),
             IndexModel::Constant(n) => n,
             IndexModel::Cauchy { a, b, c } => a + b / l2 + c / (l2 * l2),
             IndexModel::Sellmeier { b, c } => (1.0
@@ -40,6 +52,7 @@ impl IndexModel {
             IndexModel::Constant(_) => "constant",
             IndexModel::Cauchy { .. } => "cauchy",
             IndexModel::Sellmeier { .. } => "sellmeier",
+            IndexModel::Catalogue { formula, .. } => formula.name(),
         }
     }
 }
@@ -98,8 +111,33 @@ pub const CATALOGUE: [&str; 7] = ["N-BK7", "N-SF11", "N-SK16", "F2", "F_SILICA",
 pub struct Medium {
     pub name: String,
     pub index: IndexModel,
-    /// Bulk absorption coefficient, 1/mm (Beer-Lambert: transmittance exp(-a s)).
+    /// Bulk absorption coefficient, 1/mm (Beer-Lambert: transmittance exp(-a s)), where
+    /// `absorption_table` is empty.
     pub absorption_per_mm: f64,
+    /// Absorption by wavelength, `(nm, 1/mm)` sorted by wavelength (from a catalogue's
+    /// internal transmittance); linear between entries, the end values outside.
+    pub absorption_table: Vec<(f64, f64)>,
+}
+
+impl Medium {
+    /// A medium of index model `index` and constant absorption.
+    pub fn new(name: impl Into<String>, index: IndexModel, absorption_per_mm: f64) -> Medium {
+        Medium {
+            name: name.into(),
+            index,
+            absorption_per_mm,
+            absorption_table: Vec::new(),
+        }
+    }
+
+    /// Bulk absorption coefficient at `nm`, 1/mm.
+    pub fn absorption_at(&self, nm: f64) -> f64 {
+        if self.absorption_table.is_empty() {
+            self.absorption_per_mm
+        } else {
+            absorption_at(&self.absorption_table, nm)
+        }
+    }
 }
 
 #[cfg(test)]

@@ -11,9 +11,10 @@ use glam::{DMat3, DQuat, DVec3};
 use serde::Deserialize;
 use toml::Spanned;
 
+use crate::asphere::Profile;
 use crate::error::{Error, Result, unknown};
 use crate::media::{CATALOGUE, D_LINE_NM, IndexModel, Medium, catalogue};
-use crate::shapes::{Shape, box_planes, prism_planes, sag_at};
+use crate::shapes::{Shape, box_planes, prism_planes};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -39,6 +40,9 @@ struct RawScene {
 struct RawMedium {
     name: Spanned<String>,
     glass: Option<Spanned<String>>,
+    /// Where `glass` is looked up: a built-in vendor (`SCHOTT`, ...) or an `.agf` file
+    /// relative to the scene file.
+    catalogue: Option<Spanned<String>>,
     n: Option<Spanned<f64>>,
     cauchy: Option<Spanned<[f64; 3]>>,
     sellmeier_b: Option<Spanned<[f64; 3]>>,
@@ -69,6 +73,10 @@ struct RawObject {
     height: Option<Spanned<f64>>,
     r1: Option<Spanned<f64>>,
     r2: Option<Spanned<f64>>,
+    /// A lens's surfaces in full (instead of `r1`, `r2`): conic and aspheric terms, clear
+    /// diameter.
+    front: Option<Spanned<RawProfile>>,
+    back: Option<Spanned<RawProfile>>,
     thickness: Option<Spanned<f64>>,
     diameter: Option<Spanned<f64>>,
     length: Option<Spanned<f64>>,
@@ -84,6 +92,19 @@ struct RawObject {
     file: Option<Spanned<String>>,
     /// A mesh bounds a medium (closed) unless `solid = false`.
     solid: Option<bool>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawProfile {
+    /// Signed radius of curvature in mm, `inf` for a flat base.
+    radius: Spanned<f64>,
+    #[serde(default)]
+    conic: f64,
+    /// Coefficients of r^2, r^4, ..., r^16 (Zemax EVENASPH's PARM 1..8).
+    aspheric: Option<Spanned<Vec<f64>>>,
+    /// Diameter of the optical surface; the lens's `diameter` when absent.
+    clear_diameter: Option<Spanned<f64>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -637,6 +658,83 @@ impl Ctx<'_> {
     }
 }
 
+/// The glass `g` of a medium: `None` for one of the seven built-in glasses (searched first
+/// when no `catalogue` is named, so older scenes trace as before), else the catalogue's
+/// glass. Without `catalogue` the vendors are searched in [`crate::glass::VENDORS`] order.
+fn find_glass(
+    ctx: &Ctx,
+    g: &Spanned<String>,
+    cat: Option<&Spanned<String>>,
+    user: &mut Vec<(PathBuf, crate::glass::Catalogue)>,
+) -> Result<(IndexModel, Vec<(f64, f64)>)> {
+    use crate::glass::{Catalogue, VENDORS, vendor, vendor_catalogues};
+    let model = |glass: &crate::glass::Glass| {
+        let index = IndexModel::Catalogue {
+            formula: glass.formula,
+            coefficients: glass.coefficients.clone(),
+        };
+        Ok((index, glass.absorption()))
+    };
+    let name = g.get_ref().as_str();
+    let not_found =
+        |cats: &[&Catalogue], extra: &[&str]| -> Result<(IndexModel, Vec<(f64, f64)>)> {
+            let mut names: Vec<&str> = extra.to_vec();
+            for c in cats {
+                names.extend(c.names());
+            }
+            let mut msg = raymap_format::names::unknown_among_many("glass", name, &names);
+            let searched: Vec<&str> = cats.iter().map(|c| c.name.as_str()).collect();
+            msg.push_str(&format!(
+                " (searched {}{}; `raymap glasses` lists them)",
+                if extra.is_empty() {
+                    ""
+                } else {
+                    "the built-in glasses, "
+                },
+                searched.join(", ")
+            ));
+            ctx.err(g.span(), msg)
+        };
+    let Some(cat) = cat else {
+        if let Some(builtin) = catalogue(name) {
+            return Ok((builtin, Vec::new()));
+        }
+        let cats: Vec<&Catalogue> = vendor_catalogues().iter().collect();
+        return match cats.iter().find_map(|c| c.glass(name)) {
+            Some(glass) => model(glass),
+            None => not_found(&cats, &CATALOGUE),
+        };
+    };
+    let c = cat.get_ref();
+    let catalogue_ref: &Catalogue = if let Some(v) = vendor(c) {
+        v
+    } else if c.to_ascii_lowercase().ends_with(".agf") {
+        let file = ctx.path.parent().unwrap_or(Path::new(".")).join(c);
+        let at = match user.iter().position(|(p, _)| *p == file) {
+            Some(at) => at,
+            None if !file.is_file() => {
+                return ctx.err(
+                    cat.span(),
+                    format!("glass catalogue {} not found", file.display()),
+                );
+            }
+            None => {
+                user.push((file.clone(), Catalogue::load(&file)?));
+                user.len() - 1
+            }
+        };
+        &user[at].1
+    } else {
+        let mut known: Vec<&str> = VENDORS.to_vec();
+        known.push("a path to an .agf file");
+        return ctx.err(cat.span(), unknown("glass catalogue", c, &known));
+    };
+    match catalogue_ref.glass(name) {
+        Some(glass) => model(glass),
+        None => not_found(&[catalogue_ref], &[]),
+    }
+}
+
 fn lookup(ctx: &Ctx, kind: &str, name: &Spanned<String>, names: &[&str]) -> Result<u16> {
     match names.iter().position(|n| *n == name.get_ref().as_str()) {
         Some(i) => Ok(i as u16),
@@ -753,11 +851,8 @@ impl Scene {
 
         // Media: the ambient air first (id 0) unless the scene names its own.
         unique(&ctx, "medium", raw.media.iter().map(|m| &m.get_ref().name))?;
-        let mut media = vec![Medium {
-            name: "air".into(),
-            index: IndexModel::Constant(1.0),
-            absorption_per_mm: 0.0,
-        }];
+        let mut media = vec![Medium::new("air", IndexModel::Constant(1.0), 0.0)];
+        let mut user_catalogues: Vec<(PathBuf, crate::glass::Catalogue)> = Vec::new();
         for m in &raw.media {
             let span = m.span();
             let m = m.get_ref();
@@ -776,11 +871,18 @@ impl Scene {
             if models.iter().filter(|x| **x).count() != 1 {
                 return ctx.err(span, "a medium needs exactly one of `glass`, `n`, `cauchy`, `sellmeier_b` (with `sellmeier_c`)");
             }
+            if let (Some(c), None) = (&m.catalogue, &m.glass) {
+                return ctx.err(
+                    c.span(),
+                    "`catalogue` names where a `glass` is looked up: add `glass = \"NAME\"`",
+                );
+            }
+            let mut table = Vec::new();
             let index = if let Some(g) = &m.glass {
-                match catalogue(g.get_ref()) {
-                    Some(model) => model,
-                    None => return ctx.err(g.span(), unknown("glass", g.get_ref(), &CATALOGUE)),
-                }
+                let (model, absorption) =
+                    find_glass(&ctx, g, m.catalogue.as_ref(), &mut user_catalogues)?;
+                table = absorption;
+                model
             } else if let Some(n) = &m.n {
                 if !(n.get_ref().is_finite() && *n.get_ref() >= 1.0) {
                     return ctx.err(
@@ -815,15 +917,20 @@ impl Scene {
                 return ctx.err(span, format!("this model gives n = {nd} at 587.6 nm"));
             }
             let absorption_per_mm = match &m.absorption_per_mm {
+                // An explicit value replaces the catalogue's transmittance.
+                None if !table.is_empty() => {
+                    raymap_format::dispersion::absorption_at(&table, D_LINE_NM)
+                }
                 None => 0.0,
-                Some(a) if a.get_ref().is_finite() && *a.get_ref() >= 0.0 => *a.get_ref(),
+                Some(a) if a.get_ref().is_finite() && *a.get_ref() >= 0.0 => {
+                    table.clear();
+                    *a.get_ref()
+                }
                 Some(a) => return ctx.err(a.span(), "`absorption_per_mm` must be >= 0 and finite"),
             };
-            media.push(Medium {
-                name: m.name.get_ref().clone(),
-                index,
-                absorption_per_mm,
-            });
+            let mut medium = Medium::new(m.name.get_ref().clone(), index, absorption_per_mm);
+            medium.absorption_table = table;
+            media.push(medium);
         }
         let medium_names: Vec<String> = media.iter().map(|m| m.name.clone()).collect();
         let medium_refs: Vec<&str> = medium_names.iter().map(String::as_str).collect();
@@ -1301,44 +1408,118 @@ fn resolve_object(
             }
         }
         "lens" => {
-            let radius = |r: &Option<Spanned<f64>>, what: &str| -> Result<Option<f64>> {
-                match r {
-                    None => ctx.err(
-                        span.clone(),
-                        format!("missing `{what}` (use `inf` for a flat surface)"),
-                    ),
-                    Some(v) if v.get_ref().is_infinite() => Ok(None),
-                    Some(v) if v.get_ref().is_finite() && *v.get_ref() != 0.0 => {
-                        Ok(Some(*v.get_ref() * scale))
-                    }
-                    Some(v) => ctx.err(
+            let thickness = len(o.thickness.as_ref(), "thickness")?;
+            let aperture = len(o.diameter.as_ref(), "diameter")? / 2.0;
+            let radius_value = |v: &Spanned<f64>, what: &str| -> Result<Option<f64>> {
+                match *v.get_ref() {
+                    r if r.is_infinite() => Ok(None),
+                    r if r.is_finite() && r != 0.0 => Ok(Some(r * scale)),
+                    _ => ctx.err(
                         v.span(),
                         format!("`{what}` must be a non-zero radius in mm or `inf`"),
                     ),
                 }
             };
-            let r1 = radius(&o.r1, "r1")?;
-            let r2 = radius(&o.r2, "r2")?;
-            let thickness = len(o.thickness.as_ref(), "thickness")?;
-            let aperture = len(o.diameter.as_ref(), "diameter")? / 2.0;
-            for (r, s) in [(r1, &o.r1), (r2, &o.r2)] {
-                if let Some(r) = r
-                    && r.abs() <= aperture
-                {
-                    let sp = s.as_ref().map_or(span.clone(), |s| s.span());
+            let profile = |simple: &Option<Spanned<f64>>,
+                           full: &Option<Spanned<RawProfile>>,
+                           what: &str,
+                           table: &str|
+             -> Result<(Profile, std::ops::Range<usize>)> {
+                match (simple, full) {
+                    (Some(s), Some(f)) => ctx.err(
+                        f.span().start.min(s.span().start)..f.span().end.max(s.span().end),
+                        format!("give `{what}` or `{table}`, not both"),
+                    ),
+                    (None, None) => ctx.err(
+                        span.clone(),
+                        format!(
+                            "missing `{what}` (use `inf` for a flat surface), or a `{table}` table"
+                        ),
+                    ),
+                    (Some(s), None) => Ok((
+                        Profile::spherical(radius_value(s, what)?, aperture),
+                        s.span(),
+                    )),
+                    (None, Some(f)) => {
+                        let raw = f.get_ref();
+                        let coeffs: &[f64] = raw.aspheric.as_ref().map_or(&[], |a| a.get_ref());
+                        if coeffs.len() > 8 || coeffs.iter().any(|a| !a.is_finite()) {
+                            return ctx.err(
+                                raw.aspheric.as_ref().map_or(f.span(), |a| a.span()),
+                                "`aspheric` holds up to 8 finite coefficients (of r^2, r^4, ..., r^16)",
+                            );
+                        }
+                        if !raw.conic.is_finite() {
+                            return ctx.err(f.span(), "`conic` must be finite");
+                        }
+                        // Coefficient of r^(2i) scales as length^(1 - 2i).
+                        let mut aspheric = [0.0; 8];
+                        for (i, a) in coeffs.iter().enumerate() {
+                            aspheric[i] = a * scale.powi(1 - 2 * (i as i32 + 1));
+                        }
+                        let clear = match &raw.clear_diameter {
+                            None => aperture,
+                            Some(c) => {
+                                let c2 = ctx.positive(Some(c), "clear_diameter", f.span())? * scale
+                                    / 2.0;
+                                if c2 > aperture * (1.0 + 1e-12) {
+                                    return ctx.err(c.span(), format!(
+                                        "the clear diameter {} mm is larger than the lens's diameter {} mm",
+                                        2.0 * c2, 2.0 * aperture
+                                    ));
+                                }
+                                c2.min(aperture)
+                            }
+                        };
+                        Ok((
+                            Profile {
+                                radius: radius_value(&raw.radius, "radius")?,
+                                conic: raw.conic,
+                                aspheric,
+                                clear,
+                            },
+                            f.span(),
+                        ))
+                    }
+                }
+            };
+            let (front, front_span) = profile(&o.r1, &o.front, "r1", "front")?;
+            let (back, back_span) = profile(&o.r2, &o.back, "r2", "back")?;
+            for (p, sp) in [(&front, &front_span), (&back, &back_span)] {
+                if p.is_spherical() {
+                    if let Some(r) = p.radius
+                        && r.abs() <= p.clear
+                    {
+                        return ctx.err(
+                            sp.clone(),
+                            format!(
+                                "radius {r} mm is not larger than the semi-diameter {} mm",
+                                p.clear
+                            ),
+                        );
+                    }
+                } else if !p.defined_at(p.clear) {
                     return ctx.err(
-                        sp,
-                        format!("radius {r} mm is not larger than the semi-diameter {aperture} mm"),
+                        sp.clone(),
+                        format!(
+                            "this conic (radius {:?} mm, k = {}) does not reach the clear semi-diameter {} mm",
+                            p.radius, p.conic, p.clear
+                        ),
                     );
                 }
             }
-            let edge = thickness + sag_at(r2, aperture) - sag_at(r1, aperture);
-            if edge <= 0.0 {
-                return ctx.err(span, format!("the lens's edge thickness is {edge:.4} mm: its surfaces cross inside the diameter"));
+            // The surfaces must not cross: the element's thickness along every radius, the
+            // optical zones and the flat annuli out to the edge.
+            let thinnest = crate::shapes::thinnest(&front, &back, thickness, aperture);
+            if thinnest.0 <= 0.0 {
+                return ctx.err(span, format!(
+                    "the lens is {:.4} mm thick at {:.3} mm from its axis: its surfaces cross inside the diameter",
+                    thinnest.0, thinnest.1
+                ));
             }
             Shape::Lens {
-                r1,
-                r2,
+                front,
+                back,
                 thickness,
                 aperture,
             }

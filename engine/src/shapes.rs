@@ -13,6 +13,7 @@ use std::sync::Arc;
 
 use glam::DVec3;
 
+use crate::asphere::Profile;
 use crate::mesh::Mesh;
 
 /// A shape in its local frame.
@@ -23,11 +24,13 @@ pub enum Shape {
     /// Convex solid: `n . x <= d` for every plane `(n, d)`; face `i` is plane `i`.
     Polyhedron { planes: Vec<(DVec3, f64)> },
     /// Lens element on the +z axis: front vertex at z = 0, back vertex at z = `thickness`;
-    /// signed radii of curvature (positive: centre on +z side; `None`: flat), semi-diameter
-    /// `aperture`. Faces: 0 front, 1 back, 2 edge cylinder.
+    /// each surface a [`Profile`] (sphere, conic or even asphere) within its clear
+    /// semi-diameter, the element's mechanical semi-diameter `aperture`. Faces: 0 front,
+    /// 1 back, 2 edge cylinder, then a flat annulus from each clear semi-diameter out to
+    /// `aperture` where it is smaller (`front_flat`, `back_flat`).
     Lens {
-        r1: Option<f64>,
-        r2: Option<f64>,
+        front: Profile,
+        back: Profile,
         thickness: f64,
         aperture: f64,
     },
@@ -61,8 +64,31 @@ pub enum LocalGeometry {
         center: DVec3,
         radius: f64,
     },
+    /// A conic or asphere with its vertex at `(0, 0, vertex_z)`: the normal is
+    /// [`Profile::normal`], pointing to +z when `plus_z`.
+    Asphere {
+        vertex_z: f64,
+        profile: Profile,
+        plus_z: bool,
+    },
     /// Radial normal around the local z axis.
     Cylinder,
+}
+
+impl LocalGeometry {
+    /// The unit normal at local point `p` of the face.
+    pub fn normal_at(&self, p: DVec3) -> DVec3 {
+        match *self {
+            LocalGeometry::Plane { normal } => normal,
+            LocalGeometry::Sphere { center, radius } => (p - center) / radius,
+            LocalGeometry::Cylinder => DVec3::new(p.x, p.y, 0.0).normalize_or_zero(),
+            LocalGeometry::Asphere {
+                vertex_z,
+                profile,
+                plus_z,
+            } => profile.normal(DVec3::new(p.x, p.y, p.z - vertex_z), plus_z),
+        }
+    }
 }
 
 /// A local-frame intersection.
@@ -97,7 +123,21 @@ impl Shape {
             }
             Shape::Tube { .. } => vec!["wall".into()],
             Shape::Paraboloid { .. } => vec!["surface".into()],
-            Shape::Lens { .. } => vec!["front".into(), "back".into(), "edge".into()],
+            Shape::Lens {
+                front,
+                back,
+                aperture,
+                ..
+            } => {
+                let mut names: Vec<String> = vec!["front".into(), "back".into(), "edge".into()];
+                if front.clear < *aperture {
+                    names.push("front_flat".into());
+                }
+                if back.clear < *aperture {
+                    names.push("back_flat".into());
+                }
+                names
+            }
             Shape::Mesh { face_names, .. } => face_names.clone(),
             Shape::Polyhedron { planes } => (0..planes.len())
                 .map(|i| {
@@ -134,21 +174,18 @@ impl Shape {
             // Curved, and not one of the dictionary's kinds: normals are stored per vertex.
             Shape::Paraboloid { .. } => return None,
             Shape::Lens {
-                r1, r2, thickness, ..
+                front,
+                back,
+                thickness,
+                ..
             } => match face {
-                0 => r1.map_or(LocalGeometry::Plane { normal: -DVec3::Z }, |r| {
-                    LocalGeometry::Sphere {
-                        center: DVec3::new(0.0, 0.0, r),
-                        radius: r,
-                    }
-                }),
-                1 => r2.map_or(LocalGeometry::Plane { normal: DVec3::Z }, |r| {
-                    LocalGeometry::Sphere {
-                        center: DVec3::new(0.0, 0.0, thickness + r),
-                        radius: -r,
-                    }
-                }),
-                _ => LocalGeometry::Cylinder,
+                0 => cap_geometry(&front, 0.0, false),
+                1 => cap_geometry(&back, thickness, true),
+                2 => LocalGeometry::Cylinder,
+                3 if front.clear < self.lens_aperture() => {
+                    LocalGeometry::Plane { normal: -DVec3::Z }
+                }
+                _ => LocalGeometry::Plane { normal: DVec3::Z },
             },
         })
     }
@@ -171,16 +208,40 @@ impl Shape {
             Shape::Lens {
                 thickness,
                 aperture,
-                r1,
-                r2,
-            } => {
-                let sag = |r: Option<f64>| r.map_or(0.0, |r| r.abs());
-                aperture.hypot(thickness + sag(r1).min(aperture) + sag(r2).min(aperture))
-            }
+                front,
+                back,
+            } => aperture.hypot(thickness + front.bounds().0 + back.bounds().0),
             Shape::Polyhedron { ref planes } => {
                 planes.iter().map(|p| p.1.abs()).sum::<f64>().max(1.0) * 2.0
             }
         }
+    }
+
+    /// A box in the local frame that contains the shape, a little larger (1e-9 of its size
+    /// and 1e-9 mm) so that rounding never loses a hit on its boundary. Lenses get their
+    /// own (a lens stack's elements overlap in any sphere around them); other shapes the
+    /// cube around [`Shape::bounding_radius`].
+    pub fn local_box(&self) -> (DVec3, DVec3) {
+        let (lo, hi) = match *self {
+            Shape::Lens {
+                front,
+                back,
+                thickness,
+                aperture,
+            } => {
+                let (fs, bs) = (front.bounds().0, back.bounds().0);
+                (
+                    DVec3::new(-aperture, -aperture, (-fs).min(thickness - bs)),
+                    DVec3::new(aperture, aperture, fs.max(thickness + bs)),
+                )
+            }
+            _ => {
+                let r = self.bounding_radius();
+                (DVec3::splat(-r), DVec3::splat(r))
+            }
+        };
+        let pad = DVec3::splat(1e-9 + 1e-9 * (hi - lo).max_element());
+        (lo - pad, hi + pad)
     }
 
     /// The nearest intersection with `t` in `(t_min, t_max)` of the ray `o + t d`.
@@ -202,45 +263,39 @@ impl Shape {
             }
             Shape::Polyhedron { ref planes } => intersect_convex(planes, o, d, t_min, t_max),
             Shape::Lens {
-                r1,
-                r2,
+                front,
+                back,
                 thickness,
                 aperture,
             } => {
                 let mut best: Option<LocalHit> = None;
-                let mut keep = |h: Option<LocalHit>| {
-                    if let Some(h) = h
-                        && best.is_none_or(|b| h.t < b.t)
+                let mut keep = |h: Option<(f64, DVec3)>, face: u16| {
+                    if let Some((t, normal)) = h
+                        && best.is_none_or(|b| t < b.t)
                     {
-                        best = Some(h);
+                        best = Some(LocalHit {
+                            t,
+                            normal,
+                            face,
+                            triangle: None,
+                        });
                     }
                 };
-                keep(
-                    cap(o, d, 0.0, r1, aperture, t_min, t_max, false).map(|(t, n)| LocalHit {
-                        t,
-                        normal: n,
-                        face: 0,
-                        triangle: None,
-                    }),
-                );
-                keep(
-                    cap(o, d, thickness, r2, aperture, t_min, t_max, true).map(|(t, n)| LocalHit {
-                        t,
-                        normal: n,
-                        face: 1,
-                        triangle: None,
-                    }),
-                );
-                let z0 = sag_at(r1, aperture);
-                let z1 = thickness + sag_at(r2, aperture);
-                keep(
-                    cylinder(o, d, aperture, z0, z1, t_min, t_max).map(|(t, n)| LocalHit {
-                        t,
-                        normal: n,
-                        face: 2,
-                        triangle: None,
-                    }),
-                );
+                keep(surface(o, d, 0.0, &front, t_min, t_max, false), 0);
+                keep(surface(o, d, thickness, &back, t_min, t_max, true), 1);
+                let z0 = rim_z(&front, 0.0);
+                let z1 = rim_z(&back, thickness);
+                keep(cylinder(o, d, aperture, z0, z1, t_min, t_max), 2);
+                let mut next_face = 3;
+                for (p, z, out) in [(&front, z0, -DVec3::Z), (&back, z1, DVec3::Z)] {
+                    if p.clear < aperture {
+                        keep(
+                            annulus(o, d, z, p.clear, aperture, t_min, t_max).map(|t| (t, out)),
+                            next_face,
+                        );
+                        next_face += 1;
+                    }
+                }
                 best
             }
             Shape::Disc { radius } => {
@@ -292,6 +347,102 @@ impl Shape {
                 }),
         }
     }
+}
+
+impl Shape {
+    /// A lens's mechanical semi-diameter (0 for other shapes).
+    fn lens_aperture(&self) -> f64 {
+        match self {
+            Shape::Lens { aperture, .. } => *aperture,
+            _ => 0.0,
+        }
+    }
+}
+
+/// The exact geometry of a lens surface with vertex at `zv`: outward to +z for the back.
+fn cap_geometry(p: &Profile, zv: f64, back: bool) -> LocalGeometry {
+    if !p.is_spherical() {
+        return LocalGeometry::Asphere {
+            vertex_z: zv,
+            profile: *p,
+            plus_z: back,
+        };
+    }
+    match p.radius {
+        None => LocalGeometry::Plane {
+            normal: if back { DVec3::Z } else { -DVec3::Z },
+        },
+        Some(r) => LocalGeometry::Sphere {
+            center: DVec3::new(0.0, 0.0, zv + r),
+            radius: if back { -r } else { r },
+        },
+    }
+}
+
+/// z of a lens surface's rim (at its clear semi-diameter), for the vertex at `zv`.
+pub fn rim_z(p: &Profile, zv: f64) -> f64 {
+    if p.is_spherical() {
+        zv + sag_at(p.radius, p.clear)
+    } else {
+        zv + p.sag(p.clear * p.clear)
+    }
+}
+
+/// The thinnest place of a lens element: `(thickness, distance from the axis)` over 257
+/// radii from the axis to `aperture`, each surface flat beyond its clear semi-diameter. A
+/// thickness at or below zero means the surfaces cross inside the element.
+pub fn thinnest(front: &Profile, back: &Profile, thickness: f64, aperture: f64) -> (f64, f64) {
+    let z = |p: &Profile, zv: f64, r: f64| {
+        rim_z(
+            &Profile {
+                clear: r.min(p.clear),
+                ..*p
+            },
+            zv,
+        )
+    };
+    (0..=256)
+        .map(|i| aperture * f64::from(i) / 256.0)
+        .map(|r| (z(back, thickness, r) - z(front, 0.0, r), r))
+        .fold((f64::INFINITY, 0.0), |a, b| if b.0 < a.0 { b } else { a })
+}
+
+/// A lens surface: the closed form for spheres and planes, the search of
+/// [`Profile::intersect`] for conics and aspheres. Returns `t` and the outward normal.
+fn surface(
+    o: DVec3,
+    d: DVec3,
+    zv: f64,
+    p: &Profile,
+    t_min: f64,
+    t_max: f64,
+    back: bool,
+) -> Option<(f64, DVec3)> {
+    if p.is_spherical() {
+        return cap(o, d, zv, p.radius, p.clear, t_min, t_max, back);
+    }
+    let t = p.intersect(o, d, zv, t_min, t_max)?;
+    let q = o + t * d;
+    Some((t, p.normal(DVec3::new(q.x, q.y, q.z - zv), back)))
+}
+
+/// The flat ring `inner <= r <= outer` in the plane `z = z`.
+fn annulus(
+    o: DVec3,
+    d: DVec3,
+    z: f64,
+    inner: f64,
+    outer: f64,
+    t_min: f64,
+    t_max: f64,
+) -> Option<f64> {
+    if d.z == 0.0 {
+        return None;
+    }
+    let t = (z - o.z) / d.z;
+    let p = o + t * d;
+    let r2 = p.x * p.x + p.y * p.y;
+    (t > t_min && t < t_max && r2 >= inner * inner && r2 <= outer * outer).then_some(t)
 }
 
 /// z of a cap's rim relative to its vertex, for signed radius `r` and semi-aperture `a`.
@@ -540,8 +691,8 @@ mod tests {
     #[test]
     fn lens_faces_and_thickness() {
         let l = Shape::Lens {
-            r1: Some(50.0),
-            r2: Some(-50.0),
+            front: Profile::spherical(Some(50.0), 10.0),
+            back: Profile::spherical(Some(-50.0), 10.0),
             thickness: 5.0,
             aperture: 10.0,
         };
@@ -577,16 +728,34 @@ mod tests {
         let shapes = [
             Shape::Sphere { radius: 3.0 },
             Shape::Lens {
-                r1: Some(20.0),
-                r2: Some(-30.0),
+                front: Profile::spherical(Some(20.0), 6.0),
+                back: Profile::spherical(Some(-30.0), 6.0),
                 thickness: 4.0,
                 aperture: 6.0,
             },
             Shape::Lens {
-                r1: Some(-40.0),
-                r2: None,
+                front: Profile::spherical(Some(-40.0), 5.0),
+                back: Profile::spherical(None, 5.0),
                 thickness: 3.0,
                 aperture: 5.0,
+            },
+            // An even asphere and a conic, each with a flat annulus out to the mechanical
+            // semi-diameter.
+            Shape::Lens {
+                front: Profile {
+                    radius: Some(13.55),
+                    conic: -0.63,
+                    aspheric: [0.0, 5.5e-6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    clear: 5.0,
+                },
+                back: Profile {
+                    radius: Some(-30.0),
+                    conic: -2.0,
+                    aspheric: [0.0; 8],
+                    clear: 5.5,
+                },
+                thickness: 4.0,
+                aperture: 6.0,
             },
             Shape::Polyhedron {
                 planes: prism_planes(1.0, 10.0, 5.0),
@@ -609,11 +778,7 @@ mod tests {
                 if let Some(h) = shape.intersect(o, d, T, f64::INFINITY) {
                     hits += 1;
                     let p = o + h.t * d;
-                    let n = match shape.face_geometry(h.face).expect("analytic") {
-                        LocalGeometry::Plane { normal } => normal,
-                        LocalGeometry::Sphere { center, radius } => (p - center) / radius,
-                        LocalGeometry::Cylinder => DVec3::new(p.x, p.y, 0.0).normalize_or_zero(),
-                    };
+                    let n = shape.face_geometry(h.face).expect("analytic").normal_at(p);
                     assert!(
                         (n - h.normal).length() < 1e-9,
                         "{shape:?} face {}: {n} vs {}",
@@ -648,5 +813,100 @@ mod tests {
             .intersect(DVec3::new(0.0, 0.0, 0.0), DVec3::X, 1e-7, f64::INFINITY)
             .expect("exit");
         assert_eq!(out.face, 1);
+    }
+
+    fn conic_lens(radius: f64, conic: f64, clear: f64) -> Shape {
+        Shape::Lens {
+            front: Profile {
+                radius: Some(radius),
+                conic,
+                aspheric: [0.0; 8],
+                clear,
+            },
+            back: Profile::spherical(None, clear),
+            thickness: 30.0,
+            aperture: clear,
+        }
+    }
+
+    /// A conic front face with k = -1 is the `paraboloid` shape of focal length R / 2: the
+    /// same hits and normals (the paraboloid's normal faces its focus, the lens's outward).
+    #[test]
+    fn conic_paraboloid_is_the_paraboloid_shape() {
+        use crate::rng::Rng;
+        let (radius, clear) = (40.0, 15.0);
+        let lens = conic_lens(radius, -1.0, clear);
+        let para = Shape::Paraboloid {
+            focal: radius / 2.0,
+            aperture: clear,
+        };
+        let mut rng = Rng::for_chunk(3, 0);
+        let mut hits = 0;
+        for _ in 0..4000 {
+            let [a, b] = rng.uniform2();
+            let o = DVec3::new(a * 40.0 - 20.0, b * 40.0 - 20.0, -20.0);
+            let [c, e] = rng.uniform2();
+            let target = DVec3::new(c * 30.0 - 15.0, e * 30.0 - 15.0, 3.0);
+            let d = (target - o).normalize_or_zero();
+            let h1 = lens
+                .intersect(o, d, T, f64::INFINITY)
+                .filter(|h| h.face == 0);
+            let h2 = para.intersect(o, d, T, f64::INFINITY);
+            if let (Some(h1), Some(h2)) = (h1, h2) {
+                hits += 1;
+                assert!((h1.t - h2.t).abs() < 1e-11 * h1.t, "{} vs {}", h1.t, h2.t);
+                assert!((h1.normal + h2.normal).length() < 1e-12);
+            } else {
+                assert_eq!(h1.is_some(), h2.is_some(), "o {o} d {d}");
+            }
+        }
+        assert!(hits > 1000, "{hits}");
+    }
+
+    /// Known answers of conic mirrors: collimated rays reflected by a paraboloid (k = -1)
+    /// meet at its focus R / 2; rays from one focus of an ellipsoid (-1 < k < 0) meet at the
+    /// other, at z = a -/+ c with a = R / (1 + k), c = a sqrt(-k).
+    #[test]
+    fn conic_mirrors_focus() {
+        use crate::optics::reflect;
+        let miss = |p: DVec3, d: DVec3, f: DVec3| (f - p).cross(d).length();
+        let para = conic_lens(40.0, -1.0, 15.0);
+        let focus = DVec3::new(0.0, 0.0, 20.0);
+        for i in 0..200 {
+            let h = 14.9 * f64::from(i) / 200.0;
+            let o = DVec3::new(h * 0.6, h * 0.8, -10.0);
+            let hit = para
+                .intersect(o, DVec3::Z, T, f64::INFINITY)
+                .expect("paraboloid");
+            let p = o + hit.t * DVec3::Z;
+            let r = reflect(DVec3::Z, hit.normal);
+            assert!(
+                miss(p, r, focus) < 1e-12 * 40.0,
+                "height {h}: {}",
+                miss(p, r, focus)
+            );
+        }
+        let (radius, k): (f64, f64) = (30.0, -0.5);
+        let a = radius / (1.0 + k);
+        let c = a * (-k).sqrt();
+        let ell = conic_lens(radius, k, 20.0);
+        let (f1, f2) = (DVec3::new(0.0, 0.0, a - c), DVec3::new(0.0, 0.0, a + c));
+        let mut checked = 0;
+        for i in 0..400 {
+            let phi = std::f64::consts::PI * (0.51 + 0.48 * f64::from(i) / 400.0);
+            let d = DVec3::new(phi.sin() * 0.6, phi.sin() * 0.8, phi.cos());
+            // From the near focus towards the vertex side; inside the solid, the front face
+            // is met from within.
+            if let Some(hit) = ell
+                .intersect(f1, d, T, f64::INFINITY)
+                .filter(|h| h.face == 0)
+            {
+                let p = f1 + hit.t * d;
+                let r = reflect(d, hit.normal);
+                assert!(miss(p, r, f2) < 1e-11 * a, "phi {phi}: {}", miss(p, r, f2));
+                checked += 1;
+            }
+        }
+        assert!(checked > 100, "{checked}");
     }
 }

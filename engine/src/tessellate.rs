@@ -9,8 +9,9 @@
 use glam::DVec3;
 use raymap_format::geometry::Facet;
 
+use crate::asphere::Profile;
 use crate::scene::{Object, Scene};
-use crate::shapes::{LocalGeometry, Shape, sag_at};
+use crate::shapes::{LocalGeometry, Shape, rim_z, sag_at};
 
 /// Segments around a circle of the tessellated round shapes.
 const AROUND: usize = 48;
@@ -57,13 +58,10 @@ pub fn object_facets(object: &Object, id: u16) -> Vec<Facet> {
 fn oriented(shape: &Shape, face: u16, [a, b, c]: [DVec3; 3]) -> [DVec3; 3] {
     let n = (b - a).cross(c - a);
     let centroid = (a + b + c) / 3.0;
-    let exact = match shape.face_geometry(face) {
-        Some(LocalGeometry::Plane { normal }) => normal,
-        Some(LocalGeometry::Sphere { center, radius }) => (centroid - center) / radius,
-        Some(LocalGeometry::Cylinder) => DVec3::new(centroid.x, centroid.y, 0.0),
-        // Non-planar mesh faces keep their winding (the loader checked closed solids).
-        None => n,
-    };
+    // Non-planar mesh faces keep their winding (the loader checked closed solids).
+    let exact = shape
+        .face_geometry(face)
+        .map_or(n, |g: LocalGeometry| g.normal_at(centroid));
     if n.dot(exact) < 0.0 {
         [a, c, b]
     } else {
@@ -93,6 +91,20 @@ fn cap(face: u16, a: f64, z: impl Fn(f64) -> f64, out: &mut Vec<(u16, [DVec3; 3]
                 out.push((face, [p00, p11, p01], None));
             }
         }
+    }
+}
+
+/// The flat ring `inner <= rho <= outer` in the plane `z`.
+fn ring(face: u16, inner: f64, outer: f64, z: f64, out: &mut Vec<(u16, [DVec3; 3], Option<u32>)>) {
+    for k in 0..AROUND {
+        let (x0, y0) = circle(inner, k);
+        let (x1, y1) = circle(inner, k + 1);
+        let (x2, y2) = circle(outer, k + 1);
+        let (x3, y3) = circle(outer, k);
+        let (a, b) = (DVec3::new(x0, y0, z), DVec3::new(x1, y1, z));
+        let (c, d) = (DVec3::new(x2, y2, z), DVec3::new(x3, y3, z));
+        out.push((face, [a, d, c], None));
+        out.push((face, [a, c, b], None));
     }
 }
 
@@ -180,20 +192,31 @@ fn local_triangles(shape: &Shape) -> Vec<(u16, [DVec3; 3], Option<u32>)> {
             }
         }
         &Shape::Lens {
-            r1,
-            r2,
+            front,
+            back,
             thickness,
             aperture,
         } => {
-            cap(0, aperture, |rho| sag_at(r1, rho), &mut out);
-            cap(1, aperture, |rho| thickness + sag_at(r2, rho), &mut out);
-            band(
-                2,
-                aperture,
-                sag_at(r1, aperture),
-                thickness + sag_at(r2, aperture),
-                &mut out,
-            );
+            // Spheres through `sag_at`, as before conics existed, so that their triangles
+            // stay the same to the bit; conics and aspheres through their sag.
+            let z = |p: &Profile, zv: f64, rho: f64| {
+                if p.is_spherical() {
+                    zv + sag_at(p.radius, rho)
+                } else {
+                    zv + p.sag(rho * rho)
+                }
+            };
+            cap(0, front.clear, |rho| z(&front, 0.0, rho), &mut out);
+            cap(1, back.clear, |rho| z(&back, thickness, rho), &mut out);
+            let (z0, z1) = (rim_z(&front, 0.0), rim_z(&back, thickness));
+            band(2, aperture, z0, z1, &mut out);
+            let mut face = 3;
+            for (p, zr) in [(&front, z0), (&back, z1)] {
+                if p.clear < aperture {
+                    ring(face, p.clear, aperture, zr, &mut out);
+                    face += 1;
+                }
+            }
         }
         &Shape::Disc { radius } => cap(0, radius, |_| 0.0, &mut out),
         &Shape::Rectangle { half: [hx, hy] } => {
@@ -258,8 +281,8 @@ mod tests {
         );
         // A flat-flat "lens" is a cylinder: pi a^2 t.
         let shape = Shape::Lens {
-            r1: None,
-            r2: None,
+            front: Profile::spherical(None, 5.0),
+            back: Profile::spherical(None, 5.0),
             thickness: 3.0,
             aperture: 5.0,
         };
@@ -271,8 +294,8 @@ mod tests {
         );
         // Biconvex: the outward winding makes every triangle's normal agree with the exact one.
         let shape = Shape::Lens {
-            r1: Some(20.0),
-            r2: Some(-20.0),
+            front: Profile::spherical(Some(20.0), 6.0),
+            back: Profile::spherical(Some(-20.0), 6.0),
             thickness: 4.0,
             aperture: 6.0,
         };

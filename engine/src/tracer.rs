@@ -110,6 +110,11 @@ struct Setup<'a> {
     scene: &'a Scene,
     /// Refractive index per medium per channel (RGB: n_d in every channel).
     index: Vec<Vec<f64>>,
+    /// Bulk absorption per medium per channel, 1/mm, and at the d line for rays of several
+    /// wavelengths (a ray has one wavelength inside a dispersive medium, and only catalogue
+    /// glasses, all dispersive, have absorption that depends on wavelength).
+    absorption: Vec<Vec<f64>>,
+    absorption_d: Vec<f64>,
     dispersive: Vec<bool>,
     channels: usize,
     /// Initial normalized colour of each source.
@@ -118,6 +123,9 @@ struct Setup<'a> {
     source_cdf: Vec<(u16, f64)>,
     flux_per_ray: f64,
     bounds: (DVec3, f64),
+    /// Each object's box in its local frame ([`Shape::local_box`]): a ray whose segment
+    /// misses it cannot hit the object, so `nearest` skips the exact intersection.
+    boxes: Vec<(DVec3, DVec3)>,
     max_vertices: usize,
     /// Russian roulette from this vertex count on (0: off) with this survival probability.
     roulette_after: usize,
@@ -205,6 +213,16 @@ impl<'a> Setup<'a> {
             .iter()
             .map(|m| wl.iter().map(|&w| m.index.index(w)).collect())
             .collect();
+        let absorption = scene
+            .media
+            .iter()
+            .map(|m| wl.iter().map(|&w| m.absorption_at(w)).collect())
+            .collect();
+        let absorption_d = scene
+            .media
+            .iter()
+            .map(|m| m.absorption_at(D_LINE_NM))
+            .collect();
         let dispersive = scene
             .media
             .iter()
@@ -240,12 +258,15 @@ impl<'a> Setup<'a> {
         Setup {
             scene,
             index,
+            absorption,
+            absorption_d,
             dispersive,
             channels: wl.len(),
             source_colour,
             source_cdf,
             flux_per_ray: acc / plan.rays as f64,
             bounds: scene.bounds(),
+            boxes: scene.objects.iter().map(|o| o.shape.local_box()).collect(),
             max_vertices: scene.simulation.max_vertices as usize,
             roulette_after: scene.simulation.roulette_after as usize,
             roulette_survival: scene.simulation.roulette_survival,
@@ -384,6 +405,9 @@ impl Setup<'_> {
             let lo = obj.to_local_point(o);
             let ld = obj.to_local_dir(d);
             // Up to T_MIN beyond the nearest hit so far: a surface that coincides with it.
+            if !segment_meets_box(lo, ld, T_MIN, best_t + T_MIN, self.boxes[usize::from(oi)]) {
+                continue;
+            }
             let Some(h) = obj.shape.intersect(lo, ld, T_MIN, best_t + T_MIN) else {
                 continue;
             };
@@ -546,7 +570,10 @@ impl Setup<'_> {
                 Next::Nothing => f64::INFINITY,
             };
             // Bulk absorption: free path ~ exp(-a s).
-            let alpha = self.scene.media[usize::from(medium)].absorption_per_mm;
+            let alpha = match st.single {
+                Some(ch) => self.absorption[usize::from(medium)][ch],
+                None => self.absorption_d[usize::from(medium)],
+            };
             let mut absorbed_at = None;
             if alpha > 0.0 {
                 let s = -(1.0 - rng.uniform()).ln() / alpha;
@@ -886,6 +913,28 @@ impl Setup<'_> {
             }
         }
     }
+}
+
+/// Whether the ray `o + t d`, `t` in `[t0, t1]`, meets the box `[lo, hi]` (slab test; a
+/// direction component of zero keeps the ray in or out of that slab for every `t`).
+fn segment_meets_box(o: DVec3, d: DVec3, t0: f64, t1: f64, (lo, hi): (DVec3, DVec3)) -> bool {
+    let (mut near, mut far) = (t0, t1);
+    for k in 0..3 {
+        if d[k] == 0.0 {
+            if o[k] < lo[k] || o[k] > hi[k] {
+                return false;
+            }
+            continue;
+        }
+        let inv = 1.0 / d[k];
+        let (a, b) = ((lo[k] - o[k]) * inv, (hi[k] - o[k]) * inv);
+        near = near.max(a.min(b));
+        far = far.min(a.max(b));
+        if near > far {
+            return false;
+        }
+    }
+    true
 }
 
 /// Where in [`TERMINALS`] a traced ray's end is counted.

@@ -45,6 +45,7 @@
 //! ```
 
 pub mod detector;
+pub mod dispersion;
 pub mod encode;
 pub mod error;
 pub mod events;
@@ -76,6 +77,6 @@ pub use writer::{MapWriter, PartWriter};
 /// Major version of the format this crate writes and the newest it reads.
 pub const FORMAT_MAJOR: u32 = 1;
 /// Minor version this crate writes.
-pub const FORMAT_MINOR: u32 = 3;
+pub const FORMAT_MINOR: u32 = 4;
 /// `"MAJOR.MINOR"`, as stored in every file's `raymap.version` metadata.
-pub const FORMAT_VERSION: &str = "1.3";
+pub const FORMAT_VERSION: &str = "1.4";

@@ -256,6 +256,19 @@ pub enum FaceGeometry {
     /// A cylinder around the line through `origin` along unit `axis`: the normal is radial,
     /// pointing away from the axis.
     Cylinder { origin: [f64; 3], axis: [f64; 3] },
+    /// A conic or even asphere around the line through its `vertex` along unit `axis`: sag
+    /// `z(r) = c r^2 / (1 + sqrt(1 - (1 + k) c^2 r^2)) + a1 r^2 + ... + a8 r^16` with
+    /// `c = curvature`, `k = conic`, `a = aspheric`. The normal is
+    /// `sign (axis - (dz/dr / r) rho)` normalised, where `rho` is the point's offset
+    /// perpendicular to the axis and `sign` is `+1` when it points along `axis`.
+    Asphere {
+        vertex: [f64; 3],
+        axis: [f64; 3],
+        curvature: f64,
+        conic: f64,
+        aspheric: [f64; 8],
+        sign: f64,
+    },
 }
 
 impl FaceGeometry {
@@ -280,6 +293,28 @@ impl FaceGeometry {
                 let d = sub(p, origin);
                 let along = d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2];
                 unit(sub(d, axis.map(|a| a * along)))
+            }
+            FaceGeometry::Asphere {
+                vertex,
+                axis,
+                curvature: c,
+                conic,
+                aspheric,
+                sign,
+            } => {
+                let d = sub(p, vertex);
+                let along = d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2];
+                let rho = sub(d, axis.map(|a| a * along));
+                let r2 = rho[0] * rho[0] + rho[1] * rho[1] + rho[2] * rho[2];
+                // dz/dr / r of the conic and of each aspheric term 2 i a_i r^(2i - 2).
+                let q = (1.0 - (1.0 + conic) * c * c * r2).max(f64::MIN_POSITIVE);
+                let mut g = c / q.sqrt();
+                let mut pow = 1.0;
+                for (i, a) in aspheric.iter().enumerate() {
+                    g += 2.0 * (i as f64 + 1.0) * a * pow;
+                    pow *= r2;
+                }
+                unit([0, 1, 2].map(|i| sign * (axis[i] - g * rho[i])))
             }
         }
     }

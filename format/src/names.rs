@@ -3,6 +3,16 @@
 //! Shared by the scene parser (engine) and the criterion parser (sql), so that a misspelt
 //! name gets the same suggestions wherever it is typed.
 
+/// "unknown KIND `NAME`; did you mean `A` or `B`?" without the list of every candidate,
+/// for long lists (a glass catalogue has hundreds of names).
+pub fn unknown_among_many(kind: &str, name: &str, candidates: &[&str]) -> String {
+    let full = unknown(kind, name, candidates);
+    match full.find(" (known:") {
+        Some(i) => full[..i].to_owned(),
+        None => full,
+    }
+}
+
 /// `name` is unknown among `candidates`: the message names the closest ones.
 pub fn unknown(kind: &str, name: &str, candidates: &[&str]) -> String {
     let mut scored: Vec<(usize, &str)> = candidates

@@ -15,9 +15,9 @@ use crate::record::{RayRecord, single_channel};
 pub const D_LINE_NM: f64 = 587.5618;
 
 impl MediumEntry {
-    /// Refractive index at `nm` from the stored model (`n`, `cauchy`, or `sellmeier_b` and
-    /// `sellmeier_c`, wavelengths in micrometres in the formulas); `n_d` when the parameters
-    /// are missing.
+    /// Refractive index at `nm` from the stored model (`n`, `cauchy`, `sellmeier_b` and
+    /// `sellmeier_c`, or a catalogue formula's `coefficients` (see [`crate::dispersion`]);
+    /// wavelengths in micrometres in the formulas); `n_d` when the parameters are missing.
     pub fn index_at(&self, nm: f64) -> f64 {
         let arr = |k: &str| -> Option<Vec<f64>> {
             self.params
@@ -43,6 +43,15 @@ impl MediumEntry {
                 .sqrt(),
                 _ => self.n_d,
             },
+            model if crate::dispersion::Formula::from_name(model).is_some() => {
+                match (
+                    crate::dispersion::Formula::from_name(model),
+                    arr("coefficients"),
+                ) {
+                    (Some(f), Some(c)) => f.index(&c, nm),
+                    _ => self.n_d,
+                }
+            }
             _ => self
                 .params
                 .get("n")

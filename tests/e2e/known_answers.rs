@@ -923,3 +923,81 @@ fn lambertian_disc_irradiance_on_and_off_axis() {
     }
     println!("worst cell {worst:.2} sigma");
 }
+
+/// A vendor glass's internal transmittance is its absorption by wavelength: a 10 mm slab of
+/// SCHOTT N-SF57 at normal incidence, one wavelength per run. With the internal
+/// transmittance T of 10 mm (SCHOTT's table: 0.732999 at 400 nm, 0.990736 at 700 nm) and
+/// R = ((n - 1) / (n + 1))^2 at each face, a ray that enters is absorbed in the bulk with
+/// probability (1 - T) / (1 - R T) (absorbed on a pass, or reflected and the same again), so
+/// the absorbed fraction of the beam is (1 - R) (1 - T) / (1 - R T).
+#[test]
+fn a_catalogue_glass_absorbs_by_its_internal_transmittance() {
+    let glass = raymap_engine::glass::vendor("SCHOTT")
+        .and_then(|c| c.glass("N-SF57"))
+        .expect("SCHOTT N-SF57");
+    for (nm, t) in [(400.0, 0.732999), (700.0, 0.990736)] {
+        let text = format!(
+            r#"
+            [[media]]
+            name = "flint"
+            glass = "N-SF57"
+            catalogue = "SCHOTT"
+            [[objects]]
+            name = "slab"
+            shape = "box"
+            size = [40.0, 40.0, 10.0]
+            medium = "flint"
+            [[sources]]
+            name = "beam"
+            kind = "beam"
+            position = [0.0, 0.0, -10.0]
+            direction = [0.0, 0.0, 1.0]
+            radius = 5.0
+            power_w = 1.0
+            [simulation]
+            colour = "spectral"
+            wavelengths_nm = [{nm}]
+            save = 0
+            "#
+        );
+        let n_rays = 200_000;
+        let (_d, _map, s) = traced(&text, n_rays);
+        let n = glass.index(nm);
+        let r = ((n - 1.0) / (n + 1.0)).powi(2);
+        let expected = (1.0 - r) * (1.0 - t) / (1.0 - r * t);
+        let got = ended(&s, "bulk_absorbed") as f64 / n_rays as f64;
+        let sigma = binomial_sigma(expected, n_rays);
+        assert!(
+            (got - expected).abs() < 4.0 * sigma,
+            "{nm} nm: absorbed {got}, expected {expected} +- {sigma}"
+        );
+    }
+}
+
+/// A lens surface written as an asphere with every term zero is the spherical surface: the
+/// lens example with its first element in `front`/`back` tables traces to the same files,
+/// byte for byte, as with `r1`/`r2`.
+#[test]
+fn a_sphere_written_as_an_asphere_traces_bit_for_bit() {
+    let root = super::root();
+    let text = std::fs::read_to_string(root.join("examples/lens.toml")).expect("lens example");
+    let tables = text.replacen(
+        "r1 = 22.0\nr2 = -435.0\n",
+        "front = { radius = 22.0, conic = 0.0, aspheric = [0.0, 0.0, 0.0], clear_diameter = 16.0 }\nback = { radius = -435.0, conic = 0.0 }\n",
+        1,
+    );
+    assert_ne!(text, tables, "the example's first element moved");
+    let dir = tempfile::tempdir().expect("tmp");
+    let mut maps = Vec::new();
+    for (k, t) in [&text, &tables].into_iter().enumerate() {
+        let out = dir.path().join(format!("m{k}"));
+        let opts = TraceOptions {
+            rays: Some(30_000),
+            ..Default::default()
+        };
+        trace(&scene(t), &out, &opts).expect("trace");
+        maps.push(super::files(&out));
+    }
+    assert!(maps[0].len() > 4);
+    assert_eq!(maps[0], maps[1]);
+}
