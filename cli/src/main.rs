@@ -254,6 +254,40 @@ enum Command {
         #[command(flatten)]
         query: query::OpenArgs,
     },
+    /// Write a scene from a Zemax sequential lens file (.zmx, ASCII or UTF-16): the
+    /// elements as solid lenses with their surfaces, apertures and glasses, the first field
+    /// as the source, a detector at the image surface (docs/import.md).
+    Import {
+        /// The lens file.
+        lens: PathBuf,
+        /// Scene file to write (refused if it exists).
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Add a black housing tube around the elements and paint their edges black: a
+        /// stray-light scene.
+        #[arg(long)]
+        housing: bool,
+        /// Rays of the scene's [simulation] (default 200,000).
+        #[arg(long)]
+        rays: Option<u64>,
+        /// Replace a glass of the file: `--glass B270=N-K5` (repeatable).
+        #[arg(long, value_name = "FROM=TO")]
+        glass: Vec<String>,
+        /// Shrink an element whose surfaces cross inside its diameter until its edge is
+        /// 0.1 mm thick (each change is reported), instead of refusing the file.
+        #[arg(long)]
+        fit_edges: bool,
+        /// Width of the square image detector in mm (default: 2.4 times the image surface's
+        /// semi-diameter, at least 1 mm).
+        #[arg(long)]
+        detector_size: Option<f64>,
+    },
+    /// List the built-in glasses: raymap's own and the vendors' catalogues, with n_d and V_d.
+    Glasses {
+        /// Only this catalogue (SCHOTT, OHARA, HOYA, CDGM, SUMITA, HIKARI, or an .agf file).
+        #[arg(long)]
+        catalogue: Option<String>,
+    },
     /// Read every byte of a ray map and report damaged parts.
     Verify {
         map: PathBuf,
@@ -654,6 +688,98 @@ fn run(cli: Cli) -> Result<ExitCode> {
                     }
                 }
             })?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Import {
+            lens,
+            output,
+            housing,
+            rays,
+            glass,
+            fit_edges,
+            detector_size,
+        } => {
+            if let Some(d) = detector_size
+                && !(d.is_finite() && d > 0.0)
+            {
+                anyhow::bail!("--detector-size {d}: a positive width in mm");
+            }
+            if output.exists() {
+                anyhow::bail!(
+                    "{} exists; remove it or choose another --output",
+                    output.display()
+                );
+            }
+            let glasses = glass
+                .iter()
+                .map(|g| {
+                    g.split_once('=')
+                        .map(|(a, b)| (a.trim().to_owned(), b.trim().to_owned()))
+                        .ok_or_else(|| anyhow::anyhow!("--glass {g}: expected FROM=TO"))
+                })
+                .collect::<Result<Vec<_>>>()?;
+            let options = raymap_import::Options {
+                housing,
+                rays,
+                glasses,
+                fit_edges,
+                detector_size,
+            };
+            let imported = raymap_import::import(&lens, &output, &options)?;
+            for n in &imported.notes {
+                eprintln!("note: {}: {n}", lens.display());
+            }
+            std::fs::write(&output, &imported.toml)
+                .map_err(|e| anyhow::anyhow!("{}: {e}", output.display()))?;
+            outln!(
+                "wrote {} ({} lens elements{})",
+                output.display(),
+                imported.elements,
+                if imported.notes.is_empty() {
+                    String::new()
+                } else {
+                    format!("; {} notes above", imported.notes.len())
+                }
+            );
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Glasses { catalogue } => {
+            use raymap_engine::glass::{Catalogue, vendor, vendor_catalogues};
+            let loaded;
+            let cats: Vec<&Catalogue> = match &catalogue {
+                None => {
+                    outln!("catalogue\tglass\tn_d\tV_d\tformula");
+                    for name in raymap_engine::media::CATALOGUE {
+                        if let Some(m) = raymap_engine::media::catalogue(name) {
+                            let nd = m.index(raymap_engine::media::D_LINE_NM);
+                            let vd = (nd - 1.0) / (m.index(486.1327) - m.index(656.2725));
+                            outln!("raymap\t{name}\t{nd:.6}\t{vd:.2}\t{}", m.name());
+                        }
+                    }
+                    vendor_catalogues().iter().collect()
+                }
+                Some(c) => {
+                    outln!("catalogue\tglass\tn_d\tV_d\tformula");
+                    if let Some(v) = vendor(c) {
+                        vec![v]
+                    } else {
+                        loaded = Catalogue::load(std::path::Path::new(c))?;
+                        vec![&loaded]
+                    }
+                }
+            };
+            for c in cats {
+                for g in &c.glasses {
+                    outln!(
+                        "{}\t{}\t{:.6}\t{:.2}\t{}",
+                        c.name,
+                        g.name,
+                        g.n_d,
+                        g.v_d,
+                        g.formula.name()
+                    );
+                }
+            }
             Ok(ExitCode::SUCCESS)
         }
         Command::Verify { map, repair } => {

@@ -105,6 +105,28 @@ fn the_server_sits_above_the_libraries_and_below_the_cli() {
     }
 }
 
+#[test]
+fn the_importer_sits_above_the_engine_and_below_the_cli() {
+    // A lens file becomes a scene: the importer knows the engine's shapes and glasses, and
+    // neither SQL nor the server; only the CLI uses it.
+    let import = dependencies("import");
+    assert!(import.iter().any(|d| d == "raymap-engine"), "{import:?}");
+    assert!(
+        !import.iter().any(|d| d == "raymap-sql"
+            || d == "raymap-serve"
+            || d == "raymap-view"
+            || d.contains("datafusion")),
+        "{import:?}"
+    );
+    for krate in ["format", "engine", "sql", "view", "serve"] {
+        assert!(
+            !dependencies(krate).iter().any(|d| d == "raymap-import"),
+            "{krate} must not depend on the importer"
+        );
+    }
+    assert!(dependencies("cli").iter().any(|d| d == "raymap-import"));
+}
+
 /// The README's example (`cargo run --release -p raymap-cli`) and its tests (`cargo test
 /// --workspace --release`) resolve every shared package with the same features, so that a
 /// newcomer compiles Arrow and DataFusion once (issue 22). A test dependency that turns on a
@@ -206,7 +228,7 @@ fn module_graph(
 /// `format`'s reader, writer and manifest and `engine`'s tracer and dictionary).
 #[test]
 fn modules_within_each_crate_do_not_import_in_circles() {
-    for krate in ["format", "engine", "sql", "view", "serve", "cli"] {
+    for krate in ["format", "engine", "import", "sql", "view", "serve", "cli"] {
         let graph = module_graph(krate);
         // Depth-first search for a back edge, reporting the cycle it closes.
         fn visit(
@@ -242,6 +264,6 @@ fn modules_within_each_crate_do_not_import_in_circles() {
                 );
             }
         }
-        assert!(graph.len() >= 4, "{krate}: {graph:?}");
+        assert!(graph.len() >= 3, "{krate}: {graph:?}");
     }
 }

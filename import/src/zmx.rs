@@ -1,0 +1,442 @@
+//! Zemax sequential lens files (`.zmx`): the keywords that shape the lens.
+//!
+//! A file is a list of keyword lines; the surfaces are `SURF n` blocks whose lines are
+//! indented. Every keyword is either used ([`Lens`]), known not to change what raymap
+//! builds (display, tolerancing, optimisation and program settings: [`IGNORED`]), or
+//! reported as a [`Note`] with its line. Lengths are converted to millimetres here.
+
+use std::path::Path;
+
+use crate::Note;
+use crate::error::{Error, Result};
+
+/// One surface of the sequential system, lengths in mm.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Surface {
+    /// Line of its `SURF` keyword.
+    pub line: usize,
+    pub number: usize,
+    /// `STANDARD`, `EVENASPH` or `COORDBRK`.
+    pub kind: String,
+    /// 1/mm; 0 for flat.
+    pub curvature: f64,
+    /// Distance to the next surface along the local axis (infinite for an object at
+    /// infinity).
+    pub thickness: f64,
+    /// The medium after the surface (`None`: air) and the line that names it.
+    pub glass: Option<(String, usize)>,
+    pub conic: f64,
+    /// `PARM 1..8`: for `EVENASPH` the coefficients of r^2 ... r^16 (in mm units), for
+    /// `COORDBRK` decentre x, y (mm), tilt about x, y, z (degrees) and the order.
+    pub parm: [f64; 8],
+    /// Clear semi-diameter (`DIAM`).
+    pub semi_diameter: f64,
+    /// Mechanical semi-diameter (`MEMA`), where given.
+    pub mechanical: Option<f64>,
+    pub stop: bool,
+    pub comment: String,
+}
+
+/// A lens file's system.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Lens {
+    pub name: String,
+    pub surfaces: Vec<Surface>,
+    /// Distinct wavelengths in micrometres with their weights.
+    pub wavelengths: Vec<(f64, f64)>,
+    /// Entrance pupil diameter, mm (`ENPD`), where the aperture is given so.
+    pub pupil_diameter: Option<f64>,
+    /// `FTYP`'s first value: 0 angle (degrees), 1 object height, 2 paraxial image height,
+    /// 3 real image height.
+    pub field_type: i64,
+    /// Line of `FTYP` (0 when absent).
+    pub field_type_line: usize,
+    /// Fields `(x, y)` in the unit of `field_type`.
+    pub fields: Vec<(f64, f64)>,
+    /// Glass catalogues the file names (`GCAT`), in order.
+    pub catalogues: Vec<String>,
+    pub notes: Vec<Note>,
+}
+
+/// Keywords that do not change the geometry, media, source or detector raymap builds:
+/// display, tolerancing, optimisation, program and file settings.
+pub const IGNORED: &[&str] = &[
+    "VERS", "NOTE", "PFIL", "LANG", "ENVD", "GFAC", "RAIM", "PUSH", "SDMA", "ROPD", "PICB", "FWGN",
+    "FWGT", "VDXN", "VDYN", "VCXN", "VCYN", "VANN", "PWAV", "POLS", "GLRS", "GSTD", "NSCD", "COFN",
+    "BLNK", "TOL", "TOLE", "MNUM", "MOFF", "CONF", "PUPD", "EFFL", "OPDX", "DMFS", "ISNA", "VDSZ",
+    "ZVDX", "ZVDY", "ZVCX", "ZVCY", "ZVAN", "WWGN", "TCED", "TCMM", "FIMP", "HIDE", "SLAB", "POPS",
+    "FLAP", "MAZH", "RGLA", "TRAC", "PMAG", "TOTR", "MNCA", "MNEA", "MNCG", "MNEG", "MXCA", "MXCG",
+    "WAVN", "UDAD", "USAP", "PPAR", "VPAR", "EDGE", "VCON", "XFLD", "YFLD", "MIRR", "OBSC", "SQAP",
+    "ELAP",
+];
+
+fn err(path: &Path, line: usize, message: impl Into<String>) -> Error {
+    Error::Lens {
+        path: path.to_path_buf(),
+        line,
+        message: message.into(),
+    }
+}
+
+/// Reads a lens file (ASCII, UTF-8 or UTF-16).
+pub fn read(path: &Path) -> Result<Lens> {
+    let bytes = std::fs::read(path).map_err(|source| Error::Io {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let text = raymap_engine::glass::decode_text(path, &bytes).map_err(|e| match e {
+        raymap_engine::Error::Scene { message, .. } => err(path, 0, message),
+        other => Error::Scene(other),
+    })?;
+    parse(path, &text)
+}
+
+/// Parses the text of a lens file.
+pub fn parse(path: &Path, text: &str) -> Result<Lens> {
+    let mut lens = Lens {
+        name: String::new(),
+        surfaces: Vec::new(),
+        wavelengths: Vec::new(),
+        pupil_diameter: None,
+        field_type: 0,
+        field_type_line: 0,
+        fields: Vec::new(),
+        catalogues: Vec::new(),
+        notes: Vec::new(),
+    };
+    let mut unit = 1.0;
+    let mut unit_line = 0;
+    let mut wavl: Vec<f64> = Vec::new();
+    let mut wwgt: Vec<f64> = Vec::new();
+    let mut fields_x: Vec<f64> = Vec::new();
+    let mut fields_y: Vec<f64> = Vec::new();
+    let mut mode_seen = false;
+    let mut wavm: Vec<(f64, f64, usize)> = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let line = i + 1;
+        let mut words = raw.split_whitespace();
+        let Some(key) = words.next() else { continue };
+        let args: Vec<&str> = words.collect();
+        let num = |k: usize, what: &str| -> Result<f64> {
+            let w = args
+                .get(k)
+                .ok_or_else(|| err(path, line, format!("{key}: missing {what}")))?;
+            if w.eq_ignore_ascii_case("INFINITY") {
+                return Ok(f64::INFINITY);
+            }
+            w.parse::<f64>()
+                .ok()
+                .filter(|x| !x.is_nan())
+                .ok_or_else(|| err(path, line, format!("{key}: {what} `{w}` is not a number")))
+        };
+        let indented = raw.starts_with(' ') || raw.starts_with('\t');
+        if key == "SURF" {
+            let n = num(0, "surface number")?;
+            lens.surfaces.push(Surface {
+                line,
+                number: n as usize,
+                kind: "STANDARD".into(),
+                curvature: 0.0,
+                thickness: 0.0,
+                glass: None,
+                conic: 0.0,
+                parm: [0.0; 8],
+                semi_diameter: 0.0,
+                mechanical: None,
+                stop: false,
+                comment: String::new(),
+            });
+            continue;
+        }
+        if indented && let Some(s) = lens.surfaces.last_mut() {
+            let sn = s.number;
+            match key {
+                "TYPE" => {
+                    let kind = args.first().copied().unwrap_or("");
+                    if !matches!(kind, "STANDARD" | "EVENASPH" | "COORDBRK") {
+                        return Err(err(path, line, format!(
+                            "surface {sn}: surface type {kind} is not imported (STANDARD, EVENASPH and COORDBRK are)"
+                        )));
+                    }
+                    s.kind = kind.into();
+                }
+                "CURV" => {
+                    s.curvature = num(0, "curvature")?;
+                    if args.get(1).is_some_and(|t| *t != "0") {
+                        lens.notes.push(Note {
+                            line,
+                            message: format!("surface {sn}: the curvature has a solve (type {}); its stored value is used", args[1]),
+                        });
+                    }
+                }
+                "DISZ" => s.thickness = num(0, "thickness")?,
+                "CONI" => s.conic = num(0, "conic constant")?,
+                "PARM" => {
+                    let k = num(0, "parameter number")?;
+                    let v = num(1, "parameter value")?;
+                    if (1.0..=8.0).contains(&k) && k.fract() == 0.0 {
+                        s.parm[k as usize - 1] = v;
+                    } else if v != 0.0 {
+                        return Err(err(path, line, format!(
+                            "surface {sn}: PARM {k} = {v} is not imported (parameters 1 to 8 are)"
+                        )));
+                    }
+                }
+                "DIAM" => s.semi_diameter = num(0, "semi-diameter")?,
+                "MEMA" => s.mechanical = Some(num(0, "mechanical semi-diameter")?),
+                "STOP" => s.stop = true,
+                "COMM" => s.comment = args.join(" "),
+                "GLAS" => {
+                    let name = args.first().copied().unwrap_or("");
+                    if name.eq_ignore_ascii_case("MIRROR") {
+                        return Err(err(path, line, format!(
+                            "surface {sn}: mirrors (GLAS MIRROR) are not imported yet"
+                        )));
+                    }
+                    if !name.is_empty() {
+                        s.glass = Some((name.to_owned(), line));
+                    }
+                }
+                "PZUP" | "PKUP" => lens.notes.push(Note {
+                    line,
+                    message: format!("surface {sn}: a pickup ({key}); the stored values are used"),
+                }),
+                "COAT" => lens.notes.push(Note {
+                    line,
+                    message: format!(
+                        "surface {sn}: coating {} not imported: the surface is an uncoated Fresnel interface",
+                        args.first().copied().unwrap_or("?")
+                    ),
+                }),
+                "CLAP" => lens.notes.push(Note {
+                    line,
+                    message: format!("surface {sn}: the circular aperture (CLAP) is not imported; DIAM is the clear semi-diameter"),
+                }),
+                k if IGNORED.contains(&k) => {}
+                other => lens.notes.push(Note {
+                    line,
+                    message: format!("surface {sn}: keyword {other} not understood; ignored"),
+                }),
+            }
+            continue;
+        }
+        match key {
+            "MODE" => {
+                mode_seen = true;
+                if args.first().copied() != Some("SEQ") {
+                    return Err(err(path, line, format!(
+                        "MODE {}: only sequential lens files (MODE SEQ) are imported",
+                        args.join(" ")
+                    )));
+                }
+            }
+            "NAME" => lens.name = args.join(" "),
+            "UNIT" => {
+                unit_line = line;
+                unit = match args.first().copied() {
+                    Some("MM") => 1.0,
+                    Some("CM") => 10.0,
+                    Some("IN") => 25.4,
+                    Some("METER") | Some("M") => 1000.0,
+                    other => {
+                        return Err(err(path, line, format!(
+                            "UNIT {}: unknown lens unit (MM, CM, IN, METER)",
+                            other.unwrap_or("")
+                        )));
+                    }
+                };
+            }
+            "ENPD" => lens.pupil_diameter = Some(num(0, "entrance pupil diameter")?),
+            "FNUM" | "OBNA" | "FLOA" => lens.notes.push(Note {
+                line,
+                message: format!("the system aperture is given as {key}, not as an entrance pupil diameter: the beam fills the first surface's clear aperture"),
+            }),
+            "GCAT" => lens.catalogues = args.iter().map(|s| s.to_string()).collect(),
+            "FTYP" => {
+                lens.field_type = num(0, "field type")? as i64;
+                lens.field_type_line = line;
+            }
+            "XFLN" | "YFLN" => {
+                let v = (0..args.len())
+                    .map(|k| num(k, "field"))
+                    .collect::<Result<Vec<f64>>>()?;
+                if key == "XFLN" { fields_x = v } else { fields_y = v }
+            }
+            "WAVM" => wavm.push((num(1, "wavelength")?, num(2, "weight")?, line)),
+            "WAVL" => {
+                wavl = (0..args.len())
+                    .map(|k| num(k, "wavelength"))
+                    .collect::<Result<Vec<f64>>>()?
+            }
+            "WWGT" => {
+                wwgt = (0..args.len())
+                    .map(|k| num(k, "weight"))
+                    .collect::<Result<Vec<f64>>>()?
+            }
+            k if IGNORED.contains(&k) => {}
+            other => lens.notes.push(Note {
+                line,
+                message: format!("keyword {other} not understood; ignored"),
+            }),
+        }
+    }
+    if !mode_seen && lens.surfaces.is_empty() {
+        return Err(err(
+            path,
+            0,
+            "not a Zemax lens file: no MODE and no SURF lines",
+        ));
+    }
+    // Zemax writes every one of its 24 wavelength slots; the slots after the last one that
+    // differs from the default (0.55 um, weight 1) are the unused ones.
+    if wavm.len() == 24 {
+        let used = wavm
+            .iter()
+            .rposition(|w| (w.0, w.1) != (0.55, 1.0))
+            .map_or(1, |k| k + 1);
+        if used < wavm.len() {
+            lens.notes.push(Note {
+                line: wavm[used].2,
+                message: format!(
+                    "wavelength slots {} to 24 hold Zemax's default (0.55 um, weight 1) and are taken as unused",
+                    used + 1
+                ),
+            });
+            wavm.truncate(used);
+        }
+    }
+    for (wl, w, _) in wavm {
+        if !lens.wavelengths.iter().any(|e| e.0 == wl) {
+            lens.wavelengths.push((wl, w));
+        }
+    }
+    if lens.wavelengths.is_empty() {
+        for (k, &wl) in wavl.iter().enumerate() {
+            if !lens.wavelengths.iter().any(|e| e.0 == wl) {
+                lens.wavelengths
+                    .push((wl, wwgt.get(k).copied().unwrap_or(1.0)));
+            }
+        }
+    }
+    lens.wavelengths.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let n = fields_x.len().max(fields_y.len());
+    lens.fields = (0..n)
+        .map(|k| {
+            (
+                fields_x.get(k).copied().unwrap_or(0.0),
+                fields_y.get(k).copied().unwrap_or(0.0),
+            )
+        })
+        .collect();
+    if lens.surfaces.len() < 3 {
+        return Err(err(
+            path,
+            0,
+            format!(
+                "the file has {} surfaces: a lens needs an object, at least one surface and an image surface (truncated?)",
+                lens.surfaces.len()
+            ),
+        ));
+    }
+    for (k, s) in lens.surfaces.iter().enumerate() {
+        if s.number != k {
+            return Err(err(
+                path,
+                s.line,
+                format!(
+                    "SURF {} follows surface {}: surfaces must be numbered 0, 1, 2, ... (truncated or edited?)",
+                    s.number,
+                    k.saturating_sub(1)
+                ),
+            ));
+        }
+    }
+    // Lengths to millimetres: curvature 1/length, a_i (r^2i) length^(1 - 2i).
+    if unit != 1.0 {
+        lens.notes.push(Note {
+            line: unit_line,
+            message: format!("lens units converted to mm (x {unit})"),
+        });
+        for s in &mut lens.surfaces {
+            s.curvature /= unit;
+            s.thickness *= unit;
+            s.semi_diameter *= unit;
+            s.mechanical = s.mechanical.map(|m| m * unit);
+            if s.kind == "EVENASPH" {
+                for (i, a) in s.parm.iter_mut().enumerate() {
+                    *a *= unit.powi(1 - 2 * (i as i32 + 1));
+                }
+            } else if s.kind == "COORDBRK" {
+                s.parm[0] *= unit;
+                s.parm[1] *= unit;
+            }
+        }
+        lens.pupil_diameter = lens.pupil_diameter.map(|d| d * unit);
+        if lens.field_type != 0 {
+            lens.fields
+                .iter_mut()
+                .for_each(|f| *f = (f.0 * unit, f.1 * unit));
+        }
+    }
+    Ok(lens)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SINGLET: &str = "VERS 1\nMODE SEQ\nNAME test\nUNIT MM X W X CM MR CPMM\nENPD 10\nWAVM 1 0.5875618 1\nWAVM 2 0.5875618 1\nXFLN 0 0\nYFLN 0 5\nSURF 0\n  DISZ INFINITY\nSURF 1\n  STOP\n  CURV 0.02 0 0 0 0 \"\"\n  DISZ 4\n  GLAS N-BK7 0 0 1.5 40\n  DIAM 6 1 0 0 1 \"\"\nSURF 2\n  CURV -0.02\n  DISZ 45\n  DIAM 6\n  FOO 1\nSURF 3\n  DIAM 1\n";
+
+    #[test]
+    fn a_singlet_and_its_notes() {
+        let lens = parse(Path::new("s.zmx"), SINGLET).expect("parses");
+        assert_eq!(lens.surfaces.len(), 4);
+        assert_eq!(lens.wavelengths, vec![(0.5875618, 1.0)]);
+        assert_eq!(lens.fields, vec![(0.0, 0.0), (0.0, 5.0)]);
+        let s1 = &lens.surfaces[1];
+        assert!(s1.stop && s1.curvature == 0.02 && s1.thickness == 4.0);
+        assert_eq!(s1.glass, Some(("N-BK7".into(), 16)));
+        assert!(lens.surfaces[0].thickness.is_infinite());
+        assert_eq!(lens.notes.len(), 1);
+        assert_eq!(lens.notes[0].line, 22);
+        assert!(lens.notes[0].message.contains("FOO"), "{:?}", lens.notes);
+    }
+
+    #[test]
+    fn bad_files_name_the_line() {
+        let p = Path::new("bad.zmx");
+        let e = |text: &str| parse(p, text).expect_err("refused").to_string();
+        let cut = &SINGLET[..SINGLET.find("SURF 2").expect("surf 2")];
+        assert!(
+            e(cut).contains("2 surfaces") && e(cut).contains("truncated"),
+            "{}",
+            e(cut)
+        );
+        let t = SINGLET.replace("  CURV -0.02", "  TYPE TOROIDAL\n  CURV -0.02");
+        assert!(
+            e(&t).starts_with("bad.zmx:19:") && e(&t).contains("TOROIDAL"),
+            "{}",
+            e(&t)
+        );
+        let t = SINGLET.replace("DISZ 45", "DISZ 4x5");
+        assert!(
+            e(&t).starts_with("bad.zmx:20:") && e(&t).contains("`4x5`"),
+            "{}",
+            e(&t)
+        );
+        let t = SINGLET.replace("MODE SEQ", "MODE NSC");
+        assert!(e(&t).starts_with("bad.zmx:2:"), "{}", e(&t));
+        let t = SINGLET.replace("SURF 2", "SURF 3");
+        assert!(e(&t).contains("numbered"), "{}", e(&t));
+        assert!(e("hello\n").contains("not a Zemax lens file"));
+    }
+
+    #[test]
+    fn units_convert_to_mm() {
+        let t = SINGLET.replace("UNIT MM", "UNIT IN");
+        let lens = parse(Path::new("s.zmx"), &t).expect("parses");
+        let s1 = &lens.surfaces[1];
+        assert!((s1.curvature - 0.02 / 25.4).abs() < 1e-15 && (s1.thickness - 101.6).abs() < 1e-12);
+        assert_eq!(lens.pupil_diameter, Some(254.0));
+    }
+}
