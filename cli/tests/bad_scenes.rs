@@ -58,4 +58,77 @@ bad_scene! {
     zero_detector_cells: prism_with("resolution = [120, 40]", "resolution = [0, 40]"), "bad.toml:36:14", "resolution must be 1..=65535 cells each way";
     zero_direction: prism_with("direction = [0.943660, 0.330913, 0.0]", "direction = [0.0, 0.0, 0.0]"), "bad.toml:24:13", "direction must not be the zero vector";
     empty_source_selection: prism_with("[simulation]", "[simulation]\nsources = []"), "bad.toml", "the simulation selects no light source";
+    unknown_vendor_glass_searched_everywhere: "[[media]]\nname = \"g\"\nglass = \"S-BSL77\"\n", "bad.toml:3:9", "did you mean `S-BSL7`";
+    glass_not_in_the_named_catalogue: "[[media]]\nname = \"g\"\nglass = \"S-BSL7\"\ncatalogue = \"SCHOTT\"\n", "bad.toml:3:9", "unknown glass `S-BSL7` (searched SCHOTT;";
+    unknown_catalogue: "[[media]]\nname = \"g\"\nglass = \"N-BK7\"\ncatalogue = \"SHOTT\"\n", "bad.toml:4:13", "did you mean `SCHOTT`";
+    missing_agf_file: "[[media]]\nname = \"g\"\nglass = \"X\"\ncatalogue = \"mine.agf\"\n", "bad.toml:4:13", "mine.agf not found";
+    catalogue_without_glass: "[[media]]\nname = \"g\"\nn = 1.5\ncatalogue = \"SCHOTT\"\n", "bad.toml:4:13", "add `glass";
+    asphere_with_too_many_terms: "[[objects]]\nname = \"o\"\nshape = \"lens\"\nfront = { radius = 20.0, aspheric = [0, 0, 0, 0, 0, 0, 0, 0, 1e-9] }\nr2 = inf\nthickness = 2.0\ndiameter = 10.0\n", "bad.toml:4:", "up to 8 finite coefficients";
+    conic_short_of_its_aperture: "[[objects]]\nname = \"o\"\nshape = \"lens\"\nfront = { radius = 10.0, conic = 2.0 }\nr2 = inf\nthickness = 5.0\ndiameter = 12.0\n", "bad.toml:4:9", "does not reach the clear semi-diameter 6 mm";
+    clear_wider_than_the_lens: "[[objects]]\nname = \"o\"\nshape = \"lens\"\nfront = { radius = 30.0, clear_diameter = 12.0 }\nr2 = inf\nthickness = 5.0\ndiameter = 10.0\n", "bad.toml:4:", "clear diameter 12 mm is larger than the lens's diameter 10 mm";
+    asphere_edge_thinner_than_zero: "[[objects]]\nname = \"o\"\nshape = \"lens\"\nfront = { radius = 12.0, conic = -1.0 }\nback = { radius = -12.0, conic = -1.0 }\nthickness = 1.0\ndiameter = 10.0\n", "bad.toml:1:1", "its surfaces cross inside the diameter";
+    r1_and_front_both: "[[objects]]\nname = \"o\"\nshape = \"lens\"\nr1 = 20.0\nfront = { radius = 20.0 }\nr2 = inf\nthickness = 2.0\ndiameter = 10.0\n", "bad.toml:4:", "give `r1` or `front`, not both";
+    hole_as_wide_as_the_disc: "[[objects]]\nname = \"o\"\nshape = \"disc\"\nradius = 2.0\nhole_radius = 2.0\nsurface = \"fresnel\"\n", "bad.toml:5:15", "smaller than the radius";
+}
+
+/// A user's glass catalogue (`catalogue = "FILE.agf"`, relative to the scene): found and
+/// traced; a malformed one is named with its own file and line.
+#[test]
+fn a_users_agf_catalogue() {
+    let dir = tempfile::tempdir().expect("tmp");
+    std::fs::create_dir(dir.path().join("glass")).expect("dir");
+    let agf = dir.path().join("glass/mine.agf");
+    std::fs::write(&agf, "CC mine\nNM MYCROWN 2 0 1.5168 64.17 0 0 0\nCD 1.03961212 0.00600069867 0.231792344 0.0200179144 1.01046945 103.560653\nIT 0.4 0.99 10\n").expect("agf");
+    let scene = prism_with(
+        "glass = \"N-BK7\"",
+        "glass = \"MYCROWN\"\ncatalogue = \"glass/mine.agf\"",
+    );
+    let path = dir.path().join("s.toml");
+    std::fs::write(&path, &scene).expect("scene");
+    let out = dir.path().join("m.raymap");
+    let o = raymap(&[
+        "trace",
+        path.to_str().expect("utf8"),
+        "-o",
+        out.to_str().expect("utf8"),
+        "--rays",
+        "2000",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let info = raymap(&["info", out.to_str().expect("utf8"), "--json"]);
+    let t = text(&info);
+    assert!(
+        t.contains("sellmeier1") && t.contains("absorption_nm"),
+        "{t}"
+    );
+    std::fs::write(&agf, "NM MYCROWN 2 0 1.5168 64.17\nCD 1.0 zero\n").expect("agf");
+    let o = raymap(&[
+        "trace",
+        path.to_str().expect("utf8"),
+        "-o",
+        dir.path().join("n.raymap").to_str().expect("utf8"),
+    ]);
+    let t = text(&o);
+    assert!(
+        !o.status.success() && t.contains("mine.agf:2:1:") && t.contains("`zero`"),
+        "{t}"
+    );
+}
+
+#[test]
+fn glasses_lists_the_catalogues() {
+    let o = raymap(&["glasses", "--catalogue", "OHARA"]);
+    let t = text(&o);
+    assert!(o.status.success(), "{t}");
+    assert!(
+        t.lines().any(|l| l.starts_with("OHARA\tS-BSL7\t1.516330")),
+        "{t}"
+    );
+    let all = raymap(&["glasses"]);
+    let t = text(&all);
+    assert_eq!(
+        t.lines().count(),
+        1 + 7 + 982,
+        "header, raymap's seven, the vendors' 982"
+    );
 }

@@ -84,8 +84,26 @@ fn a_cemented_achromat_pair_focuses_as_rayoptics_traces_it() {
 
 #[test]
 fn a_patent_double_gauss_focuses_as_rayoptics_traces_it() {
+    // Its aperture stop is in air: a black disc with a hole of the stop's semi-diameter, and
+    // the rays compared are those within the entrance pupil, which pass it.
     let out = compare("us583336-double-gauss.zmx", &[]);
     assert_eq!(out.matches("\"wavelength_nm\"").count(), 3, "{out}");
+    let dir = tempfile::tempdir().expect("tmp");
+    let scene = dir.path().join("dg.toml");
+    let src = lens("us583336-double-gauss.zmx");
+    let o = raymap(&[
+        "import",
+        src.to_str().expect("utf8"),
+        "-o",
+        scene.to_str().expect("utf8"),
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let t = std::fs::read_to_string(&scene).expect("scene");
+    assert!(
+        t.contains("name = \"stop\"\nshape = \"disc\"")
+            && t.contains("hole_radius = 4.215000499256"),
+        "{t}"
+    );
 }
 
 #[test]
@@ -221,4 +239,60 @@ fn the_stray_light_example_is_the_imported_lens_and_shows_its_ghost() {
         ghost.contains("specular(L3.front)") && ghost.contains("specular(L1.front)"),
         "{ghost}"
     );
+}
+
+/// Coordinate breaks (decentres and the three tilts) place the later surfaces where
+/// rayoptics places them: the image vertex of a lens behind a break, in the object's frame
+/// (rayoptics' global coordinates of the object surface, moved by the object distance, which
+/// `raymap import` puts in front of the first surface).
+#[test]
+fn coordinate_breaks_agree_with_rayoptics() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let zmx = dir.path().join("cb.zmx");
+    let diam = |d: u32| format!("  DIAM {d} 0 0 0 1 \"\"\n");
+    let lens_text = format!(
+        "MODE SEQ\nUNIT MM X W X CM MR CPMM\nENPD 4\nWAVM 1 0.5875618 1\nXFLN 0\nYFLN 0\nSURF 0\n  TYPE STANDARD\n  DISZ 100\n{}SURF 1\n  TYPE COORDBRK\n  PARM 1 1.5\n  PARM 2 2\n  PARM 3 10\n  PARM 4 -5\n  PARM 5 30\n  DISZ 0\nSURF 2\n  TYPE STANDARD\n  CURV 0.02\n  DISZ 3\n  GLAS N-BK7\n{}SURF 3\n  TYPE STANDARD\n  CURV -0.02\n  DISZ 40\n{}SURF 4\n  TYPE STANDARD\n{}",
+        diam(1),
+        diam(5),
+        diam(5),
+        diam(1)
+    );
+    std::fs::write(&zmx, lens_text).expect("write");
+    let scene = dir.path().join("cb.toml");
+    let o = raymap(&[
+        "import",
+        zmx.to_str().expect("utf8"),
+        "-o",
+        scene.to_str().expect("utf8"),
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let t = std::fs::read_to_string(&scene).expect("scene");
+    let center = t
+        .lines()
+        .find_map(|l| l.strip_prefix("center = ["))
+        .expect("detector centre");
+    let ours: Vec<f64> = center
+        .trim_end_matches(']')
+        .split(',')
+        .map(|x| x.trim().parse().expect("number"))
+        .collect();
+    let script = "import sys, pathlib, logging, warnings, numpy as np\nwarnings.filterwarnings('ignore'); logging.disable(logging.CRITICAL)\nfrom rayoptics.zemax.zmxread import read_lens_file\nopm, _ = read_lens_file(pathlib.Path(sys.argv[1]))\ntf = opm['seq_model'].compute_global_coords(0)\np = np.array(tf[4][1]) - np.array([0, 0, 100.0])\nprint(' '.join(repr(float(x)) for x in p))\n";
+    let o = Command::new("python3")
+        .args(["-c", script, zmx.to_str().expect("utf8")])
+        .output()
+        .expect("python3");
+    assert!(o.status.success(), "rayoptics: {}", text(&o));
+    let theirs: Vec<f64> = String::from_utf8_lossy(&o.stdout)
+        .split_whitespace()
+        .map(|x| x.parse().expect("number"))
+        .collect();
+    assert_eq!(theirs.len(), 3);
+    for k in 0..3 {
+        assert!(
+            (ours[k] - theirs[k]).abs() < 1e-9,
+            "image vertex: raymap {ours:?}, rayoptics {theirs:?}"
+        );
+    }
+    // Not on the axis: the breaks moved it.
+    assert!(ours[0].abs() > 1.0 && ours[1].abs() > 1.0, "{ours:?}");
 }

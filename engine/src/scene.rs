@@ -80,6 +80,8 @@ struct RawObject {
     thickness: Option<Spanned<f64>>,
     diameter: Option<Spanned<f64>>,
     length: Option<Spanned<f64>>,
+    /// A disc's central hole (an aperture stop).
+    hole_radius: Option<Spanned<f64>>,
     focal_length: Option<Spanned<f64>>,
     medium: Option<Spanned<String>>,
     surface: Option<Spanned<String>>,
@@ -420,7 +422,10 @@ fn face_sampler(obj: &Object, face: u16) -> std::result::Result<FaceSampler, Str
             };
             Ok(from_tris(tris, vec![None, None]))
         }
-        Shape::Disc { radius } => {
+        Shape::Disc { hole, .. } if *hole > 0.0 => {
+            Err("a disc with a hole cannot emit yet (emitting faces: mesh faces, box faces, rectangles, whole discs, spheres)".into())
+        }
+        Shape::Disc { radius, .. } => {
             let n = obj.rotation * DVec3::Z;
             Ok(FaceSampler::Disc {
                 center: obj.translation,
@@ -1283,9 +1288,26 @@ fn resolve_object(
         "sphere" => Shape::Sphere {
             radius: len(o.radius.as_ref(), "radius")?,
         },
-        "disc" => Shape::Disc {
-            radius: len(o.radius.as_ref(), "radius")?,
-        },
+        "disc" => {
+            let radius = len(o.radius.as_ref(), "radius")?;
+            let hole = match &o.hole_radius {
+                None => 0.0,
+                Some(h)
+                    if h.get_ref().is_finite()
+                        && *h.get_ref() >= 0.0
+                        && *h.get_ref() * scale < radius =>
+                {
+                    *h.get_ref() * scale
+                }
+                Some(h) => return ctx.err(
+                    h.span(),
+                    format!(
+                        "`hole_radius` must be at least 0 and smaller than the radius {radius} mm"
+                    ),
+                ),
+            };
+            Shape::Disc { radius, hole }
+        }
         "paraboloid" => Shape::Paraboloid {
             focal: len(o.focal_length.as_ref(), "focal_length")?,
             aperture: len(o.diameter.as_ref(), "diameter")? / 2.0,

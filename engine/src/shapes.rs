@@ -34,8 +34,9 @@ pub enum Shape {
         thickness: f64,
         aperture: f64,
     },
-    /// Thin disc in the z = 0 plane.
-    Disc { radius: f64 },
+    /// Thin disc in the z = 0 plane, with a central hole of radius `hole` (0: none); an
+    /// aperture stop is a disc with a hole.
+    Disc { radius: f64, hole: f64 },
     /// Thin rectangle in the z = 0 plane, half sizes along x and y.
     Rectangle { half: [f64; 2] },
     /// Thin open cylinder around the z axis from z = 0 to z = `length`.
@@ -199,7 +200,7 @@ impl Shape {
                 .flatten()
                 .map(|v| v.length())
                 .fold(0.0, f64::max),
-            Shape::Sphere { radius } | Shape::Disc { radius } => radius,
+            Shape::Sphere { radius } | Shape::Disc { radius, .. } => radius,
             Shape::Rectangle { half } => half[0].hypot(half[1]),
             Shape::Tube { radius, length } => radius.hypot(length),
             Shape::Paraboloid { focal, aperture } => {
@@ -298,10 +299,11 @@ impl Shape {
                 }
                 best
             }
-            Shape::Disc { radius } => {
+            Shape::Disc { radius, hole } => {
                 let t = plane_t(o, d)?;
                 let p = o + t * d;
-                (t > t_min && t < t_max && p.x * p.x + p.y * p.y <= radius * radius).then_some(
+                let r2 = p.x * p.x + p.y * p.y;
+                (t > t_min && t < t_max && r2 <= radius * radius && r2 >= hole * hole).then_some(
                     LocalHit {
                         t,
                         normal: DVec3::Z,
@@ -764,7 +766,14 @@ mod tests {
                 radius: 2.0,
                 length: 5.0,
             },
-            Shape::Disc { radius: 2.0 },
+            Shape::Disc {
+                radius: 2.0,
+                hole: 0.0,
+            },
+            Shape::Disc {
+                radius: 3.0,
+                hole: 1.0,
+            },
         ];
         let mut rng = Rng::for_chunk(11, 0);
         for shape in &shapes {

@@ -218,7 +218,8 @@ fn local_triangles(shape: &Shape) -> Vec<(u16, [DVec3; 3], Option<u32>)> {
                 }
             }
         }
-        &Shape::Disc { radius } => cap(0, radius, |_| 0.0, &mut out),
+        &Shape::Disc { radius, hole } if hole > 0.0 => ring(0, hole, radius, 0.0, &mut out),
+        &Shape::Disc { radius, .. } => cap(0, radius, |_| 0.0, &mut out),
         &Shape::Rectangle { half: [hx, hy] } => {
             let p = |x: f64, y: f64| DVec3::new(x, y, 0.0);
             out.push((0, [p(-hx, -hy), p(hx, -hy), p(hx, hy)], None));
@@ -305,5 +306,50 @@ mod tests {
         }
         let v = volume(&local_triangles(&shape), &shape);
         assert!(v > 0.0, "lens volume {v}");
+    }
+
+    /// An asphere's triangles follow its sag: every corner of the optical faces lies on the
+    /// surface, the flat annulus at the rim's height, and the winding agrees with the exact
+    /// normal.
+    #[test]
+    fn asphere_facets_follow_the_sag() {
+        let front = Profile {
+            radius: Some(13.55),
+            conic: -0.63,
+            aspheric: [0.0, 5.5e-6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            clear: 5.0,
+        };
+        let back = Profile::spherical(Some(-30.0), 6.0);
+        let shape = Shape::Lens {
+            front,
+            back,
+            thickness: 4.0,
+            aperture: 6.0,
+        };
+        let tris = local_triangles(&shape);
+        let rim = rim_z(&front, 0.0);
+        let mut faces = std::collections::BTreeSet::new();
+        for (f, t, _) in &tris {
+            faces.insert(*f);
+            for p in t {
+                let r2 = p.x * p.x + p.y * p.y;
+                match f {
+                    0 => assert!((p.z - front.sag(r2)).abs() < 1e-12, "front {p}"),
+                    3 => assert!(
+                        (p.z - rim).abs() < 1e-12 && r2 >= 25.0 - 1e-9,
+                        "annulus {p}"
+                    ),
+                    _ => {}
+                }
+            }
+            let [a, b, c] = oriented(&shape, *f, *t);
+            let n = (b - a).cross(c - a);
+            let exact = shape
+                .face_geometry(*f)
+                .expect("analytic")
+                .normal_at((a + b + c) / 3.0);
+            assert!(n.dot(exact) > 0.0, "face {f} wound inwards");
+        }
+        assert_eq!(faces.into_iter().collect::<Vec<_>>(), vec![0, 1, 2, 3]);
     }
 }

@@ -6,7 +6,8 @@
 //!   element (and of a whole cemented group) is the largest `MEMA`, else the largest `DIAM`,
 //!   of its surfaces; a smaller surface has a flat annulus out to it.
 //! - Coordinate breaks move and turn every later surface (decentre x, y, then tilts about x,
-//!   y, z; order 1 reverses that), right-handed rotations of the local frame.
+//!   y, z; order 1 reverses that) in the optical design convention: the tilts about x and
+//!   y are left-handed rotations of the local frame, about z right-handed.
 //! - The first field is the source: a collimated beam of the entrance pupil's diameter for
 //!   an object at infinity (aimed at the first vertex), else a cone from the object point
 //!   that fills the first surface. Wavelengths and weights become the spectrum.
@@ -177,9 +178,11 @@ pub fn write(path: &Path, lens: &Lens, options: &Options) -> Result<Imported> {
         if s.kind == "COORDBRK" {
             let [dx, dy, tx, ty, tz, order, ..] = s.parm;
             let tilt = |m: DMat3, reverse: bool| {
+                // The optical design convention: tilts about x and y are left-handed, about
+                // z right-handed (as rayoptics reads Zemax files, `euler2opt`).
                 let (x, y, z) = (
-                    DMat3::from_rotation_x(tx.to_radians()),
-                    DMat3::from_rotation_y(ty.to_radians()),
+                    DMat3::from_rotation_x(-tx.to_radians()),
+                    DMat3::from_rotation_y(-ty.to_radians()),
                     DMat3::from_rotation_z(tz.to_radians()),
                 );
                 if reverse {
@@ -393,16 +396,25 @@ pub fn write(path: &Path, lens: &Lens, options: &Options) -> Result<Imported> {
         }
     }
 
-    for (k, s) in surfaces.iter().enumerate().take(last).skip(1) {
-        if s.stop
-            && !elements
-                .iter()
-                .any(|e| std::ptr::eq(e.front, s) || std::ptr::eq(e.back, s))
-        {
-            notes.push(Note {
-                line: s.line,
-                message: format!("surface {k}: the aperture stop in air (semi-diameter {} mm) is not built: raymap has no annular stop shape yet", s.semi_diameter),
-            });
+    // An aperture stop in air: a black disc with a hole of the stop's semi-diameter.
+    let stops: Vec<(usize, &Surface)> = surfaces
+        .iter()
+        .enumerate()
+        .take(last)
+        .skip(1)
+        .filter(|(_, s)| {
+            s.stop
+                && !elements
+                    .iter()
+                    .any(|e| std::ptr::eq(e.front, *s) || std::ptr::eq(e.back, *s))
+        })
+        .collect();
+    for &(k, s) in &stops {
+        if s.semi_diameter <= 0.0 {
+            return Err(lens_err(
+                s.line,
+                format!("surface {k}: the aperture stop has no semi-diameter (DIAM)"),
+            ));
         }
     }
     let mut t = String::new();
@@ -437,7 +449,7 @@ pub fn write(path: &Path, lens: &Lens, options: &Options) -> Result<Imported> {
         }
         t.push('\n');
     }
-    if options.housing {
+    if options.housing || !stops.is_empty() {
         let _ = writeln!(
             t,
             "[[surfaces]]\nname = \"black_paint\"\nkind = \"lambertian\"\nreflectance = 0.05\n"
@@ -509,7 +521,14 @@ pub fn write(path: &Path, lens: &Lens, options: &Options) -> Result<Imported> {
         }
         t.push('\n');
     }
-    let first = &surfaces[1];
+    // The first surface with an aperture (a coordinate break has none) and where it is.
+    let (first_k, first) = surfaces
+        .iter()
+        .enumerate()
+        .skip(1)
+        .find(|(_, s)| s.kind != "COORDBRK" && s.semi_diameter > 0.0)
+        .unwrap_or((1, &surfaces[1]));
+    let first_z = frames[first_k].0.z;
     let image = &surfaces[last];
     let (image_pos, image_rot) = frames[last];
     let axis = image_rot * DVec3::Z;
@@ -530,6 +549,27 @@ pub fn write(path: &Path, lens: &Lens, options: &Options) -> Result<Imported> {
             f(z_max - z_min + 2.0),
             f(z_min - 1.0)
         );
+    }
+    for (n, &(k, s)) in stops.iter().enumerate() {
+        let (pos, rot) = frames[k];
+        let _ = writeln!(
+            t,
+            "# The aperture stop (surface {k}, line {}).\n[[objects]]\nname = \"{}\"\nshape = \"disc\"\nradius = {}\nhole_radius = {}\nposition = {}\nsurface = \"black_paint\"",
+            s.line,
+            if stops.len() == 1 {
+                "stop".to_owned()
+            } else {
+                format!("stop{}", n + 1)
+            },
+            f(housing_r.max(s.semi_diameter * 1.05 + 0.5)),
+            f(s.semi_diameter),
+            v3(pos)
+        );
+        if rot != DMat3::IDENTITY {
+            let [a, b, c] = euler_deg(rot);
+            let _ = writeln!(t, "rotate_deg = [{}, {}, {}]", f(a), f(b), f(c));
+        }
+        t.push('\n');
     }
     // The source: the first field.
     let field = lens.fields.first().copied().unwrap_or((0.0, 0.0));
@@ -603,7 +643,7 @@ pub fn write(path: &Path, lens: &Lens, options: &Options) -> Result<Imported> {
             }
         };
         let p = DVec3::new(hx, hy, -object_distance);
-        let reach = (first.semi_diameter + hx.hypot(hy)) / object_distance;
+        let reach = (first.semi_diameter + hx.hypot(hy)) / (object_distance + first_z);
         let half = reach.atan().to_degrees().min(89.0) * 1.05;
         let _ = writeln!(
             t,
@@ -650,6 +690,28 @@ pub fn write(path: &Path, lens: &Lens, options: &Options) -> Result<Imported> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A coordinate break decentres and tilts every later surface: the element after it sits
+    /// at the decentre, turned by the tilt, and the image surface beyond it follows the new
+    /// axis.
+    #[test]
+    fn coordinate_breaks_move_and_turn_what_follows() {
+        let text = "MODE SEQ\nENPD 4\nSURF 0\n  DISZ INFINITY\nSURF 1\n  TYPE COORDBRK\n  PARM 1 0\n  PARM 2 2\n  PARM 3 10\n  DISZ 0\nSURF 2\n  CURV 0.02\n  DISZ 3\n  GLAS N-BK7\n  DIAM 5\nSURF 3\n  CURV -0.02\n  DISZ 40\n  DIAM 5\nSURF 4\n  DIAM 1\n";
+        let path = Path::new("cb.zmx");
+        let lens = crate::zmx::parse(path, text).expect("parses");
+        let out = write(path, &lens, &Options::default()).expect("writes");
+        let t = &out.toml;
+        assert!(
+            t.contains("position = [0.0, 2.0, 0.0]\nrotate_deg = [-10.0, 0.0, 0.0]"),
+            "{t}"
+        );
+        // The image vertex: (0, 2, 0) + 43 along the tilted axis, which a (left-handed)
+        // tilt of +10 degrees about x turns towards +y, as rayoptics places it.
+        let (s, c) = 10f64.to_radians().sin_cos();
+        let want = format!("center = {}", v3(DVec3::new(0.0, 2.0 + 43.0 * s, 43.0 * c)));
+        assert!(t.contains(&want), "{want} in {t}");
+        raymap_engine::Scene::parse(Path::new("cb.toml"), t).expect("the scene loads");
+    }
 
     #[test]
     fn euler_round_trip() {
