@@ -281,6 +281,10 @@ enum Command {
         /// semi-diameter, at least 1 mm).
         #[arg(long)]
         detector_size: Option<f64>,
+        /// Refuse a lens file with a keyword the importer does not know (default: note it,
+        /// with its line, and go on).
+        #[arg(long)]
+        strict: bool,
     },
     /// List the built-in glasses: raymap's own and the vendors' catalogues, with n_d and V_d.
     Glasses {
@@ -698,6 +702,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             glass,
             fit_edges,
             detector_size,
+            strict,
         } => {
             if let Some(d) = detector_size
                 && !(d.is_finite() && d > 0.0)
@@ -724,6 +729,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 glasses,
                 fit_edges,
                 detector_size,
+                strict,
             };
             let imported = raymap_import::import(&lens, &output, &options)?;
             for n in &imported.notes {

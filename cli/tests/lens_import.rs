@@ -137,6 +137,31 @@ fn utf16_files_and_glass_replacements_import() {
     let scene = std::fs::read_to_string(&out).expect("scene");
     assert_eq!(scene.matches("shape = \"lens\"").count(), 4, "{scene}");
     assert!(scene.contains("name = \"housing\"") && scene.contains("edge = \"black_paint\""));
+    // Unknown keywords are notes with their line, or with --strict the error.
+    assert!(
+        text(&o).contains("line 2: keyword DBDT not understood; ignored"),
+        "{}",
+        text(&o)
+    );
+    let strict = dir.path().join("strict.toml");
+    let o = raymap(&[
+        "import",
+        src.to_str().expect("utf8"),
+        "-o",
+        strict.to_str().expect("utf8"),
+        "--glass",
+        "BK7=N-BK7",
+        "--strict",
+    ]);
+    assert!(
+        !o.status.success()
+            && text(&o).contains(
+                "edmund-55278-achromat-pair.zmx:2: keyword DBDT not understood (--strict)"
+            ),
+        "{}",
+        text(&o)
+    );
+    assert!(!strict.exists());
     // A second import refuses to overwrite.
     let o = raymap(&[
         "import",

@@ -18,6 +18,9 @@ pub use scene::{Imported, Options, import};
 pub struct Note {
     pub line: usize,
     pub message: String,
+    /// A keyword the importer does not know (an error with `--strict`), as opposed to a
+    /// known thing it does not build.
+    pub unknown: bool,
 }
 
 impl std::fmt::Display for Note {

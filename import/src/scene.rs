@@ -41,6 +41,8 @@ pub struct Options {
     /// Width of the square image detector, mm (default: 2.4 times the image surface's
     /// semi-diameter, at least 1 mm).
     pub detector_size: Option<f64>,
+    /// Refuse a file with a keyword the importer does not know, instead of noting it.
+    pub strict: bool,
 }
 
 /// The edge thickness `fit_edges` leaves, mm.
@@ -58,6 +60,15 @@ pub struct Imported {
 /// Imports the lens file `path`; the scene is checked by loading it as `scene_path`.
 pub fn import(path: &Path, scene_path: &Path, options: &Options) -> Result<Imported> {
     let lens = crate::zmx::read(path)?;
+    if options.strict
+        && let Some(n) = lens.notes.iter().find(|n| n.unknown)
+    {
+        return Err(Error::Lens {
+            path: path.to_path_buf(),
+            line: n.line,
+            message: format!("{} (--strict)", n.message.trim_end_matches("; ignored")),
+        });
+    }
     let imported = write(path, &lens, options)?;
     raymap_engine::Scene::parse(scene_path, &imported.toml).map_err(Error::Scene)?;
     Ok(imported)
@@ -366,6 +377,7 @@ pub fn write(path: &Path, lens: &Lens, options: &Options) -> Result<Imported> {
                         "surfaces {}-{}: diameter {:.3} mm shrunk to {:.3} mm (--fit-edges), where the edge is {FITTED_EDGE_MM} mm thick",
                         e.front.number, e.back.number, 2.0 * e.aperture, 2.0 * fitted
                     ),
+                    unknown: false,
                 });
                 e.aperture = fitted;
                 e.fp.clear = e.fp.clear.min(fitted);

@@ -166,6 +166,7 @@ pub fn parse(path: &Path, text: &str) -> Result<Lens> {
                         lens.notes.push(Note {
                             line,
                             message: format!("surface {sn}: the curvature has a solve (type {}); its stored value is used", args[1]),
+                            unknown: false,
                         });
                     }
                 }
@@ -200,6 +201,7 @@ pub fn parse(path: &Path, text: &str) -> Result<Lens> {
                 "PZUP" | "PKUP" => lens.notes.push(Note {
                     line,
                     message: format!("surface {sn}: a pickup ({key}); the stored values are used"),
+                    unknown: false,
                 }),
                 "COAT" => lens.notes.push(Note {
                     line,
@@ -207,15 +209,18 @@ pub fn parse(path: &Path, text: &str) -> Result<Lens> {
                         "surface {sn}: coating {} not imported: the surface is an uncoated Fresnel interface",
                         args.first().copied().unwrap_or("?")
                     ),
+                    unknown: false,
                 }),
                 "CLAP" => lens.notes.push(Note {
                     line,
                     message: format!("surface {sn}: the circular aperture (CLAP) is not imported; DIAM is the clear semi-diameter"),
+                    unknown: false,
                 }),
                 k if IGNORED.contains(&k) => {}
                 other => lens.notes.push(Note {
                     line,
                     message: format!("surface {sn}: keyword {other} not understood; ignored"),
+                    unknown: true,
                 }),
             }
             continue;
@@ -250,6 +255,7 @@ pub fn parse(path: &Path, text: &str) -> Result<Lens> {
             "FNUM" | "OBNA" | "FLOA" => lens.notes.push(Note {
                 line,
                 message: format!("the system aperture is given as {key}, not as an entrance pupil diameter: the beam fills the first surface's clear aperture"),
+                unknown: false,
             }),
             "GCAT" => lens.catalogues = args.iter().map(|s| s.to_string()).collect(),
             "FTYP" => {
@@ -277,6 +283,7 @@ pub fn parse(path: &Path, text: &str) -> Result<Lens> {
             other => lens.notes.push(Note {
                 line,
                 message: format!("keyword {other} not understood; ignored"),
+                unknown: true,
             }),
         }
     }
@@ -301,6 +308,7 @@ pub fn parse(path: &Path, text: &str) -> Result<Lens> {
                     "wavelength slots {} to 24 hold Zemax's default (0.55 um, weight 1) and are taken as unused",
                     used + 1
                 ),
+                unknown: false,
             });
             wavm.truncate(used);
         }
@@ -356,6 +364,7 @@ pub fn parse(path: &Path, text: &str) -> Result<Lens> {
         lens.notes.push(Note {
             line: unit_line,
             message: format!("lens units converted to mm (x {unit})"),
+            unknown: false,
         });
         for s in &mut lens.surfaces {
             s.curvature /= unit;
