@@ -155,6 +155,24 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
             r.save_limit,
             if r.complete { "" } else { " (interrupted)" }
         );
+        if let Some(sh) = r.shard {
+            let parts = r
+                .rays_requested
+                .div_ceil(u64::from(r.chunk_rays))
+                .div_ceil(u64::from(r.part_chunks));
+            let held: Vec<String> = (0..parts)
+                .filter(|&p| sh.holds(p))
+                .map(|p| p.to_string())
+                .collect();
+            outln!(
+                "run {}: shard {} of {} (parts {} of {parts}): an incomplete run, readable as it is; `raymap merge` the {} shards for the whole run",
+                r.run,
+                sh.index,
+                sh.count,
+                held.join(", "),
+                sh.count
+            );
+        }
     }
     outln!(
         "path index: {} of {rays} rays ({:.1}%) on {} unique paths in {} of {} parts (at most max({}, rays / {}) paths a part), {} bytes ({:.3} per segment row)",

@@ -36,6 +36,24 @@ enum Colour {
     Auto,
 }
 
+fn shard(s: &str) -> Result<raymap_format::shard::ShardInfo, String> {
+    let (k, n) = s
+        .split_once('/')
+        .ok_or_else(|| format!("`{s}`: expected K/N, for example 0/4"))?;
+    let index: u32 = k
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{k}` is not a shard number"))?;
+    let count: u32 = n
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{n}` is not a shard count"))?;
+    if count == 0 || index >= count {
+        return Err(format!("shard {index} of {count}: K runs from 0 to N - 1"));
+    }
+    Ok(raymap_format::shard::ShardInfo { index, count })
+}
+
 fn colour_by(s: &str) -> Result<raymap_view::ColourBy, String> {
     raymap_view::ColourBy::parse(s)
         .ok_or_else(|| format!("`{s}`: expected natural, source, event, object, flux or ray"))
@@ -94,6 +112,22 @@ enum Command {
         /// down to a power of two in mm; smaller maps, still plain f32 columns.
         #[arg(long, value_name = "FRACTION")]
         position_quantum: Option<f64>,
+        /// Trace shard K of N of the run (K from 0): the parts p with p % N == K, into a map
+        /// of their own; `raymap merge` joins the N shards into the map one machine would
+        /// have traced (docs/distributed.md).
+        #[arg(long, value_name = "K/N", value_parser = shard)]
+        shard: Option<raymap_format::shard::ShardInfo>,
+    },
+    /// Join the shards of a run (`trace --shard K/N`) into one map: part files linked (or
+    /// copied across file systems, never re-encoded), detector grids summed in part order,
+    /// so the result equals the single-machine trace file for file.
+    Merge {
+        /// The shard maps, every K from 0 to N - 1, in any order.
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+        /// The merged map to create.
+        #[arg(short, long)]
+        output: PathBuf,
     },
     /// Describe a ray map: rays, segments, parts, bytes per table and per segment, scene.
     Info {
@@ -361,6 +395,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             sources,
             objects,
             detectors,
+            shard,
         } => {
             let mut scene = Scene::load(&scene)?;
             let Some(output) = output.or_else(|| scene.simulation.output.clone()) else {
@@ -399,6 +434,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 position_quantum,
                 progress: std::io::stderr().is_terminal(),
                 on_warning: Some(|w| eprintln!("warning: {w}")),
+                shard,
             };
             let s = raymap_engine::trace(&scene, &output, &opts).with_context(|| {
                 format!("tracing {} into {}", scene.path.display(), output.display())
@@ -788,6 +824,18 @@ fn run(cli: Cli) -> Result<ExitCode> {
             }
             Ok(ExitCode::SUCCESS)
         }
+        Command::Merge { shards, output } => {
+            let m = raymap_format::shard::merge(&shards, &output)?;
+            outln!(
+                "merged {} shards into {}: {} parts, {} files linked, {} rays traced",
+                m.shards,
+                output.display(),
+                m.parts,
+                m.files,
+                m.rays_traced
+            );
+            Ok(ExitCode::SUCCESS)
+        }
         Command::Verify { map, repair } => {
             if repair {
                 for p in raymap_format::MapWriter::remove_uncommitted(&map)? {
@@ -810,6 +858,16 @@ fn run(cli: Cli) -> Result<ExitCode> {
                     "note: {} belongs to a part that was never committed (a killed writer); readers ignore it",
                     u.display()
                 );
+            }
+            for r in &m.manifest().runs {
+                if let Some(sh) = r.shard {
+                    outln!(
+                        "note: run {} is shard {} of {}: the other shards' parts are not in this map (`raymap merge` joins them)",
+                        r.run,
+                        sh.index,
+                        sh.count
+                    );
+                }
             }
             if problems.is_empty() {
                 outln!("ok: {} parts, {rays} rays read back whole", m.parts().len());

@@ -1,16 +1,13 @@
 //! The scene as the ray map's dictionary, and detector grids as the detector results table.
 
-use std::sync::Arc;
-
-use arrow_array::builder::{Float64Builder, UInt16Builder, UInt32Builder, UInt64Builder};
-use arrow_array::{ArrayRef, RecordBatch};
+use arrow_array::RecordBatch;
 use raymap_format::{
     Bounds, DetectorEntry, FaceEntry, FaceGeometry, MediumEntry, ObjectEntry, Params,
-    SceneDictionary, SourceEntry, SurfaceEntry, detector_results_schema,
+    SceneDictionary, SourceEntry, SurfaceEntry,
 };
 use serde_json::json;
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::grids::DetectorGrids;
 use crate::media::{D_LINE_NM, IndexModel};
 use crate::scene::{Aperture, Scene, SourceKind, SurfaceKind};
@@ -243,6 +240,18 @@ fn shape_kind(s: &Shape) -> &'static str {
     }
 }
 
+/// Each detector's cell area in m^2 (scene unit mm), as the detector results use it.
+pub fn cell_areas_m2(scene: &Scene) -> Vec<f64> {
+    scene
+        .detectors
+        .iter()
+        .map(|d| {
+            let [nx, ny] = d.resolution;
+            d.size[0] * d.size[1] / (f64::from(nx) * f64::from(ny)) * 1e-6
+        })
+        .collect()
+}
+
 /// The detector results rows of one run. `scale` corrects the per-ray flux when a time limit
 /// traced fewer rays than requested. Irradiance is in W/m^2 (scene unit mm).
 pub fn detector_batch(
@@ -251,52 +260,21 @@ pub fn detector_batch(
     run: u32,
     scale: f64,
 ) -> Result<RecordBatch> {
-    let mut runs = UInt32Builder::new();
-    let mut det = UInt16Builder::new();
-    let (mut cx, mut cy, mut ch) = (
-        UInt16Builder::new(),
-        UInt16Builder::new(),
-        UInt16Builder::new(),
-    );
-    let (mut flux, mut flux_sq, mut irr) = (
-        Float64Builder::new(),
-        Float64Builder::new(),
-        Float64Builder::new(),
-    );
-    let mut hits = UInt64Builder::new();
-    for (di, (d, g)) in scene.detectors.iter().zip(&grids.grids).enumerate() {
-        let [nx, ny] = g.resolution;
-        let cell_area_m2 = d.size[0] * d.size[1] / (f64::from(nx) * f64::from(ny)) * 1e-6;
-        for y in 0..ny {
-            for x in 0..nx {
-                for k in 0..grids.channels {
-                    let i =
-                        (usize::from(y) * usize::from(nx) + usize::from(x)) * grids.channels + k;
-                    runs.append_value(run);
-                    det.append_value(di as u16);
-                    cx.append_value(x);
-                    cy.append_value(y);
-                    ch.append_value(k as u16);
-                    flux.append_value(g.flux[i] * scale);
-                    flux_sq.append_value(g.flux_sq[i] * scale * scale);
-                    hits.append_value(g.hits[i]);
-                    irr.append_value(g.flux[i] * scale / cell_area_m2);
-                }
-            }
-        }
-    }
-    let cols: Vec<ArrayRef> = vec![
-        Arc::new(runs.finish()),
-        Arc::new(det.finish()),
-        Arc::new(cx.finish()),
-        Arc::new(cy.finish()),
-        Arc::new(ch.finish()),
-        Arc::new(flux.finish()),
-        Arc::new(flux_sq.finish()),
-        Arc::new(hits.finish()),
-        Arc::new(irr.finish()),
-    ];
-    RecordBatch::try_new(detector_results_schema(), cols).map_err(|e| Error::Settings {
-        message: format!("internal: detector results batch: {e}"),
-    })
+    let refs: Vec<raymap_format::shard::GridRef> = grids
+        .grids
+        .iter()
+        .map(|g| raymap_format::shard::GridRef {
+            resolution: g.resolution,
+            flux: &g.flux,
+            flux_sq: &g.flux_sq,
+            hits: &g.hits,
+        })
+        .collect();
+    Ok(raymap_format::shard::results_batch(
+        &refs,
+        grids.channels,
+        &cell_areas_m2(scene),
+        run,
+        scale,
+    )?)
 }

@@ -78,6 +78,30 @@ impl DetectorGrids {
     }
 }
 
+impl DetectorGrids {
+    /// The touched cells, as a shard saves a part's grid (`raymap_format::shard`).
+    pub(crate) fn part_cells(&self) -> Vec<raymap_format::shard::PartCell> {
+        let ch = self.channels;
+        let mut out = Vec::new();
+        for (d, g) in self.grids.iter().enumerate() {
+            for &cell in &g.touched {
+                for k in 0..ch {
+                    let i = cell as usize * ch + k;
+                    out.push(raymap_format::shard::PartCell {
+                        detector: d as u16,
+                        cell,
+                        channel: k as u16,
+                        flux: g.flux[i],
+                        flux_sq: g.flux_sq[i],
+                        hits: g.hits[i],
+                    });
+                }
+            }
+        }
+        out
+    }
+}
+
 impl Grid {
     /// Note that `cell` (`cell_y * nx + cell_x`) is registered on, once per reset.
     pub(crate) fn touch(&mut self, cell: usize) {

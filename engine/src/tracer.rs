@@ -64,6 +64,9 @@ pub struct TraceOptions {
     /// Called with each warning as it arises, before any ray is traced (the same texts end
     /// up in [`TraceSummary::warnings`]).
     pub on_warning: Option<fn(&str)>,
+    /// Trace only shard K of N of the run: the parts `p % N == K`, into a map of their own
+    /// that `raymap_format::shard::merge` joins with the other shards.
+    pub shard: Option<raymap_format::shard::ShardInfo>,
 }
 
 /// The terminal events counted in [`TraceSummary::ends`], in order.
@@ -1021,6 +1024,30 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         "flux_per_ray_w".into(),
         serde_json::json!(setup.flux_per_ray),
     );
+    if let Some(sh) = opts.shard {
+        let why = if sh.count == 0 || sh.index >= sh.count {
+            Some(format!(
+                "--shard {}/{}: K must be below N",
+                sh.index, sh.count
+            ))
+        } else if opts.append {
+            Some("--shard makes a map of its own: it cannot --append".into())
+        } else if opts.no_save {
+            Some("--shard writes a map to merge: it cannot run without saving".into())
+        } else if plan.time_limit_s.is_some() {
+            Some("--shard traces whole parts: a time limit would leave the run short".into())
+        } else {
+            None
+        };
+        if let Some(message) = why {
+            return Err(Error::Settings { message });
+        }
+        run.shard = Some(sh);
+        run.params.insert(
+            raymap_format::shard::CELL_AREAS_PARAM.into(),
+            serde_json::json!(crate::dictionary::cell_areas_m2(scene)),
+        );
+    }
     let quantum = match opts.position_quantum {
         None => None,
         Some(rel) if rel.is_finite() && rel > 0.0 => {
@@ -1181,6 +1208,16 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
                 builder.recycle(batches);
             }
         }
+        // A shard saves the part's detector grid before the part commits, so that a
+        // committed part always has it.
+        if let (Some(w), Some(_)) = (&writer, opts.shard) {
+            raymap_format::shard::write_part_cells(
+                w.root(),
+                w.run().run,
+                p as u32,
+                &res.grids.part_cells(),
+            )?;
+        }
         if let Some(mut part) = part {
             if let Some(paths) = builder.take_paths()? {
                 part.set_paths(paths);
@@ -1214,6 +1251,11 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
     // the slowest part of a batch while parts are left.
     let threads = pool.current_num_threads().max(1);
     let window = (4 * threads) as u64;
+    // The parts this run traces, in order: all of them, or a shard's.
+    let mine: Vec<u64> = (0..parts)
+        .filter(|&p| opts.shard.is_none_or(|s| s.holds(p)))
+        .collect();
+    let mine_count = mine.len() as u64;
     let next = AtomicU64::new(0);
     let failed = AtomicBool::new(false);
     // Parts added so far, which bounds the parts a thread may take.
@@ -1231,17 +1273,26 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         let outcome = pool.in_place_scope(|s| {
             for _ in 0..threads {
                 let tx = tx.clone();
-                let (next, failed, added, advanced, work, new_scratch) =
-                    (&next, &failed, &added, &advanced, &work, &new_scratch);
+                let (next, failed, added, advanced, work, new_scratch, mine) = (
+                    &next,
+                    &failed,
+                    &added,
+                    &advanced,
+                    &work,
+                    &new_scratch,
+                    &mine,
+                );
                 s.spawn(move |_| {
                     let mut scratch: Option<PartScratch> = None;
                     loop {
-                        let p = next.fetch_add(1, Ordering::Relaxed);
-                        if p >= parts || failed.load(Ordering::Relaxed) {
+                        // The i-th of this run's parts; the window counts in this order.
+                        let i = next.fetch_add(1, Ordering::Relaxed);
+                        if i >= mine_count || failed.load(Ordering::Relaxed) {
                             break;
                         }
+                        let p = mine[i as usize];
                         let mut n = added.lock().unwrap_or_else(|e| e.into_inner());
-                        while p >= *n + window && !failed.load(Ordering::Relaxed) {
+                        while i >= *n + window && !failed.load(Ordering::Relaxed) {
                             n = advanced.wait(n).unwrap_or_else(|e| e.into_inner());
                         }
                         drop(n);
@@ -1252,7 +1303,7 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
                             Some(sc) => work(p, sc),
                             None => new_scratch().and_then(|sc| work(p, scratch.insert(sc))),
                         };
-                        if tx.send((p, result)).is_err() {
+                        if tx.send((i, result)).is_err() {
                             break;
                         }
                     }
@@ -1301,8 +1352,11 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
     });
     traced?;
     summary.seconds = start.elapsed().as_secs_f64();
-    // Rays were weighted P / requested; a time limit traced fewer, so rescale.
-    let scale = if summary.rays_traced > 0 {
+    // Rays were weighted P / requested; a time limit traced fewer, so rescale. A shard's
+    // sums are its share of the run's, unscaled.
+    let scale = if opts.shard.is_some() {
+        1.0
+    } else if summary.rays_traced > 0 {
         plan.rays as f64 / summary.rays_traced as f64
     } else {
         0.0

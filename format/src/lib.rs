@@ -59,6 +59,7 @@ pub mod reader;
 pub mod record;
 pub mod report;
 pub mod schema;
+pub mod shard;
 pub mod writer;
 
 pub use error::{Error, Result};

@@ -395,6 +395,26 @@ pub struct RunInfo {
     /// Free-form run settings (Russian roulette threshold, path cap, thread count, ...).
     #[serde(default)]
     pub params: Params,
+    /// Set when this map holds one shard of the run (`raymap trace --shard K/N`): only the
+    /// parts `p % N == K`. `raymap merge` makes the whole run of the N shards.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shard: Option<ShardInfo>,
+}
+
+/// Which shard of a run a map holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ShardInfo {
+    /// K of `--shard K/N`, from 0.
+    pub index: u32,
+    /// N.
+    pub count: u32,
+}
+
+impl ShardInfo {
+    /// Whether part `p` of the run belongs to this shard.
+    pub fn holds(&self, p: u64) -> bool {
+        p % u64::from(self.count) == u64::from(self.index)
+    }
 }
 
 impl RunInfo {
@@ -417,6 +437,7 @@ impl RunInfo {
             rays_traced: None,
             complete: false,
             params: Params::new(),
+            shard: None,
         }
     }
 }

@@ -143,18 +143,7 @@ impl MapWriter {
     /// Write this run's accumulated detector results (schema
     /// [`crate::schema::detector_results_schema`]), atomically.
     pub fn write_detector_results(&self, batch: &RecordBatch) -> Result<()> {
-        let dir = self.root.join(DETECTOR_RESULTS_DIR);
-        let name = format!("run-{:04}.parquet", self.run);
-        let tmp = dir.join(tmp_name(&name));
-        let file = File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
-        let props = detector_results_properties();
-        let mut w = ArrowWriter::try_new(BufWriter::new(file), batch.schema(), Some(props))
-            .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
-        w.write(batch).map_err(|e| parquet_io(&tmp, e))?;
-        sync_closed(w.into_inner(), &tmp)?;
-        let path = dir.join(name);
-        std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))?;
-        sync_dir(&dir)
+        write_detector_results_file(&self.root, self.run, batch)
     }
 
     /// Save the scene's surfaces as triangles (`geometry.parquet`, see [`crate::geometry`]),
@@ -187,6 +176,27 @@ impl MapWriter {
         self.manifest.write(&self.root)?;
         Ok(self.manifest)
     }
+}
+
+/// Write run `run`'s accumulated detector results under `root`, atomically.
+pub(crate) fn write_detector_results_file(
+    root: &Path,
+    run: u32,
+    batch: &RecordBatch,
+) -> Result<()> {
+    let dir = root.join(DETECTOR_RESULTS_DIR);
+    let name = format!("run-{run:04}.parquet");
+
+    let tmp = dir.join(tmp_name(&name));
+    let file = File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
+    let props = detector_results_properties();
+    let mut w = ArrowWriter::try_new(BufWriter::new(file), batch.schema(), Some(props))
+        .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
+    w.write(batch).map_err(|e| parquet_io(&tmp, e))?;
+    sync_closed(w.into_inner(), &tmp)?;
+    let path = dir.join(name);
+    std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))?;
+    sync_dir(&dir)
 }
 
 fn parquet_io(path: &Path, e: parquet::errors::ParquetError) -> Error {
