@@ -261,7 +261,7 @@ enum Command {
         /// Print the criterion's JSON form, the counts and the ids as JSON.
         #[arg(long)]
         json: bool,
-        /// Print the criterion as SQL for another engine (`duckdb`, `postgres`) instead of
+        /// Print the criterion as SQL for another engine (`duckdb`, `postgres`, `spark`) instead of
         /// running it (experimental: path expressions are not supported).
         #[arg(long, value_name = "DIALECT")]
         sql: Option<String>,

@@ -1,5 +1,6 @@
-//! `raymap select --sql duckdb`: the criterion as SQL that DuckDB runs over the map's own
-//! Parquet files, selecting the ids `raymap select` selects (a first step of issue 19).
+//! `raymap select --sql duckdb|spark`: the criterion as SQL that DuckDB and Apache Spark run
+//! over the map's own Parquet files, selecting the ids `raymap select` selects: every kind of
+//! leaf, and trees of them drawn at random (issue 19).
 
 mod common;
 
@@ -21,6 +22,123 @@ const CRITERIA: &[&str] = &[
     "diffuse|specular >= 2 or tir",
     "path(emitted, refraction+dispersion(lens1.front), refraction(lens1.back), refraction(lens2.front), refraction(lens2.back), refraction(lens3.front), refraction+detected(lens3.back), absorbed+detected)",
 ];
+
+/// `n` criteria drawn from a fixed seed: AND/OR/NOT trees of two or three of [`CRITERIA`]
+/// (the path leaf aside, which would make most trees empty).
+fn random_trees(n: usize) -> Vec<String> {
+    let mut seed = 19u64;
+    let mut next = |m: usize| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((seed >> 33) as usize) % m
+    };
+    let leaves = &CRITERIA[..CRITERIA.len() - 1];
+    (0..n)
+        .map(|_| {
+            let mut t = format!("({})", leaves[next(leaves.len())]);
+            for _ in 0..1 + next(2) {
+                let op = ["and", "or", "and not", "or not"][next(4)];
+                t = format!("({t} {op} ({}))", leaves[next(leaves.len())]);
+            }
+            t
+        })
+        .collect()
+}
+
+/// The criteria, the emitted queries of `dialect` joined by `;;` lines, and raymap's ids.
+fn queries(m: &str, dialect: &str, criteria: &[String]) -> (String, Vec<String>) {
+    let mut queries = String::new();
+    let mut want = Vec::new();
+    for c in criteria {
+        queries += &stdout_line(&raymap(&["select", m, c, "--sql", dialect]));
+        queries += "\n;;\n";
+        let ids: Vec<String> = stdout_line(&raymap(&["select", m, c]))
+            .lines()
+            .map(str::to_string)
+            .collect();
+        want.push(ids.join(","));
+    }
+    (queries, want)
+}
+
+const SPARK: &str = r#"
+import os, sys
+os.environ["SPARK_LOCAL_IP"] = "127.0.0.1"
+from pyspark.sql import SparkSession
+m, sql_file = sys.argv[1], sys.argv[2]
+spark = (SparkSession.builder.master("local[2]").appName("raymap-test")
+         .config("spark.driver.host", "127.0.0.1").config("spark.driver.bindAddress", "127.0.0.1")
+         .config("spark.ui.enabled", "false").config("spark.sql.shuffle.partitions", "4")
+         .getOrCreate())
+spark.sparkContext.setLogLevel("ERROR")
+for t in ["segments", "hits", "rays"]:
+    spark.read.parquet(f"{m}/{t}").createOrReplaceTempView(t)
+for q in open(sql_file).read().split("\n;;\n"):
+    if q.strip():
+        print(",".join(str(r[0]) for r in spark.sql(q).collect()))
+spark.stop()
+"#;
+
+/// Spark (pyspark in local mode on 127.0.0.1, from PyPI through `.ci/deps`; Java 17) runs the
+/// `spark` dialect over the same files: the same ids for every leaf kind and for random
+/// trees. Spark reads the u64 masks as DECIMAL(20,0); the dialect tests their bits on the
+/// two's-complement BIGINT, and the masks here include objects past bit 31.
+#[test]
+fn spark_selects_the_same_rays_from_the_emitted_sql() {
+    let ok = Command::new("python3")
+        .args(["-c", "import pyspark"])
+        .status()
+        .is_ok_and(|s| s.success());
+    assert!(
+        ok,
+        "python3 cannot import pyspark: run the README's test command (`.ci/deps` installs it)"
+    );
+    let java = Command::new("java")
+        .arg("-version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    assert!(java, "Spark needs Java (17): `java -version` failed");
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "20000");
+    let m = map.to_str().expect("utf8");
+    let mut criteria: Vec<String> = CRITERIA.iter().map(|c| c.to_string()).collect();
+    criteria.extend(random_trees(12));
+    let (sql, want) = queries(m, "spark", &criteria);
+    assert!(
+        sql.contains("`rays`") && sql.contains("AS BIGINT) &"),
+        "{sql}"
+    );
+    let file = dir.path().join("queries.sql");
+    std::fs::write(&file, &sql).expect("write");
+    let o = Command::new("timeout")
+        .args([
+            "300",
+            "python3",
+            "-c",
+            SPARK,
+            m,
+            file.to_str().expect("utf8"),
+        ])
+        .output()
+        .expect("python3");
+    assert!(o.status.success(), "Spark: {}", text(&o));
+    let got: Vec<&str> = std::str::from_utf8(&o.stdout)
+        .expect("utf8")
+        .lines()
+        .collect();
+    assert_eq!(got.len(), criteria.len(), "{}", text(&o));
+    let mut nonempty = 0;
+    for ((c, g), w) in criteria.iter().zip(&got).zip(&want) {
+        nonempty += usize::from(!w.is_empty());
+        assert_eq!(g, w, "{c}");
+    }
+    assert!(
+        nonempty >= criteria.len() * 2 / 3,
+        "{nonempty} of {} criteria select rays",
+        criteria.len()
+    );
+}
 
 const DUCKDB: &str = r#"
 import duckdb, sys
@@ -46,17 +164,10 @@ fn duckdb_selects_the_same_rays_from_the_emitted_sql() {
     let dir = tempfile::tempdir().expect("tmp");
     let map = traced_lens(dir.path(), "20000");
     let m = map.to_str().expect("utf8");
-    let mut queries = String::new();
-    let mut want = Vec::new();
-    for c in CRITERIA {
-        queries += &stdout_line(&raymap(&["select", m, c, "--sql", "duckdb"]));
-        queries += "\n;;\n";
-        let ids: Vec<String> = stdout_line(&raymap(&["select", m, c]))
-            .lines()
-            .map(str::to_string)
-            .collect();
-        want.push(ids.join(","));
-    }
+    let mut criteria: Vec<String> = CRITERIA.iter().map(|c| c.to_string()).collect();
+    let random = random_trees(12);
+    criteria.extend(random.iter().cloned());
+    let (queries, want) = queries(m, "duckdb", &criteria);
     let file = dir.path().join("queries.sql");
     std::fs::write(&file, &queries).expect("write");
     let o = Command::new("python3")
@@ -68,9 +179,12 @@ fn duckdb_selects_the_same_rays_from_the_emitted_sql() {
         .expect("utf8")
         .lines()
         .collect();
-    assert_eq!(got.len(), CRITERIA.len());
-    for ((c, g), w) in CRITERIA.iter().zip(&got).zip(&want) {
-        assert!(!w.is_empty(), "{c} selects nothing: a weak test");
+    assert_eq!(got.len(), criteria.len());
+    for ((c, g), w) in criteria.iter().zip(&got).zip(&want) {
+        assert!(
+            !w.is_empty() || random.contains(c),
+            "{c} selects nothing: a weak test"
+        );
         assert_eq!(g, w, "{c}");
     }
     // Path expressions have no portable form yet: a clear error.
@@ -83,7 +197,11 @@ fn duckdb_selects_the_same_rays_from_the_emitted_sql() {
     ]);
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o).contains("no portable SQL"), "{}", text(&o));
-    let o = raymap(&["select", m, "detected(sensor)", "--sql", "spark"]);
+    let o = raymap(&["select", m, "detected(sensor)", "--sql", "sparql"]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(text(&o).contains("duckdb or postgres"), "{}", text(&o));
+    assert!(
+        text(&o).contains("duckdb, postgres or spark"),
+        "{}",
+        text(&o)
+    );
 }

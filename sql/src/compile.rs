@@ -114,6 +114,62 @@ pub fn compile_portable(node: &Node, tables: &MapTables) -> Result<LogicalPlan> 
     compile_joins(node, tables, None, Order::Ascending)
 }
 
+/// The plan with every test of a u64 bit mask (`x & m`, `m` a u64 literal) done on the
+/// mask's two's-complement i64 instead: `CAST(CASE WHEN d >= 2^63 THEN d - 2^64 ELSE d END
+/// AS BIGINT) & m` with `d = CAST(x AS DECIMAL(20,0))`. Exact for every u64 value, and it
+/// runs where unsigned 64-bit integers are read as DECIMAL(20,0) (Spark).
+pub fn signed_masks(plan: LogicalPlan) -> Result<LogicalPlan> {
+    use datafusion::arrow::datatypes::DataType;
+    use datafusion::common::ScalarValue;
+    use datafusion::common::tree_node::{Transformed, TreeNode};
+    use datafusion::logical_expr::{BinaryExpr, Operator, cast};
+    let rewrite = |e: Expr| -> datafusion::common::Result<Transformed<Expr>> {
+        match e {
+            Expr::BinaryExpr(BinaryExpr {
+                left,
+                op: Operator::BitwiseAnd,
+                right,
+            }) if matches!(*right, Expr::Literal(ScalarValue::UInt64(Some(_)), _)) => {
+                let Expr::Literal(ScalarValue::UInt64(Some(m)), _) = *right else {
+                    unreachable!("matched above")
+                };
+                let d = cast(*left, DataType::Decimal128(20, 0));
+                let two63 = Expr::Literal(ScalarValue::Decimal128(Some(1i128 << 63), 20, 0), None);
+                let two64 = Expr::Literal(ScalarValue::Decimal128(Some(1i128 << 64), 21, 0), None);
+                let signed = when(d.clone().gt_eq(two63), d.clone() - two64).otherwise(d)?;
+                let masked = Expr::BinaryExpr(BinaryExpr::new(
+                    Box::new(cast(signed, DataType::Int64)),
+                    Operator::BitwiseAnd,
+                    Box::new(lit(m as i64)),
+                ));
+                Ok(Transformed::yes(masked))
+            }
+            Expr::BinaryExpr(BinaryExpr { left, op, right })
+                if op == Operator::NotEq
+                    && matches!(*right, Expr::Literal(ScalarValue::UInt64(Some(0)), _))
+                    && matches!(
+                        *left,
+                        Expr::BinaryExpr(BinaryExpr {
+                            op: Operator::BitwiseAnd,
+                            ..
+                        })
+                    ) =>
+            {
+                // `(x & m) <> 0` with the left already rewritten to i64: compare to i64 0.
+                Ok(Transformed::yes(Expr::BinaryExpr(BinaryExpr::new(
+                    left,
+                    op,
+                    Box::new(lit(0i64)),
+                ))))
+            }
+            other => Ok(Transformed::no(other)),
+        }
+    };
+    let plan =
+        plan.transform_up_with_subqueries(|p| p.map_expressions(|e| e.transform_up(rewrite)))?;
+    Ok(plan.data)
+}
+
 /// [`compile`] with the ids in the given order.
 pub fn compile_in(
     node: &Node,

@@ -258,20 +258,37 @@ impl Selector {
     /// as ours (`segments`, `hits`, `rays`).
     pub fn portable_sql(&self, node: &Node, dialect: &str) -> Result<String> {
         use datafusion::sql::unparser::Unparser;
-        use datafusion::sql::unparser::dialect::{DuckDBDialect, PostgreSqlDialect};
+        use datafusion::sql::unparser::dialect::{
+            CustomDialectBuilder, DuckDBDialect, PostgreSqlDialect,
+        };
+        if !matches!(dialect, "duckdb" | "postgres" | "spark") {
+            return Err(Error::Criterion {
+                input: dialect.to_string(),
+                column: None,
+                message: format!("no SQL dialect `{dialect}`: duckdb, postgres or spark"),
+            });
+        }
+        // The plan as compiled, not optimized: DataFusion's optimizer pushes projections
+        // through the joins' subquery aliases, and the unparser then names a table alias
+        // outside the subquery that defines it (DuckDB and Spark both refuse such SQL; the
+        // random trees of `cli/tests/portable.rs` found it). The other engine optimizes.
         let plan = crate::compile::compile_portable(node, &self.tables)?;
-        let plan = self
-            .runtime
-            .block_on(async { DataFrame::new(self.ctx.state(), plan).into_optimized_plan() })?;
+        // The one place where the dialects differ in what the plan says (quoting aside):
+        // Spark reads Parquet's unsigned 64-bit columns as DECIMAL(20,0), on which `&` does
+        // not exist.
+        let plan = if dialect == "spark" {
+            crate::compile::signed_masks(plan)?
+        } else {
+            plan
+        };
         let statement = match dialect {
             "duckdb" => Unparser::new(&DuckDBDialect::new()).plan_to_sql(&plan),
             "postgres" => Unparser::new(&PostgreSqlDialect {}).plan_to_sql(&plan),
-            other => {
-                return Err(Error::Criterion {
-                    input: other.to_string(),
-                    column: None,
-                    message: format!("no SQL dialect `{other}`: duckdb or postgres"),
-                });
+            _ => {
+                let spark = CustomDialectBuilder::new()
+                    .with_identifier_quote_style('`')
+                    .build();
+                Unparser::new(&spark).plan_to_sql(&plan)
             }
         }?;
         Ok(statement.to_string())
