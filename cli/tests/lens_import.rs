@@ -16,6 +16,18 @@ fn lens(name: &str) -> PathBuf {
         .join(name)
 }
 
+/// `raymap import LENS -o SCENE` with more arguments.
+fn import(lens: &Path, scene: &Path, extra: &[&str]) -> std::process::Output {
+    let mut args = vec![
+        "import",
+        lens.to_str().expect("utf8"),
+        "-o",
+        scene.to_str().expect("utf8"),
+    ];
+    args.extend_from_slice(extra);
+    raymap(&args)
+}
+
 /// The lens file with glass names replaced, in UTF-8, for both tools.
 fn patched(src: &Path, dir: &Path, swaps: &[(&str, &str)]) -> PathBuf {
     let bytes = std::fs::read(src).expect("lens file");
@@ -44,7 +56,7 @@ fn compare(name: &str, swaps: &[(&str, &str)]) -> String {
     let map = dir.path().join("map.raymap");
     let rays = dir.path().join("rays.parquet");
     let p = |p: &Path| p.to_str().expect("utf8").to_string();
-    let o = raymap(&["import", &p(&zmx), "-o", &p(&scene)]);
+    let o = import(&zmx, &scene, &[]);
     assert!(o.status.success(), "{}", text(&o));
     let o = raymap(&["trace", &p(&scene), "-o", &p(&map), "--rays", "20000"]);
     assert!(o.status.success(), "{}", text(&o));
@@ -91,12 +103,7 @@ fn a_patent_double_gauss_focuses_as_rayoptics_traces_it() {
     let dir = tempfile::tempdir().expect("tmp");
     let scene = dir.path().join("dg.toml");
     let src = lens("us583336-double-gauss.zmx");
-    let o = raymap(&[
-        "import",
-        src.to_str().expect("utf8"),
-        "-o",
-        scene.to_str().expect("utf8"),
-    ]);
+    let o = import(&src, &scene, &[]);
     assert!(o.status.success(), "{}", text(&o));
     let t = std::fs::read_to_string(&scene).expect("scene");
     assert!(
@@ -111,12 +118,7 @@ fn utf16_files_and_glass_replacements_import() {
     let dir = tempfile::tempdir().expect("tmp");
     let out = dir.path().join("a.toml");
     let src = lens("edmund-55278-achromat-pair.zmx");
-    let o = raymap(&[
-        "import",
-        src.to_str().expect("utf8"),
-        "-o",
-        out.to_str().expect("utf8"),
-    ]);
+    let o = import(&src, &out, &[]);
     assert!(!o.status.success());
     let t = text(&o);
     assert!(
@@ -124,15 +126,7 @@ fn utf16_files_and_glass_replacements_import() {
         "{t}"
     );
     assert!(!out.exists(), "nothing written on error");
-    let o = raymap(&[
-        "import",
-        src.to_str().expect("utf8"),
-        "-o",
-        out.to_str().expect("utf8"),
-        "--glass",
-        "BK7=N-BK7",
-        "--housing",
-    ]);
+    let o = import(&src, &out, &["--glass", "BK7=N-BK7", "--housing"]);
     assert!(o.status.success(), "{}", text(&o));
     let scene = std::fs::read_to_string(&out).expect("scene");
     assert_eq!(scene.matches("shape = \"lens\"").count(), 4, "{scene}");
@@ -144,15 +138,7 @@ fn utf16_files_and_glass_replacements_import() {
         text(&o)
     );
     let strict = dir.path().join("strict.toml");
-    let o = raymap(&[
-        "import",
-        src.to_str().expect("utf8"),
-        "-o",
-        strict.to_str().expect("utf8"),
-        "--glass",
-        "BK7=N-BK7",
-        "--strict",
-    ]);
+    let o = import(&src, &strict, &["--glass", "BK7=N-BK7", "--strict"]);
     assert!(
         !o.status.success()
             && text(&o).contains(
@@ -163,14 +149,7 @@ fn utf16_files_and_glass_replacements_import() {
     );
     assert!(!strict.exists());
     // A second import refuses to overwrite.
-    let o = raymap(&[
-        "import",
-        src.to_str().expect("utf8"),
-        "-o",
-        out.to_str().expect("utf8"),
-        "--glass",
-        "BK7=N-BK7",
-    ]);
+    let o = import(&src, &out, &["--glass", "BK7=N-BK7"]);
     assert!(
         !o.status.success() && text(&o).contains("exists"),
         "{}",
@@ -186,12 +165,7 @@ fn bad_lens_files_name_their_line() {
         let f = dir.path().join(name);
         std::fs::write(&f, text_of).expect("write");
         let out = dir.path().join(format!("{name}.toml"));
-        let o = raymap(&[
-            "import",
-            f.to_str().expect("utf8"),
-            "-o",
-            out.to_str().expect("utf8"),
-        ]);
+        let o = import(&f, &out, &[]);
         assert!(!o.status.success(), "{name} imported");
         assert!(!out.exists());
         text(&o)
@@ -225,17 +199,11 @@ fn the_stray_light_example_is_the_imported_lens_and_shows_its_ghost() {
     let dir = tempfile::tempdir().expect("tmp");
     let out = dir.path().join("achromat-pair.toml");
     let src = lens("edmund-55278-achromat-pair.zmx");
-    let o = raymap(&[
-        "import",
-        src.to_str().expect("utf8"),
-        "-o",
-        out.to_str().expect("utf8"),
-        "--glass",
-        "BK7=N-BK7",
-        "--housing",
-        "--detector-size",
-        "10",
-    ]);
+    let o = import(
+        &src,
+        &out,
+        &["--glass", "BK7=N-BK7", "--housing", "--detector-size", "10"],
+    );
     assert!(o.status.success(), "{}", text(&o));
     let committed = common::example("achromat-pair.toml");
     assert_eq!(
@@ -284,12 +252,7 @@ fn coordinate_breaks_agree_with_rayoptics() {
     );
     std::fs::write(&zmx, lens_text).expect("write");
     let scene = dir.path().join("cb.toml");
-    let o = raymap(&[
-        "import",
-        zmx.to_str().expect("utf8"),
-        "-o",
-        scene.to_str().expect("utf8"),
-    ]);
+    let o = import(&zmx, &scene, &[]);
     assert!(o.status.success(), "{}", text(&o));
     let t = std::fs::read_to_string(&scene).expect("scene");
     let center = t

@@ -255,6 +255,15 @@ fn shards_of_different_runs_are_refused() {
         );
         assert!(!out.exists(), "nothing written");
     }
+    // A shard missing a part's detector grid fails midway: nothing is left behind, not
+    // even the hidden directory the merge builds in.
+    let gone = s1.join("detector_parts").join("part-0000-000001.parquet");
+    let kept = std::fs::read(&gone).expect("a detector part");
+    std::fs::remove_file(&gone).expect("remove");
+    let t = text(&merge(&[s0.clone(), s1.clone()], &dir.path().join("m")));
+    assert!(t.contains("part 1 has no detector grid"), "{t}");
+    assert!(!dir.path().join("m").exists() && !dir.path().join(".m.merging").exists());
+    std::fs::write(&gone, kept).expect("restore");
     let t = text(&merge(std::slice::from_ref(&s0), &dir.path().join("m")));
     assert!(t.contains("shard 1 of 2 is missing"), "{t}");
     let t = text(&merge(

@@ -43,20 +43,14 @@ impl MediumEntry {
                 .sqrt(),
                 _ => self.n_d,
             },
-            model if crate::dispersion::Formula::from_name(model).is_some() => {
-                match (
-                    crate::dispersion::Formula::from_name(model),
-                    arr("coefficients"),
-                ) {
-                    (Some(f), Some(c)) => f.index(&c, nm),
-                    _ => self.n_d,
-                }
-            }
-            _ => self
-                .params
-                .get("n")
-                .and_then(|n| n.as_f64())
-                .unwrap_or(self.n_d),
+            model => match crate::dispersion::Formula::from_name(model) {
+                Some(f) => arr("coefficients").map_or(self.n_d, |c| f.index(&c, nm)),
+                None => self
+                    .params
+                    .get("n")
+                    .and_then(|n| n.as_f64())
+                    .unwrap_or(self.n_d),
+            },
         }
     }
 }

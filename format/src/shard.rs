@@ -390,77 +390,6 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
         )));
     }
 
-    // Build under a temporary name; the manifest is written last and the directory renamed
-    // into place, so an interrupted merge leaves no map that looks whole.
-    let parent = out
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = out
-        .file_name()
-        .map_or_else(|| "map".into(), |n| n.to_string_lossy().into_owned());
-    let tmp = parent.join(format!(".{name}.merging"));
-    if tmp.exists() {
-        std::fs::remove_dir_all(&tmp).map_err(|e| Error::io(&tmp, e))?;
-    }
-    let mut files = 0u64;
-    let mut dirs: Vec<&str> = Table::ALL.iter().map(|t| t.name()).collect();
-    dirs.push(crate::paths::PATHS_DIR);
-    for d in dirs.iter().chain([DETECTOR_RESULTS_DIR].iter()) {
-        let p = tmp.join(d);
-        std::fs::create_dir_all(&p).map_err(|e| Error::io(&p, e))?;
-    }
-    let mut grids: Vec<(Vec<f64>, Vec<f64>, Vec<u64>)> = first
-        .scene
-        .detectors
-        .iter()
-        .map(|d| {
-            let n = usize::from(d.resolution[0]) * usize::from(d.resolution[1]) * channels;
-            (vec![0.0; n], vec![0.0; n], vec![0; n])
-        })
-        .collect();
-    let mut rays_traced = 0u64;
-    for (_, _, m) in &manifests {
-        rays_traced += m.runs[0].rays_traced.unwrap_or(0);
-    }
-    for p in 0..parts {
-        let k = (p % u64::from(count)) as usize;
-        let Some(shard) = by_index[k] else { continue };
-        let part_name = part_file_name(run.run, p as u32);
-        let cells_path = shard.join(DETECTOR_PARTS_DIR).join(&part_name);
-        if !cells_path.exists() {
-            return Err(invalid(format!(
-                "{}: part {p} has no detector grid ({} is missing): the shard is incomplete; trace it again",
-                shard.display(),
-                cells_path.display()
-            )));
-        }
-        for c in read_part_cells(&cells_path)? {
-            let Some(g) = grids.get_mut(usize::from(c.detector)) else {
-                return Err(Error::corrupt(
-                    &cells_path,
-                    format!("detector {} out of range", c.detector),
-                ));
-            };
-            let i = c.cell as usize * channels + usize::from(c.channel);
-            if i >= g.0.len() {
-                return Err(Error::corrupt(
-                    &cells_path,
-                    format!("cell {} out of range", c.cell),
-                ));
-            }
-            g.0[i] += c.flux;
-            g.1[i] += c.flux_sq;
-            g.2[i] += c.hits;
-        }
-        for d in &dirs {
-            let from = shard.join(d).join(&part_name);
-            if from.exists() {
-                link(&from, &tmp.join(d).join(&part_name))?;
-                files += 1;
-            }
-        }
-    }
     // Files of parts a shard should not hold would be silently dropped: refuse instead.
     for (path, info, _) in &manifests {
         for name in list_names(&path.join(Table::Rays.name()))? {
@@ -475,51 +404,133 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
             }
         }
     }
-    let geometry = first_path.join(crate::geometry::GEOMETRY_FILE);
-    if geometry.exists() {
-        link(&geometry, &tmp.join(crate::geometry::GEOMETRY_FILE))?;
-        files += 1;
+    // Build under a temporary name; the manifest is written last and the directory renamed
+    // into place, so an interrupted merge leaves no map that looks whole.
+    let parent = out
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = out
+        .file_name()
+        .map_or_else(|| "map".into(), |n| n.to_string_lossy().into_owned());
+    let tmp = parent.join(format!(".{name}.merging"));
+    if tmp.exists() {
+        std::fs::remove_dir_all(&tmp).map_err(|e| Error::io(&tmp, e))?;
     }
-    let refs: Vec<GridRef> = first
-        .scene
-        .detectors
-        .iter()
-        .zip(&grids)
-        .map(|(d, g)| GridRef {
-            resolution: d.resolution,
-            flux: &g.0,
-            flux_sq: &g.1,
-            hits: &g.2,
-        })
-        .collect();
-    let scale = if rays_traced > 0 {
-        run.rays_requested as f64 / rays_traced as f64
-    } else {
-        0.0
+    let mut rays_traced = 0u64;
+    for (_, _, m) in &manifests {
+        rays_traced += m.runs[0].rays_traced.unwrap_or(0);
+    }
+    // Everything but the rename, into `tmp`; on any failure `tmp` is removed.
+    let build = |tmp: &Path| -> Result<u64> {
+        let mut files = 0u64;
+        let mut dirs: Vec<&str> = Table::ALL.iter().map(|t| t.name()).collect();
+        dirs.push(crate::paths::PATHS_DIR);
+        for d in dirs.iter().chain([DETECTOR_RESULTS_DIR].iter()) {
+            let p = tmp.join(d);
+            std::fs::create_dir_all(&p).map_err(|e| Error::io(&p, e))?;
+        }
+        let mut grids: Vec<(Vec<f64>, Vec<f64>, Vec<u64>)> = first
+            .scene
+            .detectors
+            .iter()
+            .map(|d| {
+                let n = usize::from(d.resolution[0]) * usize::from(d.resolution[1]) * channels;
+                (vec![0.0; n], vec![0.0; n], vec![0; n])
+            })
+            .collect();
+        for p in 0..parts {
+            let k = (p % u64::from(count)) as usize;
+            let Some(shard) = by_index[k] else { continue };
+            let part_name = part_file_name(run.run, p as u32);
+            let cells_path = shard.join(DETECTOR_PARTS_DIR).join(&part_name);
+            if !cells_path.exists() {
+                return Err(invalid(format!(
+                    "{}: part {p} has no detector grid ({} is missing): the shard is incomplete; trace it again",
+                    shard.display(),
+                    cells_path.display()
+                )));
+            }
+            for c in read_part_cells(&cells_path)? {
+                let Some(g) = grids.get_mut(usize::from(c.detector)) else {
+                    return Err(Error::corrupt(
+                        &cells_path,
+                        format!("detector {} out of range", c.detector),
+                    ));
+                };
+                let i = c.cell as usize * channels + usize::from(c.channel);
+                if i >= g.0.len() {
+                    return Err(Error::corrupt(
+                        &cells_path,
+                        format!("cell {} out of range", c.cell),
+                    ));
+                }
+                g.0[i] += c.flux;
+                g.1[i] += c.flux_sq;
+                g.2[i] += c.hits;
+            }
+            for d in &dirs {
+                let from = shard.join(d).join(&part_name);
+                if from.exists() {
+                    link(&from, &tmp.join(d).join(&part_name))?;
+                    files += 1;
+                }
+            }
+        }
+        let geometry = first_path.join(crate::geometry::GEOMETRY_FILE);
+        if geometry.exists() {
+            link(&geometry, &tmp.join(crate::geometry::GEOMETRY_FILE))?;
+            files += 1;
+        }
+        let refs: Vec<GridRef> = first
+            .scene
+            .detectors
+            .iter()
+            .zip(&grids)
+            .map(|(d, g)| GridRef {
+                resolution: d.resolution,
+                flux: &g.0,
+                flux_sq: &g.1,
+                hits: &g.2,
+            })
+            .collect();
+        let scale = if rays_traced > 0 {
+            run.rays_requested as f64 / rays_traced as f64
+        } else {
+            0.0
+        };
+        let batch = results_batch(&refs, channels, &cell_areas, run.run, scale)?;
+        crate::writer::write_detector_results_file(tmp, run.run, &batch)?;
+        let mut merged = first.clone();
+        let r = &mut merged.runs[0];
+        r.shard = None;
+        r.rays_traced = Some(rays_traced);
+        r.complete = true;
+        r.params.remove(CELL_AREAS_PARAM);
+        let seconds: f64 = manifests
+            .iter()
+            .filter_map(|(_, _, m)| m.runs[0].params.get("seconds").and_then(|v| v.as_f64()))
+            .sum();
+        let threads: u64 = manifests
+            .iter()
+            .filter_map(|(_, _, m)| m.runs[0].params.get("threads").and_then(|v| v.as_u64()))
+            .sum();
+        r.params
+            .insert("seconds".into(), serde_json::json!(seconds));
+        r.params
+            .insert("threads".into(), serde_json::json!(threads));
+        r.params
+            .insert("merged_shards".into(), serde_json::json!(count));
+        merged.write(tmp)?;
+        Ok(files)
     };
-    let batch = results_batch(&refs, channels, &cell_areas, run.run, scale)?;
-    crate::writer::write_detector_results_file(&tmp, run.run, &batch)?;
-    let mut merged = first.clone();
-    let r = &mut merged.runs[0];
-    r.shard = None;
-    r.rays_traced = Some(rays_traced);
-    r.complete = true;
-    r.params.remove(CELL_AREAS_PARAM);
-    let seconds: f64 = manifests
-        .iter()
-        .filter_map(|(_, _, m)| m.runs[0].params.get("seconds").and_then(|v| v.as_f64()))
-        .sum();
-    let threads: u64 = manifests
-        .iter()
-        .filter_map(|(_, _, m)| m.runs[0].params.get("threads").and_then(|v| v.as_u64()))
-        .sum();
-    r.params
-        .insert("seconds".into(), serde_json::json!(seconds));
-    r.params
-        .insert("threads".into(), serde_json::json!(threads));
-    r.params
-        .insert("merged_shards".into(), serde_json::json!(count));
-    merged.write(&tmp)?;
+    let files = match build(&tmp) {
+        Ok(files) => files,
+        Err(e) => {
+            let _ = std::fs::remove_dir_all(&tmp);
+            return Err(e);
+        }
+    };
     std::fs::rename(&tmp, out).map_err(|e| Error::io(out, e))?;
     crate::files::sync_dir(parent)?;
     Ok(MergeSummary {
