@@ -455,10 +455,15 @@ fn outline_edges(triangles: &[crate::scene::Triangle], p: &Projection) -> Vec<(D
         })
         .map(|(a, b, _)| (a, b))
         .collect();
-    // A fixed order, so that the same map gives the same picture.
+    // A fixed order, so that the same map gives the same picture: by both ends (edges that
+    // share their first end came out in the hash map's order, which differs per process).
+    let ends = |e: &(DVec3, DVec3)| [e.0.to_array(), e.1.to_array()].concat();
     out.sort_by(|x, y| {
-        x.0.to_array()
-            .partial_cmp(&y.0.to_array())
+        ends(x)
+            .iter()
+            .zip(ends(y))
+            .map(|(a, b)| a.total_cmp(&b))
+            .find(|o| o.is_ne())
             .unwrap_or(std::cmp::Ordering::Equal)
     });
     out
