@@ -264,7 +264,14 @@ fn listing_table(map: &RayMap, table: Table, partitions: usize) -> Result<Arc<dy
     // ceil(n / partitions) files; partition i starts at the first ray of its first file.
     // Trailing empty groups get split points past every id.
     let group = files.len().div_ceil(partitions);
-    let last = map.ray_count() + files.last().map_or(0, |f| f.1);
+    // Past the largest id (not `first + count`: ids may have gaps inside a file, and a
+    // range repartition after a join on another key then sent rays past the split point to
+    // a partition that the scan's side does not hold them in; the portable SQL's join on
+    // `path` found it).
+    let last = map
+        .chunks()
+        .last()
+        .map_or(0, |c| c.last_ray.saturating_add(1));
     let splits = (1..partitions)
         .map(|i| {
             let id = files.get(i * group).map_or(last + i as u64, |f| f.1);
