@@ -24,6 +24,28 @@ pub fn dir_bytes(dir: &Path) -> u64 {
     total
 }
 
+/// Bytes of the map at `path`: its directory, or its objects in a store (the map's own
+/// directories, one listing each).
+pub fn map_bytes(path: &Path) -> Result<u64> {
+    use raymap_format::store;
+    if !store::is_remote(path) {
+        return Ok(dir_bytes(path));
+    }
+    let dirs = Table::ALL.iter().map(|t| t.name()).chain([
+        raymap_format::paths::PATHS_DIR,
+        raymap_format::shard::DETECTOR_PARTS_DIR,
+        "detector_results",
+    ]);
+    let mut total: u64 = store::list_sizes(path)?.iter().map(|(_, b)| b).sum();
+    for d in dirs {
+        total += store::list_sizes(&path.join(d))?
+            .iter()
+            .map(|(_, b)| b)
+            .sum::<u64>();
+    }
+    Ok(total)
+}
+
 pub fn info(path: &Path, as_json: bool) -> Result<()> {
     let map = RayMap::open(path)?;
     let m = map.manifest();
@@ -61,7 +83,7 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
         );
     }
     let index = path_index(&map)?;
-    let total = super::info::dir_bytes(path);
+    let total = map_bytes(path)?;
     let runs: Vec<_> = m
         .runs
         .iter()
@@ -284,6 +306,10 @@ fn path_index(map: &RayMap) -> Result<PathIndexInfo> {
         rays: 0,
         bytes: 0,
     };
+    let sizes: std::collections::HashMap<String, u64> =
+        raymap_format::store::list_sizes(&map.root().join(raymap_format::paths::PATHS_DIR))?
+            .into_iter()
+            .collect();
     for path in map.parts().iter().filter_map(|p| p.paths.as_ref()) {
         // A damaged table costs its part the index, not the whole description.
         let table = match raymap_format::reader::read_path_table(path) {
@@ -296,7 +322,11 @@ fn path_index(map: &RayMap) -> Result<PathIndexInfo> {
             }
         };
         out.parts += 1;
-        out.bytes += std::fs::metadata(path).map_or(0, |m| m.len());
+        out.bytes += path
+            .file_name()
+            .and_then(|n| sizes.get(n.to_string_lossy().as_ref()))
+            .copied()
+            .unwrap_or(0);
         out.paths += table.len() as u64;
         out.rays += table.iter().map(|p| p.rays).sum::<u64>();
     }

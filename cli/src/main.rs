@@ -9,6 +9,7 @@ mod export;
 mod info;
 mod paths;
 mod query;
+mod upload;
 
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -352,6 +353,8 @@ pub(crate) use outln;
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    // `s3://bucket/prefix` maps, for every command that reads or writes one.
+    raymap_store::install();
     match run(cli) {
         Ok(code) => code,
         Err(e) => {
@@ -436,10 +439,30 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 on_warning: Some(|w| eprintln!("warning: {w}")),
                 shard,
             };
-            let s = raymap_engine::trace(&scene, &output, &opts).with_context(|| {
+            // Into an object store: traced into a local staging map, then uploaded in the
+            // order that keeps the map's commit rules (`raymap_format::store::upload`).
+            let staging = if raymap_format::store::is_remote(&output) {
+                Some(upload::staging(&output, append)?)
+            } else {
+                None
+            };
+            let traced_to = staging.as_ref().map_or(output.as_path(), |s| s.map());
+            let s = raymap_engine::trace(&scene, traced_to, &opts).with_context(|| {
                 format!("tracing {} into {}", scene.path.display(), output.display())
             })?;
-            let bytes = info::dir_bytes(&output);
+            let bytes = match &staging {
+                Some(st) => {
+                    let sent = st.upload(&output)?;
+                    outln!(
+                        "uploaded {} objects ({} bytes) to {}",
+                        sent.objects,
+                        sent.bytes,
+                        output.display()
+                    );
+                    sent.bytes
+                }
+                None => info::dir_bytes(&output),
+            };
             outln!(
                 "traced {} of {} rays ({}) in {:.2} s: {:.0} rays/s; saved {} rays, {} segment rows ({:.2} per ray), {} detector hits",
                 s.rays_traced,

@@ -11,7 +11,6 @@
 //! | `triangle` | u32 | for meshes, the triangle's index in its face (as `segments.triangle`); for analytic faces, the index of the facet |
 //! | `x0`, `y0`, `z0`, `x1`, ..., `z2` | f32 | its corners, counter-clockwise seen from outside (solids) or from +normal (thin shapes) |
 
-use std::fs::File;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -76,12 +75,10 @@ pub fn geometry_batch(facets: &[Facet]) -> Result<RecordBatch> {
 /// Read the geometry table of the map at `root`; `None` for maps written before it existed.
 pub fn read_geometry(root: &Path) -> Result<Option<Vec<Facet>>> {
     let path = root.join(GEOMETRY_FILE);
-    let file = match File::open(&path) {
-        Ok(f) => f,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-        Err(e) => return Err(Error::io(&path, e)),
+    let Some(file) = crate::store::open_if_exists(&path)? else {
+        return Ok(None);
     };
-    let bytes = file.metadata().map_err(|e| Error::io(&path, e))?.len();
+    let bytes = parquet::file::reader::Length::len(&file);
     let builder = ParquetRecordBatchReaderBuilder::try_new(file)
         .map_err(|e| Error::corrupt(&path, format!("unreadable Parquet ({e})")))?;
     for (i, rg) in builder.metadata().row_groups().iter().enumerate() {

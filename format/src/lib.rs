@@ -60,6 +60,8 @@ pub mod record;
 pub mod report;
 pub mod schema;
 pub mod shard;
+pub mod store;
+pub mod upload;
 pub mod writer;
 
 pub use error::{Error, Result};

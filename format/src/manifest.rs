@@ -82,24 +82,25 @@ impl Manifest {
 
     pub(crate) fn read(map: &Path) -> Result<Self> {
         let path = map.join(MANIFEST_FILE);
-        let text = match std::fs::read_to_string(&path) {
-            Ok(t) => t,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                let detail = if map.is_dir() {
-                    format!("no {MANIFEST_FILE} in it")
-                } else {
-                    "no such directory".to_string()
+        let bytes = match crate::store::read_if_exists(&path)? {
+            Some(b) => b,
+            None => {
+                let detail = match (crate::store::is_remote(map), crate::store::is_dir(map)?) {
+                    (_, true) => format!("no {MANIFEST_FILE} in it"),
+                    (false, false) => "no such directory".to_string(),
+                    (true, false) => "no objects under this prefix".to_string(),
                 };
                 return Err(Error::NotARayMap {
                     path: map.to_path_buf(),
                     detail,
                 });
             }
-            Err(e) => return Err(Error::io(&path, e)),
         };
+        let text = std::str::from_utf8(&bytes)
+            .map_err(|e| Error::corrupt(&path, format!("not UTF-8 text: {e}")))?;
         // Check the version before the rest, so a newer map gets "upgrade" and not a
         // confusing field error.
-        let probe: serde_json::Value = serde_json::from_str(&text).map_err(|e| {
+        let probe: serde_json::Value = serde_json::from_str(text).map_err(|e| {
             Error::corrupt(
                 &path,
                 format!("not JSON at line {} column {}: {e}", e.line(), e.column()),

@@ -1,7 +1,6 @@
 //! Reading a ray map: parts, row groups, chosen columns, whole rays, and verification.
 
 use std::collections::BTreeMap;
-use std::fs::File;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -14,11 +13,12 @@ use parquet::file::statistics::Statistics;
 
 use crate::FORMAT_MAJOR;
 use crate::error::{Error, Result};
-use crate::files::{DETECTOR_RESULTS_DIR, list_names, parse_part_file_name};
+use crate::files::{DETECTOR_RESULTS_DIR, parse_part_file_name};
 use crate::manifest::Manifest;
 use crate::paths::{PATHS_DIR, PathStep};
 use crate::record::{ChunkBatches, RayRecord, column, decode_rays};
 use crate::schema::{Table, detector_results_schema};
+use crate::store::{self, Source, list_names};
 
 /// How to treat damaged parts when opening.
 #[derive(Debug, Clone, Copy, Default)]
@@ -89,7 +89,7 @@ impl Part {
     pub fn path_keys(&self) -> Result<PathKeys> {
         let table = self.file(Table::Rays);
         let path = &table.path;
-        let f = File::open(path).map_err(|e| Error::io(path, e))?;
+        let f = store::open_sized(path, table.bytes)?;
         let builder = ParquetRecordBatchReaderBuilder::new_with_metadata(f, table.meta.clone())
             .with_batch_size(1 << 16);
         let has_path = builder.schema().column_with_name("path").is_some();
@@ -216,32 +216,45 @@ impl RayMap {
         let root = root.as_ref().to_path_buf();
         let manifest = Manifest::read(&root)?;
         let rays_dir = root.join(Table::Rays.name());
-        if !rays_dir.is_dir() {
+        // An object store has no directories: a remote map with no part has no `rays/`.
+        if !store::is_remote(&root) && !rays_dir.is_dir() {
             return Err(Error::MissingFile {
                 path: rays_dir,
                 table: Table::Rays.name(),
             });
         }
-        let committed: Vec<(u32, u32, String)> = list_names(&rays_dir)?
-            .into_iter()
-            .filter_map(|n| parse_part_file_name(&n).map(|(r, i)| (r, i, n)))
-            .collect();
+        // Every table directory listed once, with sizes: a part's files are then opened
+        // without a request each to find out whether they exist and how long they are.
+        let mut sizes: BTreeMap<PathBuf, u64> = BTreeMap::new();
+        let mut committed: Vec<(u32, u32, String)> = Vec::new();
+        for (n, len) in store::list_sizes(&rays_dir)? {
+            if let Some((r, i)) = parse_part_file_name(&n) {
+                sizes.insert(rays_dir.join(&n), len);
+                committed.push((r, i, n));
+            }
+        }
         let mut uncommitted = Vec::new();
         let dirs = [Table::Segments, Table::Colours, Table::Hits]
             .map(|t| root.join(t.name()))
             .into_iter()
             .chain(std::iter::once(root.join(PATHS_DIR)));
         for dir in dirs {
-            for n in list_names(&dir)? {
-                if parse_part_file_name(&n).is_some() && !committed.iter().any(|c| c.2 == n) {
+            for (n, len) in store::list_sizes(&dir)? {
+                if parse_part_file_name(&n).is_none() {
+                    continue;
+                }
+                if committed.iter().any(|c| c.2 == n) {
+                    sizes.insert(dir.join(&n), len);
+                } else {
                     uncommitted.push(dir.join(n));
                 }
             }
         }
+        let opened = open_parts(&root, &committed, &manifest, &sizes);
         let mut parts = Vec::new();
         let mut damaged = Vec::new();
-        for (run, index, name) in committed {
-            match open_part(&root, run, index, &name, &manifest) {
+        for p in opened {
+            match p {
                 Ok(p) => parts.push(p),
                 Err(e) if options.skip_damaged => damaged.push(e),
                 Err(e) => return Err(e),
@@ -335,7 +348,7 @@ impl RayMap {
         columns: Option<&[&str]>,
     ) -> Result<Vec<RecordBatch>> {
         let file = part.file(table);
-        let f = File::open(&file.path).map_err(|e| Error::io(&file.path, e))?;
+        let f = store::open_sized(&file.path, file.bytes)?;
         let mut b = ParquetRecordBatchReaderBuilder::new_with_metadata(f, file.meta.clone())
             .with_batch_size(64 * 1024);
         if let Some(rg) = row_groups {
@@ -489,7 +502,7 @@ impl RayMap {
                 continue;
             }
             let path = dir.join(&name);
-            let f = File::open(&path).map_err(|e| Error::io(&path, e))?;
+            let f = store::open(&path)?;
             let reader = ParquetRecordBatchReaderBuilder::try_new(f)
                 .and_then(|b| b.with_batch_size(1 << 20).build())
                 .map_err(|e| Error::corrupt(&path, e.to_string()))?;
@@ -549,7 +562,7 @@ pub struct TablePath {
 /// A part's path table, path by path in file order; damage (a wrong schema, steps out of
 /// order) is an error naming the file.
 pub fn read_path_table(path: &Path) -> Result<Vec<TablePath>> {
-    let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+    let file = store::open(path)?;
     let reader = parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(file)
         .and_then(|b| b.build())
         .map_err(|e| Error::corrupt(path, e.to_string()))?;
@@ -609,7 +622,46 @@ fn arrow_select_concat(
     }
 }
 
-fn open_part(root: &Path, run: u32, index: u32, name: &str, manifest: &Manifest) -> Result<Part> {
+/// Open the committed parts, their footers read side by side where they are objects in a
+/// store (a request each, which a local disk answers at once).
+fn open_parts(
+    root: &Path,
+    committed: &[(u32, u32, String)],
+    manifest: &Manifest,
+    sizes: &BTreeMap<PathBuf, u64>,
+) -> Vec<Result<Part>> {
+    let open = |(run, index, name): &(u32, u32, String)| {
+        open_part(root, *run, *index, name, manifest, sizes)
+    };
+    if !store::is_remote(root) || committed.len() < 2 {
+        return committed.iter().map(open).collect();
+    }
+    const WORKERS: usize = 16;
+    let per = committed.len().div_ceil(WORKERS);
+    std::thread::scope(|s| {
+        let handles: Vec<_> = committed
+            .chunks(per)
+            .map(|c| s.spawn(move || c.iter().map(open).collect::<Vec<_>>()))
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| {
+                h.join().unwrap_or_else(|_| {
+                    vec![Err(Error::invalid("a thread opening parts panicked"))]
+                })
+            })
+            .collect()
+    })
+}
+
+fn open_part(
+    root: &Path,
+    run: u32,
+    index: u32,
+    name: &str,
+    manifest: &Manifest,
+    sizes: &BTreeMap<PathBuf, u64>,
+) -> Result<Part> {
     if manifest.runs.get(run as usize).is_none() {
         return Err(Error::corrupt(
             &root.join(Table::Rays.name()).join(name),
@@ -622,15 +674,15 @@ fn open_part(root: &Path, run: u32, index: u32, name: &str, manifest: &Manifest)
     let mut files = BTreeMap::new();
     for t in Table::ALL {
         let path = root.join(t.name()).join(name);
-        if !path.exists() {
+        let Some(&bytes) = sizes.get(&path) else {
             return Err(Error::MissingFile {
                 path,
                 table: t.name(),
             });
-        }
-        files.insert(t, open_table_file(&path, t)?);
+        };
+        files.insert(t, open_table_file(&path, t, bytes)?);
     }
-    let paths = Some(root.join(PATHS_DIR).join(name)).filter(|p| p.exists());
+    let paths = Some(root.join(PATHS_DIR).join(name)).filter(|p| sizes.contains_key(p));
     Ok(Part {
         run,
         index,
@@ -670,9 +722,8 @@ pub(crate) fn check_column_chunks(
     Ok(())
 }
 
-fn open_table_file(path: &Path, table: Table) -> Result<TableFile> {
-    let f = File::open(path).map_err(|e| Error::io(path, e))?;
-    let bytes = f.metadata().map_err(|e| Error::io(path, e))?.len();
+fn open_table_file(path: &Path, table: Table, bytes: u64) -> Result<TableFile> {
+    let f: Source = store::open_sized(path, bytes)?;
     let meta = ArrowReaderMetadata::load(&f, ArrowReaderOptions::new()).map_err(|e| {
         Error::corrupt(
             path,

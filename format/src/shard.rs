@@ -21,10 +21,11 @@ use parquet::arrow::ArrowWriter;
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 
 use crate::error::{Error, Result};
-use crate::files::{DETECTOR_RESULTS_DIR, list_names, parse_part_file_name, part_file_name};
+use crate::files::{DETECTOR_RESULTS_DIR, parse_part_file_name, part_file_name};
 use crate::manifest::Manifest;
 pub use crate::manifest::ShardInfo;
 use crate::schema::{Table, detector_results_schema};
+use crate::store::{self, list_names};
 
 /// Directory of a shard's per-part detector grids.
 pub const DETECTOR_PARTS_DIR: &str = "detector_parts";
@@ -101,7 +102,7 @@ pub fn write_part_cells(root: &Path, run: u32, part: u32, cells: &[PartCell]) ->
 
 /// Reads a part's detector cells.
 pub fn read_part_cells(path: &Path) -> Result<Vec<PartCell>> {
-    let file = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+    let file = store::open(path)?;
     let reader = ParquetRecordBatchReaderBuilder::try_new(file)
         .and_then(|b| b.build())
         .map_err(|e| Error::corrupt(path, e.to_string()))?;
@@ -276,24 +277,19 @@ fn difference(a: &Manifest, b: &Manifest) -> Option<String> {
     None
 }
 
-/// Hard-links `from` to `to`, or copies it where links are not possible (another file
-/// system): the bytes are never re-encoded.
-fn link(from: &Path, to: &Path) -> Result<()> {
-    if std::fs::hard_link(from, to).is_ok() {
-        return Ok(());
-    }
-    std::fs::copy(from, to)
-        .map(|_| ())
-        .map_err(|e| Error::io(to, e))
-}
-
 /// Merges the shards of one run (`raymap trace --shard K/N`, every K from 0 to N - 1) into
 /// the new map `out`: their part files linked in, their detector grids summed in part
 /// order, the manifest of the whole run. The shards stay as they are. Refused, naming the
 /// difference, when the shards do not belong to the same run, one is missing, repeated or
 /// interrupted.
 pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
-    if out.exists() {
+    let remote_out = store::is_remote(out);
+    let taken = if remote_out {
+        store::exists(&out.join(crate::manifest::MANIFEST_FILE))?
+    } else {
+        out.exists()
+    };
+    if taken {
         return Err(Error::AlreadyExists {
             path: out.to_path_buf(),
         });
@@ -390,6 +386,19 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
         )));
     }
 
+    let mut dirs: Vec<&str> = Table::ALL.iter().map(|t| t.name()).collect();
+    dirs.push(crate::paths::PATHS_DIR);
+    // Each shard's files, listed once (an object store answers a listing for a thousand
+    // objects, where asking for each would take a request apiece).
+    let mut present = std::collections::HashSet::new();
+    for (path, _, _) in &manifests {
+        for d in dirs.iter().chain([&DETECTOR_PARTS_DIR]) {
+            let dir = path.join(d);
+            for name in list_names(&dir)? {
+                present.insert(dir.join(name));
+            }
+        }
+    }
     // Files of parts a shard should not hold would be silently dropped: refuse instead.
     for (path, info, _) in &manifests {
         for name in list_names(&path.join(Table::Rays.name()))? {
@@ -405,7 +414,10 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
         }
     }
     // Build under a temporary name; the manifest is written last and the directory renamed
-    // into place, so an interrupted merge leaves no map that looks whole.
+    // into place, so an interrupted merge leaves no map that looks whole. Into an object
+    // store the part files are copied in place (there is no rename), the detector results
+    // and the manifest are written here first and put last: objects without a manifest are
+    // not a map, and a merge run again replaces them.
     let parent = out
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
@@ -413,10 +425,15 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
     let name = out
         .file_name()
         .map_or_else(|| "map".into(), |n| n.to_string_lossy().into_owned());
-    let tmp = parent.join(format!(".{name}.merging"));
+    let tmp = if remote_out {
+        std::env::temp_dir().join(format!(".raymap-merge-{}-{name}", std::process::id()))
+    } else {
+        parent.join(format!(".{name}.merging"))
+    };
     if tmp.exists() {
         std::fs::remove_dir_all(&tmp).map_err(|e| Error::io(&tmp, e))?;
     }
+    let dest = if remote_out { out } else { tmp.as_path() };
     let mut rays_traced = 0u64;
     for (_, _, m) in &manifests {
         rays_traced += m.runs[0].rays_traced.unwrap_or(0);
@@ -424,8 +441,6 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
     // Everything but the rename, into `tmp`; on any failure `tmp` is removed.
     let build = |tmp: &Path| -> Result<u64> {
         let mut files = 0u64;
-        let mut dirs: Vec<&str> = Table::ALL.iter().map(|t| t.name()).collect();
-        dirs.push(crate::paths::PATHS_DIR);
         for d in dirs.iter().chain([DETECTOR_RESULTS_DIR].iter()) {
             let p = tmp.join(d);
             std::fs::create_dir_all(&p).map_err(|e| Error::io(&p, e))?;
@@ -444,7 +459,7 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
             let Some(shard) = by_index[k] else { continue };
             let part_name = part_file_name(run.run, p as u32);
             let cells_path = shard.join(DETECTOR_PARTS_DIR).join(&part_name);
-            if !cells_path.exists() {
+            if !present.contains(&cells_path) {
                 return Err(invalid(format!(
                     "{}: part {p} has no detector grid ({} is missing): the shard is incomplete; trace it again",
                     shard.display(),
@@ -471,15 +486,15 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
             }
             for d in &dirs {
                 let from = shard.join(d).join(&part_name);
-                if from.exists() {
-                    link(&from, &tmp.join(d).join(&part_name))?;
+                if present.contains(&from) {
+                    store::link(&from, &dest.join(d).join(&part_name))?;
                     files += 1;
                 }
             }
         }
         let geometry = first_path.join(crate::geometry::GEOMETRY_FILE);
-        if geometry.exists() {
-            link(&geometry, &tmp.join(crate::geometry::GEOMETRY_FILE))?;
+        if store::exists(&geometry)? {
+            store::link(&geometry, &dest.join(crate::geometry::GEOMETRY_FILE))?;
             files += 1;
         }
         let refs: Vec<GridRef> = first
@@ -522,17 +537,28 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
         r.params
             .insert("merged_shards".into(), serde_json::json!(count));
         merged.write(tmp)?;
+        if remote_out {
+            let results = Path::new(DETECTOR_RESULTS_DIR);
+            for name in list_names(&tmp.join(results))? {
+                store::link(
+                    &tmp.join(results).join(&name),
+                    &out.join(results).join(&name),
+                )?;
+            }
+            let manifest = crate::manifest::MANIFEST_FILE;
+            store::link(&tmp.join(manifest), &out.join(manifest))?;
+        }
         Ok(files)
     };
-    let files = match build(&tmp) {
-        Ok(files) => files,
-        Err(e) => {
-            let _ = std::fs::remove_dir_all(&tmp);
-            return Err(e);
-        }
-    };
-    std::fs::rename(&tmp, out).map_err(|e| Error::io(out, e))?;
-    crate::files::sync_dir(parent)?;
+    let built = build(&tmp);
+    if remote_out || built.is_err() {
+        let _ = std::fs::remove_dir_all(&tmp);
+    }
+    let files = built?;
+    if !remote_out {
+        std::fs::rename(&tmp, out).map_err(|e| Error::io(out, e))?;
+        crate::files::sync_dir(parent)?;
+    }
     Ok(MergeSummary {
         shards: count,
         parts,

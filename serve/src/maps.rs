@@ -21,6 +21,23 @@ struct Fingerprint {
 }
 
 fn fingerprint(map: &Path) -> Result<Fingerprint> {
+    use raymap_format::store;
+    if store::is_remote(map) {
+        // An object store gives sizes, not times: a run that starts, commits or finishes
+        // changes the manifest's length or the `rays` objects.
+        let manifest = store::list_sizes(map)?
+            .into_iter()
+            .find(|(n, _)| n == MANIFEST_FILE)
+            .map_or(0, |(_, b)| b);
+        let rays = store::list_names(&map.join("rays"))?
+            .into_iter()
+            .filter(|n| n.ends_with(".parquet"))
+            .collect();
+        return Ok(Fingerprint {
+            manifest: (None, manifest),
+            rays,
+        });
+    }
     let m = std::fs::metadata(map.join(MANIFEST_FILE))?;
     let mut rays: Vec<String> = std::fs::read_dir(map.join("rays"))?
         .filter_map(|e| e.ok()?.file_name().into_string().ok())
@@ -35,6 +52,31 @@ fn fingerprint(map: &Path) -> Result<Fingerprint> {
 
 fn is_map(dir: &Path) -> bool {
     dir.join(MANIFEST_FILE).is_file()
+}
+
+/// One map in an object store (`s3://bucket/prefix`): served alone, its name the last
+/// part of its prefix.
+fn remote_map(path: &Path) -> Result<(PathBuf, String)> {
+    let url = path.to_string_lossy();
+    let url = Path::new(url.trim_end_matches('/'));
+    if !raymap_format::store::exists(&url.join(MANIFEST_FILE))? {
+        return Err(Error::bad(format!(
+            "{}: no ray map there (no {MANIFEST_FILE}); serve one map of an object store at a time",
+            url.display()
+        )));
+    }
+    let name = url
+        .file_name()
+        .and_then(|n| n.to_str())
+        .ok_or_else(|| Error::bad(format!("{}: not a usable name", url.display())))?;
+    let root = url.parent().unwrap_or(url).to_path_buf();
+    if root.to_string_lossy().ends_with(':') {
+        return Err(Error::bad(format!(
+            "{}: serve a map under a prefix of its bucket (`s3://bucket/NAME`)",
+            url.display()
+        )));
+    }
+    Ok((root, name.to_string()))
 }
 
 /// The served maps.
@@ -55,6 +97,18 @@ pub struct Maps {
 impl Maps {
     /// Serve `path`: a ray map, or a directory whose subdirectories are ray maps.
     pub fn new(path: &Path, options: QueryOptions, skip_damaged: bool) -> Result<Maps> {
+        let single = |root: PathBuf, name: String| Maps {
+            root,
+            default: Some(name),
+            single: true,
+            options,
+            skip_damaged,
+            open: Mutex::new(HashMap::new()),
+        };
+        if raymap_format::store::is_remote(path) {
+            let (root, name) = remote_map(path)?;
+            return Ok(single(root, name));
+        }
         let path = path.canonicalize().map_err(|e| {
             Error::Io(std::io::Error::new(
                 e.kind(),
@@ -68,14 +122,7 @@ impl Maps {
                 .ok_or_else(|| Error::bad(format!("{}: not a usable name", path.display())))?
                 .to_string();
             let root = path.parent().unwrap_or(&path).to_path_buf();
-            return Ok(Maps {
-                root,
-                default: Some(name),
-                single: true,
-                options,
-                skip_damaged,
-                open: Mutex::new(HashMap::new()),
-            });
+            return Ok(single(root, name));
         }
         if !path.is_dir() {
             return Err(Error::bad(format!(

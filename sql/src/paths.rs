@@ -352,7 +352,7 @@ fn detector_flux(map: &RayMap, pi: usize, det: u16) -> Result<Vec<(u64, f64)>> {
         source: e,
     };
     let pq = |e: datafusion::parquet::errors::ParquetError| io(std::io::Error::other(e));
-    let file = std::fs::File::open(path).map_err(io)?;
+    let file = raymap_format::store::open(path)?;
     let builder = ParquetRecordBatchReaderBuilder::try_new(file)
         .map_err(pq)?
         .with_batch_size(BATCH);

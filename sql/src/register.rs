@@ -60,6 +60,7 @@ pub fn register(
     map: Arc<RayMap>,
     options: QueryOptions,
 ) -> Result<MapTables> {
+    register_object_store(ctx, map.root())?;
     let tables = map_tables(&map, options)?;
     ctx.register_table("segments", tables.segments.clone())?;
     ctx.register_table("colours", tables.colours.clone())?;
@@ -79,24 +80,35 @@ pub fn register(
     Ok(tables)
 }
 
+/// Where the map lies in an object store (`s3://bucket/...`), give DataFusion the same
+/// client the format reads with, so that its scans read the objects directly.
+fn register_object_store(ctx: &SessionContext, root: &std::path::Path) -> Result<()> {
+    if !raymap_format::store::is_remote(root) {
+        return Ok(());
+    }
+    let url = root.to_string_lossy();
+    let io = |source: std::io::Error| crate::error::Error::Io {
+        path: root.to_path_buf(),
+        source,
+    };
+    let (bucket, _) = raymap_store::split_url(&url).map_err(io)?;
+    let store = raymap_store::object_store_for(bucket).map_err(io)?;
+    let base = datafusion::execution::object_store::ObjectStoreUrl::parse(format!(
+        "{}://{bucket}",
+        raymap_store::SCHEME
+    ))?;
+    ctx.register_object_store(base.as_ref(), store);
+    Ok(())
+}
+
 fn detector_results(map: &RayMap) -> Result<Arc<dyn TableProvider>> {
     let schema = bare(detector_results_schema());
     let dir = map.root().join("detector_results");
-    let files: Vec<String> = std::fs::read_dir(&dir)
-        .map(|entries| {
-            entries
-                .filter_map(|e| e.ok())
-                .map(|e| e.path())
-                .filter(|p| {
-                    p.extension().is_some_and(|x| x == "parquet")
-                        && !p
-                            .file_name()
-                            .is_some_and(|n| n.to_string_lossy().starts_with('.'))
-                })
-                .map(|p| p.to_string_lossy().into_owned())
-                .collect()
-        })
-        .unwrap_or_default();
+    let files: Vec<String> = raymap_format::store::list_names(&dir)?
+        .into_iter()
+        .filter(|n| n.ends_with(".parquet") && !n.starts_with('.'))
+        .map(|n| dir.join(n).to_string_lossy().into_owned())
+        .collect();
     parquet_files(schema, files)
 }
 

@@ -70,6 +70,27 @@ fn engine_and_sql_do_not_know_each_other() {
 }
 
 #[test]
+fn the_object_store_client_sits_on_the_format_alone() {
+    // The format reads `s3://` through its own trait; the client (object_store) is below
+    // the query library, which hands it to DataFusion, and knows no tracer and no SQL.
+    let store = dependencies("store");
+    assert!(store.iter().any(|d| d == "raymap-format"), "{store:?}");
+    assert!(
+        !store
+            .iter()
+            .any(|d| d.contains("datafusion") || (d.starts_with("raymap-") && d != "raymap-format")),
+        "{store:?}"
+    );
+    assert!(
+        !dependencies("format")
+            .iter()
+            .any(|d| d == "object_store" || d == "tokio"),
+        "format must stay free of the client"
+    );
+    assert!(dependencies("sql").iter().any(|d| d == "raymap-store"));
+}
+
+#[test]
 fn view_knows_the_format_only() {
     // Pictures, glTF and Parquet exports are drawn from decoded rays: no tracer, no SQL.
     let allowed = [

@@ -70,3 +70,40 @@ pub fn stdout_line(o: &Output) -> String {
     assert!(o.status.success(), "{}", text(o));
     String::from_utf8_lossy(&o.stdout).trim().to_string()
 }
+
+/// Every file under `dir` with its bytes, by relative path, the manifest aside.
+pub fn map_files(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).expect("read dir") {
+            let path = e.expect("entry").path();
+            if path.is_dir() {
+                stack.push(path);
+            } else if path.file_name().is_some_and(|n| n != "raymap.json") {
+                let rel = path
+                    .strip_prefix(dir)
+                    .expect("prefix")
+                    .to_string_lossy()
+                    .into_owned();
+                out.push((rel, std::fs::read(&path).expect("read")));
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// The manifest without what legitimately differs: wall time and thread counts.
+pub fn manifest(dir: &Path) -> serde_json::Value {
+    let mut m: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("raymap.json")).expect("manifest"))
+            .expect("json");
+    for run in m["runs"].as_array_mut().expect("runs") {
+        let params = run["params"].as_object_mut().expect("params");
+        for k in ["seconds", "threads", "merged_shards"] {
+            params.remove(k);
+        }
+    }
+    m
+}

@@ -26,9 +26,15 @@ impl Server {
 
     /// [`Server::start`] with more arguments to `raymap serve`.
     pub fn start_with(path: &Path, extra: &[&str]) -> Server {
+        Server::start_env(path, extra, &[])
+    }
+
+    /// [`Server::start_with`] with more environment variables.
+    pub fn start_env(path: &Path, extra: &[&str], env: &[(String, String)]) -> Server {
         let mut child = Command::new(env!("CARGO_BIN_EXE_raymap"))
             .args(["serve", path.to_str().expect("utf8"), "--port", "0"])
             .args(extra)
+            .envs(env.iter().map(|(k, v)| (k, v)))
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())
             .spawn()
