@@ -20,11 +20,13 @@ const CRITERIA: &[&str] = &[
     "(specular(lens1) or specular(lens3)) and not crossed(housing)",
     "crossed(lens2.back) = 1",
     "diffuse|specular >= 2 or tir",
+    "path(emitted, any*, specular(lens*), any*, specular(lens*), any*, detected(sensor))",
+    "path(emitted, any*, diffuse(housing), any*) or path(any*, refraction(lens2.front), any*, left)",
     "path(emitted, refraction+dispersion(lens1.front), refraction(lens1.back), refraction(lens2.front), refraction(lens2.back), refraction(lens3.front), refraction+detected(lens3.back), absorbed+detected)",
 ];
 
 /// `n` criteria drawn from a fixed seed: AND/OR/NOT trees of two or three of [`CRITERIA`]
-/// (the path leaf aside, which would make most trees empty).
+/// (the exact path aside, which would make most trees empty).
 fn random_trees(n: usize) -> Vec<String> {
     let mut seed = 19u64;
     let mut next = |m: usize| {
@@ -46,9 +48,10 @@ fn random_trees(n: usize) -> Vec<String> {
         .collect()
 }
 
-/// The criteria, the emitted queries of `dialect` joined by `;;` lines, and raymap's ids.
+/// The criteria's emitted queries of `dialect` as `tools/engines/run_queries.py` reads them
+/// (`@@ MAP`, then each query ended by a `;;` line), and raymap's ids.
 fn queries(m: &str, dialect: &str, criteria: &[String]) -> (String, Vec<String>) {
-    let mut queries = String::new();
+    let mut queries = format!("@@ {m}\n");
     let mut want = Vec::new();
     for c in criteria {
         queries += &stdout_line(&raymap(&["select", m, c, "--sql", dialect]));
@@ -62,23 +65,18 @@ fn queries(m: &str, dialect: &str, criteria: &[String]) -> (String, Vec<String>)
     (queries, want)
 }
 
-const SPARK: &str = r#"
-import os, sys
-os.environ["SPARK_LOCAL_IP"] = "127.0.0.1"
-from pyspark.sql import SparkSession
-m, sql_file = sys.argv[1], sys.argv[2]
-spark = (SparkSession.builder.master("local[2]").appName("raymap-test")
-         .config("spark.driver.host", "127.0.0.1").config("spark.driver.bindAddress", "127.0.0.1")
-         .config("spark.ui.enabled", "false").config("spark.sql.shuffle.partitions", "4")
-         .getOrCreate())
-spark.sparkContext.setLogLevel("ERROR")
-for t in ["segments", "hits", "rays"]:
-    spark.read.parquet(f"{m}/{t}").createOrReplaceTempView(t)
-for q in open(sql_file).read().split("\n;;\n"):
-    if q.strip():
-        print(",".join(str(r[0]) for r in spark.sql(q).collect()))
-spark.stop()
-"#;
+/// Run the queries file with `engine` (`tools/engines/run_queries.py`), at most 300 s.
+fn run_engine(engine: &str, file: &std::path::Path) -> std::process::Output {
+    let script =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tools/engines/run_queries.py");
+    Command::new("timeout")
+        .args(["300", "python3"])
+        .arg(script)
+        .arg(engine)
+        .arg(file)
+        .output()
+        .expect("python3")
+}
 
 /// Spark (pyspark in local mode on 127.0.0.1, from PyPI through `.ci/deps`; Java 17) runs the
 /// `spark` dialect over the same files: the same ids for every leaf kind and for random
@@ -86,19 +84,6 @@ spark.stop()
 /// two's-complement BIGINT, and the masks here include objects past bit 31.
 #[test]
 fn spark_selects_the_same_rays_from_the_emitted_sql() {
-    let ok = Command::new("python3")
-        .args(["-c", "import pyspark"])
-        .status()
-        .is_ok_and(|s| s.success());
-    assert!(
-        ok,
-        "python3 cannot import pyspark: run the README's test command (`.ci/deps` installs it)"
-    );
-    let java = Command::new("java")
-        .arg("-version")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    assert!(java, "Spark needs Java (17): `java -version` failed");
     let dir = tempfile::tempdir().expect("tmp");
     let map = traced_lens(dir.path(), "20000");
     let m = map.to_str().expect("utf8");
@@ -111,17 +96,7 @@ fn spark_selects_the_same_rays_from_the_emitted_sql() {
     );
     let file = dir.path().join("queries.sql");
     std::fs::write(&file, &sql).expect("write");
-    let o = Command::new("timeout")
-        .args([
-            "300",
-            "python3",
-            "-c",
-            SPARK,
-            m,
-            file.to_str().expect("utf8"),
-        ])
-        .output()
-        .expect("python3");
+    let o = run_engine("spark", &file);
     assert!(o.status.success(), "Spark: {}", text(&o));
     let got: Vec<&str> = std::str::from_utf8(&o.stdout)
         .expect("utf8")
@@ -140,27 +115,8 @@ fn spark_selects_the_same_rays_from_the_emitted_sql() {
     );
 }
 
-const DUCKDB: &str = r#"
-import duckdb, sys
-m, sql_file = sys.argv[1], sys.argv[2]
-con = duckdb.connect()
-for t in ["segments", "hits", "rays"]:
-    con.execute(f"CREATE VIEW {t} AS SELECT * FROM read_parquet('{m}/{t}/*.parquet')")
-for q in open(sql_file).read().split("\n;;\n"):
-    if q.strip():
-        print(",".join(str(r[0]) for r in con.execute(q).fetchall()))
-"#;
-
 #[test]
 fn duckdb_selects_the_same_rays_from_the_emitted_sql() {
-    let ok = Command::new("python3")
-        .args(["-c", "import duckdb"])
-        .status()
-        .is_ok_and(|s| s.success());
-    assert!(
-        ok,
-        "python3 cannot import duckdb: run the README's test command (`.ci/deps` installs it)"
-    );
     let dir = tempfile::tempdir().expect("tmp");
     let map = traced_lens(dir.path(), "20000");
     let m = map.to_str().expect("utf8");
@@ -170,10 +126,7 @@ fn duckdb_selects_the_same_rays_from_the_emitted_sql() {
     let (queries, want) = queries(m, "duckdb", &criteria);
     let file = dir.path().join("queries.sql");
     std::fs::write(&file, &queries).expect("write");
-    let o = Command::new("python3")
-        .args(["-c", DUCKDB, m, file.to_str().expect("utf8")])
-        .output()
-        .expect("python3");
+    let o = run_engine("duckdb", &file);
     assert!(o.status.success(), "{}", text(&o));
     let got: Vec<&str> = std::str::from_utf8(&o.stdout)
         .expect("utf8")
@@ -187,16 +140,12 @@ fn duckdb_selects_the_same_rays_from_the_emitted_sql() {
         );
         assert_eq!(g, w, "{c}");
     }
-    // Path expressions have no portable form yet: a clear error.
-    let o = raymap(&[
-        "select",
-        m,
-        "path(emitted, any*, detected(sensor))",
-        "--sql",
-        "duckdb",
-    ]);
-    assert_eq!(o.status.code(), Some(1));
-    assert!(text(&o).contains("no portable SQL"), "{}", text(&o));
+    // Every ray of this map has a path key: the queries count on the path tables, and no
+    // query reads `segments`.
+    assert!(
+        queries.contains(r#"FROM "paths""#) && !queries.contains(r#"FROM "segments""#),
+        "{queries}"
+    );
     let o = raymap(&["select", m, "detected(sensor)", "--sql", "sparql"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(

@@ -23,9 +23,9 @@ use crate::criteria::{Leaf, Node};
 use crate::error::Result;
 use crate::evaluate::PerRaySelection;
 use crate::leaves::{
-    Input, count_test, false_without_rows, input_of, leaf_count, rays_test, row_test,
+    Input, count_test, false_without_rows, input_of, leaf_count, path_decides, rays_test, row_test,
 };
-use crate::tables::{CriterionPlan, MapTables};
+use crate::tables::{CriterionPlan, IndexCoverage, MapTables};
 use datafusion::catalog::TableProvider;
 use datafusion::datasource::provider_as_source;
 use datafusion::functions::expr_fn::coalesce;
@@ -67,22 +67,120 @@ fn counts(
     rows: &[Expr],
     alias: &str,
 ) -> Result<LogicalPlan> {
-    let any = rows.iter().cloned().reduce(Expr::or).unwrap_or(lit(false));
-    let aggs: Vec<Expr> = if rows.len() == 1 {
-        vec![count(lit(1u8)).alias("c0")]
-    } else {
-        rows.iter()
-            .enumerate()
-            .map(|(i, r)| {
-                Ok(sum(when(r.clone(), lit(1i64)).otherwise(lit(0i64))?).alias(format!("c{i}")))
-            })
-            .collect::<Result<_>>()?
-    };
-    Ok(scan(table, provider)?
-        .filter(any)?
-        .aggregate(vec![col("ray_id")], aggs)?
+    Ok(counts_by(table, provider, rows, "ray_id", None)?
         .alias(alias)?
         .build()?)
+}
+
+/// The aggregates of [`counts`], one per row test: `c0`, `c1`, ...
+fn count_columns(rows: &[Expr]) -> Result<Vec<Expr>> {
+    if rows.len() == 1 {
+        return Ok(vec![count(lit(1u8)).alias("c0")]);
+    }
+    rows.iter()
+        .enumerate()
+        .map(|(i, r)| {
+            Ok(sum(when(r.clone(), lit(1i64)).otherwise(lit(0i64))?).alias(format!("c{i}")))
+        })
+        .collect()
+}
+
+/// Counts of `rows` over `table` grouped by `key`, of the rows that also pass `only`.
+fn counts_by(
+    table: &str,
+    provider: &Arc<dyn TableProvider>,
+    rows: &[Expr],
+    key: &str,
+    only: Option<Expr>,
+) -> Result<LogicalPlanBuilder> {
+    let mut any = rows.iter().cloned().reduce(Expr::or).unwrap_or(lit(false));
+    if let Some(only) = only {
+        any = any.and(only);
+    }
+    Ok(scan(table, provider)?
+        .filter(any)?
+        .aggregate(vec![col(key)], count_columns(rows)?)?)
+}
+
+/// What the portable SQL takes from the map's path index (format 1.3), made when the SQL
+/// is: it holds for the map as it is then.
+#[derive(Debug, Clone)]
+struct PortableIndex {
+    /// Inclusive ray-id ranges that the path tables do not decide: counted on `segments`.
+    unindexed: Vec<(u64, u64)>,
+    /// Each path expression of the tree with the keys of the paths it matches.
+    patterns: Vec<(Leaf, Vec<u64>)>,
+}
+
+/// Per-ray counts of `rows` from the path index, aliased `s` like [`counts`]: each indexed
+/// ray gets its path's counts (`paths` grouped by `path`, joined to `rays` on `path`), the
+/// rays of unindexed ranges their counts on `segments`. The two sets of rays are disjoint.
+fn indexed_counts(tables: &MapTables, rows: &[Expr], index: &PortableIndex) -> Result<LogicalPlan> {
+    let unindexed = |c: &str| {
+        index
+            .unindexed
+            .iter()
+            .map(|(a, b)| col(c).between(lit(*a), lit(*b)))
+            .reduce(Expr::or)
+    };
+    let per_path = counts_by("paths", &tables.paths, rows, "path", None)?
+        .alias("pc")?
+        .build()?;
+    let mut keyed = scan("rays", &tables.rays)?.alias("rk")?;
+    if let Some(u) = unindexed("rk.ray_id") {
+        keyed = keyed.filter(!u)?;
+    }
+    let mut columns = vec![col("rk.ray_id").alias("ray_id")];
+    columns.extend((0..rows.len()).map(|i| col(format!("pc.c{i}")).alias(format!("c{i}"))));
+    let mut all = keyed
+        .join(
+            per_path,
+            JoinType::Inner,
+            (vec!["rk.path"], vec!["pc.path"]),
+            None,
+        )?
+        .project(columns)?;
+    if let Some(u) = unindexed("ray_id") {
+        // The columns in order by name: a UNION matches them by position, and the unparser
+        // writes an aggregate's group column after its aggregates.
+        let mut columns = vec![col("ray_id")];
+        columns.extend((0..rows.len()).map(|i| col(format!("c{i}"))));
+        let rest = counts_by("segments", &tables.segments, rows, "ray_id", Some(u))?
+            .project(columns)?
+            .build()?;
+        all = all.union(rest)?;
+    }
+    Ok(all.alias("s")?.build()?)
+}
+
+/// The keys of the paths each path expression of `node` matches, from every part's table.
+fn pattern_keys(node: &Node, cover: &IndexCoverage) -> Result<Vec<(Leaf, Vec<u64>)>> {
+    let mut out: Vec<(Leaf, Vec<u64>)> = Vec::new();
+    for leaf in node.leaves() {
+        if matches!(leaf, Leaf::Pattern(_)) && !out.iter().any(|(l, _)| l == leaf) {
+            out.push((leaf.clone(), Vec::new()));
+        }
+    }
+    if out.is_empty() {
+        return Ok(out);
+    }
+    for path in cover.parts.iter().filter_map(|p| p.paths.as_ref()) {
+        for p in raymap_format::reader::read_path_table(path)? {
+            let steps: Vec<_> = p
+                .steps
+                .iter()
+                .map(|s| (s.events, s.object, s.face, s.medium))
+                .collect();
+            for (leaf, keys) in &mut out {
+                if let Leaf::Pattern(pattern) = leaf
+                    && pattern.matches(&steps)
+                {
+                    keys.push(p.key);
+                }
+            }
+        }
+    }
+    Ok(out)
 }
 
 /// In what order a plan yields the selected ids.
@@ -102,16 +200,47 @@ pub fn compile(node: &Node, tables: &MapTables, limit: Option<usize>) -> Result<
 }
 
 /// The tree as DataFusion's operators only (the `joins` plan, ids ascending), for turning
-/// into SQL that other engines run. Path expressions need our automaton: an error here.
+/// into SQL that other engines run. Where the map has a path index and every `segments`
+/// leaf is a function of the path, the counts come from the path tables (`paths`, joined to
+/// `rays` on `path`) and `segments` is read only for the rays the index leaves out. Path
+/// expressions are decided here, on every path of the index, and become `rays.path IN
+/// (keys)`: they need an index that covers every ray.
 pub fn compile_portable(node: &Node, tables: &MapTables) -> Result<LogicalPlan> {
-    if node.leaves().iter().any(|l| matches!(l, Leaf::Pattern(_))) {
-        return Err(crate::error::Error::Criterion {
+    let faces = tables.ray_faces;
+    let cover = tables.index.as_deref().filter(|c| c.any_table);
+    let decidable = node
+        .leaves()
+        .iter()
+        .all(|l| input_of(l, faces) != Input::Segments || path_decides(l));
+    let patterns = node.leaves().iter().any(|l| matches!(l, Leaf::Pattern(_)));
+    let refuse = |message: String| {
+        Err(crate::error::Error::Criterion {
             input: String::new(),
             column: None,
-            message: "path expressions run on raymap's own evaluator and have no portable SQL yet; exact paths (`raymap paths` criteria) do".into(),
-        });
-    }
-    compile_joins(node, tables, None, Order::Ascending)
+            message,
+        })
+    };
+    let index = match cover {
+        Some(c) if decidable => {
+            if patterns && !c.unindexed.is_empty() {
+                return refuse(format!(
+                    "a path expression has portable SQL only where the path index covers every ray; {} rays of this map are past their part's path cap",
+                    c.rays_in_unindexed_chunks()
+                ));
+            }
+            Some(PortableIndex {
+                unindexed: c.unindexed.clone(),
+                patterns: pattern_keys(node, c)?,
+            })
+        }
+        _ if patterns => {
+            return refuse(
+                "a path expression has portable SQL only on a map with a path index (format 1.3 and later), which this map lacks; exact paths (`raymap paths` criteria) need none".into(),
+            );
+        }
+        _ => None,
+    };
+    compile_joins(node, tables, None, Order::Ascending, index.as_ref())
 }
 
 /// The plan with every test of a u64 bit mask (`x & m`, `m` a u64 literal) done on the
@@ -186,7 +315,7 @@ pub fn compile_in(
         CriterionPlan::Auto => !crate::evaluate::hits_decide_alone(node, tables.ray_faces),
     };
     if !per_ray {
-        return compile_joins(node, tables, limit, order);
+        return compile_joins(node, tables, limit, order, None);
     }
     let selection = Arc::new(PerRaySelection::new(node, tables));
     let mut builder = LogicalPlanBuilder::scan("selection", provider_as_source(selection), None)?;
@@ -199,20 +328,25 @@ pub fn compile_in(
     Ok(builder.build()?)
 }
 
-/// [`compile`] with DataFusion's operators: aggregates of the counted tables, merge-joined.
+/// [`compile`] with DataFusion's operators: aggregates of the counted tables, merge-joined;
+/// with `index`, the `segments` counts from the path index ([`indexed_counts`]) and path
+/// expressions as tests of `rays.path`.
 fn compile_joins(
     node: &Node,
     tables: &MapTables,
     limit: Option<usize>,
     order: Order,
+    index: Option<&PortableIndex>,
 ) -> Result<LogicalPlan> {
     let mut seg: Vec<&Leaf> = Vec::new();
     let mut hit: Vec<&Leaf> = Vec::new();
     let mut uses_rays = false;
     let faces = tables.ray_faces;
     let input_of = |l: &Leaf| input_of(l, faces);
+    let on_path_key = |l: &Leaf| index.is_some() && matches!(l, Leaf::Pattern(_));
     for leaf in node.leaves() {
         match input_of(leaf) {
+            _ if on_path_key(leaf) => uses_rays = true,
             Input::Rays => uses_rays = true,
             Input::Segments if !seg.contains(&leaf) => seg.push(leaf),
             Input::Hits if !hit.contains(&leaf) => hit.push(leaf),
@@ -233,7 +367,10 @@ fn compile_joins(
     let seg_plan = (!seg.is_empty())
         .then(|| {
             let rows: Vec<Expr> = seg.iter().map(|l| row_test(l)).collect();
-            counts("segments", &tables.segments, &rows, "s")
+            match index {
+                Some(index) => indexed_counts(tables, &rows, index),
+                None => counts("segments", &tables.segments, &rows, "s"),
+            }
         })
         .transpose()?;
     let hit_plan = (!hit.is_empty())
@@ -275,6 +412,13 @@ fn compile_joins(
     }
 
     let leaf_expr = |l: &Leaf| -> Expr {
+        if let Some((_, keys)) = index.and_then(|x| x.patterns.iter().find(|(p, _)| p == l)) {
+            return if keys.is_empty() {
+                lit(false)
+            } else {
+                col("r.path").in_list(keys.iter().map(|k| lit(*k)).collect(), false)
+            };
+        }
         match input_of(l) {
             Input::Rays => rays_test(l, "r", faces).unwrap_or(lit(false)),
             Input::Segments | Input::Hits => {

@@ -254,8 +254,10 @@ impl Selector {
         })
     }
 
-    /// The criterion as SQL text for another engine (`duckdb`, `postgres`), over tables named
-    /// as ours (`segments`, `hits`, `rays`).
+    /// The criterion as SQL text for another engine (`duckdb`, `postgres`, `spark`), over
+    /// tables named as ours (`segments`, `hits`, `rays`, `paths`). Where it uses the path
+    /// index (`crate::compile::compile_portable`) it names the map's unindexed ray ranges
+    /// and the keys of the paths a path expression matches: it holds for the map as it is.
     pub fn portable_sql(&self, node: &Node, dialect: &str) -> Result<String> {
         use datafusion::sql::unparser::Unparser;
         use datafusion::sql::unparser::dialect::{
@@ -292,6 +294,17 @@ impl Selector {
             }
         }?;
         Ok(statement.to_string())
+    }
+
+    /// The ids that the criterion's portable SQL of `dialect` selects, run here: the text
+    /// [`Selector::portable_sql`] prints, parsed and run by DataFusion over this map's tables
+    /// (the check that the printed query means the criterion, without another engine).
+    pub fn select_portable(&self, node: &Node, dialect: &str) -> Result<Vec<u64>> {
+        let text = self.portable_sql(node, dialect)?;
+        let plan = self.sql_plan(&text)?;
+        let mut ids = ray_ids(&self.collect(plan)?);
+        ids.sort_unstable();
+        Ok(ids)
     }
 
     /// The logical plan of a SQL query; errors carry the list of tables and columns.

@@ -66,6 +66,16 @@ proptest! {
                 let got = s.select(&node, None).expect("select");
                 prop_assert_eq!(&got, &expected, "criterion {}", text);
             }
+            // The portable SQL (path index included, where the map has one), as text, parsed
+            // and run by DataFusion: the same ids. A path expression has none where rays
+            // lack a path key.
+            match selectors[0].select_portable(&node, "postgres") {
+                Ok(got) => prop_assert_eq!(&got, &expected, "portable SQL of {}", text),
+                Err(e) => prop_assert!(
+                    e.to_string().contains("path expression has portable SQL only"),
+                    "portable SQL of {}: {}", text, e
+                ),
+            }
             for s in [&selectors[1], &selectors[5]] {
                 prop_assert_eq!(s.count(&node, None).expect("count"), expected.len() as u64, "count of {}", text);
                 // --limit: the first n selected ids.
