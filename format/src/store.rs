@@ -100,17 +100,66 @@ pub enum Source {
     Remote(RemoteFile),
 }
 
-/// An object of known size in a [`Remote`].
+/// An object of known size in a [`Remote`], with the block last fetched.
 #[derive(Debug, Clone)]
 pub struct RemoteFile {
     remote: Arc<dyn Remote>,
     url: String,
     len: u64,
+    /// `(offset, bytes)` of the last block fetched. The Parquet reader asks for each column
+    /// chunk of a row group in turn, and the chunks lie side by side: one request of a block
+    /// answers the next ones (measured on moto: `raymap verify` of a 4 M-ray lens map took
+    /// 255 s with a request per column chunk).
+    block: Arc<std::sync::Mutex<Option<(u64, Bytes)>>>,
 }
 
+/// The least a read of an object fetches.
+const FETCH_BLOCK: u64 = 8 << 20;
+/// The least a read that ends at the end of an object fetches (a Parquet footer: its length
+/// is in the last 8 bytes, the footer itself right before them).
+const FETCH_TAIL: u64 = 256 << 10;
+
 impl RemoteFile {
+    fn new(remote: Arc<dyn Remote>, url: String, len: u64) -> RemoteFile {
+        RemoteFile {
+            remote,
+            url,
+            len,
+            block: Arc::default(),
+        }
+    }
+
+    /// Bytes `range`, from the block fetched last where it holds them; otherwise a block
+    /// of at least [`FETCH_BLOCK`] from the range's start (at least [`FETCH_TAIL`] before
+    /// the end for a read of the object's end) is fetched and kept.
     fn get(&self, range: Range<u64>) -> std::io::Result<Bytes> {
-        self.remote.get_range(&self.url, range)
+        let mut block = self.block.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((at, bytes)) = block.as_ref()
+            && range.start >= *at
+            && range.end <= at + bytes.len() as u64
+        {
+            let from = usize::try_from(range.start - at).unwrap_or(usize::MAX);
+            let to = usize::try_from(range.end - at).unwrap_or(usize::MAX);
+            return Ok(bytes.slice(from..to));
+        }
+        let fetch = if range.end == self.len {
+            self.len
+                .saturating_sub(FETCH_TAIL.max(range.end - range.start))..self.len
+        } else {
+            range.start..(range.start + FETCH_BLOCK).max(range.end).min(self.len)
+        };
+        let bytes = self.remote.get_range(&self.url, fetch.clone())?;
+        let from = usize::try_from(range.start - fetch.start).unwrap_or(usize::MAX);
+        let to = usize::try_from(range.end - fetch.start).unwrap_or(usize::MAX);
+        if to > bytes.len() {
+            return Err(std::io::Error::new(
+                std::io::ErrorKind::UnexpectedEof,
+                format!("{}: {} bytes where {to} were asked", self.url, bytes.len()),
+            ));
+        }
+        let out = bytes.slice(from..to);
+        *block = Some((fetch.start, bytes));
+        Ok(out)
     }
 }
 
@@ -121,7 +170,7 @@ pub fn open(path: &Path) -> Result<Source> {
             .map(Source::Local)
             .map_err(|e| Error::io(path, e)),
         Some((remote, url)) => match remote.size(&url).map_err(|e| Error::io(path, e))? {
-            Some(len) => Ok(Source::Remote(RemoteFile { remote, url, len })),
+            Some(len) => Ok(Source::Remote(RemoteFile::new(remote, url, len))),
             None => Err(Error::io(path, std::io::ErrorKind::NotFound.into())),
         },
     }
@@ -132,11 +181,7 @@ pub fn open(path: &Path) -> Result<Source> {
 pub fn open_sized(path: &Path, size: u64) -> Result<Source> {
     match remote_of(path)? {
         None => open(path),
-        Some((remote, url)) => Ok(Source::Remote(RemoteFile {
-            remote,
-            url,
-            len: size,
-        })),
+        Some((remote, url)) => Ok(Source::Remote(RemoteFile::new(remote, url, size))),
     }
 }
 

@@ -1,0 +1,103 @@
+#!/usr/bin/env python3
+"""A ray map on object storage against the same map on local disk, in one run.
+
+    cargo build --release -p raymap-cli                 # or RAYMAP=path/to/raymap
+    .ci/deps                                            # moto[server]
+    python3 benches/store.py [--rays 4000000]
+
+Starts moto's S3 server on 127.0.0.1 (on this machine: its cores serve the store too, so the
+store's figures are what a store next to the machine costs, not a remote one), traces
+examples/lens.toml (all rays saved) into a local directory and into s3://bench/..., as one
+map and as 2 shards merged in the store, and times the suite's selective and whole-tree
+criteria on both. Prints a Markdown table of wall seconds.
+"""
+
+import argparse
+import os
+import platform
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import selection  # noqa: E402  (the binary)
+
+
+def timed(*args, env):
+    t = time.time()
+    out = subprocess.run([selection.RAYMAP, *args], check=True, capture_output=True, text=True, env=env).stdout
+    return time.time() - t, out
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--rays", type=int, default=4_000_000)
+    a = ap.parse_args()
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    moto = subprocess.Popen([sys.executable, "-m", "moto.server", "-H", "127.0.0.1", "-p", str(port)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    tmp = tempfile.mkdtemp(prefix="raymap-store-bench-")
+    try:
+        for _ in range(100):
+            try:
+                socket.create_connection(("127.0.0.1", port), timeout=1).close()
+                break
+            except OSError:
+                time.sleep(0.1)
+        import urllib.request
+        urllib.request.urlopen(urllib.request.Request(f"http://127.0.0.1:{port}/bench", method="PUT"))
+        env = dict(os.environ, AWS_ENDPOINT_URL=f"http://127.0.0.1:{port}", AWS_ALLOW_HTTP="true",
+                   AWS_ACCESS_KEY_ID="bench", AWS_SECRET_ACCESS_KEY="bench", AWS_REGION="us-east-1")
+        scene = os.path.join(selection.ROOT, "examples/lens.toml")
+        n = str(a.rays)
+        local, url = os.path.join(tmp, "map"), "s3://bench/map"
+        rows = []
+        t_local, _ = timed("trace", scene, "-o", local, "--rays", n, "--save", n, env=env)
+        t_s3, out = timed("trace", scene, "-o", url, "--rays", n, "--save", n, env=env)
+        size = sum(os.path.getsize(os.path.join(d, f)) for d, _, fs in os.walk(local) for f in fs)
+        rows.append((f"trace {a.rays:,} rays ({size / 1e6:.0f} MB)", t_local, t_s3))
+        shards = [f"s3://bench/shard{k}" for k in range(2)]
+        t_shards = 0.0
+        for k, sh in enumerate(shards):
+            t, _ = timed("trace", scene, "-o", sh, "--rays", n, "--save", n, "--shard", f"{k}/2", env=env)
+            t_shards += t
+        local_shards = [os.path.join(tmp, f"shard{k}") for k in range(2)]
+        for k, sh in enumerate(local_shards):
+            timed("trace", scene, "-o", sh, "--rays", n, "--save", n, "--shard", f"{k}/2", env=env)
+        t_merge_local, _ = timed("merge", *local_shards, "-o", os.path.join(tmp, "merged"), env=env)
+        t_merge_s3, _ = timed("merge", *shards, "-o", "s3://bench/merged", env=env)
+        rows.append(("merge 2 shards (links here, copies inside the store there)", t_merge_local, t_merge_s3))
+        for what, args in [
+            ("info", ["info"]),
+            ("verify (reads every byte)", ["verify"]),
+            ("select --count crossed(lens3.edge)", ["select", "{m}", "crossed(lens3.edge)", "--count"]),
+            ("select --count refraction(lens1) >= 2 and not tir(lens2)",
+             ["select", "{m}", "refraction(lens1) >= 2 and not tir(lens2)", "--count"]),
+            ("sql count(*), sum(flux) of hits", ["sql", "{m}", "SELECT count(*), sum(flux) FROM hits"]),
+            ("report of ray 123456", ["report", "{m}", "123456"]),
+        ]:
+            def run(m):
+                argv = [x.replace("{m}", m) for x in args] if "{m}" in " ".join(args) else [*args, m]
+                return timed(*argv, env=env)
+            (tl, ol), (ts, os3) = run(local), run(url)
+            if ol.replace(local, "MAP") != os3.replace(url, "MAP"):
+                sys.exit(f"{what}: the answers differ\n{ol}\n{os3}")
+            rows.append((what, tl, ts))
+        print(f"{os.cpu_count()} cores, {platform.processor() or platform.machine()}; "
+              f"moto S3 server on the same machine\n")
+        print("| step | local disk (s) | moto S3 on 127.0.0.1 (s) |")
+        print("|---|---|---|")
+        for what, tl, ts in rows:
+            print(f"| {what} | {tl:.2f} | {ts:.2f} |")
+    finally:
+        moto.kill()
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
