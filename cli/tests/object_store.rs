@@ -424,6 +424,13 @@ fn a_shard_upload_killed_midway_is_refused_then_traced_again() {
         "{now} parts of 31 after the kill: {j}"
     );
     ok(&s3.raymap(&["verify", url]));
+    // The objects of parts whose `rays` object never came (other engines' globs would read
+    // them) are removed in the store by --repair; the committed parts stay.
+    ok(&s3.raymap(&["verify", "--repair", url]));
+    let o = s3.raymap(&["info", url, "--json"]);
+    let j: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    assert_eq!(j["uncommitted_files"], serde_json::json!([]), "{j}");
+    assert_eq!(j["parts"].as_u64(), Some(now), "{j}");
     let merged = dir.path().join("m1");
     let o = s3.raymap(&["merge", p(&s0), url, "-o", p(&merged)]);
     assert!(

@@ -19,11 +19,12 @@ use parquet::arrow::ArrowWriter;
 use crate::encode::{EncoderBuffers, FlatWriter};
 use crate::error::{Error, Result};
 pub use crate::files::{DETECTOR_RESULTS_DIR, parse_part_file_name, part_file_name};
-use crate::files::{list_names, sync_dir, tmp_name};
+use crate::files::{sync_dir, tmp_name};
 use crate::manifest::{Manifest, RunInfo};
 use crate::paths::PATHS_DIR;
 use crate::record::ChunkBatches;
 use crate::schema::{Table, detector_results_properties, writer_properties};
+use crate::store::list_names;
 
 /// Writes one run into a ray map.
 #[derive(Debug)]
@@ -228,6 +229,7 @@ fn sync_closed(closed: parquet::errors::Result<BufWriter<File>>, path: &Path) ->
 
 /// Remove temporary files and uncommitted parts (no `rays` file) left by a killed writer,
 /// and return what was removed. Only safe while no writer is working on the map.
+/// On an object store too (`raymap verify --repair s3://...`).
 fn remove_leftovers(root: &Path) -> Result<Vec<PathBuf>> {
     let committed: std::collections::HashSet<String> = list_names(&root.join(Table::Rays.name()))?
         .into_iter()
@@ -244,7 +246,7 @@ fn remove_leftovers(root: &Path) -> Result<Vec<PathBuf>> {
                 || (parts && parse_part_file_name(&name).is_some() && !committed.contains(&name));
             if stale {
                 let p = dir.join(&name);
-                std::fs::remove_file(&p).map_err(|e| Error::io(&p, e))?;
+                crate::store::remove(&p)?;
                 removed.push(p);
             }
         }
