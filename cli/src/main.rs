@@ -263,9 +263,14 @@ enum Command {
         #[arg(long)]
         json: bool,
         /// Print the criterion as SQL for another engine (`duckdb`, `postgres`, `spark`) instead of
-        /// running it (experimental: path expressions are not supported).
+        /// running it (over the path index where the map has one; docs/criteria.md).
         #[arg(long, value_name = "DIALECT")]
         sql: Option<String>,
+        /// Select among the parts p with p % N == K only (K from 0): one share of a selection
+        /// run as N jobs, on N machines; the N shares' ids together are the whole selection
+        /// (a ray never spans parts). docs/distributed.md.
+        #[arg(long, value_name = "K/N", value_parser = shard)]
+        parts: Option<raymap_format::shard::ShardInfo>,
         #[command(flatten)]
         open: query::OpenArgs,
     },
@@ -684,9 +689,15 @@ fn run(cli: Cli) -> Result<ExitCode> {
             output,
             json,
             sql,
+            parts,
             open,
         } => {
             if let Some(dialect) = sql {
+                if parts.is_some() {
+                    anyhow::bail!(
+                        "--parts selects a share of the parts here; --sql prints a query over the whole map"
+                    );
+                }
                 let s = query::open(&map, open)?;
                 let node = s.bind(&criterion)?;
                 outln!("{}", s.portable_sql(&node, &dialect)?);
@@ -700,6 +711,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 explain,
                 output: output.as_deref(),
                 json,
+                parts,
                 open,
             })?;
             Ok(ExitCode::SUCCESS)
@@ -867,7 +879,10 @@ fn run(cli: Cli) -> Result<ExitCode> {
             }
             let m = raymap_format::RayMap::open_with(
                 &map,
-                raymap_format::OpenOptions { skip_damaged: true },
+                raymap_format::OpenOptions {
+                    skip_damaged: true,
+                    ..Default::default()
+                },
             )?;
             let (found, rays) = m.verify();
             let problems: Vec<String> = m

@@ -55,10 +55,20 @@ pub enum CriterionPlanArg {
 }
 
 pub(crate) fn open(map: &Path, a: OpenArgs) -> Result<Selector> {
+    open_share(map, a, None)
+}
+
+/// [`open`] with only the parts of `share` (`select --parts K/N`).
+pub(crate) fn open_share(
+    map: &Path,
+    a: OpenArgs,
+    share: Option<raymap_format::shard::ShardInfo>,
+) -> Result<Selector> {
     let m = raymap_format::RayMap::open_with(
         map,
         raymap_format::OpenOptions {
             skip_damaged: a.skip_damaged,
+            parts: share,
         },
     )?;
     if !m.damaged().is_empty() {
@@ -243,6 +253,8 @@ pub struct SelectArgs<'a> {
     pub explain: bool,
     pub output: Option<&'a Path>,
     pub json: bool,
+    /// Only this share of the parts (`--parts K/N`).
+    pub parts: Option<raymap_format::shard::ShardInfo>,
     pub open: OpenArgs,
 }
 
@@ -259,7 +271,7 @@ fn say_selected(s: &Selector, n: u64, start: Instant) -> u64 {
 }
 
 pub fn select(a: SelectArgs) -> Result<()> {
-    let s = open(a.map, a.open)?;
+    let s = open_share(a.map, a.open, a.parts)?;
     // Parsed once: the tree is bound here and printed in its JSON form below.
     let criterion = raymap_sql::parse_any(a.criterion)?;
     let node = criterion.bind(&s.map().manifest().scene, a.criterion)?;

@@ -298,3 +298,47 @@ fn the_cluster_examples_trace_the_run() {
         k8s.contains("completionMode: Indexed") && k8s.contains("raymap merge /data/run/shard-*")
     );
 }
+
+/// `select --parts K/N`: a selection run as N shares (the distributable leaf of
+/// docs/distributed.md); the shares' ids together are the whole selection, each once.
+#[test]
+fn a_selection_runs_as_shares_of_the_parts() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = trace(dir.path(), "map", &[]);
+    let m = p(&map);
+    let criterion = "detected(screen) and not refraction(prism) >= 3";
+    let ids = |extra: &[&str]| -> Vec<u64> {
+        let mut args = vec!["select", m, criterion];
+        args.extend_from_slice(extra);
+        let o = raymap(&args);
+        assert!(o.status.success(), "{}", text(&o));
+        String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .map(|l| l.trim().parse().expect("an id"))
+            .collect()
+    };
+    let whole = ids(&[]);
+    assert!(whole.len() > 1000, "{} rays: a weak test", whole.len());
+    for n in [1u32, 3, 7] {
+        let mut shares: Vec<u64> = Vec::new();
+        for k in 0..n {
+            let share = ids(&["--parts", &format!("{k}/{n}")]);
+            assert!(share.windows(2).all(|w| w[0] < w[1]), "ascending");
+            shares.extend(share);
+        }
+        shares.sort_unstable();
+        assert_eq!(shares, whole, "{n} shares");
+    }
+    let o = raymap(&["select", m, criterion, "--parts", "0/2", "--sql", "duckdb"]);
+    assert!(
+        !o.status.success() && text(&o).contains("--parts selects a share"),
+        "{}",
+        text(&o)
+    );
+    let o = raymap(&["select", m, criterion, "--parts", "2/2"]);
+    assert!(
+        !o.status.success() && text(&o).contains("K runs from 0 to N - 1"),
+        "{}",
+        text(&o)
+    );
+}

@@ -25,6 +25,10 @@ use crate::store::{self, Source, list_names};
 pub struct OpenOptions {
     /// Leave damaged parts out (listed by [`RayMap::damaged`]) instead of failing.
     pub skip_damaged: bool,
+    /// Open only the parts `p` with `p % count == index`: one share of a selection run on
+    /// many machines (a ray never spans parts, so the shares' ids together are the whole
+    /// map's). The map's detector results stay the whole run's.
+    pub parts: Option<crate::manifest::ShardInfo>,
 }
 
 /// One table file of a part.
@@ -249,6 +253,10 @@ impl RayMap {
                     uncommitted.push(dir.join(n));
                 }
             }
+        }
+        // A share of the parts (after the uncommitted ones were told apart by every name).
+        if let Some(share) = options.parts {
+            committed.retain(|(_, i, _)| share.holds(u64::from(*i)));
         }
         let opened = open_parts(&root, &committed, &manifest, &sizes);
         let mut parts = Vec::new();

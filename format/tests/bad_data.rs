@@ -91,7 +91,14 @@ fn truncated_part_is_named_and_other_parts_stay_readable() {
     assert!(err.contains("part-0000-000001.parquet"), "{err}");
     assert!(err.contains("truncated"), "{err}");
 
-    let map = RayMap::open_with(&root, OpenOptions { skip_damaged: true }).expect("skip");
+    let map = RayMap::open_with(
+        &root,
+        OpenOptions {
+            skip_damaged: true,
+            ..OpenOptions::default()
+        },
+    )
+    .expect("skip");
     assert_eq!(map.damaged().len(), 1);
     assert_eq!(map.ray_count(), 20);
     let ids: Vec<u64> = map.rays().map(|r| r.expect("ray").id).collect();

@@ -119,7 +119,7 @@ proptest! {
         }
         std::fs::write(&path, &bytes).map_err(|e| TestCaseError::fail(e.to_string()))?;
         // Must not panic; errors must name the file.
-        match RayMap::open_with(&root, OpenOptions { skip_damaged: true }) {
+        match RayMap::open_with(&root, OpenOptions { skip_damaged: true, ..OpenOptions::default() }) {
             Ok(map) => {
                 let (problems, _) = map.verify();
                 for p in problems.iter().chain(map.damaged()) {

@@ -215,6 +215,7 @@ impl Maps {
             &dir,
             raymap_format::OpenOptions {
                 skip_damaged: self.skip_damaged,
+                ..Default::default()
             },
         )?;
         let s = Arc::new(Selector::new(map, self.options)?);
