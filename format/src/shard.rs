@@ -277,6 +277,10 @@ fn difference(a: &Manifest, b: &Manifest) -> Option<String> {
     None
 }
 
+/// A part as a merge has taken it in: where its grid came from, the grid's cells, and how
+/// many of its files were linked.
+type MergedPart = (PathBuf, Vec<PartCell>, u64);
+
 /// Merges the shards of one run (`raymap trace --shard K/N`, every K from 0 to N - 1) into
 /// the new map `out`: their part files linked in, their detector grids summed in part
 /// order, the manifest of the whole run. The shards stay as they are. Refused, naming the
@@ -284,6 +288,7 @@ fn difference(a: &Manifest, b: &Manifest) -> Option<String> {
 /// interrupted.
 pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
     let remote_out = store::is_remote(out);
+    let involves_store = remote_out || shards.iter().any(|s| store::is_remote(s));
     let taken = if remote_out {
         store::exists(&out.join(crate::manifest::MANIFEST_FILE))?
     } else {
@@ -454,9 +459,12 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
                 (vec![0.0; n], vec![0.0; n], vec![0; n])
             })
             .collect();
-        for p in 0..parts {
+        // One part: its grid's cells read and its files linked (copied, in a store).
+        let one_part = |p: u64| -> Result<Option<MergedPart>> {
             let k = (p % u64::from(count)) as usize;
-            let Some(shard) = by_index[k] else { continue };
+            let Some(shard) = by_index[k] else {
+                return Ok(None);
+            };
             let part_name = part_file_name(run.run, p as u32);
             let cells_path = shard.join(DETECTOR_PARTS_DIR).join(&part_name);
             if !present.contains(&cells_path) {
@@ -466,30 +474,68 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
                     cells_path.display()
                 )));
             }
-            for c in read_part_cells(&cells_path)? {
-                let Some(g) = grids.get_mut(usize::from(c.detector)) else {
-                    return Err(Error::corrupt(
-                        &cells_path,
-                        format!("detector {} out of range", c.detector),
-                    ));
-                };
-                let i = c.cell as usize * channels + usize::from(c.channel);
-                if i >= g.0.len() {
-                    return Err(Error::corrupt(
-                        &cells_path,
-                        format!("cell {} out of range", c.cell),
-                    ));
-                }
-                g.0[i] += c.flux;
-                g.1[i] += c.flux_sq;
-                g.2[i] += c.hits;
-            }
+            let cells = read_part_cells(&cells_path)?;
+            let mut linked = 0;
             for d in &dirs {
                 let from = shard.join(d).join(&part_name);
                 if present.contains(&from) {
                     store::link(&from, &dest.join(d).join(&part_name))?;
-                    files += 1;
+                    linked += 1;
                 }
+            }
+            Ok(Some((cells_path, cells, linked)))
+        };
+        // Where a store is involved every read and copy is a request, and a store answers
+        // many at once far faster than one after another: parts go through in windows,
+        // side by side within one. The grids are still added in part order, as one machine
+        // adds them, and the first failure in part order is the one reported.
+        let window = if involves_store {
+            crate::upload::UPLOADS
+        } else {
+            1
+        };
+        for start in (0..parts).step_by(window) {
+            let these: Vec<u64> = (start..(start + window as u64).min(parts)).collect();
+            let done: Vec<Result<Option<MergedPart>>> = if these.len() == 1 {
+                vec![one_part(these[0])]
+            } else {
+                std::thread::scope(|s| {
+                    let handles: Vec<_> = these
+                        .iter()
+                        .map(|&p| s.spawn(move || one_part(p)))
+                        .collect();
+                    handles
+                        .into_iter()
+                        .map(|h| {
+                            h.join()
+                                .unwrap_or_else(|_| Err(invalid("a merge thread panicked".into())))
+                        })
+                        .collect()
+                })
+            };
+            for d in done {
+                let Some((cells_path, cells, linked)) = d? else {
+                    continue;
+                };
+                for c in cells {
+                    let Some(g) = grids.get_mut(usize::from(c.detector)) else {
+                        return Err(Error::corrupt(
+                            &cells_path,
+                            format!("detector {} out of range", c.detector),
+                        ));
+                    };
+                    let i = c.cell as usize * channels + usize::from(c.channel);
+                    if i >= g.0.len() {
+                        return Err(Error::corrupt(
+                            &cells_path,
+                            format!("cell {} out of range", c.cell),
+                        ));
+                    }
+                    g.0[i] += c.flux;
+                    g.1[i] += c.flux_sq;
+                    g.2[i] += c.hits;
+                }
+                files += linked;
             }
         }
         let geometry = first_path.join(crate::geometry::GEOMETRY_FILE);

@@ -10,8 +10,8 @@ use bytes::Bytes;
 use crate::error::{Error, Result};
 use crate::store::{exists, list_names, read_if_exists, remove, write};
 
-/// Parts uploaded side by side.
-const UPLOADS: usize = 8;
+/// Parts uploaded (or, by a merge into or out of a store, copied) side by side.
+pub(crate) const UPLOADS: usize = 8;
 
 /// What [`upload`] sent.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
