@@ -3,16 +3,21 @@
 
     cargo build --release -p raymap-cli                 # or RAYMAP=path/to/raymap
     .ci/deps                                            # moto[server]
-    python3 benches/store.py [--rays 4000000]
+    python3 benches/store.py [--rays 4000000] [--latency-ms 20]
 
 Starts moto's S3 server on 127.0.0.1 (on this machine: its cores serve the store too, so the
 store's figures are what a store next to the machine costs, not a remote one), traces
 examples/lens.toml (all rays saved) into a local directory and into s3://bench/..., as one
 map and as 2 shards merged in the store, and times the suite's selective and whole-tree
 criteria on both. Prints a Markdown table of wall seconds.
+
+--latency-ms puts a proxy on 127.0.0.1 between raymap and the server that holds back the
+first bytes of each request by that long: a store that far away, where requests one after
+another cost what moto's own speed hides.
 """
 
 import argparse
+import asyncio
 import os
 import platform
 import shutil
@@ -20,6 +25,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -32,9 +38,45 @@ def timed(*args, env):
     return time.time() - t, out
 
 
+def latency_proxy(to_port, seconds):
+    """A proxy to 127.0.0.1:to_port on a port of its own; the bytes from the client wait
+    `seconds` where they begin a request (they follow a quiet spell of over 5 ms)."""
+    ready = threading.Event()
+    out = {}
+
+    async def pump(reader, writer, delay):
+        last = 0.0
+        try:
+            while data := await reader.read(1 << 16):
+                if delay and time.monotonic() - last > 0.005:
+                    await asyncio.sleep(delay)
+                last = time.monotonic()
+                writer.write(data)
+                await writer.drain()
+        except (ConnectionError, OSError):
+            pass
+        finally:
+            writer.close()
+
+    async def handle(cr, cw):
+        sr, sw = await asyncio.open_connection("127.0.0.1", to_port)
+        await asyncio.gather(pump(cr, sw, seconds), pump(sr, cw, 0.0))
+
+    async def serve():
+        server = await asyncio.start_server(handle, "127.0.0.1", 0)
+        out["port"] = server.sockets[0].getsockname()[1]
+        ready.set()
+        await server.serve_forever()
+
+    threading.Thread(target=lambda: asyncio.run(serve()), daemon=True).start()
+    ready.wait(10)
+    return out["port"]
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--rays", type=int, default=4_000_000)
+    ap.add_argument("--latency-ms", type=float, default=0.0)
     a = ap.parse_args()
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -51,7 +93,8 @@ def main():
                 time.sleep(0.1)
         import urllib.request
         urllib.request.urlopen(urllib.request.Request(f"http://127.0.0.1:{port}/bench", method="PUT"))
-        env = dict(os.environ, AWS_ENDPOINT_URL=f"http://127.0.0.1:{port}", AWS_ALLOW_HTTP="true",
+        via = latency_proxy(port, a.latency_ms / 1000) if a.latency_ms else port
+        env = dict(os.environ, AWS_ENDPOINT_URL=f"http://127.0.0.1:{via}", AWS_ALLOW_HTTP="true",
                    AWS_ACCESS_KEY_ID="bench", AWS_SECRET_ACCESS_KEY="bench", AWS_REGION="us-east-1")
         scene = os.path.join(selection.ROOT, "examples/lens.toml")
         n = str(a.rays)
@@ -89,7 +132,8 @@ def main():
                 sys.exit(f"{what}: the answers differ\n{ol}\n{os3}")
             rows.append((what, tl, ts))
         print(f"{os.cpu_count()} cores, {platform.processor() or platform.machine()}; "
-              f"moto S3 server on the same machine\n")
+              f"moto S3 server on the same machine"
+              + (f", {a.latency_ms:g} ms added to each request" if a.latency_ms else "") + "\n")
         print("| step | local disk (s) | moto S3 on 127.0.0.1 (s) |")
         print("|---|---|---|")
         for what, tl, ts in rows:
