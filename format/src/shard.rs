@@ -489,11 +489,7 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
         // many at once far faster than one after another: parts go through in windows,
         // side by side within one. The grids are still added in part order, as one machine
         // adds them, and the first failure in part order is the one reported.
-        let window = if involves_store {
-            crate::upload::UPLOADS
-        } else {
-            1
-        };
+        let window = if involves_store { store::AT_ONCE } else { 1 };
         for start in (0..parts).step_by(window) {
             let these: Vec<u64> = (start..(start + window as u64).min(parts)).collect();
             let done: Vec<Result<Option<MergedPart>>> = if these.len() == 1 {

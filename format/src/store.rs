@@ -59,6 +59,10 @@ pub fn scheme(path: &Path) -> Option<&str> {
     ok.then_some(scheme)
 }
 
+/// How many parts an upload or a merge with a store sends side by side: a store answers
+/// many requests at once far faster than one after another.
+pub(crate) const AT_ONCE: usize = 8;
+
 /// Whether `path` names an object store location instead of a local file.
 pub fn is_remote(path: &Path) -> bool {
     scheme(path).is_some()

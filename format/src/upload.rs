@@ -10,9 +10,6 @@ use bytes::Bytes;
 use crate::error::{Error, Result};
 use crate::store::{exists, list_names, read_if_exists, remove, write};
 
-/// Parts uploaded (or, by a merge into or out of a store, copied) side by side.
-pub(crate) const UPLOADS: usize = 8;
-
 /// What [`upload`] sent.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Uploaded {
@@ -104,7 +101,7 @@ pub fn upload(local: &Path, to: &Path) -> Result<Uploaded> {
     };
     let next = AtomicUsize::new(0);
     let workers = if crate::store::is_remote(to) {
-        UPLOADS.min(parts.len())
+        crate::store::AT_ONCE.min(parts.len())
     } else {
         1
     };
