@@ -485,33 +485,15 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
             }
             Ok(Some((cells_path, cells, linked)))
         };
-        // Where a store is involved every read and copy is a request, and a store answers
-        // many at once far faster than one after another: parts go through in windows,
-        // side by side within one. The grids are still added in part order, as one machine
-        // adds them, and the first failure in part order is the one reported.
-        let window = if involves_store { store::AT_ONCE } else { 1 };
-        for start in (0..parts).step_by(window) {
-            let these: Vec<u64> = (start..(start + window as u64).min(parts)).collect();
-            let done: Vec<Result<Option<MergedPart>>> = if these.len() == 1 {
-                vec![one_part(these[0])]
-            } else {
-                std::thread::scope(|s| {
-                    let handles: Vec<_> = these
-                        .iter()
-                        .map(|&p| s.spawn(move || one_part(p)))
-                        .collect();
-                    handles
-                        .into_iter()
-                        .map(|h| {
-                            h.join()
-                                .unwrap_or_else(|_| Err(invalid("a merge thread panicked".into())))
-                        })
-                        .collect()
-                })
-            };
-            for d in done {
-                let Some((cells_path, cells, linked)) = d? else {
-                    continue;
+        // Where a store is involved every read and copy is a request: parts go side by
+        // side, and their grids are still added in part order, as one machine adds them.
+        store::in_windows(
+            parts as usize,
+            involves_store,
+            |p| one_part(p as u64),
+            |done| {
+                let Some((cells_path, cells, linked)) = done else {
+                    return Ok(());
                 };
                 for c in cells {
                     let Some(g) = grids.get_mut(usize::from(c.detector)) else {
@@ -532,8 +514,9 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
                     g.2[i] += c.hits;
                 }
                 files += linked;
-            }
-        }
+                Ok(())
+            },
+        )?;
         let geometry = first_path.join(crate::geometry::GEOMETRY_FILE);
         if store::exists(&geometry)? {
             store::link(&geometry, &dest.join(crate::geometry::GEOMETRY_FILE))?;

@@ -63,6 +63,41 @@ pub fn scheme(path: &Path) -> Option<&str> {
 /// many requests at once far faster than one after another.
 pub(crate) const AT_ONCE: usize = 8;
 
+/// `work(i)` for every `i` in `0..n`, [`AT_ONCE`] side by side where `side_by_side`, one
+/// after another otherwise. `each` takes the results in the order of `i`, a window of
+/// [`AT_ONCE`] at a time (so that order-dependent sums stay as one thread makes them), and
+/// the first error in that order stops the work after its window.
+pub(crate) fn in_windows<T: Send>(
+    n: usize,
+    side_by_side: bool,
+    work: impl Fn(usize) -> Result<T> + Sync,
+    mut each: impl FnMut(T) -> Result<()>,
+) -> Result<()> {
+    let window = if side_by_side { AT_ONCE } else { 1 };
+    for start in (0..n).step_by(window) {
+        let end = (start + window).min(n);
+        let done: Vec<Result<T>> = if end - start == 1 {
+            vec![work(start)]
+        } else {
+            let work = &work;
+            std::thread::scope(|s| {
+                let handles: Vec<_> = (start..end).map(|i| s.spawn(move || work(i))).collect();
+                handles
+                    .into_iter()
+                    .map(|h| {
+                        h.join()
+                            .unwrap_or_else(|_| Err(Error::invalid("a worker thread panicked")))
+                    })
+                    .collect()
+            })
+        };
+        for d in done {
+            each(d?)?;
+        }
+    }
+    Ok(())
+}
+
 /// Whether `path` names an object store location instead of a local file.
 pub fn is_remote(path: &Path) -> bool {
     scheme(path).is_some()

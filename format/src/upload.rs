@@ -3,7 +3,7 @@
 //! upload cut short reads as an interrupted run.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use bytes::Bytes;
 
@@ -99,42 +99,12 @@ pub fn upload(local: &Path, to: &Path) -> Result<Uploaded> {
         }
         Ok(())
     };
-    let next = AtomicUsize::new(0);
-    let workers = if crate::store::is_remote(to) {
-        crate::store::AT_ONCE.min(parts.len())
-    } else {
-        1
-    };
-    let failed: Vec<Error> = std::thread::scope(|s| {
-        let handles: Vec<_> = (0..workers)
-            .map(|_| {
-                s.spawn(|| -> Result<()> {
-                    loop {
-                        let i = next.fetch_add(1, Ordering::Relaxed);
-                        let Some(name) = parts.get(i) else {
-                            return Ok(());
-                        };
-                        if let Err(e) = part(name) {
-                            // The others stop at their next part.
-                            next.store(parts.len(), Ordering::Relaxed);
-                            return Err(e);
-                        }
-                    }
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .filter_map(|h| match h.join() {
-                Ok(Ok(())) => None,
-                Ok(Err(e)) => Some(e),
-                Err(_) => Some(Error::invalid("an upload thread panicked")),
-            })
-            .collect()
-    });
-    if let Some(e) = failed.into_iter().next() {
-        return Err(e);
-    }
+    crate::store::in_windows(
+        parts.len(),
+        crate::store::is_remote(to),
+        |i| part(&parts[i]),
+        |()| Ok(()),
+    )?;
     for name in list_names(&local.join(crate::files::DETECTOR_RESULTS_DIR))? {
         if name.starts_with('.') {
             continue;
