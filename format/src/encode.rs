@@ -16,10 +16,10 @@
 //! - each column chunk is one data page (a flat column's more when it holds over
 //!   [`PAGE_ROWS`] rows), and a zstd context lives as long as the writer.
 //!
-//! Page headers, column-chunk metadata, the offset index and the footer are written by
-//! parquet-rs (`SerializedPageWriter`, `SerializedRowGroupWriter::append_column`), so the
-//! files are the same standard Parquet that every reader takes, with column-chunk min/max
-//! statistics as before. Tests check every column type, nulls, edge values and page splits
+//! Page headers are written by [`crate::page`], with each page's CRC-32 (parquet-rs's page
+//! writer leaves that field empty); column-chunk metadata, the offset index and the footer
+//! by parquet-rs (`SerializedRowGroupWriter::append_column`), so the files are the same
+//! standard Parquet that every reader takes, with column-chunk min/max statistics as before. Tests check every column type, nulls, edge values and page splits
 //! against parquet-rs's own reader and statistics (`format/tests/encoder.rs`), and pyarrow.
 //!
 //! Each encoding is its own `#[inline(never)]` function so that a profile of a trace names
@@ -32,14 +32,25 @@ use arrow_array::types::ArrowPrimitiveType;
 use arrow_array::{Array, ArrayRef, RecordBatch};
 use arrow_schema::{DataType, SchemaRef};
 use parquet::basic::{Compression, Encoding, EncodingMask, SortOrder, Type as PhysicalType};
-use parquet::column::page::{CompressedPage, Page, PageWriter};
 use parquet::column::writer::ColumnCloseResult;
 use parquet::errors::{ParquetError, Result};
+use parquet::file::metadata::KeyValue;
 use parquet::file::metadata::{ColumnChunkMetaData, OffsetIndexBuilder};
 use parquet::file::properties::{EnabledStatistics, WriterProperties};
 use parquet::file::statistics::{Statistics, ValueStatistics};
-use parquet::file::writer::{SerializedFileWriter, SerializedPageWriter, TrackedWrite};
+use parquet::file::writer::SerializedFileWriter;
 use parquet::schema::types::ColumnDescPtr;
+
+use crate::page::{PAGE_CRC_KEY, PAGE_CRC_VALUE, PageKind, write_page};
+
+/// Whether writers put each page's CRC-32 in its header: always, unless the environment sets
+/// `RAYMAP_PAGE_CRC=off`, which exists only to write the same map without checksums for the
+/// benchmark of what checking costs (`benches/crc.py`); such a map reads as one written
+/// before checksums, and `raymap info` lists its parts as unchecked.
+pub fn page_crc_enabled() -> bool {
+    static ON: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *ON.get_or_init(|| std::env::var("RAYMAP_PAGE_CRC").map_or(true, |v| v != "off"))
+}
 
 /// Rows per data page at most; a chunk's column is one page below this.
 pub const PAGE_ROWS: usize = 1 << 20;
@@ -138,6 +149,9 @@ pub struct FlatWriter<W: Write + Send> {
     plans: Vec<ColumnPlan>,
     scratch: Scratch,
     page_rows: usize,
+    /// Write each page's CRC-32 in its header (always, but for the benchmark of the cost of
+    /// checking, which needs the same map without them).
+    crc: bool,
 }
 
 impl<W: Write + Send> FlatWriter<W> {
@@ -203,6 +217,7 @@ impl<W: Write + Send> FlatWriter<W> {
                     },
                 ),
                 (DataType::Float32, PhysicalType::FLOAT) => (false, Order::Float),
+                (DataType::Float64, PhysicalType::DOUBLE) => (true, Order::Float),
                 (dt, _) => {
                     return Err(ParquetError::NYI(format!(
                         "the flat writer does not write column `{}` of type {dt}",
@@ -261,13 +276,21 @@ impl<W: Write + Send> FlatWriter<W> {
             };
             scratch.zstd_level = zstd_level;
         }
-        let file = SerializedFileWriter::new(sink, descr.root_schema_ptr(), Arc::new(props))?;
+        let mut file = SerializedFileWriter::new(sink, descr.root_schema_ptr(), Arc::new(props))?;
+        let crc = page_crc_enabled();
+        if crc {
+            file.append_key_value_metadata(KeyValue::new(
+                PAGE_CRC_KEY.to_string(),
+                PAGE_CRC_VALUE.to_string(),
+            ));
+        }
         Ok(FlatWriter {
             file,
             schema,
             plans,
             scratch,
             page_rows: PAGE_ROWS,
+            crc,
         })
     }
 
@@ -290,7 +313,7 @@ impl<W: Write + Send> FlatWriter<W> {
         }
         let mut rg = self.file.next_row_group()?;
         for (plan, array) in self.plans.iter().zip(batch.columns()) {
-            let (bytes, close) = self.scratch.column(plan, array, self.page_rows)?;
+            let (bytes, close) = self.scratch.column(plan, array, self.page_rows, self.crc)?;
             rg.append_column(&bytes, close)?;
             // The chunk's buffer serves the next column (no copy: nothing else holds it).
             self.scratch.chunk = Vec::from(bytes);
@@ -368,6 +391,7 @@ impl Scratch {
         plan: &ColumnPlan,
         array: &ArrayRef,
         page_rows: usize,
+        crc: bool,
     ) -> Result<(bytes::Bytes, ColumnCloseResult)> {
         let items;
         let values = if plan.list {
@@ -388,13 +412,13 @@ impl Scratch {
         if plan.wide {
             let mut bits = std::mem::take(&mut self.bits64);
             let out = physical_bits64(values, &mut bits)
-                .and_then(|()| self.column_of(plan, array, page_rows, &bits));
+                .and_then(|()| self.column_of(plan, array, page_rows, crc, &bits));
             self.bits64 = bits;
             out
         } else {
             let mut bits = std::mem::take(&mut self.bits32);
             let out = physical_bits32(values, &mut bits)
-                .and_then(|()| self.column_of(plan, array, page_rows, &bits));
+                .and_then(|()| self.column_of(plan, array, page_rows, crc, &bits));
             self.bits32 = bits;
             out
         }
@@ -405,6 +429,7 @@ impl Scratch {
         plan: &ColumnPlan,
         array: &ArrayRef,
         page_rows: usize,
+        crc: bool,
         bits: &[P],
     ) -> Result<(bytes::Bytes, ColumnCloseResult)> {
         let rows = array.len();
@@ -444,33 +469,34 @@ impl Scratch {
             encodings.push(Encoding::RLE);
         }
 
-        let mut buf = std::mem::take(&mut self.chunk);
-        buf.clear();
-        let mut sink = TrackedWrite::new(buf);
+        let mut sink = std::mem::take(&mut self.chunk);
+        sink.clear();
         let mut uncompressed_total = 0i64;
         let mut compressed_total = 0i64;
         let mut dictionary_offset = None;
         let mut data_offset = None;
         let mut offsets = OffsetIndexBuilder::new();
         {
-            let mut pages = SerializedPageWriter::new(&mut sink);
             if kind == Kind::Dictionary {
                 encodings.push(Encoding::PLAIN);
                 self.page.clear();
                 plain(&mut self.page, &self.dict.values, P::BYTES);
-                let (buf, size) = self.compress(plan.compression)?;
-                let spec = pages.write_page(CompressedPage::new(
-                    Page::DictionaryPage {
-                        buf,
-                        num_values: self.dict.values.len() as u32,
+                let size = self.page.len();
+                let values = self.dict.values.len() as u32;
+                let stored = self.compress(plan.compression)?;
+                let spec = write_page(
+                    &mut sink,
+                    PageKind::Dictionary {
+                        values,
                         encoding: Encoding::PLAIN,
-                        is_sorted: false,
                     },
                     size,
-                ))?;
+                    stored,
+                    crc,
+                );
                 dictionary_offset = Some(spec.offset as i64);
-                uncompressed_total += spec.uncompressed_size as i64;
-                compressed_total += spec.compressed_size as i64;
+                uncompressed_total += spec.uncompressed as i64;
+                compressed_total += spec.compressed as i64;
             }
             let mut value_start = 0;
             let mut row = 0;
@@ -502,23 +528,25 @@ impl Scratch {
                         rle_hybrid(&mut self.page, &self.indices[range], width);
                     }
                 }
-                let (buf, size) = self.compress(plan.compression)?;
-                let spec = pages.write_page(CompressedPage::new(
-                    Page::DataPage {
-                        buf,
-                        num_values: levels as u32,
+                let size = self.page.len();
+                let stored = self.compress(plan.compression)?;
+                let spec = write_page(
+                    &mut sink,
+                    PageKind::Data {
+                        values: levels as u32,
                         encoding: data_encoding,
-                        def_level_encoding: Encoding::RLE,
-                        rep_level_encoding: Encoding::RLE,
-                        statistics: None,
+                        def_levels: Encoding::RLE,
+                        rep_levels: Encoding::RLE,
                     },
                     size,
-                ))?;
+                    stored,
+                    crc,
+                );
                 data_offset.get_or_insert(spec.offset as i64);
-                offsets.append_offset_and_size(spec.offset as i64, spec.compressed_size as i32);
+                offsets.append_offset_and_size(spec.offset as i64, spec.compressed as i32);
                 offsets.append_row_count(n as i64);
-                uncompressed_total += spec.uncompressed_size as i64;
-                compressed_total += spec.compressed_size as i64;
+                uncompressed_total += spec.uncompressed as i64;
+                compressed_total += spec.compressed as i64;
                 value_start += values;
                 row += n;
             }
@@ -534,7 +562,7 @@ impl Scratch {
         if let Some(s) = statistics {
             meta = meta.set_statistics(s);
         }
-        let bytes = bytes::Bytes::from(sink.into_inner()?);
+        let bytes = bytes::Bytes::from(sink);
         let close = ColumnCloseResult {
             bytes_written: bytes.len() as u64,
             rows_written: rows as u64,
@@ -548,19 +576,18 @@ impl Scratch {
 
     /// The page in `self.page`, compressed as the column says, and its uncompressed size.
     #[inline(never)]
-    fn compress(&mut self, compression: Compression) -> Result<(bytes::Bytes, usize)> {
+    fn compress(&mut self, compression: Compression) -> Result<&[u8]> {
         let size = self.page.len();
-        let buf = match (compression, self.zstd.as_mut()) {
+        match (compression, self.zstd.as_mut()) {
             (Compression::ZSTD(_), Some(z)) => {
                 self.packed.clear();
                 self.packed.reserve(zstd::zstd_safe::compress_bound(size));
                 z.compress_to_buffer(&self.page, &mut self.packed)
                     .map_err(|e| ParquetError::General(format!("zstd: {e}")))?;
-                bytes::Bytes::copy_from_slice(&self.packed)
+                Ok(&self.packed)
             }
-            _ => bytes::Bytes::copy_from_slice(&self.page),
-        };
-        Ok((buf, size))
+            _ => Ok(&self.page),
+        }
     }
 }
 
@@ -604,13 +631,14 @@ fn physical_bits32(array: &ArrayRef, out: &mut Vec<u32>) -> Result<()> {
     Ok(())
 }
 
-/// The non-null values of an 8-byte column as their INT64 bits.
+/// The non-null values of an 8-byte column as their INT64 or DOUBLE bits.
 #[inline(never)]
 fn physical_bits64(array: &ArrayRef, out: &mut Vec<u64>) -> Result<()> {
     use arrow_array::types::*;
     match array.data_type() {
         DataType::Int64 => gather::<Int64Type, _>(array, out, |v| v as u64),
         DataType::UInt64 => gather::<UInt64Type, _>(array, out, |v| v),
+        DataType::Float64 => gather::<Float64Type, _>(array, out, f64::to_bits),
         dt => {
             return Err(ParquetError::General(format!(
                 "the flat writer got a {dt} column as 8-byte values"
@@ -631,8 +659,11 @@ fn statistics<P: Phys>(
     let nulls = Some(nulls);
     if bits.is_empty() {
         return match (plan.order, P::BYTES == 8) {
-            (Order::Float, _) => {
+            (Order::Float, false) => {
                 Statistics::Float(ValueStatistics::new(None, None, None, nulls, false))
+            }
+            (Order::Float, true) => {
+                Statistics::Double(ValueStatistics::new(None, None, None, nulls, false))
             }
             (order, true) => Statistics::Int64(
                 ValueStatistics::new(None, None, None, nulls, false)
@@ -646,7 +677,8 @@ fn statistics<P: Phys>(
     }
     // Branch-free folds over the whole slice, which the compiler vectorizes.
     match (plan.order, P::BYTES == 8) {
-        (Order::Float, _) => {
+        (Order::Float, true) => double_statistics(bits, nulls),
+        (Order::Float, false) => {
             // NaN left out; -0.0 below +0.0 (IEEE 754 total order), as parquet-rs writes.
             // The total-order key of a float is its bits with the magnitude bits flipped when
             // negative; NaNs are the keys beyond the infinities'.
@@ -713,6 +745,40 @@ fn statistics<P: Phys>(
             }
         }
     }
+}
+
+/// [`statistics`] of a non-empty DOUBLE column: the FLOAT fold in 64 bits.
+fn double_statistics<P: Phys>(bits: &[P], nulls: Option<u64>) -> Statistics {
+    let key = |b: u64| {
+        let i = b as i64;
+        i ^ (((i >> 63) as u64) >> 1) as i64
+    };
+    let (kmin, kmax) = (
+        key(f64::NEG_INFINITY.to_bits()),
+        key(f64::INFINITY.to_bits()),
+    );
+    let (lo, hi) = bits.iter().fold((i64::MAX, i64::MIN), |(lo, hi), &b| {
+        let k = key(b.raw());
+        let ok = k >= kmin && k <= kmax;
+        (
+            lo.min(if ok { k } else { i64::MAX }),
+            hi.max(if ok { k } else { i64::MIN }),
+        )
+    });
+    let nans = bits
+        .iter()
+        .filter(|b| f64::from_bits(b.raw()).is_nan())
+        .count() as u64;
+    let (lo, hi) = if lo <= hi {
+        (
+            Some(f64::from_bits(key(lo as u64) as u64)),
+            Some(f64::from_bits(key(hi as u64) as u64)),
+        )
+    } else {
+        let first = f64::from_bits(bits[0].raw());
+        (Some(first), Some(first))
+    };
+    Statistics::Double(ValueStatistics::new(lo, hi, None, nulls, false).with_nan_count(Some(nans)))
 }
 
 /// The smallest and largest values in the physical type's signed order, `None` when empty.

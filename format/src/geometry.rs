@@ -17,7 +17,6 @@ use std::sync::Arc;
 use arrow_array::builder::{Float32Builder, UInt16Builder, UInt32Builder};
 use arrow_array::{Array, ArrayRef, Float32Array, RecordBatch, UInt16Array, UInt32Array};
 use arrow_schema::{DataType, Field, Schema, SchemaRef};
-use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 
 use crate::error::{Error, Result};
 
@@ -78,19 +77,8 @@ pub fn read_geometry(root: &Path) -> Result<Option<Vec<Facet>>> {
     let Some(file) = crate::store::open_if_exists(&path)? else {
         return Ok(None);
     };
-    let bytes = parquet::file::reader::Length::len(&file);
-    let builder = ParquetRecordBatchReaderBuilder::try_new(file)
-        .map_err(|e| Error::corrupt(&path, format!("unreadable Parquet ({e})")))?;
-    for (i, rg) in builder.metadata().row_groups().iter().enumerate() {
-        crate::reader::check_column_chunks(&path, i, rg, bytes)?;
-    }
-    let reader = builder
-        .with_batch_size(1 << 16)
-        .build()
-        .map_err(|e| Error::corrupt(&path, format!("unreadable Parquet ({e})")))?;
     let mut out = Vec::new();
-    for batch in reader {
-        let batch = batch.map_err(|e| Error::corrupt(&path, e.to_string()))?;
+    for batch in crate::reader::read_small_table(&path, file)? {
         let column = |name: &str| {
             batch.column_by_name(name).ok_or_else(|| {
                 Error::corrupt(

@@ -53,6 +53,7 @@ pub(crate) mod files;
 pub mod geometry;
 pub mod manifest;
 pub mod names;
+pub mod page;
 pub mod paths;
 pub mod quant;
 pub mod reader;
@@ -80,6 +81,6 @@ pub use writer::{MapWriter, PartWriter};
 /// Major version of the format this crate writes and the newest it reads.
 pub const FORMAT_MAJOR: u32 = 1;
 /// Minor version this crate writes.
-pub const FORMAT_MINOR: u32 = 4;
+pub const FORMAT_MINOR: u32 = 5;
 /// `"MAJOR.MINOR"`, as stored in every file's `raymap.version` metadata.
-pub const FORMAT_VERSION: &str = "1.4";
+pub const FORMAT_VERSION: &str = "1.5";

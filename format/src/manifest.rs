@@ -40,6 +40,15 @@ pub struct Manifest {
 }
 
 impl Manifest {
+    /// Rays saved by every run: each run's traced rays (requested, for a run that did not
+    /// finish) up to its save limit.
+    pub fn saved_rays(&self) -> u64 {
+        self.runs
+            .iter()
+            .map(|r| r.save_limit.min(r.rays_traced.unwrap_or(r.rays_requested)))
+            .sum()
+    }
+
     /// A manifest of the current version for `scene`, with no runs yet.
     pub fn new(scene: SceneDictionary, created_by: impl Into<String>) -> Self {
         Manifest {

@@ -268,23 +268,7 @@ impl RayMap {
                 Err(e) => return Err(e),
             }
         }
-        let mut chunks: Vec<ChunkRef> = parts
-            .iter()
-            .enumerate()
-            .flat_map(|(pi, p)| {
-                p.file(Table::Rays)
-                    .row_groups
-                    .iter()
-                    .enumerate()
-                    .map(move |(gi, g)| ChunkRef {
-                        part: pi,
-                        row_group: gi,
-                        first_ray: g.first_ray,
-                        last_ray: g.last_ray,
-                    })
-            })
-            .collect();
-        chunks.sort_by_key(|c| c.first_ray);
+        let chunks = chunks_of(&parts);
         if let Some(w) = chunks.windows(2).find(|w| w[1].first_ray <= w[0].last_ray) {
             let a = &parts[w[0].part].file(Table::Rays).path;
             let b = &parts[w[1].part].file(Table::Rays).path;
@@ -327,6 +311,31 @@ impl RayMap {
         &self.damaged
     }
 
+    /// Leave out the part that `file` (one of its table files or its path table) belongs to,
+    /// as damaged by `why`: what a reader does with `skip_damaged` when a page of the part is
+    /// found damaged while a query runs, before it runs the query again. `false` when no
+    /// open part has that file.
+    pub fn leave_out(&mut self, file: &Path, why: Error) -> bool {
+        let Some(i) = self.parts.iter().position(|p| {
+            p.paths.as_deref() == Some(file) || p.files.values().any(|f| f.path == file)
+        }) else {
+            return false;
+        };
+        self.parts.remove(i);
+        self.chunks = chunks_of(&self.parts);
+        self.damaged.push(why);
+        true
+    }
+
+    /// Saved rays that the damaged parts left out: the rays the manifest says were saved
+    /// less those the open parts hold (0 when no part was left out).
+    pub fn rays_left_out(&self) -> u64 {
+        if self.damaged.is_empty() {
+            return 0;
+        }
+        self.manifest.saved_rays().saturating_sub(self.ray_count())
+    }
+
     /// Table files of parts that were never committed (a writer was killed); readers ignore
     /// them and the next append removes them.
     pub fn uncommitted(&self) -> &[PathBuf] {
@@ -359,6 +368,9 @@ impl RayMap {
         let f = store::open_sized(&file.path, file.bytes)?;
         let mut b = ParquetRecordBatchReaderBuilder::new_with_metadata(f, file.meta.clone())
             .with_batch_size(64 * 1024);
+        let wanted: Vec<usize> = row_groups
+            .clone()
+            .unwrap_or_else(|| (0..file.row_groups.len()).collect());
         if let Some(rg) = row_groups {
             if let Some(bad) = rg.iter().find(|&&g| g >= file.row_groups.len()) {
                 return Err(Error::invalid(format!(
@@ -405,7 +417,7 @@ impl RayMap {
             .map_err(|e| Error::corrupt(&file.path, e.to_string()))?;
         reader
             .map(|r| {
-                let batch = r.map_err(|e| Error::corrupt(&file.path, e.to_string()))?;
+                let batch = r.map_err(|e| file.damage(&wanted, e))?;
                 match &order {
                     Some(o) => batch
                         .project(o)
@@ -511,11 +523,7 @@ impl RayMap {
             }
             let path = dir.join(&name);
             let f = store::open(&path)?;
-            let reader = ParquetRecordBatchReaderBuilder::try_new(f)
-                .and_then(|b| b.with_batch_size(1 << 20).build())
-                .map_err(|e| Error::corrupt(&path, e.to_string()))?;
-            for b in reader {
-                let b = b.map_err(|e| Error::corrupt(&path, e.to_string()))?;
+            for b in read_small_table(&path, f)? {
                 if b.schema().fields() != detector_results_schema().fields() {
                     return Err(Error::corrupt(
                         &path,
@@ -528,33 +536,103 @@ impl RayMap {
         Ok(out)
     }
 
+    /// The first damaged page of the parts' files, in part order, as the error that names
+    /// its file, row group and column: for a query engine whose own reader met damage without
+    /// saying where (DataFusion's Parquet scan names no file). Reads every page of the map.
+    pub fn locate_damage(&self) -> Option<Error> {
+        let workers = if store::is_remote(&self.root) {
+            store::requests_in_flight().min(16)
+        } else {
+            std::thread::available_parallelism().map_or(1, |n| n.get())
+        };
+        store::parallel_map(self.parts.len(), workers, |pi| {
+            let part = &self.parts[pi];
+            for t in Table::ALL {
+                part.file(t).check_pages(None)?;
+            }
+            if let Some(path) = &part.paths {
+                read_path_table(path)?;
+            }
+            Ok(())
+        })
+        .into_iter()
+        .find_map(Result::err)
+    }
+
     /// Read every row of every part and rebuild every ray: the check `raymap verify` runs.
     /// Returns the problems found (one per damaged part) and the rays that decoded.
+    ///
+    /// Every page is checked as it is read: its CRC-32 (format 1.5), that it decompresses
+    /// and decodes, and the rays it holds. Parts are read side by side (a thread per core on
+    /// a local disk, 16 on a store), reported in part order. The
+    /// map's whole tables (detector results, detector grids of shards, geometry) are read
+    /// too; their damage is reported after the parts'.
     pub fn verify(&self) -> (Vec<Error>, u64) {
+        let workers = if store::is_remote(&self.root) {
+            // Each worker holds a chunk's decoded rays: a bounded number side by side.
+            store::requests_in_flight().min(16)
+        } else {
+            std::thread::available_parallelism().map_or(1, |n| n.get())
+        };
+        let per_part = store::parallel_map(self.parts.len(), workers, |pi| {
+            let mut rays = 0u64;
+            for c in self.chunks.iter().filter(|c| c.part == pi) {
+                rays += self.chunk_rays(c)?.len() as u64;
+            }
+            if let Some(path) = &self.parts[pi].paths {
+                read_path_table(path)?;
+            }
+            Ok::<u64, Error>(rays)
+        });
         let mut problems: Vec<Error> = Vec::new();
         let mut rays = 0;
-        let mut bad_parts = std::collections::HashSet::new();
-        for c in &self.chunks {
-            if bad_parts.contains(&c.part) {
-                continue;
-            }
-            match self.chunk_rays(c) {
-                Ok(r) => rays += r.len() as u64,
-                Err(e) => {
-                    bad_parts.insert(c.part);
-                    problems.push(e);
-                }
+        for r in per_part {
+            match r {
+                Ok(n) => rays += n,
+                Err(e) => problems.push(e),
             }
         }
-        for (i, p) in self.parts.iter().enumerate() {
-            if let (false, Some(path)) = (bad_parts.contains(&i), &p.paths)
-                && let Err(e) = read_path_table(path)
-            {
-                problems.push(e);
+        if let Err(e) = self.detector_results() {
+            problems.push(e);
+        }
+        if let Err(e) = crate::geometry::read_geometry(&self.root) {
+            problems.push(e);
+        }
+        let grids = self.root.join(crate::shard::DETECTOR_PARTS_DIR);
+        match list_names(&grids) {
+            Ok(names) => {
+                for n in names.iter().filter(|n| parse_part_file_name(n).is_some()) {
+                    if let Err(e) = crate::shard::read_part_cells(&grids.join(n)) {
+                        problems.push(e);
+                    }
+                }
             }
+            Err(e) => problems.push(e),
         }
         (problems, rays)
     }
+}
+
+/// The chunks of `parts` (their `rays` row groups), by first ray id.
+fn chunks_of(parts: &[Part]) -> Vec<ChunkRef> {
+    let mut chunks: Vec<ChunkRef> = parts
+        .iter()
+        .enumerate()
+        .flat_map(|(pi, p)| {
+            p.file(Table::Rays)
+                .row_groups
+                .iter()
+                .enumerate()
+                .map(move |(gi, g)| ChunkRef {
+                    part: pi,
+                    row_group: gi,
+                    first_ray: g.first_ray,
+                    last_ray: g.last_ray,
+                })
+        })
+        .collect();
+    chunks.sort_by_key(|c| c.first_ray);
+    chunks
 }
 
 /// One path of a part's table ([`crate::paths`]), decoded.
@@ -571,13 +649,9 @@ pub struct TablePath {
 /// order) is an error naming the file.
 pub fn read_path_table(path: &Path) -> Result<Vec<TablePath>> {
     let file = store::open(path)?;
-    let reader = parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(file)
-        .and_then(|b| b.build())
-        .map_err(|e| Error::corrupt(path, e.to_string()))?;
     let expected = crate::paths::paths_schema();
     let mut out: Vec<TablePath> = Vec::new();
-    for batch in reader {
-        let batch = batch.map_err(|e| Error::corrupt(path, e.to_string()))?;
+    for batch in read_small_table(path, file)? {
         if batch.schema().fields() != expected.fields() {
             return Err(Error::corrupt(
                 path,
@@ -641,25 +715,55 @@ fn open_parts(
     let open = |(run, index, name): &(u32, u32, String)| {
         open_part(root, *run, *index, name, manifest, sizes)
     };
-    if !store::is_remote(root) || committed.len() < 2 {
+    if !store::is_remote(root) {
         return committed.iter().map(open).collect();
     }
-    const WORKERS: usize = 16;
-    let per = committed.len().div_ceil(WORKERS);
-    std::thread::scope(|s| {
-        let handles: Vec<_> = committed
-            .chunks(per)
-            .map(|c| s.spawn(move || c.iter().map(open).collect::<Vec<_>>()))
-            .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| {
-                h.join().unwrap_or_else(|_| {
-                    vec![Err(Error::invalid("a thread opening parts panicked"))]
-                })
-            })
-            .collect()
-    })
+    // A part's four footers are four requests: the tables of all parts are opened side by
+    // side, then put together part by part.
+    let tables = Table::ALL.len();
+    let files: Vec<Result<Option<TableFile>>> =
+        store::parallel_map(committed.len() * tables, store::requests_in_flight(), |i| {
+            let (run, _, name) = &committed[i / tables];
+            let t = Table::ALL[i % tables];
+            if manifest.runs.get(*run as usize).is_none() {
+                return Ok(None); // `open_part` names this
+            }
+            let path = root.join(t.name()).join(name);
+            match sizes.get(&path) {
+                Some(&bytes) => open_table_file(&path, t, bytes).map(Some),
+                None => Ok(None), // `open_part` names the missing file
+            }
+        });
+    let mut files = files.into_iter();
+    committed
+        .iter()
+        .map(|c| {
+            let mut opened = BTreeMap::new();
+            let mut first_error = None;
+            for t in Table::ALL {
+                match files.next() {
+                    Some(Ok(Some(f))) => {
+                        opened.insert(t, f);
+                    }
+                    Some(Err(e)) => {
+                        first_error.get_or_insert(e);
+                    }
+                    _ => {}
+                }
+            }
+            match first_error {
+                Some(e) => Err(e),
+                None if opened.len() == tables => Ok(Part {
+                    run: c.0,
+                    index: c.1,
+                    files: opened,
+                    paths: Some(root.join(PATHS_DIR).join(&c.2)).filter(|p| sizes.contains_key(p)),
+                }),
+                // A run the manifest lacks or a missing file: the local path's message.
+                None => open(c),
+            }
+        })
+        .collect()
 }
 
 fn open_part(
@@ -843,6 +947,126 @@ impl TableFile {
     /// The file's Parquet + Arrow metadata.
     pub fn metadata(&self) -> &Arc<parquet::file::metadata::ParquetMetaData> {
         self.meta.metadata()
+    }
+
+    /// Whether every page of the file carries its CRC-32 (written by format 1.5 and later,
+    /// which says so in the footer; see [`crate::page`]). Pages of other files are read
+    /// unchecked.
+    pub fn page_checksums(&self) -> bool {
+        footer_says_checksums(self.meta.metadata())
+    }
+
+    /// Read every page of the given row groups (all when `None`) and check it: its CRC-32
+    /// where it has one, and that it decompresses. The first damaged page found, as an
+    /// error naming the file, the row group and the column.
+    pub fn check_pages(&self, row_groups: Option<&[usize]>) -> Result<()> {
+        let meta = self.meta.metadata();
+        let all: Vec<usize> = (0..meta.num_row_groups()).collect();
+        let source = Arc::new(store::open_sized(&self.path, self.bytes)?);
+        for &g in row_groups.unwrap_or(&all) {
+            let Some(rg) = meta.row_groups().get(g) else {
+                continue;
+            };
+            for column in rg.columns() {
+                if let Err(e) = check_column_pages(&source, column, rg.num_rows()) {
+                    return Err(Error::corrupt(
+                        &self.path,
+                        format!(
+                            "row group {g}, column `{}` (column chunk at byte {}): {}",
+                            column.column_path().string(),
+                            column
+                                .dictionary_page_offset()
+                                .unwrap_or(column.data_page_offset()),
+                            page_error_text(&e)
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The error for a failed read of `row_groups`: the damaged page located and named
+    /// where a page walk finds it, else the reader's own message.
+    pub(crate) fn damage(&self, row_groups: &[usize], e: impl std::fmt::Display) -> Error {
+        match self.check_pages(Some(row_groups)) {
+            Err(located) => located,
+            Ok(()) => Error::corrupt(&self.path, e.to_string()),
+        }
+    }
+}
+
+/// Every row of a small whole table (detector results and grids, geometry, a path table)
+/// read at once; damage (an unreadable footer, a column chunk outside the file, a page whose
+/// CRC-32 or compression fails) is an error naming the file, and the row group and column
+/// where a page is damaged.
+pub(crate) fn read_small_table(path: &Path, file: Source) -> Result<Vec<RecordBatch>> {
+    let bytes = parquet::file::reader::Length::len(&file);
+    let builder = ParquetRecordBatchReaderBuilder::try_new(file)
+        .map_err(|e| Error::corrupt(path, format!("unreadable Parquet ({e})")))?;
+    let meta = Arc::clone(builder.metadata());
+    for (i, rg) in meta.row_groups().iter().enumerate() {
+        check_column_chunks(path, i, rg, bytes)?;
+    }
+    let reader = builder
+        .with_batch_size(1 << 20)
+        .build()
+        .map_err(|e| Error::corrupt(path, format!("unreadable Parquet ({e})")))?;
+    let mut out = Vec::new();
+    for batch in reader {
+        match batch {
+            Ok(b) => out.push(b),
+            Err(e) => {
+                let file = TableFile {
+                    path: path.to_path_buf(),
+                    bytes,
+                    row_groups: Vec::new(),
+                    meta: ArrowReaderMetadata::try_new(meta, ArrowReaderOptions::new())
+                        .map_err(|m| Error::corrupt(path, m.to_string()))?,
+                };
+                let all: Vec<usize> = (0..file.metadata().num_row_groups()).collect();
+                return Err(file.damage(&all, e));
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Whether a footer says that every page of its file carries its CRC-32.
+pub fn footer_says_checksums(meta: &parquet::file::metadata::ParquetMetaData) -> bool {
+    meta.file_metadata().key_value_metadata().is_some_and(|kv| {
+        kv.iter().any(|e| {
+            e.key == crate::page::PAGE_CRC_KEY
+                && e.value.as_deref() == Some(crate::page::PAGE_CRC_VALUE)
+        })
+    })
+}
+
+/// Every page of one column chunk read, its CRC checked (parquet-rs's `crc` feature) and
+/// its bytes decompressed.
+fn check_column_pages(
+    source: &Arc<Source>,
+    column: &parquet::file::metadata::ColumnChunkMetaData,
+    rows: i64,
+) -> parquet::errors::Result<()> {
+    use parquet::column::page::PageReader;
+    let mut pages = parquet::file::serialized_reader::SerializedPageReader::new(
+        Arc::clone(source),
+        column,
+        rows.max(0) as usize,
+        None,
+    )?;
+    while pages.get_next_page()?.is_some() {}
+    Ok(())
+}
+
+/// A page reader's error in the words of a ray map's damage.
+pub(crate) fn page_error_text(e: &impl std::fmt::Display) -> String {
+    let text = e.to_string();
+    if text.contains("CRC checksum mismatch") {
+        "page CRC-32 mismatch: the bytes on disk are not those written".to_string()
+    } else {
+        format!("unreadable page ({text})")
     }
 }
 

@@ -17,8 +17,6 @@ use arrow_array::{
     Array, ArrayRef, Float64Array, RecordBatch, UInt16Array, UInt32Array, UInt64Array,
 };
 use arrow_schema::{DataType, Field, Schema, SchemaRef};
-use parquet::arrow::ArrowWriter;
-use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 
 use crate::error::{Error, Result};
 use crate::files::{DETECTOR_RESULTS_DIR, parse_part_file_name, part_file_name};
@@ -86,15 +84,11 @@ pub fn write_part_cells(root: &Path, run: u32, part: u32, cells: &[PartCell]) ->
     let tmp = dir.join(crate::files::tmp_name(&name));
     let batch = RecordBatch::try_new(part_cells_schema(), cols)
         .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
-    let file = std::fs::File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
-    let mut w = ArrowWriter::try_new(file, batch.schema(), None)
-        .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
-    w.write(&batch)
-        .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
-    let file = w
-        .into_inner()
-        .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
-    file.sync_all().map_err(|e| Error::io(&tmp, e))?;
+    crate::writer::write_table_file(
+        &tmp,
+        &batch,
+        crate::schema::table_properties("detector_parts"),
+    )?;
     let path = dir.join(name);
     std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))?;
     crate::files::sync_dir(&dir)
@@ -103,12 +97,8 @@ pub fn write_part_cells(root: &Path, run: u32, part: u32, cells: &[PartCell]) ->
 /// Reads a part's detector cells.
 pub fn read_part_cells(path: &Path) -> Result<Vec<PartCell>> {
     let file = store::open(path)?;
-    let reader = ParquetRecordBatchReaderBuilder::try_new(file)
-        .and_then(|b| b.build())
-        .map_err(|e| Error::corrupt(path, e.to_string()))?;
     let mut out = Vec::new();
-    for batch in reader {
-        let b = batch.map_err(|e| Error::corrupt(path, e.to_string()))?;
+    for b in crate::reader::read_small_table(path, file)? {
         let col = |i: usize| b.column(i).clone();
         let bad = || Error::corrupt(path, "unexpected detector part schema".to_string());
         let (d, c, k) = (col(0), col(1), col(2));

@@ -63,6 +63,56 @@ pub fn scheme(path: &Path) -> Option<&str> {
 /// many requests at once far faster than one after another.
 pub(crate) const AT_ONCE: usize = 8;
 
+/// How many requests a reader keeps in flight to a store while it opens a map (footers) or
+/// verifies it (parts): `RAYMAP_STORE_REQUESTS`, default 64. A store answers hundreds of
+/// requests at once; each one waits its round-trip time, so a map of many files opens in a
+/// few round trips instead of one per file.
+pub fn requests_in_flight() -> usize {
+    static N: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *N.get_or_init(|| {
+        std::env::var("RAYMAP_STORE_REQUESTS")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .filter(|&n| n > 0)
+            .unwrap_or(64)
+    })
+}
+
+/// `work(i)` for every `i` in `0..n` on at most `workers` threads taking the next `i` as
+/// they finish, the results in the order of `i`. For work that waits on a store (requests)
+/// or on the CPU (decoding) with no order of its own.
+pub fn parallel_map<T: Send>(n: usize, workers: usize, work: impl Fn(usize) -> T + Sync) -> Vec<T> {
+    let workers = workers.clamp(1, n.max(1));
+    if workers == 1 {
+        return (0..n).map(work).collect();
+    }
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let mut out: Vec<(usize, T)> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..workers)
+            .map(|_| {
+                s.spawn(|| {
+                    let mut done = Vec::new();
+                    loop {
+                        let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        if i >= n {
+                            return done;
+                        }
+                        done.push((i, work(i)));
+                    }
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            // A worker that panicked lost its results; they are the caller's bug, not
+            // damage, and the panic is passed on.
+            .flat_map(|h| h.join().unwrap_or_else(|p| std::panic::resume_unwind(p)))
+            .collect()
+    });
+    out.sort_by_key(|(i, _)| *i);
+    out.into_iter().map(|(_, t)| t).collect()
+}
+
 /// `work(i)` for every `i` in `0..n`, [`AT_ONCE`] side by side where `side_by_side`, one
 /// after another otherwise. `each` takes the results in the order of `i`, a window of
 /// [`AT_ONCE`] at a time (so that order-dependent sums stay as one thread makes them), and

@@ -14,7 +14,6 @@ use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use arrow_array::RecordBatch;
-use parquet::arrow::ArrowWriter;
 
 use crate::encode::{EncoderBuffers, FlatWriter};
 use crate::error::{Error, Result};
@@ -157,12 +156,7 @@ impl MapWriter {
         }
         let batch = crate::geometry::geometry_batch(facets)?;
         let tmp = self.root.join(tmp_name(crate::geometry::GEOMETRY_FILE));
-        let file = File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
-        let props = crate::schema::table_properties("geometry");
-        let mut w = ArrowWriter::try_new(BufWriter::new(file), batch.schema(), Some(props))
-            .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
-        w.write(&batch).map_err(|e| parquet_io(&tmp, e))?;
-        sync_closed(w.into_inner(), &tmp)?;
+        write_table_file(&tmp, &batch, crate::schema::table_properties("geometry"))?;
         std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))?;
         sync_dir(&self.root)
     }
@@ -189,15 +183,25 @@ pub(crate) fn write_detector_results_file(
     let name = format!("run-{run:04}.parquet");
 
     let tmp = dir.join(tmp_name(&name));
-    let file = File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
-    let props = detector_results_properties();
-    let mut w = ArrowWriter::try_new(BufWriter::new(file), batch.schema(), Some(props))
-        .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
-    w.write(batch).map_err(|e| parquet_io(&tmp, e))?;
-    sync_closed(w.into_inner(), &tmp)?;
+    write_table_file(&tmp, batch, detector_results_properties())?;
     let path = dir.join(name);
     std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))?;
     sync_dir(&dir)
+}
+
+/// Write `batch` as one row group of a new file at `path` with the format's encoder (every
+/// page with its CRC-32), and sync it. For the small tables beside the part files: detector
+/// results and grids, geometry, path tables.
+pub(crate) fn write_table_file(
+    path: &Path,
+    batch: &RecordBatch,
+    props: parquet::file::properties::WriterProperties,
+) -> Result<()> {
+    let file = File::create(path).map_err(|e| Error::io(path, e))?;
+    let mut w = FlatWriter::try_new(BufWriter::new(file), batch.schema(), props)
+        .map_err(|e| Error::corrupt(path, e.to_string()))?;
+    w.write(batch).map_err(|e| parquet_io(path, e))?;
+    sync_closed(w.into_inner(), path)
 }
 
 fn parquet_io(path: &Path, e: parquet::errors::ParquetError) -> Error {
@@ -427,12 +431,7 @@ impl PartWriter {
             let dir = self.root.join(PATHS_DIR);
             std::fs::create_dir_all(&dir).map_err(|e| Error::io(&dir, e))?;
             let tmp = dir.join(tmp_name(&self.name));
-            let file = File::create(&tmp).map_err(|e| Error::io(&tmp, e))?;
-            let props = crate::schema::table_properties(PATHS_DIR);
-            let mut w = ArrowWriter::try_new(BufWriter::new(file), batch.schema(), Some(props))
-                .map_err(|e| Error::corrupt(&tmp, e.to_string()))?;
-            w.write(&batch).map_err(|e| parquet_io(&tmp, e))?;
-            sync_closed(w.into_inner(), &tmp)?;
+            write_table_file(&tmp, &batch, crate::schema::table_properties(PATHS_DIR))?;
             renames.insert(0, (tmp, dir.join(&self.name)));
             dirs.push(dir);
         }

@@ -8,8 +8,8 @@
 use std::sync::Arc;
 
 use arrow_array::{
-    Array, ArrayRef, Float32Array, Int8Array, Int16Array, Int32Array, Int64Array, RecordBatch,
-    UInt8Array, UInt16Array, UInt32Array, UInt64Array,
+    Array, ArrayRef, Float32Array, Float64Array, Int8Array, Int16Array, Int32Array, Int64Array,
+    RecordBatch, UInt8Array, UInt16Array, UInt32Array, UInt64Array,
 };
 use arrow_schema::{DataType, Field, Schema, SchemaRef};
 use bytes::Bytes;
@@ -128,11 +128,29 @@ fn column(dt: &DataType, bits: &[u64], valid: Option<Vec<bool>>, g: &mut Gen) ->
                 .collect();
             Arc::new(Float32Array::from(values))
         }
+        DataType::Float64 => {
+            let values: Vec<Option<f64>> = bits
+                .iter()
+                .enumerate()
+                .map(|(i, &b)| {
+                    // The f32 patterns widened, and raw 64-bit patterns (NaNs replaced).
+                    let f = match g.below(2) {
+                        0 => f64::from(float_of(b, g)),
+                        _ => {
+                            let f = f64::from_bits(b);
+                            if f.is_nan() { -2.5 } else { f }
+                        }
+                    };
+                    valid.as_ref().is_none_or(|v| v[i]).then_some(f)
+                })
+                .collect();
+            Arc::new(Float64Array::from(values))
+        }
         other => unreachable!("no generator for {other}"),
     }
 }
 
-const TYPES: [DataType; 9] = [
+const TYPES: [DataType; 10] = [
     DataType::Int8,
     DataType::Int16,
     DataType::Int32,
@@ -142,6 +160,7 @@ const TYPES: [DataType; 9] = [
     DataType::UInt32,
     DataType::UInt64,
     DataType::Float32,
+    DataType::Float64,
 ];
 
 /// A random schema of `columns` columns and the writer settings to write it with.
@@ -168,7 +187,7 @@ fn settings(seed: u64, columns: usize) -> (SchemaRef, WriterProperties) {
         } else {
             ColumnPath::from(name.as_str())
         };
-        let float = dt == DataType::Float32;
+        let float = matches!(dt, DataType::Float32 | DataType::Float64);
         props = match g.below(if float { 3 } else { 4 }) {
             0 => props.set_column_dictionary_enabled(path, true),
             1 => props
@@ -278,6 +297,13 @@ fn comparable(a: &ArrayRef) -> ArrayRef {
             l.nulls().cloned(),
         ));
     }
+    if let Some(f) = a.as_any().downcast_ref::<Float64Array>() {
+        return Arc::new(
+            f.iter()
+                .map(|v| v.map(f64::to_bits))
+                .collect::<arrow_array::UInt64Array>(),
+        );
+    }
     match a.as_any().downcast_ref::<Float32Array>() {
         Some(f) => Arc::new(
             f.iter()
@@ -371,7 +397,8 @@ proptest! {
 }
 
 /// pyarrow (C++ decoders, not parquet-rs's) reads the same rows and statistics from the flat
-/// writer's file as from the reference writer's, for 40 random files with pages cut short.
+/// writer's file as from the reference writer's, for 40 random files with pages cut short,
+/// with its own check of the flat writer's page CRC-32s on.
 #[test]
 fn pyarrow_reads_what_the_reference_reads() {
     let dir = tempfile::tempdir().expect("tmp");
@@ -400,15 +427,20 @@ import pyarrow as pa, pyarrow.parquet as pq
 def view(k):
     if pa.types.is_float32(k.type):
         return k.view(pa.uint32())
+    if pa.types.is_float64(k.type):
+        return k.view(pa.uint64())
     if pa.types.is_list(k.type) and pa.types.is_float32(k.type.value_type):
         return k.view(pa.list_(pa.field("item", pa.uint32(), nullable=False)))
+    if pa.types.is_list(k.type) and pa.types.is_float64(k.type.value_type):
+        return k.view(pa.list_(pa.field("item", pa.uint64(), nullable=False)))
     return k
 def bits(t):
     cols = [pa.chunked_array([view(k) for k in c.chunks]) if len(c.chunks) else c for c in t.columns]
     return pa.table(cols, names=t.column_names)
 args = sys.argv[1:]
 for flat, ref in zip(args[::2], args[1::2]):
-    a, b = pq.read_table(flat), pq.read_table(ref)
+    # The flat writer's pages carry CRC-32s; pyarrow checks them here.
+    a, b = pq.read_table(flat, page_checksum_verification=True), pq.read_table(ref)
     assert a.schema.equals(b.schema), (flat, a.schema, b.schema)
     assert bits(a).equals(bits(b)), flat
     ma, mb = pq.ParquetFile(flat).metadata, pq.ParquetFile(ref).metadata
