@@ -481,6 +481,9 @@ fn draw(
             "every selected ray"
         },
         "limit_capped": capped,
+        // `--skip-damaged`: the parts left out and their saved rays, which no answer sees.
+        "damaged_parts": s.map().damaged().len(),
+        "rays_left_out_damaged": s.map().rays_left_out(),
         "colour_by": colour_name.unwrap_or("natural"),
         "legend": legend,
     });

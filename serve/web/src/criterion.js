@@ -47,3 +47,14 @@ export function withRegion(criterion, detector, region) {
   const c = criterion.trim();
   return c ? `(${c}) and ${leaf}` : leaf;
 }
+
+/** The line under the view: how many of the selected rays are drawn, and how the sample was
+ * drawn; with `--skip-damaged`, how many saved rays the damaged parts left out of every answer. */
+export function shownText(meta) {
+  let t = `${meta.rays_shown} of ${meta.rays_selected} rays shown`;
+  if (meta.rays_shown < meta.rays_selected) t += ' (sampled evenly over the selection)';
+  if (meta.damaged_parts > 0) {
+    t += `; ${meta.rays_left_out_damaged} saved rays in ${meta.damaged_parts} damaged part${meta.damaged_parts === 1 ? '' : 's'} left out (--skip-damaged)`;
+  }
+  return t;
+}

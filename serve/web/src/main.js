@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { decodeWire } from './wire.js';
-import { wordAt, sceneNames, completions, regionText, withRegion } from './criterion.js';
+import { wordAt, sceneNames, completions, regionText, withRegion, shownText } from './criterion.js';
 
 const $ = (id) => document.getElementById(id);
 const query = new URLSearchParams(location.search);
@@ -266,7 +266,7 @@ function drawRays({ meta, arrays }) {
   rayLines.renderOrder = 1;
   scene3.add(rayLines);
   drawn = { ids, first, positions, meta };
-  $('shown').textContent = `${meta.rays_shown} of ${meta.rays_selected} rays shown${meta.rays_shown < meta.rays_selected ? ' (sampled evenly over the selection)' : ''}`;
+  $('shown').textContent = shownText(meta);
   const legend = $('legend');
   legend.textContent = '';
   for (const e of meta.legend) {

@@ -1,7 +1,7 @@
 // The criterion bar's helpers, without a browser.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { wordAt, completions, regionText, withRegion, sceneNames } from '../src/criterion.js';
+import { wordAt, completions, regionText, withRegion, sceneNames, shownText } from '../src/criterion.js';
 
 test('the word at the caret', () => {
   assert.deepEqual(wordAt('refraction(len', 14), { start: 11, word: 'len' });
@@ -29,4 +29,13 @@ test('a drag becomes a region in relative coordinates, whichever way it went', (
 test('the region joins the criterion', () => {
   assert.equal(withRegion('', 'sensor', 'rect(0, 0, 1, 1)'), 'detected(sensor, rect(0, 0, 1, 1))');
   assert.equal(withRegion('a or b', 'sensor', 'rect(0, 0, 1, 1)'), '(a or b) and detected(sensor, rect(0, 0, 1, 1))');
+});
+
+test('the shown line says how the sample was drawn and what damaged parts left out', () => {
+  assert.equal(shownText({ rays_shown: 10, rays_selected: 10, damaged_parts: 0, rays_left_out_damaged: 0 }), '10 of 10 rays shown');
+  assert.equal(shownText({ rays_shown: 5, rays_selected: 10, damaged_parts: 0, rays_left_out_damaged: 0 }), '5 of 10 rays shown (sampled evenly over the selection)');
+  assert.equal(
+    shownText({ rays_shown: 5, rays_selected: 5, damaged_parts: 1, rays_left_out_damaged: 7232 }),
+    '5 of 5 rays shown; 7232 saved rays in 1 damaged part left out (--skip-damaged)',
+  );
 });
