@@ -83,6 +83,13 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
         );
     }
     let index = path_index(&map)?;
+    // Parts with a table file whose pages carry no CRC-32 (written before format 1.5).
+    let unchecked: Vec<String> = map
+        .parts()
+        .iter()
+        .filter(|p| Table::ALL.iter().any(|&t| !p.file(t).page_checksums()))
+        .map(|p| raymap_format::writer::part_file_name(p.run, p.index))
+        .collect();
     let total = map_bytes(path)?;
     let runs: Vec<_> = m
         .runs
@@ -108,6 +115,10 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
                 "rays_per_path_of_cap": raymap_format::paths::RAYS_PER_PATH,
             },
             "uncommitted_files": map.uncommitted(),
+            "page_checksums": {
+                "checked_parts": map.parts().len() - unchecked.len(),
+                "unchecked_parts": unchecked,
+            },
         });
         outln!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
@@ -208,6 +219,25 @@ pub fn info(path: &Path, as_json: bool) -> Result<()> {
         index.bytes,
         index.bytes as f64 / segments.max(1) as f64
     );
+    if unchecked.is_empty() {
+        outln!(
+            "page checksums: every page of the {} parts carries its CRC-32",
+            map.parts().len()
+        );
+    } else {
+        let shown: Vec<&str> = unchecked.iter().take(8).map(String::as_str).collect();
+        outln!(
+            "page checksums: {} of {} parts unchecked (written before format 1.5, their pages carry no CRC-32): {}{}",
+            unchecked.len(),
+            map.parts().len(),
+            shown.join(", "),
+            if unchecked.len() > shown.len() {
+                ", ..."
+            } else {
+                ""
+            }
+        );
+    }
     outln!(
         "{:<10} {:>12} {:>14} {:>10}",
         "table",
@@ -310,9 +340,24 @@ fn path_index(map: &RayMap) -> Result<PathIndexInfo> {
         raymap_format::store::list_sizes(&map.root().join(raymap_format::paths::PATHS_DIR))?
             .into_iter()
             .collect();
-    for path in map.parts().iter().filter_map(|p| p.paths.as_ref()) {
+    let tables: Vec<&std::path::PathBuf> = map
+        .parts()
+        .iter()
+        .filter_map(|p| p.paths.as_ref())
+        .collect();
+    // Side by side: on a store each table is a request, which one after another cost the
+    // round trip each (a local disk answers at once, one table after another).
+    let workers = if raymap_format::store::is_remote(map.root()) {
+        raymap_format::store::requests_in_flight()
+    } else {
+        1
+    };
+    let read = raymap_format::store::parallel_map(tables.len(), workers, |i| {
+        raymap_format::reader::read_path_table(tables[i])
+    });
+    for (path, table) in tables.into_iter().zip(read) {
         // A damaged table costs its part the index, not the whole description.
-        let table = match raymap_format::reader::read_path_table(path) {
+        let table = match table {
             Ok(t) => t,
             Err(e) => {
                 eprintln!(

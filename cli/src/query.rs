@@ -64,20 +64,82 @@ pub(crate) fn open_share(
     a: OpenArgs,
     share: Option<raymap_format::shard::ShardInfo>,
 ) -> Result<Selector> {
-    let m = raymap_format::RayMap::open_with(
+    open_leaving_out(map, a, share, &[])
+}
+
+/// Run `work` on the map; with `--skip-damaged`, a part whose page is found damaged while
+/// `work` reads it (a CRC-32 mismatch, a page that does not decode: damage that opening the
+/// map cannot see without reading every page) is left out and `work` runs again on the
+/// other parts, so that the answer is the same as for a part left out when the map opened.
+pub(crate) fn with_selector<T>(
+    map: &Path,
+    a: OpenArgs,
+    share: Option<raymap_format::shard::ShardInfo>,
+    mut work: impl FnMut(&Selector) -> Result<T>,
+) -> Result<T> {
+    let mut left_out: Vec<raymap_format::Error> = Vec::new();
+    loop {
+        let s = open_leaving_out(map, a, share, &left_out)?;
+        match work(&s) {
+            Err(e) if a.skip_damaged => match damaged_file(&e) {
+                Some(found)
+                    if !left_out
+                        .iter()
+                        .any(|l| l.path().is_some() && l.path() == found.path()) =>
+                {
+                    eprintln!(
+                        "warning: {found}; its part is left out and the query runs again (--skip-damaged)"
+                    );
+                    left_out.push(found);
+                }
+                _ => return Err(e),
+            },
+            r => return r,
+        }
+    }
+}
+
+/// The damaged file an error is about, where it is the format's damage of a table file.
+fn damaged_file(e: &anyhow::Error) -> Option<raymap_format::Error> {
+    let found = match e.downcast_ref::<raymap_sql::Error>() {
+        Some(raymap_sql::Error::Format(f)) => Some(f),
+        _ => e.downcast_ref::<raymap_format::Error>(),
+    }?;
+    match found {
+        raymap_format::Error::Corrupt { path, detail } => Some(raymap_format::Error::Corrupt {
+            path: path.clone(),
+            detail: detail.clone(),
+        }),
+        _ => None,
+    }
+}
+
+/// [`open_share`] with the parts of the files that `left_out` names left out as damaged.
+fn open_leaving_out(
+    map: &Path,
+    a: OpenArgs,
+    share: Option<raymap_format::shard::ShardInfo>,
+    left_out: &[raymap_format::Error],
+) -> Result<Selector> {
+    let mut m = raymap_format::RayMap::open_with(
         map,
         raymap_format::OpenOptions {
             skip_damaged: a.skip_damaged,
             parts: share,
         },
     )?;
+    for e in left_out {
+        if let (Some(path), raymap_format::Error::Corrupt { detail, .. }) = (e.path(), e) {
+            let path = path.to_path_buf();
+            let why = raymap_format::Error::Corrupt {
+                path: path.clone(),
+                detail: detail.clone(),
+            };
+            m.leave_out(&path, why);
+        }
+    }
     if !m.damaged().is_empty() {
-        let saved: u64 = m
-            .manifest()
-            .runs
-            .iter()
-            .map(|r| r.save_limit.min(r.rays_traced.unwrap_or(r.rays_requested)))
-            .sum();
+        let saved = m.manifest().saved_rays();
         for d in m.damaged() {
             eprintln!("warning: skipped damaged part: {d}");
         }
@@ -178,7 +240,10 @@ pub fn sql(
     output: Option<&Path>,
     open_args: OpenArgs,
 ) -> Result<()> {
-    let s = open(map, open_args)?;
+    with_selector(map, open_args, None, |s| sql_on(s, query, format, output))
+}
+
+fn sql_on(s: &Selector, query: &str, format: TableFormat, output: Option<&Path>) -> Result<()> {
     let plan = s.sql_plan(query)?;
     let schema = Arc::new(plan.schema().as_arrow().clone());
     if let Some(path) = output {
@@ -271,7 +336,10 @@ fn say_selected(s: &Selector, n: u64, start: Instant) -> u64 {
 }
 
 pub fn select(a: SelectArgs) -> Result<()> {
-    let s = open_share(a.map, a.open, a.parts)?;
+    with_selector(a.map, a.open, a.parts, |s| select_on(s, &a))
+}
+
+fn select_on(s: &Selector, a: &SelectArgs) -> Result<()> {
     // Parsed once: the tree is bound here and printed in its JSON form below.
     let criterion = raymap_sql::parse_any(a.criterion)?;
     let node = criterion.bind(&s.map().manifest().scene, a.criterion)?;
@@ -294,7 +362,7 @@ pub fn select(a: SelectArgs) -> Result<()> {
     if counting {
         // Counted as the ids stream by: constant memory however many rays are selected.
         let n = s.count(&node, a.limit)?;
-        let total = say_selected(&s, n, start);
+        let total = say_selected(s, n, start);
         if a.json {
             let v = serde_json::json!({
                 "criterion": serde_json::from_str::<serde_json::Value>(&criterion.to_json())?,
@@ -320,7 +388,7 @@ pub fn select(a: SelectArgs) -> Result<()> {
     } else {
         s.select(&node, a.limit)?
     };
-    let total = say_selected(&s, ids.len() as u64, start);
+    let total = say_selected(s, ids.len() as u64, start);
     if let Some(path) = a.output {
         let schema = Arc::new(Schema::new(vec![Field::new(
             "ray_id",

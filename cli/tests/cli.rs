@@ -195,7 +195,8 @@ fn a_missing_scene_file_is_named() {
 }
 
 /// Other engines read the tables as they are: pyarrow opens every table directory as a
-/// dataset and sees the rows `raymap info` reports, the declared sort order and zstd.
+/// dataset and sees the rows `raymap info` reports, the declared sort order and zstd, and
+/// reads every file with its own page CRC check on (and refuses a damaged page with it).
 #[test]
 fn pyarrow_reads_every_table() {
     let dir = tempfile::tempdir().expect("tmp");
@@ -221,6 +222,30 @@ assert ids == sorted(ids)
 det = pq.read_table(f"{root}/detector_results")
 out["detector_results"] = det.num_rows
 assert out == expected, (out, expected)
+# Every file with pyarrow's own page CRC check on (Arrow C++ verifies data and dictionary
+# pages): our checksums are the ones the spec defines.
+import glob, os, shutil, tempfile
+files = sorted(glob.glob(f"{root}/**/*.parquet", recursive=True))
+assert any("/paths/" in f for f in files) and any(f.endswith("geometry.parquet") for f in files), files
+for f in files:
+    pq.read_table(f, page_checksum_verification=True)
+    meta = pq.ParquetFile(f).metadata.metadata
+    assert meta[b"raymap.page_crc"] == b"crc32", (f, meta)
+# A flipped byte at the end of a column chunk (its last page's stored bytes): pyarrow with
+# verification refuses it, so the check above is not vacuous.
+seg = sorted(glob.glob(f"{root}/segments/*.parquet"))[0]
+col = pq.ParquetFile(seg).metadata.row_group(0).column(1)
+bad = os.path.join(tempfile.mkdtemp(), "bad.parquet")
+shutil.copy(seg, bad)
+with open(bad, "r+b") as fh:
+    start = col.dictionary_page_offset or col.data_page_offset
+    at = start + col.total_compressed_size - 2
+    fh.seek(at); b = fh.read(1); fh.seek(at); fh.write(bytes([b[0] ^ 0x10]))
+try:
+    pq.read_table(bad, page_checksum_verification=True)
+    raise SystemExit("pyarrow read a damaged page without complaint")
+except OSError as e:
+    assert "CRC" in str(e) or "checksum" in str(e).lower(), e
 print("pyarrow ok", out)
 "#;
     let expected = serde_json::json!({
@@ -855,4 +880,134 @@ fn info_survives_a_damaged_path_table() {
     );
     let o = raymap(&["verify", map.to_str().expect("utf8")]);
     assert_eq!(o.status.code(), Some(1), "{}", text(&o));
+}
+
+/// The end of the stored bytes of column `name` in row group `group` of `file`: the last
+/// page's data, which its CRC-32 covers.
+fn last_page_byte(file: &Path, group: usize, name: &str) -> usize {
+    use parquet::file::reader::FileReader;
+    let r = parquet::file::serialized_reader::SerializedFileReader::new(
+        std::fs::File::open(file).expect("open"),
+    )
+    .expect("footer");
+    let rg = r.metadata().row_group(group);
+    let c = rg
+        .columns()
+        .iter()
+        .find(|c| c.column_path().string() == name)
+        .expect("column");
+    let start = c.dictionary_page_offset().unwrap_or(c.data_page_offset());
+    (start + c.compressed_size()) as usize - 2
+}
+
+/// A flipped bit in a page (format 1.5): `verify` names the file, row group and column and
+/// exits 1, `verify --repair` deletes nothing for it, a query that reads the page fails
+/// naming it, and with `--skip-damaged` the query leaves the part out, says so, and counts
+/// what the map without that part counts. `info` tells checked maps from unchecked ones.
+#[test]
+fn a_damaged_page_is_named_and_its_part_left_out_with_skip_damaged() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = common::traced_lens(dir.path(), "40000");
+    let m = map.to_str().expect("utf8");
+    let info = text(&raymap(&["info", m]));
+    assert!(info.contains("page checksums: every page of the"), "{info}");
+    let criterion = "specular(lens1) or specular(lens3)";
+    let whole: u64 = stdout_line(&raymap(&["select", m, criterion, "--count", "--no-index"]))
+        .parse()
+        .expect("count");
+
+    // The expected count without part 1: the same map with that part uncommitted.
+    let without = dir.path().join("without.raymap");
+    let o = Command::new("cp")
+        .args(["-r", m, without.to_str().expect("utf8")])
+        .output()
+        .expect("cp");
+    assert!(o.status.success());
+    std::fs::remove_file(without.join("rays/part-0000-000001.parquet")).expect("rm");
+    let w = without.to_str().expect("utf8");
+    let expected: u64 = stdout_line(&raymap(&["select", w, criterion, "--count", "--no-index"]))
+        .parse()
+        .expect("count");
+    assert!(expected < whole);
+
+    let victim = map.join("segments/part-0000-000001.parquet");
+    let at = last_page_byte(&victim, 0, "events");
+    let mut bytes = std::fs::read(&victim).expect("read");
+    bytes[at] ^= 0x08;
+    std::fs::write(&victim, &bytes).expect("write");
+
+    let v = raymap(&["verify", m]);
+    let t = text(&v);
+    assert_eq!(v.status.code(), Some(1), "{t}");
+    assert!(
+        t.contains("segments/part-0000-000001.parquet: damaged: row group 0, column `events`")
+            && t.contains("page CRC-32 mismatch"),
+        "{t}"
+    );
+    let r = raymap(&["verify", m, "--repair"]);
+    assert_eq!(r.status.code(), Some(1), "{}", text(&r));
+    assert_eq!(std::fs::read(&victim).expect("still there"), bytes);
+
+    let q = raymap(&["select", m, criterion, "--count", "--no-index"]);
+    let t = text(&q);
+    assert_eq!(q.status.code(), Some(1), "{t}");
+    assert!(
+        t.contains("part-0000-000001.parquet") && t.contains("column `events`"),
+        "{t}"
+    );
+    let s = raymap(&[
+        "select",
+        m,
+        criterion,
+        "--count",
+        "--no-index",
+        "--skip-damaged",
+    ]);
+    let t = text(&s);
+    assert!(s.status.success(), "{t}");
+    assert_eq!(stdout_line(&s), expected.to_string(), "{t}");
+    assert!(
+        t.contains("its part is left out and the query runs again")
+            && t.contains("1 damaged part(s) left out"),
+        "{t}"
+    );
+    let sql = raymap(&[
+        "sql",
+        m,
+        "SELECT count(*) AS n FROM segments WHERE events > 0",
+        "--skip-damaged",
+    ]);
+    assert!(sql.status.success(), "{}", text(&sql));
+}
+
+/// A map written without checksums (as before format 1.5) reads as before, and `info` lists
+/// its parts as unchecked.
+#[test]
+fn a_map_without_checksums_reads_and_is_listed_as_unchecked() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = dir.path().join("old.raymap");
+    let o = Command::new(env!("CARGO_BIN_EXE_raymap"))
+        .args([
+            "trace",
+            example("prism.toml").to_str().expect("utf8"),
+            "-o",
+            map.to_str().expect("utf8"),
+            "--rays",
+            "5000",
+        ])
+        .env("RAYMAP_PAGE_CRC", "off")
+        .output()
+        .expect("run");
+    assert!(o.status.success(), "{}", text(&o));
+    let m = map.to_str().expect("utf8");
+    let info = text(&raymap(&["info", m]));
+    assert!(
+        info.contains("parts unchecked (written before format 1.5, their pages carry no CRC-32)"),
+        "{info}"
+    );
+    let v = raymap(&["verify", m]);
+    assert!(v.status.success(), "{}", text(&v));
+    let j: serde_json::Value =
+        serde_json::from_slice(&raymap(&["info", m, "--json"]).stdout).expect("json");
+    assert_eq!(j["page_checksums"]["checked_parts"], 0);
 }

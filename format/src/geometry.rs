@@ -78,7 +78,7 @@ pub fn read_geometry(root: &Path) -> Result<Option<Vec<Facet>>> {
         return Ok(None);
     };
     let mut out = Vec::new();
-    for batch in crate::reader::read_small_table(&path, file)? {
+    for batch in crate::page::read_small_table(&path, file)? {
         let column = |name: &str| {
             batch.column_by_name(name).ok_or_else(|| {
                 Error::corrupt(

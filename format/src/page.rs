@@ -15,7 +15,16 @@
 //! Without a CRC the bytes are exactly those of parquet-rs's `SerializedPageWriter` (a test
 //! compares them), so a file differs from before only by the four to six bytes of the field.
 
+use std::path::Path;
+use std::sync::Arc;
+
+use arrow_array::RecordBatch;
+use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use parquet::basic::Encoding;
+use parquet::file::metadata::{ColumnChunkMetaData, ParquetMetaData};
+
+use crate::error::{Error, Result};
+use crate::store;
 
 /// The key-value entry a file whose every page carries its CRC has in its footer, so that a
 /// reader can tell checked files from those written before checksums without reading a page.
@@ -160,6 +169,139 @@ fn varint(out: &mut Vec<u8>, mut v: u64) {
         v >>= 7;
     }
     out.push(v as u8);
+}
+
+// Reading: checking pages and reading the small tables.
+
+/// Read every page of the given row groups (all when `None`) of the file at `path` and
+/// check it: its CRC-32 where it has one, and that it decompresses. The first damaged page
+/// found, as an error naming the file, the row group and the column.
+pub(crate) fn check_pages(
+    path: &Path,
+    bytes: u64,
+    meta: &ParquetMetaData,
+    row_groups: Option<&[usize]>,
+) -> Result<()> {
+    let all: Vec<usize> = (0..meta.num_row_groups()).collect();
+    let source = Arc::new(store::open_sized(path, bytes)?);
+    for &g in row_groups.unwrap_or(&all) {
+        let Some(rg) = meta.row_groups().get(g) else {
+            continue;
+        };
+        for column in rg.columns() {
+            if let Err(e) = check_column_pages(&source, column, rg.num_rows()) {
+                return Err(Error::corrupt(
+                    path,
+                    format!(
+                        "row group {g}, column `{}` (column chunk at byte {}): {}",
+                        column.column_path().string(),
+                        column
+                            .dictionary_page_offset()
+                            .unwrap_or(column.data_page_offset()),
+                        page_error_text(&e)
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Every row of a small whole table (detector results and grids, geometry, a path table)
+/// read at once; damage (an unreadable footer, a column chunk outside the file, a page whose
+/// CRC-32 or compression fails) is an error naming the file, and the row group and column
+/// where a page is damaged.
+pub(crate) fn read_small_table(path: &Path, file: store::Source) -> Result<Vec<RecordBatch>> {
+    let bytes = parquet::file::reader::Length::len(&file);
+    let builder = ParquetRecordBatchReaderBuilder::try_new(file)
+        .map_err(|e| Error::corrupt(path, format!("unreadable Parquet ({e})")))?;
+    let meta = Arc::clone(builder.metadata());
+    for (i, rg) in meta.row_groups().iter().enumerate() {
+        check_column_chunks(path, i, rg, bytes)?;
+    }
+    let reader = builder
+        .with_batch_size(1 << 20)
+        .build()
+        .map_err(|e| Error::corrupt(path, format!("unreadable Parquet ({e})")))?;
+    let mut out = Vec::new();
+    for batch in reader {
+        match batch {
+            Ok(b) => out.push(b),
+            Err(e) => {
+                return Err(match check_pages(path, bytes, &meta, None) {
+                    Err(located) => located,
+                    Ok(()) => Error::corrupt(path, e.to_string()),
+                });
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Whether a footer says that every page of its file carries its CRC-32.
+pub fn footer_says_checksums(meta: &ParquetMetaData) -> bool {
+    meta.file_metadata().key_value_metadata().is_some_and(|kv| {
+        kv.iter()
+            .any(|e| e.key == PAGE_CRC_KEY && e.value.as_deref() == Some(PAGE_CRC_VALUE))
+    })
+}
+
+/// Every page of one column chunk read, its CRC checked (parquet-rs's `crc` feature) and
+/// its bytes decompressed.
+fn check_column_pages(
+    source: &Arc<store::Source>,
+    column: &ColumnChunkMetaData,
+    rows: i64,
+) -> parquet::errors::Result<()> {
+    use parquet::column::page::PageReader;
+    let mut pages = parquet::file::serialized_reader::SerializedPageReader::new(
+        Arc::clone(source),
+        column,
+        rows.max(0) as usize,
+        None,
+    )?;
+    while pages.get_next_page()?.is_some() {}
+    Ok(())
+}
+
+/// A page reader's error in the words of a ray map's damage.
+fn page_error_text(e: &impl std::fmt::Display) -> String {
+    let text = e.to_string();
+    if text.contains("CRC checksum mismatch") {
+        "page CRC-32 mismatch: the bytes on disk are not those written".to_string()
+    } else {
+        format!("unreadable page ({text})")
+    }
+}
+/// The Parquet reader asserts (panics) on column chunks with negative offsets or sizes; a
+/// damaged footer must be an error instead. Checks row group `i` against the file's length.
+pub(crate) fn check_column_chunks(
+    path: &Path,
+    i: usize,
+    rg: &parquet::file::metadata::RowGroupMetaData,
+    bytes: u64,
+) -> Result<()> {
+    for (c, column) in rg.columns().iter().enumerate() {
+        let start = column
+            .dictionary_page_offset()
+            .unwrap_or(column.data_page_offset());
+        let len = column.compressed_size();
+        let inside = start >= 0
+            && len >= 0
+            && column.data_page_offset() >= 0
+            && (start as u64)
+                .checked_add(len as u64)
+                .is_some_and(|end| end <= bytes);
+        if !inside {
+            return Err(Error::corrupt(
+                path,
+                format!(
+                    "row group {i}, column {c}: column chunk at {start} of {len} bytes lies outside the file's {bytes} bytes"
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -523,7 +523,7 @@ impl RayMap {
             }
             let path = dir.join(&name);
             let f = store::open(&path)?;
-            for b in read_small_table(&path, f)? {
+            for b in crate::page::read_small_table(&path, f)? {
                 if b.schema().fields() != detector_results_schema().fields() {
                     return Err(Error::corrupt(
                         &path,
@@ -651,7 +651,7 @@ pub fn read_path_table(path: &Path) -> Result<Vec<TablePath>> {
     let file = store::open(path)?;
     let expected = crate::paths::paths_schema();
     let mut out: Vec<TablePath> = Vec::new();
-    for batch in read_small_table(path, file)? {
+    for batch in crate::page::read_small_table(path, file)? {
         if batch.schema().fields() != expected.fields() {
             return Err(Error::corrupt(
                 path,
@@ -803,37 +803,6 @@ fn open_part(
     })
 }
 
-/// The Parquet reader asserts (panics) on column chunks with negative offsets or sizes; a
-/// damaged footer must be an error instead. Checks row group `i` against the file's length.
-pub(crate) fn check_column_chunks(
-    path: &Path,
-    i: usize,
-    rg: &parquet::file::metadata::RowGroupMetaData,
-    bytes: u64,
-) -> Result<()> {
-    for (c, column) in rg.columns().iter().enumerate() {
-        let start = column
-            .dictionary_page_offset()
-            .unwrap_or(column.data_page_offset());
-        let len = column.compressed_size();
-        let inside = start >= 0
-            && len >= 0
-            && column.data_page_offset() >= 0
-            && (start as u64)
-                .checked_add(len as u64)
-                .is_some_and(|end| end <= bytes);
-        if !inside {
-            return Err(Error::corrupt(
-                path,
-                format!(
-                    "row group {i}, column {c}: column chunk at {start} of {len} bytes lies outside the file's {bytes} bytes"
-                ),
-            ));
-        }
-    }
-    Ok(())
-}
-
 fn open_table_file(path: &Path, table: Table, bytes: u64) -> Result<TableFile> {
     let f: Source = store::open_sized(path, bytes)?;
     let meta = ArrowReaderMetadata::load(&f, ArrowReaderOptions::new()).map_err(|e| {
@@ -927,7 +896,7 @@ fn open_table_file(path: &Path, table: Table, bytes: u64) -> Result<TableFile> {
                 format!("row group {i}: ray_id range {first_ray}..{last_ray} reversed"),
             ));
         }
-        check_column_chunks(path, i, rg, bytes)?;
+        crate::page::check_column_chunks(path, i, rg, bytes)?;
         row_groups.push(RowGroup {
             first_ray,
             last_ray,
@@ -953,37 +922,14 @@ impl TableFile {
     /// which says so in the footer; see [`crate::page`]). Pages of other files are read
     /// unchecked.
     pub fn page_checksums(&self) -> bool {
-        footer_says_checksums(self.meta.metadata())
+        crate::page::footer_says_checksums(self.meta.metadata())
     }
 
     /// Read every page of the given row groups (all when `None`) and check it: its CRC-32
     /// where it has one, and that it decompresses. The first damaged page found, as an
     /// error naming the file, the row group and the column.
     pub fn check_pages(&self, row_groups: Option<&[usize]>) -> Result<()> {
-        let meta = self.meta.metadata();
-        let all: Vec<usize> = (0..meta.num_row_groups()).collect();
-        let source = Arc::new(store::open_sized(&self.path, self.bytes)?);
-        for &g in row_groups.unwrap_or(&all) {
-            let Some(rg) = meta.row_groups().get(g) else {
-                continue;
-            };
-            for column in rg.columns() {
-                if let Err(e) = check_column_pages(&source, column, rg.num_rows()) {
-                    return Err(Error::corrupt(
-                        &self.path,
-                        format!(
-                            "row group {g}, column `{}` (column chunk at byte {}): {}",
-                            column.column_path().string(),
-                            column
-                                .dictionary_page_offset()
-                                .unwrap_or(column.data_page_offset()),
-                            page_error_text(&e)
-                        ),
-                    ));
-                }
-            }
-        }
-        Ok(())
+        crate::page::check_pages(&self.path, self.bytes, self.meta.metadata(), row_groups)
     }
 
     /// The error for a failed read of `row_groups`: the damaged page located and named
@@ -993,80 +939,6 @@ impl TableFile {
             Err(located) => located,
             Ok(()) => Error::corrupt(&self.path, e.to_string()),
         }
-    }
-}
-
-/// Every row of a small whole table (detector results and grids, geometry, a path table)
-/// read at once; damage (an unreadable footer, a column chunk outside the file, a page whose
-/// CRC-32 or compression fails) is an error naming the file, and the row group and column
-/// where a page is damaged.
-pub(crate) fn read_small_table(path: &Path, file: Source) -> Result<Vec<RecordBatch>> {
-    let bytes = parquet::file::reader::Length::len(&file);
-    let builder = ParquetRecordBatchReaderBuilder::try_new(file)
-        .map_err(|e| Error::corrupt(path, format!("unreadable Parquet ({e})")))?;
-    let meta = Arc::clone(builder.metadata());
-    for (i, rg) in meta.row_groups().iter().enumerate() {
-        check_column_chunks(path, i, rg, bytes)?;
-    }
-    let reader = builder
-        .with_batch_size(1 << 20)
-        .build()
-        .map_err(|e| Error::corrupt(path, format!("unreadable Parquet ({e})")))?;
-    let mut out = Vec::new();
-    for batch in reader {
-        match batch {
-            Ok(b) => out.push(b),
-            Err(e) => {
-                let file = TableFile {
-                    path: path.to_path_buf(),
-                    bytes,
-                    row_groups: Vec::new(),
-                    meta: ArrowReaderMetadata::try_new(meta, ArrowReaderOptions::new())
-                        .map_err(|m| Error::corrupt(path, m.to_string()))?,
-                };
-                let all: Vec<usize> = (0..file.metadata().num_row_groups()).collect();
-                return Err(file.damage(&all, e));
-            }
-        }
-    }
-    Ok(out)
-}
-
-/// Whether a footer says that every page of its file carries its CRC-32.
-pub fn footer_says_checksums(meta: &parquet::file::metadata::ParquetMetaData) -> bool {
-    meta.file_metadata().key_value_metadata().is_some_and(|kv| {
-        kv.iter().any(|e| {
-            e.key == crate::page::PAGE_CRC_KEY
-                && e.value.as_deref() == Some(crate::page::PAGE_CRC_VALUE)
-        })
-    })
-}
-
-/// Every page of one column chunk read, its CRC checked (parquet-rs's `crc` feature) and
-/// its bytes decompressed.
-fn check_column_pages(
-    source: &Arc<Source>,
-    column: &parquet::file::metadata::ColumnChunkMetaData,
-    rows: i64,
-) -> parquet::errors::Result<()> {
-    use parquet::column::page::PageReader;
-    let mut pages = parquet::file::serialized_reader::SerializedPageReader::new(
-        Arc::clone(source),
-        column,
-        rows.max(0) as usize,
-        None,
-    )?;
-    while pages.get_next_page()?.is_some() {}
-    Ok(())
-}
-
-/// A page reader's error in the words of a ray map's damage.
-pub(crate) fn page_error_text(e: &impl std::fmt::Display) -> String {
-    let text = e.to_string();
-    if text.contains("CRC checksum mismatch") {
-        "page CRC-32 mismatch: the bytes on disk are not those written".to_string()
-    } else {
-        format!("unreadable page ({text})")
     }
 }
 

@@ -98,7 +98,7 @@ pub fn write_part_cells(root: &Path, run: u32, part: u32, cells: &[PartCell]) ->
 pub fn read_part_cells(path: &Path) -> Result<Vec<PartCell>> {
     let file = store::open(path)?;
     let mut out = Vec::new();
-    for b in crate::reader::read_small_table(path, file)? {
+    for b in crate::page::read_small_table(path, file)? {
         let col = |i: usize| b.column(i).clone();
         let bad = || Error::corrupt(path, "unexpected detector part schema".to_string());
         let (d, c, k) = (col(0), col(1), col(2));

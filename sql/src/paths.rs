@@ -184,15 +184,15 @@ fn tally_from_index(
     sample: &SavedSample,
 ) -> Result<(Groups, u64)> {
     let map = selector.map();
-    let chosen: Option<Vec<u64>> = match criterion {
-        Some(node) => Some(selector.select(node, None)?),
+    let chosen: Option<Chosen> = match criterion {
+        Some(node) => Some(Chosen::select(selector, node)?),
         None => None,
     };
     let parts = map.parts().len();
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
         .min(parts.max(1));
-    let chosen = chosen.as_deref();
+    let chosen = chosen.as_ref();
     let mut results: Vec<Option<Result<PartTally>>> = (0..parts).map(|_| None).collect();
     std::thread::scope(|scope| -> Result<()> {
         let workers: Vec<_> = (0..threads)
@@ -234,16 +234,74 @@ fn tally_from_index(
     Ok((groups, selected))
 }
 
-/// The tally of part `pi`'s selected rays (`chosen`: the selected ids, ascending; all when
-/// `None`): the table's paths, the rebuilt rays' groups, and the number selected.
+/// The selected rays as one bit per saved ray, part by part: a selection streams into it,
+/// so its memory is the map's ray count / 8 (6 MB at 50 M rays), whatever the number of
+/// rays selected (the ids themselves took 8 bytes each).
+struct Chosen {
+    /// Per part: the first id its bits stand for, and the bits.
+    parts: Vec<(u64, Vec<u64>)>,
+}
+
+impl Chosen {
+    fn select(selector: &Selector, node: &Node) -> Result<Chosen> {
+        let map = selector.map();
+        let mut parts: Vec<(u64, u64)> = vec![(u64::MAX, 0); map.parts().len()];
+        for c in map.chunks() {
+            let r = &mut parts[c.part];
+            *r = (r.0.min(c.first_ray), r.1.max(c.last_ray));
+        }
+        let mut chosen = Chosen {
+            parts: parts.iter().map(|&(lo, _)| (lo, Vec::new())).collect(),
+        };
+        let sizes: Vec<usize> = parts
+            .iter()
+            .map(|&(lo, hi)| {
+                if lo > hi {
+                    0
+                } else {
+                    (hi - lo) as usize / 64 + 1
+                }
+            })
+            .collect();
+        let chunks = map.chunks();
+        let plan = selector.plan(node, None)?;
+        selector.try_for_each_batch(plan, |b| -> Result<()> {
+            for id in crate::select::ray_ids(std::slice::from_ref(&b)) {
+                let at = chunks.partition_point(|c| c.last_ray < id);
+                let Some(c) = chunks.get(at).filter(|c| c.first_ray <= id) else {
+                    continue;
+                };
+                let (first, bits) = &mut chosen.parts[c.part];
+                if bits.is_empty() {
+                    bits.resize(sizes[c.part], 0);
+                }
+                let i = (id - *first) as usize;
+                bits[i / 64] |= 1 << (i % 64);
+            }
+            Ok(())
+        })?;
+        Ok(chosen)
+    }
+
+    fn contains(&self, part: usize, id: u64) -> bool {
+        let (first, bits) = &self.parts[part];
+        id >= *first && {
+            let i = (id - first) as usize;
+            bits.get(i / 64).is_some_and(|w| w >> (i % 64) & 1 == 1)
+        }
+    }
+}
+
+/// The tally of part `pi`'s selected rays (`chosen`; all when `None`): the table's paths,
+/// the rebuilt rays' groups, and the number selected.
 fn tally_part(
     map: &RayMap,
     pi: usize,
-    chosen: Option<&[u64]>,
+    chosen: Option<&Chosen>,
     det: Option<u16>,
     sample: &SavedSample,
 ) -> Result<PartTally> {
-    let wanted = |id: u64| chosen.is_none_or(|ids| ids.binary_search(&id).is_ok());
+    let wanted = |id: u64| chosen.is_none_or(|c| c.contains(pi, id));
     let mut groups = Groups::new();
     let mut selected = 0u64;
     let part = &map.parts()[pi];
@@ -289,10 +347,10 @@ fn tally_part(
                 }
             }
         }
-        Some(ids) => {
+        Some(c) => {
             for (i, &key) in keys.keys.iter().enumerate() {
                 let id = keys.id(i);
-                if ids.binary_search(&id).is_err() {
+                if !c.contains(pi, id) {
                     continue;
                 }
                 selected += 1;

@@ -136,7 +136,8 @@ impl Selector {
         let batches = self
             .runtime
             .block_on(handle)
-            .map_err(|e| datafusion::error::DataFusionError::External(Box::new(e)))??;
+            .map_err(|e| datafusion::error::DataFusionError::External(Box::new(e)))?
+            .map_err(|e| self.named(e.into()))?;
         Ok(ray_ids(&batches))
     }
 
@@ -173,7 +174,8 @@ impl Selector {
         let n = self
             .runtime
             .block_on(handle)
-            .map_err(|e| datafusion::error::DataFusionError::External(Box::new(e)))??;
+            .map_err(|e| datafusion::error::DataFusionError::External(Box::new(e)))?
+            .map_err(|e| self.named(e.into()))?;
         Ok(Some(n))
     }
 
@@ -217,10 +219,30 @@ impl Selector {
 
     /// Run a logical plan to completion.
     pub fn collect(&self, plan: LogicalPlan) -> Result<Vec<RecordBatch>> {
-        self.runtime.block_on(async {
-            let df = self.ctx.execute_logical_plan(plan).await?;
-            Ok(df.collect().await?)
-        })
+        self.runtime
+            .block_on(async {
+                let df = self.ctx.execute_logical_plan(plan).await?;
+                Ok(df.collect().await?)
+            })
+            .map_err(|e| self.named(e))
+    }
+
+    /// A query error where DataFusion's Parquet reader met a damaged page (a CRC-32
+    /// mismatch, a page that does not decompress or decode): that reader names no file, so
+    /// the map's pages are walked to find it, and the damage is named as `raymap verify`
+    /// names it (file, row group, column). Other errors pass unchanged.
+    pub fn named(&self, e: Error) -> Error {
+        let Error::Query { source, .. } = &e else {
+            return e;
+        };
+        let text = source.to_string();
+        if !(text.contains("Parquet error") || text.contains("CRC checksum")) {
+            return e;
+        }
+        match self.map.locate_damage() {
+            Some(found) => Error::Format(found),
+            None => e,
+        }
     }
 
     /// Run a logical plan and hand each batch to `each` as it comes.
@@ -248,7 +270,7 @@ impl Selector {
             let mut stream: SendableRecordBatchStream =
                 df.execute_stream().await.map_err(Error::from)?;
             while let Some(batch) = stream.next().await {
-                each(batch.map_err(Error::from)?)?;
+                each(batch.map_err(|e| self.named(Error::from(e)))?)?;
             }
             Ok(())
         })

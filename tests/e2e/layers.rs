@@ -39,6 +39,9 @@ fn format_depends_on_arrow_parquet_and_serde_only() {
         // encoder (format/src/encode.rs): no new library in the build.
         "zstd",
         "bytes",
+        // The CRC-32 of page checksums (format 1.5): the crate parquet's `crc` feature uses,
+        // no new library in the build.
+        "crc32fast",
         // Not imported: it only pins the features that the tests' proptest turns on in the
         // getrandom under Arrow, so that every build compiles Arrow once (issue 22).
         "getrandom",

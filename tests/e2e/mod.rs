@@ -1,3 +1,4 @@
+mod checksums;
 mod determinism;
 mod known_answers;
 mod layers;
@@ -52,6 +53,17 @@ pub fn files(dir: &Path) -> Vec<(String, Vec<u8>)> {
     }
     out.sort();
     out
+}
+
+/// An example scene with text replaced (each `(a, b)` must match), parsed from its own path.
+pub fn example(path: &str, replace: &[(&str, &str)]) -> raymap_engine::Scene {
+    let path = root().join(path);
+    let mut text = std::fs::read_to_string(&path).expect("example");
+    for (a, b) in replace {
+        assert!(text.contains(a), "{a}");
+        text = text.replacen(a, b, 1);
+    }
+    raymap_engine::Scene::parse(&path, &text).expect("scene")
 }
 
 /// How many traced rays ended with the terminal event `name`.

@@ -7,21 +7,11 @@ use std::collections::HashMap;
 use arrow_array::Array;
 use arrow_array::cast::AsArray;
 use arrow_array::types::UInt64Type;
-use raymap_engine::{Scene, TraceOptions, trace};
+use raymap_engine::{TraceOptions, trace};
 use raymap_format::paths::{PathStep, path_cap, split_path_key};
 use raymap_format::{RayMap, Table};
 
-use super::root;
-
-fn example(path: &str, replace: &[(&str, &str)]) -> Scene {
-    let path = root().join(path);
-    let mut text = std::fs::read_to_string(&path).expect("example");
-    for (a, b) in replace {
-        assert!(text.contains(a), "{a}");
-        text = text.replacen(a, b, 1);
-    }
-    Scene::parse(&path, &text).expect("scene")
-}
+use super::example;
 
 /// Per part: its path table as key -> (steps, rays), and every ray's key.
 type Index = Vec<(HashMap<u64, (Vec<PathStep>, u64)>, Vec<(u64, Option<u64>)>)>;
