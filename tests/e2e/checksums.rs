@@ -1,8 +1,8 @@
 //! Page checksums (format 1.5): every page of every table that a trace writes carries the
 //! CRC-32 of its stored bytes, and one flipped bit in any page of any table is found by
 //! `verify` and by the format's reader, each naming the file, the row group and the column;
-//! a SQL query that fails on it names the same (DataFusion's scans do not yet fail on every
-//! damaged page: see the note in the test).
+//! so does a SQL query that reads the page (one over a constant column chunk is answered
+//! from the footer's statistics and reads no page).
 //!
 //! The flips land in a page's stored bytes (what the CRC covers), found by walking the page
 //! headers with the small Thrift reader below, independent of the writer's code. One test
@@ -192,6 +192,28 @@ fn pages(file: &Path) -> Vec<PageAt> {
         }
     }
     out
+}
+
+/// Whether the footer says the page's column chunk holds a single value and no null, or only
+/// nulls: DataFusion answers such a column from the statistics without reading its pages.
+fn constant_chunk(file: &Path, page: &PageAt) -> bool {
+    use parquet::file::reader::FileReader;
+    let r = parquet::file::serialized_reader::SerializedFileReader::new(
+        std::fs::File::open(file).expect("open"),
+    )
+    .expect("footer");
+    let rg = r.metadata().row_group(page.row_group);
+    rg.columns()
+        .iter()
+        .find(|c| c.column_path().string() == page.column)
+        .and_then(|c| Some((c.num_values(), c.statistics()?)))
+        .is_some_and(|(values, s)| {
+            let all_null = s.null_count_opt() == Some(values as u64);
+            let one_value = s.null_count_opt() == Some(0)
+                && s.min_bytes_opt().is_some()
+                && s.min_bytes_opt() == s.max_bytes_opt();
+            all_null || one_value
+        })
 }
 
 fn flip(file: &Path, byte: usize, bit: u8) {
@@ -394,12 +416,19 @@ fn a_flipped_bit_in_any_page_is_found_and_named() {
         let msg = read.expect_err(&format!("{what}: a read of the page must fail"));
         assert!(names_the_page(&msg, file, &page), "{what}: read: {msg}");
 
-        // Where a SQL query over the table fails, it names the page. That it always fails
-        // is not asserted: DataFusion's scans were found to read some damaged pages without
-        // the CRC failing them (seed 6: a `rays.flux_final` page, BYTE_STREAM_SPLIT), which
-        // is open in issue 30; the format's readers and `verify` (above) always find them.
-        if let Some(Err(msg)) = query_that_page(root, file) {
-            assert!(names_the_page(&msg, file, &page), "{what}: query: {msg}");
+        // A SQL query over the table fails too, naming the page, unless DataFusion never
+        // reads it: a column chunk whose statistics say it holds one value and no null
+        // (`rays.flux_final` of a lens without absorption) or only nulls (`segments.triangle`
+        // on analytic faces) is answered from the footer, and its damage cannot change the
+        // answer.
+        if let Some(q) = query_that_page(root, file) {
+            match q {
+                Err(msg) => assert!(names_the_page(&msg, file, &page), "{what}: query: {msg}"),
+                Ok(()) => assert!(
+                    constant_chunk(file, &page),
+                    "{what}: a query that reads the page must fail"
+                ),
+            }
         }
         flip(file, byte, bit);
     }
