@@ -77,18 +77,17 @@ pub(crate) fn with_selector<T>(
     share: Option<raymap_format::shard::ShardInfo>,
     mut work: impl FnMut(&Selector) -> Result<T>,
 ) -> Result<T> {
-    let mut left_out: Vec<raymap_format::Error> = Vec::new();
+    // The damaged files found so far, with what is wrong with each.
+    let mut left_out: Vec<(PathBuf, String)> = Vec::new();
     loop {
         let s = open_leaving_out(map, a, share, &left_out)?;
         match work(&s) {
             Err(e) if a.skip_damaged => match damaged_file(&e) {
-                Some(found)
-                    if !left_out
-                        .iter()
-                        .any(|l| l.path().is_some() && l.path() == found.path()) =>
-                {
+                Some(found) if !left_out.iter().any(|(p, _)| *p == found.0) => {
                     eprintln!(
-                        "warning: {found}; its part is left out and the query runs again (--skip-damaged)"
+                        "warning: {}: damaged: {}; its part is left out and the query runs again (--skip-damaged)",
+                        found.0.display(),
+                        found.1
                     );
                     left_out.push(found);
                 }
@@ -99,27 +98,24 @@ pub(crate) fn with_selector<T>(
     }
 }
 
-/// The damaged file an error is about, where it is the format's damage of a table file.
-fn damaged_file(e: &anyhow::Error) -> Option<raymap_format::Error> {
+/// The damaged table file an error is about, and what is wrong with it.
+fn damaged_file(e: &anyhow::Error) -> Option<(PathBuf, String)> {
     let found = match e.downcast_ref::<raymap_sql::Error>() {
         Some(raymap_sql::Error::Format(f)) => Some(f),
         _ => e.downcast_ref::<raymap_format::Error>(),
     }?;
     match found {
-        raymap_format::Error::Corrupt { path, detail } => Some(raymap_format::Error::Corrupt {
-            path: path.clone(),
-            detail: detail.clone(),
-        }),
+        raymap_format::Error::Corrupt { path, detail } => Some((path.clone(), detail.clone())),
         _ => None,
     }
 }
 
-/// [`open_share`] with the parts of the files that `left_out` names left out as damaged.
+/// [`open_share`] with the parts of the files in `left_out` left out as damaged.
 fn open_leaving_out(
     map: &Path,
     a: OpenArgs,
     share: Option<raymap_format::shard::ShardInfo>,
-    left_out: &[raymap_format::Error],
+    left_out: &[(PathBuf, String)],
 ) -> Result<Selector> {
     let mut m = raymap_format::RayMap::open_with(
         map,
@@ -128,15 +124,12 @@ fn open_leaving_out(
             parts: share,
         },
     )?;
-    for e in left_out {
-        if let (Some(path), raymap_format::Error::Corrupt { detail, .. }) = (e.path(), e) {
-            let path = path.to_path_buf();
-            let why = raymap_format::Error::Corrupt {
-                path: path.clone(),
-                detail: detail.clone(),
-            };
-            m.leave_out(&path, why);
-        }
+    for (path, detail) in left_out {
+        let why = raymap_format::Error::Corrupt {
+            path: path.clone(),
+            detail: detail.clone(),
+        };
+        m.leave_out(path, why);
     }
     if !m.damaged().is_empty() {
         let saved = m.manifest().saved_rays();

@@ -536,16 +536,21 @@ impl RayMap {
         Ok(out)
     }
 
+    /// How many parts a whole-map read takes side by side: a thread per core on a local
+    /// disk; on a store 16 (each worker holds a chunk's decoded rays, so a bounded number).
+    fn part_readers(&self) -> usize {
+        if store::is_remote(&self.root) {
+            store::requests_in_flight().min(16)
+        } else {
+            std::thread::available_parallelism().map_or(1, |n| n.get())
+        }
+    }
+
     /// The first damaged page of the parts' files, in part order, as the error that names
     /// its file, row group and column: for a query engine whose own reader met damage without
     /// saying where (DataFusion's Parquet scan names no file). Reads every page of the map.
     pub fn locate_damage(&self) -> Option<Error> {
-        let workers = if store::is_remote(&self.root) {
-            store::requests_in_flight().min(16)
-        } else {
-            std::thread::available_parallelism().map_or(1, |n| n.get())
-        };
-        store::parallel_map(self.parts.len(), workers, |pi| {
+        store::parallel_map(self.parts.len(), self.part_readers(), |pi| {
             let part = &self.parts[pi];
             for t in Table::ALL {
                 part.file(t).check_pages(None)?;
@@ -568,13 +573,7 @@ impl RayMap {
     /// map's whole tables (detector results, detector grids of shards, geometry) are read
     /// too; their damage is reported after the parts'.
     pub fn verify(&self) -> (Vec<Error>, u64) {
-        let workers = if store::is_remote(&self.root) {
-            // Each worker holds a chunk's decoded rays: a bounded number side by side.
-            store::requests_in_flight().min(16)
-        } else {
-            std::thread::available_parallelism().map_or(1, |n| n.get())
-        };
-        let per_part = store::parallel_map(self.parts.len(), workers, |pi| {
+        let per_part = store::parallel_map(self.parts.len(), self.part_readers(), |pi| {
             let mut rays = 0u64;
             for c in self.chunks.iter().filter(|c| c.part == pi) {
                 rays += self.chunk_rays(c)?.len() as u64;
