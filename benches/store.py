@@ -123,6 +123,8 @@ def main():
              ["select", "{m}", "refraction(lens1) >= 2 and not tir(lens2)", "--count"]),
             ("sql count(*), sum(flux) of hits", ["sql", "{m}", "SELECT count(*), sum(flux) FROM hits"]),
             ("report of ray 123456", ["report", "{m}", "123456"]),
+            ("select --limit 1000 refraction(lens1) >= 2 (the first 1000 ids)",
+             ["select", "{m}", "refraction(lens1) >= 2", "--limit", "1000"]),
         ]:
             def run(m):
                 argv = [x.replace("{m}", m) for x in args] if "{m}" in " ".join(args) else [*args, m]
