@@ -130,7 +130,11 @@ def main():
                 argv = [x.replace("{m}", m) for x in args] if "{m}" in " ".join(args) else [*args, m]
                 return timed(*argv, env=env)
             (tl, ol), (ts, os3) = run(local), run(url)
-            if ol.replace(local, "MAP") != os3.replace(url, "MAP"):
+            # The manifests hold each trace's wall time, whose digits can change the total
+            # of `info`'s "all files" line by a byte: that line is left out of the comparison.
+            def same(o, m):
+                return "\n".join(l for l in o.replace(m, "MAP").splitlines() if not l.startswith("all files"))
+            if same(ol, local) != same(os3, url):
                 sys.exit(f"{what}: the answers differ\n{ol}\n{os3}")
             rows.append((what, tl, ts))
         print(f"{os.cpu_count()} cores, {platform.processor() or platform.machine()}; "

@@ -1,6 +1,6 @@
 //! `raymap info`: what a ray map holds and what it costs on disk.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 
@@ -31,17 +31,23 @@ pub fn map_bytes(path: &Path) -> Result<u64> {
     if !store::is_remote(path) {
         return Ok(dir_bytes(path));
     }
-    let dirs = Table::ALL.iter().map(|t| t.name()).chain([
-        raymap_format::paths::PATHS_DIR,
-        raymap_format::shard::DETECTOR_PARTS_DIR,
-        "detector_results",
-    ]);
-    let mut total: u64 = store::list_sizes(path)?.iter().map(|(_, b)| b).sum();
-    for d in dirs {
-        total += store::list_sizes(&path.join(d))?
-            .iter()
-            .map(|(_, b)| b)
-            .sum::<u64>();
+    let dirs: Vec<PathBuf> = std::iter::once(path.to_path_buf())
+        .chain(
+            Table::ALL
+                .iter()
+                .map(|t| t.name())
+                .chain([
+                    raymap_format::paths::PATHS_DIR,
+                    raymap_format::shard::DETECTOR_PARTS_DIR,
+                    "detector_results",
+                ])
+                .map(|d| path.join(d)),
+        )
+        .collect();
+    // One listing a directory, side by side: each is a round trip to the store.
+    let mut total = 0;
+    for listing in store::parallel_map(dirs.len(), dirs.len(), |i| store::list_sizes(&dirs[i])) {
+        total += listing?.iter().map(|(_, b)| b).sum::<u64>();
     }
     Ok(total)
 }

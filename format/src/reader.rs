@@ -238,12 +238,22 @@ impl RayMap {
             }
         }
         let mut uncommitted = Vec::new();
-        let dirs = [Table::Segments, Table::Colours, Table::Hits]
+        // Listed after `rays` (a part's other files are renamed before its `rays` file, so a
+        // part committed meanwhile has them all), side by side: on a store each listing is
+        // a round trip.
+        let dirs: Vec<PathBuf> = [Table::Segments, Table::Colours, Table::Hits]
             .map(|t| root.join(t.name()))
             .into_iter()
-            .chain(std::iter::once(root.join(PATHS_DIR)));
-        for dir in dirs {
-            for (n, len) in store::list_sizes(&dir)? {
+            .chain(std::iter::once(root.join(PATHS_DIR)))
+            .collect();
+        let workers = if store::is_remote(&root) {
+            dirs.len()
+        } else {
+            1
+        };
+        let listings = store::parallel_map(dirs.len(), workers, |i| store::list_sizes(&dirs[i]));
+        for (dir, listing) in dirs.iter().zip(listings) {
+            for (n, len) in listing? {
                 if parse_part_file_name(&n).is_none() {
                     continue;
                 }

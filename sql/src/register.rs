@@ -47,7 +47,15 @@ pub fn session(options: QueryOptions) -> Result<SessionContext> {
         // Every input is sorted by ray_id: merge joins stream them with no hash table over
         // all rays, so a selection's memory does not grow with the map.
         .set_bool("datafusion.optimizer.prefer_hash_join", false)
-        .set_usize("datafusion.execution.sort_spill_reservation_bytes", 1 << 20);
+        .set_usize("datafusion.execution.sort_spill_reservation_bytes", 1 << 20)
+        // Footers and listings of a scan's files fetched side by side: as many as the
+        // format's own reads keep in flight to a store (`RAYMAP_STORE_REQUESTS`, 64;
+        // DataFusion's default is 32), since each waits a round trip there (on a local disk
+        // it changes nothing).
+        .set_usize(
+            "datafusion.execution.meta_fetch_concurrency",
+            raymap_format::store::requests_in_flight(),
+        );
     let runtime = RuntimeEnvBuilder::new()
         .with_memory_limit(options.memory_limit, 1.0)
         .build_arc()?;
