@@ -215,8 +215,8 @@ enum Command {
         /// How many paths to list.
         #[arg(long, default_value_t = 10)]
         top: usize,
-        /// Rank by flux onto this detector (default: the scene's only detector; with none,
-        /// paths are ranked by ray count).
+        /// Rank by flux onto this detector (default: the scene's only detector, else the first
+        /// detector the criterion asks rays to reach; with none of these, by ray count).
         #[arg(long)]
         detector: Option<String>,
         #[arg(long)]

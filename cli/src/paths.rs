@@ -46,8 +46,26 @@ pub fn paths(a: PathsArgs<'_>) -> Result<()> {
         l.distinct_paths,
         l.paths.len(),
         match &l.detector {
+            Some(d) if l.detector_chosen == "named by the criterion" => format!(
+                " by flux onto {d}, the detector the criterion names ({:.6e} W in all; \
+                 another with --detector)",
+                l.detector_flux_w
+            ),
             Some(d) => format!(" by flux onto {d} ({:.6e} W in all)", l.detector_flux_w),
-            None => " by ray count (no detector: name one with --detector)".to_string(),
+            None if l.detector_chosen == "none chosen" => format!(
+                " by ray count (the scene has {} detectors: name one with --detector {})",
+                selector.map().manifest().scene.detectors.len(),
+                selector
+                    .map()
+                    .manifest()
+                    .scene
+                    .detectors
+                    .iter()
+                    .map(|d| d.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join("|")
+            ),
+            None => " by ray count (the scene has no detector)".to_string(),
         }
     );
     for (i, p) in l.paths.iter().enumerate() {

@@ -786,16 +786,7 @@ fn maps_appended_with_a_repeated_seed_before_derivation_are_flagged() {
 fn paths_from_the_index_equal_paths_from_every_ray() {
     let dir = tempfile::tempdir().expect("tmp");
     let lens = traced_lens(dir.path(), "20000");
-    let keypad = dir.path().join("keypad.raymap");
-    let o = raymap(&[
-        "trace",
-        example("keypad/keypad.toml").to_str().expect("utf8"),
-        "-o",
-        keypad.to_str().expect("utf8"),
-        "--rays",
-        "40000",
-    ]);
-    assert!(o.status.success(), "{}", text(&o));
+    let keypad = common::traced_keypad(dir.path(), Some("40000"));
     let info = text(&raymap(&["info", keypad.to_str().expect("utf8")]));
     assert!(
         info.contains("path index: ") && !info.contains("(100.0%)"),
@@ -851,6 +842,58 @@ fn paths_from_the_index_equal_paths_from_every_ray() {
             }
         }
     }
+}
+
+/// With several detectors and none given, `raymap paths` ranks by the detector that the
+/// criterion asks rays to reach (as `--detector` would), and says so; with none named, by
+/// ray count, naming the detectors to choose from (issue 36).
+#[test]
+fn paths_rank_by_the_detector_the_criterion_names() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let keypad = common::traced_keypad(dir.path(), Some("20000"));
+    let m = keypad.to_str().expect("utf8");
+    let json = |args: &[&str]| -> serde_json::Value {
+        let mut a = vec!["paths", m, "--json", "--top", "30"];
+        a.extend_from_slice(args);
+        let o = raymap(&a);
+        assert!(o.status.success(), "{}", text(&o));
+        serde_json::from_slice(&o.stdout).expect("json")
+    };
+    for (criterion, named) in [
+        ("detected(over_key2)", "over_key2"),
+        (
+            "not detected(over_key1) and detected(over_key3)",
+            "over_key3",
+        ),
+    ] {
+        let chosen = json(&["--where", criterion]);
+        assert_eq!(chosen["detector"], named, "{criterion}");
+        assert_eq!(chosen["detector_chosen"], "named by the criterion");
+        let given = json(&["--where", criterion, "--detector", named]);
+        assert_eq!(given["detector_chosen"], "given");
+        assert_eq!(chosen["paths"], given["paths"], "{criterion}");
+        assert!(given["paths"][0]["detector_share"].as_f64().expect("share") > 0.0);
+    }
+    let none = json(&[]);
+    assert_eq!(none["detector"], serde_json::Value::Null);
+    assert_eq!(none["detector_chosen"], "none chosen");
+    let t = stdout_line(&raymap(&["paths", m, "--top", "1"]));
+    assert!(
+        t.contains("by ray count (the scene has 4 detectors: name one with --detector over_key1|"),
+        "{t}"
+    );
+    let t = stdout_line(&raymap(&[
+        "paths",
+        m,
+        "--top",
+        "1",
+        "--where",
+        "detected(over_key2)",
+    ]));
+    assert!(
+        t.contains("by flux onto over_key2, the detector the criterion names"),
+        "{t}"
+    );
 }
 
 /// A damaged path table is a warning in `info` (its part counts as not indexed) and damage

@@ -52,8 +52,8 @@ fn bounded(mut cmd: Command, limit: Duration) -> (bool, String) {
     (ok, text)
 }
 
-#[test]
-fn the_viewer_in_headless_chromium() {
+/// Run the browser test files `files` (under serve/web) against `raymap serve` on `map`.
+fn in_chromium(map: &Path, files: &[&str]) {
     need("node", "the browser tests run on Node's test runner");
     let chromium = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into());
     assert!(
@@ -64,19 +64,13 @@ fn the_viewer_in_headless_chromium() {
         web().join("node_modules/playwright-core").is_dir(),
         "serve/web/node_modules is missing: run `npm ci --prefix serve/web` (the README's test command does)"
     );
-    let dir = tempfile::tempdir().expect("tmp");
-    let map = traced_lens(dir.path(), "20000");
-    let s = Server::start(&map);
+    let s = Server::start(map);
     let mut cmd = Command::new("node");
     cmd.current_dir(web())
-        .args([
-            "--test",
-            "--test-concurrency=1",
-            "test/unit.test.mjs",
-            "test/viewer.test.mjs",
-        ])
+        .args(["--test", "--test-concurrency=1"])
+        .args(files)
         .env("RAYMAP_URL", &s.url)
-        .env("RAYMAP_MAP", &map)
+        .env("RAYMAP_MAP", map)
         .env("RAYMAP_BIN", env!("CARGO_BIN_EXE_raymap"))
         .env("CHROMIUM", &chromium);
     let (ok, out) = bounded(cmd, Duration::from_secs(300));
@@ -86,6 +80,21 @@ fn the_viewer_in_headless_chromium() {
         "the browser tests failed (or ran past 5 minutes):\n{out}"
     );
     assert!(out.contains("# fail 0"), "{out}");
+}
+
+#[test]
+fn the_viewer_in_headless_chromium() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "20000");
+    in_chromium(&map, &["test/unit.test.mjs", "test/viewer.test.mjs"]);
+}
+
+/// The seed's keypad, traced as the README's example says (200,000 rays).
+#[test]
+fn the_keypad_in_headless_chromium() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = common::traced_keypad(dir.path(), None);
+    in_chromium(&map, &["test/keypad.test.mjs"]);
 }
 
 #[test]

@@ -88,6 +88,8 @@ pub async fn scene(state: Arc<State>, q: Query) -> Answer {
                 "parts": map.parts().len(),
                 "bounds": { "min": lo.to_array(), "max": hi.to_array() },
                 "detectors": detectors,
+                // What the viewer colours rays by until the user chooses.
+                "colour_by_default": ColourBy::telling_apart(manifest).name(),
                 "events": Event::ALL.iter().map(|e| e.name()).collect::<Vec<_>>(),
                 "keywords": KEYWORDS,
             }))

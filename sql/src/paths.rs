@@ -32,8 +32,8 @@ pub struct PathQuery<'a> {
     pub criterion: Option<&'a Node>,
     /// How many paths to list.
     pub top: usize,
-    /// Rank by flux onto this detector (default: the scene's only detector; with none,
-    /// by ray count).
+    /// Rank by flux onto this detector (default: the scene's only detector, else the first
+    /// detector the criterion asks rays to reach; with none of these, by ray count).
     pub detector: Option<&'a str>,
     /// Rebuild every selected ray instead of reading the path index (the reference the
     /// index is tested against).
@@ -58,6 +58,9 @@ pub struct PathRow {
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct PathList {
     pub detector: Option<String>,
+    /// Why that detector (or why none): `given`, `only detector`, `named by the criterion`,
+    /// or, with several detectors and none of these, `none chosen`.
+    pub detector_chosen: &'static str,
     /// The detector's accumulated flux, the whole that shares are of (W).
     pub detector_flux_w: f64,
     pub selected_rays: u64,
@@ -69,10 +72,16 @@ pub struct PathList {
 pub fn path_list(selector: &Selector, q: &PathQuery<'_>) -> Result<PathList> {
     let manifest = selector.map().manifest();
     let dict = &manifest.scene;
-    let detector = match q.detector {
-        Some(name) => Some(name.to_string()),
-        None if dict.detectors.len() == 1 => Some(dict.detectors[0].name.clone()),
-        None => None,
+    let named = q
+        .criterion
+        .and_then(|c| c.detectors_reached().first().copied())
+        .and_then(|d| dict.detectors.get(usize::from(d)));
+    let (detector, detector_chosen) = match (q.detector, named) {
+        (Some(name), _) => (Some(name.to_string()), "given"),
+        _ if dict.detectors.len() == 1 => (Some(dict.detectors[0].name.clone()), "only detector"),
+        (None, Some(d)) => (Some(d.name.clone()), "named by the criterion"),
+        (None, None) if dict.detectors.is_empty() => (None, "no detector"),
+        (None, None) => (None, "none chosen"),
     };
     // The detector's accumulated flux: the whole the shares are of. Also checks the name.
     let (det_id, det_total) = match &detector {
@@ -126,6 +135,7 @@ pub fn path_list(selector: &Selector, q: &PathQuery<'_>) -> Result<PathList> {
         .collect();
     Ok(PathList {
         detector,
+        detector_chosen,
         detector_flux_w: det_total,
         selected_rays: selected,
         distinct_paths: distinct,

@@ -40,6 +40,41 @@ impl ColourBy {
             _ => return None,
         })
     }
+
+    /// The name [`ColourBy::parse`] reads.
+    pub fn name(self) -> &'static str {
+        match self {
+            ColourBy::Natural => "natural",
+            ColourBy::Source => "source",
+            ColourBy::Event => "event",
+            ColourBy::Object => "object",
+            ColourBy::Flux => "flux",
+            ColourBy::Ray => "ray",
+        }
+    }
+
+    /// The mode that tells a map's rays apart: their natural colour where it differs from
+    /// ray to ray (a spectral run disperses white light into its wavelengths; sources of
+    /// different colours), else the event that made each segment. The keypad's white LEDs
+    /// in RGB would draw every ray white.
+    pub fn telling_apart(manifest: &Manifest) -> ColourBy {
+        let spectral = manifest
+            .runs
+            .iter()
+            .any(|r| matches!(r.colour, ColourSpace::Spectral { .. }));
+        let sources = &manifest.scene.sources;
+        fn colour(s: &raymap_format::SourceEntry) -> [Option<&serde_json::Value>; 2] {
+            [s.params.get("rgb"), s.params.get("spectrum")]
+        }
+        let colours_differ = sources
+            .iter()
+            .any(|s| sources.first().is_some_and(|f| colour(f) != colour(s)));
+        if spectral || colours_differ {
+            ColourBy::Natural
+        } else {
+            ColourBy::Event
+        }
+    }
 }
 
 /// Events that describe a vertex less than the others it comes with.
@@ -192,5 +227,56 @@ mod tests {
         assert_eq!(main_event(&["detected", "absorbed"]), "absorbed");
         assert_eq!(main_event(&["detected"]), "detected");
         assert_eq!(main_event(&[]), "none");
+    }
+
+    #[test]
+    fn the_default_colour_tells_rays_apart() {
+        use raymap_format::{RunInfo, SceneDictionary, SourceEntry};
+        let source = |name: &str, rgb: [f64; 3]| SourceEntry {
+            name: name.into(),
+            kind: "lambertian".into(),
+            power_w: 1.0,
+            params: [("rgb".to_string(), serde_json::json!(rgb))]
+                .into_iter()
+                .collect(),
+        };
+        let manifest = |colour: ColourSpace, sources: Vec<SourceEntry>| {
+            let mut m = Manifest::new(
+                SceneDictionary {
+                    sources,
+                    ..SceneDictionary::default()
+                },
+                "test",
+            );
+            m.runs.push(RunInfo::new(colour, 1, 10));
+            m
+        };
+        let white = || source("a", [1.0, 1.0, 1.0]);
+        // Two white LEDs in RGB: every ray would be drawn white.
+        let m = manifest(
+            ColourSpace::Rgb,
+            vec![white(), source("b", [1.0, 1.0, 1.0])],
+        );
+        assert_eq!(ColourBy::telling_apart(&m), ColourBy::Event);
+        let m = manifest(
+            ColourSpace::Rgb,
+            vec![white(), source("b", [1.0, 0.0, 0.0])],
+        );
+        assert_eq!(ColourBy::telling_apart(&m), ColourBy::Natural);
+        let spectral = ColourSpace::Spectral {
+            wavelengths_nm: vec![486.1, 587.6, 656.3],
+        };
+        assert_eq!(
+            ColourBy::telling_apart(&manifest(spectral, vec![white()])),
+            ColourBy::Natural
+        );
+        for b in [
+            ColourBy::Natural,
+            ColourBy::Event,
+            ColourBy::Ray,
+            ColourBy::Flux,
+        ] {
+            assert_eq!(ColourBy::parse(b.name()), Some(b));
+        }
     }
 }

@@ -53,15 +53,27 @@ pub fn truncate_half(path: &Path) {
 }
 
 pub fn traced_lens(dir: &Path, rays: &str) -> PathBuf {
-    let map = dir.join("lens.raymap");
-    let o = raymap(&[
-        "trace",
-        example("lens.toml").to_str().expect("utf8"),
-        "-o",
-        map.to_str().expect("utf8"),
-        "--rays",
-        rays,
-    ]);
+    traced(dir, "lens.toml", "lens.raymap", Some(rays))
+}
+
+/// The keypad example traced into `dir/keypad.raymap` (its own 200,000 rays when `None`).
+pub fn traced_keypad(dir: &Path, rays: Option<&str>) -> PathBuf {
+    traced(dir, "keypad/keypad.toml", "keypad.raymap", rays)
+}
+
+fn traced(dir: &Path, scene: &str, name: &str, rays: Option<&str>) -> PathBuf {
+    let map = dir.join(name);
+    let mut args = vec![
+        "trace".to_string(),
+        example(scene).to_str().expect("utf8").to_string(),
+        "-o".to_string(),
+        map.to_str().expect("utf8").to_string(),
+    ];
+    if let Some(n) = rays {
+        args.extend(["--rays".to_string(), n.to_string()]);
+    }
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let o = raymap(&args);
     assert!(o.status.success(), "{}", text(&o));
     map
 }

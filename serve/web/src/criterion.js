@@ -58,3 +58,16 @@ export function shownText(meta) {
   }
   return t;
 }
+
+/// The first detector of `names` that `criterion` asks rays to reach (`detected(name ...`
+/// outside quotes), or null: the detector panel and the path table follow it until the
+/// user chooses one.
+export function detectorNamed(criterion, names) {
+  const re = /detected\s*\(\s*([A-Za-z_][A-Za-z0-9_.]*)/g;
+  for (let m = re.exec(criterion); m; m = re.exec(criterion)) {
+    const before = criterion.slice(0, m.index);
+    if (/\bnot\s*\(?\s*$/.test(before)) continue;
+    if (names.includes(m[1])) return m[1];
+  }
+  return null;
+}

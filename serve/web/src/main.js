@@ -6,7 +6,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { decodeWire } from './wire.js';
-import { wordAt, sceneNames, completions, regionText, withRegion, shownText } from './criterion.js';
+import { wordAt, sceneNames, completions, regionText, withRegion, shownText, detectorNamed } from './criterion.js';
 
 const $ = (id) => document.getElementById(id);
 const query = new URLSearchParams(location.search);
@@ -15,7 +15,7 @@ if (query.get('token')) sessionStorage.setItem('raymap-token', TOKEN);
 
 // ---- state in the URL ---------------------------------------------------------------------
 
-const state = { criterion: '', colour: 'natural', limit: 2000, map: '', camera: null, detector: '', scale: 'linear', of: 'all' };
+const state = { criterion: '', colour: '', limit: 2000, map: '', camera: null, detector: '', scale: 'linear', of: 'all' };
 
 function readHash() {
   const h = new URLSearchParams(location.hash.slice(1));
@@ -35,7 +35,7 @@ function readHash() {
 function writeHash() {
   const h = new URLSearchParams();
   if (state.criterion) h.set('c', state.criterion);
-  h.set('colour', state.colour);
+  if (state.colour) h.set('colour', state.colour);
   h.set('limit', String(state.limit));
   if (state.map) h.set('map', state.map);
   if (state.detector) h.set('det', state.detector);
@@ -66,6 +66,8 @@ async function api(path, { method = 'GET', body, signal } = {}) {
   return r;
 }
 
+/// The colour mode chosen, else the map's own (`colour_by_default`, set in the menu).
+const colourMode = () => state.colour || $('colour').value;
 const withMap = (body) => (state.map ? { ...body, map: state.map } : body);
 const mapQuery = () => (state.map ? `?map=${encodeURIComponent(state.map)}` : '');
 
@@ -97,8 +99,13 @@ renderer.setClearColor(0x15181d);
 view.appendChild(renderer.domElement);
 const scene3 = new THREE.Scene();
 const camera = new THREE.PerspectiveCamera(40, 1, 0.01, 1e6);
-const controls = new OrbitControls(camera, renderer.domElement);
-controls.addEventListener('change', () => { render(); scheduleHash(); });
+/// Orbit controls around `camera.up` (which they read when made: a new up needs new ones).
+function makeControls() {
+  const c = new OrbitControls(camera, renderer.domElement);
+  c.addEventListener('change', () => { render(); scheduleHash(); });
+  return c;
+}
+let controls = makeControls();
 scene3.add(new THREE.AmbientLight(0xffffff, 1.2));
 const sun = new THREE.DirectionalLight(0xffffff, 1.5);
 scene3.add(sun);
@@ -125,18 +132,47 @@ function resize() {
   camera.updateProjectionMatrix();
   render();
 }
-window.addEventListener('resize', resize);
+// The view's box changes with the window and with the header's height (the count line
+// wraps as it grows): the canvas follows it.
+new ResizeObserver(resize).observe(view);
 
 let hashTimer = 0;
 function scheduleHash() { clearTimeout(hashTimer); hashTimer = setTimeout(writeHash, 300); }
 
+/// The axis that is up on screen: y, unless the scene is flat along another axis (a plate,
+/// a keypad: less than a third of its next extent), which is then up, so that a flat scene
+/// is seen from above.
+function upAxis() {
+  const e = [0, 1, 2].map((i) => bounds.max[i] - bounds.min[i]);
+  const [thin, next] = [0, 1, 2].sort((a, b) => e[a] - e[b]);
+  return e[thin] < e[next] / 3 ? thin : 1;
+}
+// Where the camera looks from, per up axis: above, in front and to the right.
+const VIEW_FROM = [[0.55, 0.9, 1.0], [0.9, 0.55, 1.0], [0.35, -1.0, 1.1]];
+
+function setUp(axis) {
+  const up = new THREE.Vector3().setComponent(axis, 1);
+  if (camera.up.equals(up)) return;
+  const target = controls.target.clone();
+  controls.dispose();
+  camera.up.copy(up);
+  controls = makeControls();
+  controls.target.copy(target);
+}
+
+/// Frame the rays drawn (the scene where none are): a selection fills the view.
 function fit() {
-  const box = new THREE.Box3(new THREE.Vector3(...bounds.min), new THREE.Vector3(...bounds.max));
-  if (rayLines) box.union(new THREE.Box3().setFromBufferAttribute(rayLines.geometry.attributes.position));
+  const drawnBox = rayLines && rayLines.geometry.attributes.position.count > 0
+    ? new THREE.Box3().setFromBufferAttribute(rayLines.geometry.attributes.position) : null;
+  const box = drawnBox && !drawnBox.isEmpty()
+    ? drawnBox
+    : new THREE.Box3(new THREE.Vector3(...bounds.min), new THREE.Vector3(...bounds.max));
   const c = box.getCenter(new THREE.Vector3());
   const r = Math.max(box.getSize(new THREE.Vector3()).length() / 2, 1e-6);
   const d = r / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2));
-  const dir = new THREE.Vector3(0.9, 0.55, 1.0).normalize();
+  const axis = upAxis();
+  setUp(axis);
+  const dir = new THREE.Vector3(...VIEW_FROM[axis]).normalize();
   camera.position.copy(c).addScaledVector(dir, d);
   camera.near = d / 1000;
   camera.far = d * 10;
@@ -174,12 +210,19 @@ async function loadGeometry() {
     g.computeVertexNormals();
     const detector = owner >= 0x10000;
     const material = new THREE.MeshLambertMaterial({
-      color: ownerColour(owner), transparent: true, opacity: detector ? 0.5 : 0.35,
+      color: ownerColour(owner), transparent: true, opacity: detector ? 0.35 : 0.15,
       side: THREE.DoubleSide, depthWrite: false, clippingPlanes: clipping,
     });
     const mesh = new THREE.Mesh(g, material);
+    // The outline (edges between faces more than 20 degrees apart): a solid that rays fill,
+    // such as a light guide, stays visible as its shape while the fill stays faint.
+    const edges = new THREE.LineSegments(new THREE.EdgesGeometry(g, 20), new THREE.LineBasicMaterial({
+      color: ownerColour(owner), transparent: true, opacity: 0.9, clippingPlanes: clipping,
+    }));
+    edges.renderOrder = 2;
+    mesh.add(edges);
     scene3.add(mesh);
-    objectMeshes.set(owner, { mesh, name: names.get(owner) ?? `#${owner}`, detector });
+    objectMeshes.set(owner, { mesh, edges, name: names.get(owner) ?? `#${owner}`, detector });
   }
   const box = $('objects');
   box.textContent = '';
@@ -211,7 +254,7 @@ function updateSection() {
     section.set(n, x);
     clipping.push(section);
   }
-  for (const o of objectMeshes.values()) o.mesh.material.needsUpdate = true;
+  for (const o of objectMeshes.values()) { o.mesh.material.needsUpdate = true; o.edges.material.needsUpdate = true; }
   if (rayLines) rayLines.material.needsUpdate = true;
   render();
 }
@@ -228,7 +271,7 @@ async function loadRays() {
   try {
     const r = await api('/api/trajectories', {
       method: 'POST', signal: raysAbort.signal,
-      body: withMap({ criterion: state.criterion, limit: state.limit, colour_by: state.colour }),
+      body: withMap({ criterion: state.criterion, limit: state.limit, colour_by: colourMode() }),
     });
     const t = decodeWire(await r.arrayBuffer());
     drawRays(t);
@@ -238,6 +281,13 @@ async function loadRays() {
     document.body.dataset.rays = 'error';
     $('shown').textContent = `rays: ${e.message}`;
   }
+}
+
+/// Lines fade as more are drawn, so that where many rays overlap reads brighter than one
+/// ray, and a solid that rays fill (the keypad's light guide) does not turn into one white
+/// slab: 0.85 up to 4,000 segments, falling with the square root beyond, at least 0.15.
+function rayOpacity(segments) {
+  return Math.max(0.15, Math.min(0.85, 0.85 * Math.sqrt(4000 / Math.max(1, segments))));
 }
 
 function drawRays({ meta, arrays }) {
@@ -262,7 +312,7 @@ function drawRays({ meta, arrays }) {
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
   g.setAttribute('color', new THREE.BufferAttribute(col, 3, true));
-  rayLines = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.85, clippingPlanes: clipping }));
+  rayLines = new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true, transparent: true, opacity: rayOpacity(segs), depthWrite: false, clippingPlanes: clipping }));
   rayLines.renderOrder = 1;
   scene3.add(rayLines);
   drawn = { ids, first, positions, meta };
@@ -524,6 +574,10 @@ async function apply(text) {
     }
   }
   remember(state.criterion);
+  // Until the user picks a detector, the panel (and the path table's shares) follow the
+  // detector the criterion names.
+  const named = !state.detector && sceneInfo && detectorNamed(state.criterion, sceneInfo.detectors.map((d) => d.name));
+  if (named) $('detector').value = named;
   updateDownloads();
   await Promise.all([loadRays(), loadPaths(), loadDetector()]);
 }
@@ -533,7 +587,7 @@ function updateDownloads() {
     const q = new URLSearchParams({ format, token: TOKEN, limit: String(state.limit) });
     if (state.criterion) q.set('criterion', state.criterion);
     if (state.map) q.set('map', state.map);
-    if (format !== 'parquet' && ['natural', 'source', 'event', 'object', 'flux', 'ray'].includes(state.colour)) q.set('colour_by', state.colour);
+    if (format !== 'parquet' && ['natural', 'source', 'event', 'object', 'flux', 'ray'].includes(colourMode())) q.set('colour_by', colourMode());
     $(id).href = `/api/export?${q}`;
   }
 }
@@ -550,8 +604,13 @@ async function loadPaths() {
   const info = $('paths-info');
   document.body.dataset.paths = 'loading';
   try {
-    const r = await (await api('/api/paths', { method: 'POST', body: withMap({ criterion: state.criterion, top: 50 }) })).json();
-    info.textContent = `${r.selected_rays} rays follow ${r.distinct_paths} distinct paths${r.detector ? `; flux share onto ${r.detector}` : ''}`;
+    // Shares onto the detector the panel shows.
+    const body = withMap({ criterion: state.criterion, top: 50 });
+    if ($('detector').value) body.detector = $('detector').value;
+    const r = await (await api('/api/paths', { method: 'POST', body })).json();
+    const onto = r.detector ? `; flux share onto ${r.detector}` : '; no detector: ranked by rays';
+    info.textContent = `${r.selected_rays} rays follow ${r.distinct_paths} distinct paths${onto}`;
+    info.dataset.detector = r.detector || '';
     pathRows = r.paths.map((p, i) => ({ rank: i + 1, rays: p.rays, share: p.detector_share ?? 0, vertices: p.vertices, criterion: p.criterion }));
     renderPaths();
     document.body.dataset.paths = 'done';
@@ -569,6 +628,7 @@ function renderPaths() {
     const tr = document.createElement('tr');
     tr.dataset.criterion = p.criterion;
     tr.dataset.rays = String(p.rays);
+    tr.dataset.share = String(p.share);
     for (const [v, cls] of [[p.rank], [p.rays], [(100 * p.share).toFixed(2)], [p.vertices], [p.criterion, 'c']]) {
       const td = document.createElement('td');
       td.textContent = String(v);
@@ -678,7 +738,7 @@ overlay.addEventListener('pointerup', (e) => {
   const region = regionText($('shape').value, a[0], a[1], b[0], b[1]);
   apply(withRegion(input.value, $('detector').value, region));
 });
-$('detector').addEventListener('change', (e) => { state.detector = e.target.value; writeHash(); loadDetector(); });
+$('detector').addEventListener('change', (e) => { state.detector = e.target.value; writeHash(); loadDetector(); loadPaths(); });
 $('detector-of').addEventListener('change', (e) => { state.of = e.target.value; writeHash(); loadDetector(); });
 $('scale').addEventListener('change', (e) => { state.scale = e.target.value; writeHash(); if (grid) drawDetector(); });
 
@@ -696,6 +756,8 @@ async function loadScene() {
     det.append(o);
   }
   if (state.detector && sceneInfo.detectors.some((d) => d.name === state.detector)) det.value = state.detector;
+  // Until the user chooses, the colour mode that tells this map's rays apart.
+  if (!state.colour) $('colour').value = sceneInfo.colour_by_default || 'natural';
   $('detector-wrap').hidden = sceneInfo.detectors.length === 0;
   await loadGeometry();
   updateSection();
@@ -704,7 +766,7 @@ async function loadScene() {
 async function start() {
   readHash();
   input.value = state.criterion;
-  $('colour').value = state.colour;
+  if (state.colour) $('colour').value = state.colour;
   $('limit').value = String(state.limit);
   $('scale').value = state.scale;
   $('detector-of').value = state.of;
@@ -727,6 +789,8 @@ async function start() {
       controls.update();
     }
     await apply(state.criterion);
+    // A view opened without a camera frames the rays it draws.
+    if (!state.camera) fit();
     document.body.dataset.ready = 'true';
   } catch (e) {
     $('count').textContent = e.status === 401 ? 'open the URL that `raymap serve` printed (it holds the token)' : e.message;
@@ -737,7 +801,8 @@ async function start() {
 
 // For tests and the curious: the camera and what is drawn.
 window.raymap = {
-  state, camera, controls, render,
+  state, camera, render,
+  get controls() { return controls; },
   drawn: () => drawn,
   hideRays(hidden) { if (rayLines) rayLines.visible = !hidden; if (highlight) highlight.visible = !hidden; render(); },
   hideGeometry(hidden) { for (const o of objectMeshes.values()) o.mesh.visible = !hidden; render(); },

@@ -1,7 +1,7 @@
 // The criterion bar's helpers, without a browser.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { wordAt, completions, regionText, withRegion, sceneNames, shownText } from '../src/criterion.js';
+import { wordAt, completions, regionText, withRegion, sceneNames, shownText, detectorNamed } from '../src/criterion.js';
 
 test('the word at the caret', () => {
   assert.deepEqual(wordAt('refraction(len', 14), { start: 11, word: 'len' });
@@ -38,4 +38,14 @@ test('the shown line says how the sample was drawn and what damaged parts left o
     shownText({ rays_shown: 5, rays_selected: 5, damaged_parts: 1, rays_left_out_damaged: 7232 }),
     '5 of 5 rays shown; 7232 saved rays in 1 damaged part left out (--skip-damaged)',
   );
+});
+
+test('the detector a criterion names, not one it excludes', () => {
+  const names = ['over_key1', 'over_key2', 'sensor'];
+  assert.equal(detectorNamed('detected(over_key2)', names), 'over_key2');
+  assert.equal(detectorNamed('tir and detected( over_key1, rect(0, 0, 1, 1))', names), 'over_key1');
+  assert.equal(detectorNamed('not detected(over_key1) and detected(over_key2)', names), 'over_key2');
+  assert.equal(detectorNamed('not (detected(over_key1))', names), null);
+  assert.equal(detectorNamed('detected(nothing) or crossed(sensor)', names), null);
+  assert.equal(detectorNamed('', names), null);
 });

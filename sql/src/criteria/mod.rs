@@ -781,6 +781,32 @@ impl Node {
             Node::Leaf(l) => out.push(l),
         }
     }
+
+    /// The detectors that the criterion asks rays to reach (`detected(d)` leaves not under a
+    /// `not`, with a count that a ray reaching `d` can meet), in the order written, each once.
+    pub fn detectors_reached(&self) -> Vec<u16> {
+        let mut out = Vec::new();
+        self.collect_reached(false, &mut out);
+        out
+    }
+
+    fn collect_reached(&self, negated: bool, out: &mut Vec<u16>) {
+        match self {
+            Node::And(args) | Node::Or(args) => {
+                args.iter().for_each(|a| a.collect_reached(negated, out));
+            }
+            Node::Not(a) => a.collect_reached(!negated, out),
+            Node::Const(_) => {}
+            Node::Leaf(Leaf::Hits {
+                detector, count, ..
+            }) => {
+                if !negated && count.max.is_none_or(|m| m > 0) && !out.contains(detector) {
+                    out.push(*detector);
+                }
+            }
+            Node::Leaf(_) => {}
+        }
+    }
 }
 /// Parse a criterion in either form: JSON when it starts with `{`, text otherwise.
 pub fn parse_any(input: &str) -> Result<Criterion> {
