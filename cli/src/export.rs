@@ -39,15 +39,36 @@ pub fn export(a: ExportArgs<'_>) -> Result<()> {
     let scene = SceneGeometry::new(manifest, facets);
     let mut out = Exporter::create(a.output, manifest, &scene, a.colour_by, a.picture)?;
     let node = a.criterion.map(|c| selector.bind(c)).transpose()?;
-    raymap_sql::rays::for_each_selected(&selector, node.as_ref(), a.limit, |ray| -> Result<()> {
+    let mut add = |ray: &raymap_format::RayRecord| -> Result<()> {
         out.add_ray(&report::build(manifest, ray))?;
         Ok(())
-    })?;
+    };
+    // With a limit, a sample of whole chunks where the selection holds more.
+    let sample = match a.limit {
+        Some(limit) => Some(raymap_sql::rays::for_each_sampled(
+            &selector,
+            node.as_ref(),
+            limit,
+            &mut add,
+        )?),
+        None => {
+            raymap_sql::rays::for_each_selected(&selector, node.as_ref(), None, &mut add)?;
+            None
+        }
+    };
     let done = out.finish()?;
     let (exported, segments, what) = (done.rays, done.segments, done.what);
     outln!(
         "exported {exported} rays ({segments} segments) to {} ({what})",
         a.output.display()
     );
+    if let Some(s) = sample.filter(|s| (s.ids.len() as u64) < s.selected) {
+        outln!(
+            "{} of {} selected rays: {}",
+            s.ids.len(),
+            s.selected,
+            s.description()
+        );
+    }
     Ok(())
 }

@@ -204,8 +204,62 @@ fn every_endpoint_answers_what_the_cli_prints() {
 /// Trajectories: the selected ids in order, each ray's vertices as the map holds them, and an
 /// even sample of the selection when it is larger than the limit.
 fn trajectories_are_the_maps_vertices(s: &Server, m: &str) {
+    // A common selection (whole chunks decoded) and the sparse ghost paths (only their
+    // rows decoded).
+    for c in [CRITERIA[2], CRITERIA[1]] {
+        vertices_are_the_reports(s, m, c);
+    }
     let c = CRITERIA[1];
     let ids = select_ids(m, c);
+    // Sampled by whole chunks: 7 of the selection need the first chunk of the one run
+    // only; its selected rays, thinned evenly by id. The header says so.
+    let limit = 7;
+    let r = s.post(
+        "/api/trajectories",
+        &json!({ "criterion": c, "limit": limit }),
+    );
+    let (meta, arrays) = r.wire();
+    let scene = s.get("/api/scene").json();
+    let chunk_rays = scene["runs"][0]["chunk_rays"].as_u64().expect("chunk_rays");
+    let in_first: Vec<u64> = ids.iter().copied().filter(|&i| i < chunk_rays).collect();
+    let want: Vec<u64> = (0..limit)
+        .map(|k| in_first[k * in_first.len() / limit])
+        .collect();
+    assert_eq!(u64s(&arrays["ray_id"]), want);
+    assert_eq!(meta["rays_shown"], limit);
+    assert_eq!(meta["rays_selected"], ids.len());
+    assert_eq!(meta["sample"]["chunks_read"], 1, "{meta}");
+    assert_eq!(meta["sample"]["selected_in_chunks_read"], in_first.len());
+    assert!(
+        meta["sampling"]
+            .as_str()
+            .expect("sampling")
+            .starts_with("a sample of whole chunks"),
+        "{meta}"
+    );
+    // Every colour mode answers, with its legend.
+    for mode in [
+        "natural", "source", "event", "object", "flux", "ray", "flux_log", "vertices",
+    ] {
+        let r = s.post(
+            "/api/trajectories",
+            &json!({ "criterion": c, "limit": 50, "colour_by": mode }),
+        );
+        assert_eq!(r.status, 200, "{mode}: {}", r.text());
+        let (meta, arrays) = r.wire();
+        assert!(
+            !meta["legend"].as_array().expect("legend").is_empty(),
+            "{mode}"
+        );
+        assert!(arrays["colours"].iter().any(|&b| b != 0), "{mode}");
+    }
+}
+
+/// Every ray of the selection `c` (under the limit), each with the vertices `raymap report`
+/// gives.
+fn vertices_are_the_reports(s: &Server, m: &str, c: &str) {
+    let ids = select_ids(m, c);
+    assert!(!ids.is_empty(), "{c}");
     let r = s.post(
         "/api/trajectories",
         &json!({ "criterion": c, "limit": 20000, "colour_by": "event" }),
@@ -220,7 +274,7 @@ fn trajectories_are_the_maps_vertices(s: &Server, m: &str) {
     assert_eq!(first.len(), ids.len() + 1);
     assert_eq!(*first.last().expect("end") as usize * 3, positions.len());
     assert_eq!(arrays["colours"].len(), positions.len());
-    for k in [0, ids.len() / 2, ids.len() - 1] {
+    for k in [0, ids.len() / 3, ids.len() / 2, ids.len() - 1] {
         let report = cli_json(&["report", m, &ids[k].to_string(), "--json"]);
         let want: Vec<f32> = report["vertices"]
             .as_array()
@@ -237,32 +291,6 @@ fn trajectories_are_the_maps_vertices(s: &Server, m: &str) {
             .collect();
         let (a, b) = (first[k] as usize * 3, first[k + 1] as usize * 3);
         assert_eq!(positions[a..b], want[..], "ray {}", ids[k]);
-    }
-    // Sampled: the rays at positions k * n / limit.
-    let limit = 7;
-    let r = s.post(
-        "/api/trajectories",
-        &json!({ "criterion": c, "limit": limit }),
-    );
-    let (meta, arrays) = r.wire();
-    let want: Vec<u64> = (0..limit).map(|k| ids[k * ids.len() / limit]).collect();
-    assert_eq!(u64s(&arrays["ray_id"]), want);
-    assert_eq!(meta["rays_shown"], limit);
-    // Every colour mode answers, with its legend.
-    for mode in [
-        "natural", "source", "event", "object", "flux", "ray", "flux_log", "vertices",
-    ] {
-        let r = s.post(
-            "/api/trajectories",
-            &json!({ "criterion": c, "limit": 50, "colour_by": mode }),
-        );
-        assert_eq!(r.status, 200, "{mode}: {}", r.text());
-        let (meta, arrays) = r.wire();
-        assert!(
-            !meta["legend"].as_array().expect("legend").is_empty(),
-            "{mode}"
-        );
-        assert!(arrays["colours"].iter().any(|&b| b != 0), "{mode}");
     }
 }
 
@@ -498,6 +526,64 @@ fn bad_requests_get_a_4xx_that_says_why_and_the_server_goes_on() {
         text(&o)
     );
     alive();
+}
+
+/// A sample of a map of two runs (20,000 rays and 10,000 appended) reads each run's first
+/// chunk only and takes each run's rays in proportion to its selected rays, within the
+/// binomial error of estimating them from that chunk (issue 29).
+#[test]
+fn a_sample_of_two_runs_takes_each_in_proportion_from_few_chunks() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "20000");
+    let m = map.to_str().expect("utf8");
+    let lens = common::example("lens.toml");
+    let o = raymap(&[
+        "trace",
+        lens.to_str().expect("utf8"),
+        "-o",
+        m,
+        "--append",
+        "--rays",
+        "10000",
+    ]);
+    assert!(o.status.success(), "{}", text(&o));
+    let s = Server::start(&map);
+    let scene = s.get("/api/scene").json();
+    let chunk = scene["runs"][0]["chunk_rays"].as_u64().expect("chunk_rays");
+    let second = scene["runs"][1]["first_ray_id"].as_u64().expect("first id");
+    let c = "detected(sensor)";
+    let ids = select_ids(m, c);
+    let n0 = ids.iter().filter(|&&i| i < second).count() as f64;
+    let n1 = ids.len() as f64 - n0;
+    let limit = 300;
+    let r = s.post(
+        "/api/trajectories",
+        &json!({ "criterion": c, "limit": limit }),
+    );
+    assert_eq!(r.status, 200, "{}", r.text());
+    let (meta, arrays) = r.wire();
+    let shown = u64s(&arrays["ray_id"]);
+    assert_eq!(shown.len(), limit);
+    assert_eq!(meta["sample"]["chunks_read"], 2, "{meta}");
+    for id in &shown {
+        assert!(ids.binary_search(id).is_ok(), "ray {id} is not selected");
+        assert!(
+            *id < chunk || (second..second + chunk).contains(id),
+            "ray {id} is outside the runs' first chunks"
+        );
+    }
+    // Run 0's share of the sample against its share of the selection: each run's selected
+    // rays are estimated from one chunk of `chunk` rays (binomial), the share rounds to
+    // whole rays.
+    let k0 = shown.iter().filter(|&&i| i < second).count() as f64;
+    let share = n0 / (n0 + n1);
+    let rel_var = |n: f64, rays: f64| (1.0 - n / rays) / (chunk as f64 * n / rays);
+    let sd = share * (1.0 - share) * (rel_var(n0, second as f64) + rel_var(n1, 10000.0)).sqrt();
+    let got = k0 / limit as f64;
+    assert!(
+        (got - share).abs() <= 4.0 * sd + 1.0 / limit as f64,
+        "run 0 has {share:.4} of the selection and {got:.4} of the sample (sd {sd:.4})"
+    );
 }
 
 #[test]

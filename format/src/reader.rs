@@ -7,7 +7,8 @@ use std::sync::Arc;
 use arrow_array::{Array, RecordBatch, UInt16Array, UInt32Array, UInt64Array};
 use parquet::arrow::ProjectionMask;
 use parquet::arrow::arrow_reader::{
-    ArrowReaderMetadata, ArrowReaderOptions, ParquetRecordBatchReaderBuilder,
+    ArrowPredicateFn, ArrowReaderMetadata, ArrowReaderOptions, ParquetRecordBatchReaderBuilder,
+    RowFilter,
 };
 use parquet::file::statistics::Statistics;
 
@@ -143,6 +144,14 @@ impl Part {
             ));
         }
         Ok(out)
+    }
+
+    /// The first and last ray id of the part (`None` for a part without rays).
+    pub fn ray_span(&self) -> Option<(u64, u64)> {
+        let g = &self.file(Table::Rays).row_groups;
+        g.first()
+            .zip(g.last())
+            .map(|(a, b)| (a.first_ray, b.last_ray))
     }
 
     /// Rays in the part.
@@ -374,10 +383,49 @@ impl RayMap {
         row_groups: Option<Vec<usize>>,
         columns: Option<&[&str]>,
     ) -> Result<Vec<RecordBatch>> {
+        self.read_rays_rows(table, part, row_groups, columns, None)
+    }
+
+    /// [`RayMap::read`] of the rows of rays `keep` only (ascending ids), where given: the
+    /// `ray_id` column is decoded first, and the other columns only at its matching rows
+    /// (the parquet crate's row filter), so a few rays of a chunk cost little more than
+    /// the pages' decompression.
+    fn read_rays_rows(
+        &self,
+        table: Table,
+        part: &Part,
+        row_groups: Option<Vec<usize>>,
+        columns: Option<&[&str]>,
+        keep: Option<&Arc<Vec<u64>>>,
+    ) -> Result<Vec<RecordBatch>> {
         let file = part.file(table);
         let f = store::open_sized(&file.path, file.bytes)?;
         let mut b = ParquetRecordBatchReaderBuilder::new_with_metadata(f, file.meta.clone())
             .with_batch_size(64 * 1024);
+        if let Some(keep) = keep {
+            let id = file
+                .meta
+                .schema()
+                .index_of("ray_id")
+                .map_err(|_| Error::corrupt(&file.path, "no ray_id column"))?;
+            let mask = ProjectionMask::roots(file.meta.parquet_schema(), [id]);
+            let keep = Arc::clone(keep);
+            let predicate = ArrowPredicateFn::new(mask, move |batch: RecordBatch| {
+                let ids = batch
+                    .column(0)
+                    .as_any()
+                    .downcast_ref::<UInt64Array>()
+                    .ok_or_else(|| {
+                        arrow_schema::ArrowError::SchemaError("ray_id is not UInt64".into())
+                    })?;
+                Ok(ids
+                    .values()
+                    .iter()
+                    .map(|i| Some(keep.binary_search(i).is_ok()))
+                    .collect::<arrow_array::BooleanArray>())
+            });
+            b = b.with_row_filter(RowFilter::new(vec![Box::new(predicate)]));
+        }
         let wanted: Vec<usize> = row_groups
             .clone()
             .unwrap_or_else(|| (0..file.row_groups.len()).collect());
@@ -449,6 +497,15 @@ impl RayMap {
 
     /// All four tables' rows of one chunk.
     pub fn read_chunk(&self, chunk: &ChunkRef) -> Result<ChunkBatches> {
+        self.read_chunk_rays(chunk, None)
+    }
+
+    /// The four tables' rows of rays `keep` of one chunk (all its rays when `None`).
+    fn read_chunk_rays(
+        &self,
+        chunk: &ChunkRef,
+        keep: Option<&Arc<Vec<u64>>>,
+    ) -> Result<ChunkBatches> {
         let part = &self.parts[chunk.part];
         let mut out = Vec::with_capacity(4);
         for t in Table::ALL {
@@ -463,7 +520,7 @@ impl RayMap {
             let batches = if groups.is_empty() {
                 Vec::new()
             } else {
-                self.read(t, part, Some(groups), None)?
+                self.read_rays_rows(t, part, Some(groups), None, keep)?
             };
             let schema = t.schema();
             let all = arrow_select_concat(&schema, &batches, &part.file(t).path)?;
@@ -498,6 +555,14 @@ impl RayMap {
     /// Whole rays of one chunk, in id order.
     pub fn chunk_rays(&self, chunk: &ChunkRef) -> Result<Vec<RayRecord>> {
         let b = self.read_chunk(chunk)?;
+        decode_rays(&b, &self.parts[chunk.part].file(Table::Rays).path)
+    }
+
+    /// The rays `ids` (ascending) of one chunk, whole, in id order; only their rows are
+    /// decoded. For a few rays of a chunk; ids the chunk does not hold are left out.
+    pub fn chunk_rays_of(&self, chunk: &ChunkRef, ids: &[u64]) -> Result<Vec<RayRecord>> {
+        let keep = Arc::new(ids.to_vec());
+        let b = self.read_chunk_rays(chunk, Some(&keep))?;
         decode_rays(&b, &self.parts[chunk.part].file(Table::Rays).path)
     }
 

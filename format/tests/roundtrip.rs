@@ -166,6 +166,13 @@ proptest! {
         prop_assert_eq!(map.ray(u64::MAX).map_err(|e| TestCaseError::fail(e.to_string()))?, None);
         // The summary table is what the records say.
         prop_assert_eq!(map.verify().0.len(), 0);
+        // A few rays of a chunk, only their rows decoded, are those rays whole.
+        for chunk in map.chunks() {
+            let some: Vec<u64> = (chunk.first_ray..=chunk.last_ray).filter(|i| (i * 7) % 3 == 0).collect();
+            let got = map.chunk_rays_of(chunk, &some).map_err(|e| TestCaseError::fail(e.to_string()))?;
+            let want: Vec<&RayRecord> = expected.iter().filter(|r| some.contains(&r.id)).collect();
+            prop_assert_eq!(got.iter().collect::<Vec<_>>(), want);
+        }
     }
 }
 

@@ -299,23 +299,19 @@ fn for_each_saved_id(s: &Selector, each: impl FnMut(u64) -> bool) -> Result<()> 
     for_each_id(s, plan, each)
 }
 
-/// Hand the ids a plan yields (its first column) to `each` until it returns `false`.
+/// Hand the ids a plan yields (its first column) to `each` until it returns `false`; the
+/// query stops there.
 fn for_each_id(
     s: &Selector,
     plan: raymap_sql::datafusion::logical_expr::LogicalPlan,
     mut each: impl FnMut(u64) -> bool,
 ) -> Result<()> {
-    let mut going = true;
-    s.try_for_each_batch(plan, |b: RecordBatch| -> Result<()> {
-        if going {
-            for &id in b.column(0).as_primitive::<UInt64Type>().values() {
-                if !each(id) {
-                    going = false;
-                    break;
-                }
-            }
-        }
-        Ok(())
+    s.batches_while(plan, |b: RecordBatch| -> Result<bool> {
+        Ok(b.column(0)
+            .as_primitive::<UInt64Type>()
+            .values()
+            .iter()
+            .all(|&id| each(id)))
     })
 }
 
@@ -327,7 +323,8 @@ pub struct TrajectoriesRequest {
     #[serde(default)]
     criterion: Option<String>,
     /// At most this many rays (default [`DEFAULT_TRAJECTORIES`], capped at
-    /// [`MAX_TRAJECTORIES`]); a larger selection is sampled evenly.
+    /// [`MAX_TRAJECTORIES`]); a larger selection is sampled by whole chunks
+    /// ([`raymap_sql::sample`]).
     #[serde(default)]
     limit: Option<usize>,
     /// `natural`, `source`, `event`, `object`, `flux`, `ray` (as `raymap export`),
@@ -358,9 +355,9 @@ fn colouring(s: Option<&str>) -> Result<Colouring> {
     })
 }
 
-/// The selection's trajectories for drawing. When it holds more rays than the limit, the
-/// rays at evenly spaced positions of the selection in id order are sent (`k * n / limit`
-/// for k = 0..limit), so every part of the selection is represented.
+/// The selection's trajectories for drawing. When it holds more rays than the limit, a
+/// sample of whole chunks is sent (the same share of every run's first chunks, thinned
+/// evenly; [`raymap_sql::sample`]), read from those chunks only; the header says so.
 pub async fn trajectories(state: Arc<State>, r: TrajectoriesRequest) -> Answer {
     let colour = colouring(r.colour_by.as_deref())?;
     let asked = r.limit.unwrap_or(DEFAULT_TRAJECTORIES);
@@ -374,27 +371,10 @@ pub async fn trajectories(state: Arc<State>, r: TrajectoriesRequest) -> Answer {
                 Some(node) => s.count(node, None)?,
                 None => s.map().ray_count(),
             };
-            let shown = (n as usize).min(limit);
-            let mut picked: Vec<u64> = Vec::with_capacity(shown);
-            let target = |k: usize| (k as u128 * u128::from(n) / shown.max(1) as u128) as u64;
-            let mut pos = 0u64;
-            let take = |id: u64| -> bool {
-                if picked.len() < shown && pos == target(picked.len()) {
-                    picked.push(id);
-                }
-                pos += 1;
-                picked.len() < shown
-            };
-            if shown > 0 {
-                match &node {
-                    Some(node) => for_each_id(&s, s.plan(node, None)?, take)?,
-                    None => for_each_saved_id(&s, take)?,
-                }
-            }
+            let sample = raymap_sql::sample::sample(&s, node.as_ref(), n, limit)?;
             draw(
                 &s,
-                &picked,
-                n,
+                &sample,
                 colour,
                 r.colour_by.as_deref(),
                 asked > MAX_TRAJECTORIES,
@@ -406,8 +386,7 @@ pub async fn trajectories(state: Arc<State>, r: TrajectoriesRequest) -> Answer {
 
 fn draw(
     s: &Selector,
-    ids: &[u64],
-    selected: u64,
+    sample: &raymap_sql::sample::Sample,
     colour: Colouring,
     colour_name: Option<&str>,
     capped: bool,
@@ -418,12 +397,12 @@ fn draw(
         _ => ColourBy::Natural,
     };
     let mut painter = Painter::new(by, manifest);
-    let mut ray_ids = Vec::with_capacity(ids.len());
+    let mut ray_ids = Vec::with_capacity(sample.ids.len());
     let mut first = vec![0u32];
     let mut positions: Vec<f32> = Vec::new();
     let mut colours: Vec<u8> = Vec::new();
     let mut counts = std::collections::BTreeSet::new();
-    raymap_sql::rays::for_each_ray(s.map(), ids, |ray| -> Result<()> {
+    raymap_sql::rays::for_each_ray(s.map(), &sample.ids, |ray| -> Result<()> {
         let r = report::build(manifest, ray);
         let nv = r.vertices.len();
         let seg: Vec<[u8; 3]> = match colour {
@@ -475,13 +454,10 @@ fn draw(
             .collect(),
     };
     let meta = json!({
-        "rays_selected": selected,
+        "rays_selected": sample.selected,
         "rays_shown": ray_ids.len(),
-        "sampling": if (ray_ids.len() as u64) < selected {
-            "evenly over the selection in ray id order: the rays at positions k*n/shown"
-        } else {
-            "every selected ray"
-        },
+        "sampling": sample.description(),
+        "sample": sample,
         "limit_capped": capped,
         // `--skip-damaged`: the parts left out and their saved rays, which no answer sees.
         "damaged_parts": s.map().damaged().len(),
@@ -663,7 +639,8 @@ pub async fn sql(state: Arc<State>, r: SqlRequest) -> Answer {
 }
 
 /// The current selection as a file: `format` is `parquet`, `glb`, `gltf`, `png` or `svg`, as
-/// `raymap export` writes them (the first `limit` rays by id).
+/// `raymap export --limit` writes them (every selected ray up to `limit`, else a sample of
+/// whole chunks).
 pub async fn export(state: Arc<State>, q: Query) -> Answer {
     let format = q.get("format").unwrap_or("parquet").to_string();
     let content_type = match format.as_str() {
@@ -713,7 +690,7 @@ pub async fn export(state: Arc<State>, q: Query) -> Answer {
             };
             let mut out =
                 raymap_view::export::Exporter::create(&path, manifest, &scene, colour_by, picture)?;
-            raymap_sql::rays::for_each_selected(&s, node.as_ref(), Some(limit), |ray| {
+            raymap_sql::rays::for_each_sampled(&s, node.as_ref(), limit, |ray| {
                 out.add_ray(&report::build(manifest, ray))
                     .map_err(Error::from)
             })?;

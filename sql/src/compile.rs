@@ -328,6 +328,29 @@ pub fn compile_in(
     Ok(builder.build()?)
 }
 
+/// The tree's selection among the rays of `ranges` only (inclusive id ranges, ascending, not
+/// touching), ids ascending: the per-ray evaluator with every scan pruned to the ranges' row
+/// groups, whatever the map's plan (it decides any tree), so that a sample of a few chunks
+/// reads a few chunks.
+pub fn compile_within(
+    node: &Node,
+    tables: &MapTables,
+    ranges: &[(u64, u64)],
+) -> Result<LogicalPlan> {
+    let selection = Arc::new(PerRaySelection::new(node, tables).within(ranges.to_vec()));
+    let inside = ranges
+        .iter()
+        .map(|&(a, b)| col("ray_id").between(lit(a), lit(b)))
+        .reduce(Expr::or)
+        .unwrap_or(lit(false));
+    Ok(
+        LogicalPlanBuilder::scan("selection", provider_as_source(selection), None)?
+            .filter(inside)?
+            .sort(vec![col("ray_id").sort(true, false)])?
+            .build()?,
+    )
+}
+
 /// [`compile`] with DataFusion's operators: aggregates of the counted tables, merge-joined;
 /// with `index`, the `segments` counts from the path index ([`indexed_counts`]) and path
 /// expressions as tests of `rays.path`.

@@ -291,6 +291,9 @@ pub struct PerRaySelection {
     tables: MapTables,
     schema: SchemaRef,
     text: String,
+    /// Only the rays of these inclusive `(first, last)` id ranges (ascending, not touching):
+    /// the scans skip every other row group, a tree on the paths every other part.
+    within: Option<Arc<Vec<(u64, u64)>>>,
 }
 
 impl PerRaySelection {
@@ -308,7 +311,37 @@ impl PerRaySelection {
             tables: tables.clone(),
             schema: selection_schema(),
             text: format!("{node:?}"),
+            within: None,
         }
+    }
+
+    /// The selection among the rays of `ranges` only (inclusive id ranges, ascending, not
+    /// touching): what a sample of whole chunks reads. Rays outside them may still come out
+    /// of a row group that straddles a range's end; the caller filters the ids.
+    pub fn within(mut self, ranges: Vec<(u64, u64)>) -> PerRaySelection {
+        self.within = Some(Arc::new(ranges));
+        self
+    }
+
+    /// `plan` skipping the row groups outside [`PerRaySelection::within`] (and outside
+    /// `also`, where given).
+    fn restricted(
+        &self,
+        plan: Arc<dyn ExecutionPlan>,
+        also: Option<&[(u64, u64)]>,
+        state: &dyn Session,
+    ) -> DfResult<Arc<dyn ExecutionPlan>> {
+        let ranges = match (self.within.as_deref(), also) {
+            (None, None) => return Ok(plan),
+            (Some(w), None) => w.clone(),
+            (None, Some(a)) => a.to_vec(),
+            (Some(w), Some(a)) => intersect(w, a),
+        };
+        if ranges.is_empty() {
+            // Nothing to read: a range that no ray id reaches prunes every row group.
+            return pruned_to(plan, &[(u64::MAX, u64::MAX)], state);
+        }
+        pruned_to(plan, &ranges, state)
     }
 
     /// The map tables the evaluator reads (`segments` only where a ray lacks a path key).
@@ -416,6 +449,24 @@ fn pruned_to(
     })
 }
 
+/// The ids in both range lists (inclusive, ascending, not touching).
+fn intersect(a: &[(u64, u64)], b: &[(u64, u64)]) -> Vec<(u64, u64)> {
+    let mut out = Vec::new();
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() && j < b.len() {
+        let (lo, hi) = (a[i].0.max(b[j].0), a[i].1.min(b[j].1));
+        if lo <= hi {
+            out.push((lo, hi));
+        }
+        if a[i].1 < b[j].1 {
+            i += 1;
+        } else {
+            j += 1;
+        }
+    }
+    out
+}
+
 /// Scan `provider` with `key` first, then `extra`, then the columns `exprs` read; the exprs
 /// as physical expressions over the scan's schema.
 async fn scan_for(
@@ -481,7 +532,7 @@ impl TableProvider for PerRaySelection {
                 &self.layout.summary,
             )
             .await?;
-            children.push(rays);
+            children.push(self.restricted(rays, None, state)?);
             summary = tests;
         }
         let mut inputs = Vec::new();
@@ -505,11 +556,11 @@ impl TableProvider for PerRaySelection {
                         values: Arc::new(tokio::sync::OnceCell::new()),
                     };
                     let child = (!cover.unindexed.is_empty())
-                        .then(|| pruned_to(plan, &cover.unindexed, state))
+                        .then(|| self.restricted(plan, Some(&cover.unindexed), state))
                         .transpose()?;
                     (Some(side), child)
                 }
-                _ => (None, Some(plan)),
+                _ => (None, Some(self.restricted(plan, None, state)?)),
             };
             let child = child.map(|c| {
                 children.push(c);
@@ -523,7 +574,17 @@ impl TableProvider for PerRaySelection {
             });
         }
         let parts = match index {
-            Some(c) if self.layout.on_paths => c.parts.clone(),
+            Some(c) if self.layout.on_paths => c
+                .parts
+                .iter()
+                .filter(|p| {
+                    let span = p.ray_span();
+                    self.within.as_ref().is_none_or(|w| {
+                        span.is_some_and(|(a, b)| w.iter().any(|&(x, y)| x <= b && a <= y))
+                    })
+                })
+                .cloned()
+                .collect(),
             _ => Vec::new(),
         };
         Ok(Arc::new(PerRayExec::new(

@@ -37,6 +37,7 @@ pub mod leaves;
 pub mod paths;
 pub mod rays;
 pub mod register;
+pub mod sample;
 pub mod select;
 pub mod select_rays;
 pub mod tables;

@@ -22,7 +22,14 @@ pub struct Selector {
     ctx: SessionContext,
     tables: MapTables,
     runtime: tokio::runtime::Runtime,
+    /// Whole counts already made, by bound tree: the map a selector reads does not change
+    /// (a server opens a new selector when a map is appended to), so a second count of the
+    /// same criterion (the viewer's live count, then its rays) is free.
+    counts: std::sync::Mutex<std::collections::HashMap<String, u64>>,
 }
+
+/// The most whole counts a selector keeps; past it they are forgotten and made again.
+const COUNTS_KEPT: usize = 1024;
 
 impl std::fmt::Debug for Selector {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -50,6 +57,7 @@ impl Selector {
             ctx,
             tables,
             runtime,
+            counts: Default::default(),
         })
     }
 
@@ -101,7 +109,13 @@ impl Selector {
     /// tree, the sum of the selected paths' ray counts (no ray is read); otherwise counted as
     /// the ids stream by: memory does not grow with the selection.
     pub fn count(&self, node: &Node, limit: Option<usize>) -> Result<u64> {
+        let key = format!("{node:?}");
+        let known = self.counts.lock().ok().and_then(|c| c.get(&key).copied());
+        if let Some(n) = known {
+            return Ok(limit.map_or(n, |l| n.min(l as u64)));
+        }
         if let Some(n) = self.count_on_paths(node)? {
+            self.remember_count(key, n);
             return Ok(limit.map_or(n, |l| n.min(l as u64)));
         }
         let plan = self.count_plan(node, limit)?;
@@ -110,7 +124,20 @@ impl Selector {
             n += b.num_rows() as u64;
             Ok(())
         })?;
+        if limit.is_none() {
+            self.remember_count(key, n);
+        }
         Ok(n)
+    }
+
+    /// Keep a whole count of the tree printed as `key`.
+    fn remember_count(&self, key: String, n: u64) {
+        if let Ok(mut c) = self.counts.lock() {
+            if c.len() >= COUNTS_KEPT {
+                c.clear();
+            }
+            c.insert(key, n);
+        }
     }
 
     /// Like [`Selector::select`], calling `progress(rows_scanned, rows_to_scan)` about four
@@ -149,7 +176,13 @@ impl Selector {
         node: &Node,
         mut progress: impl FnMut(u64, u64) -> bool,
     ) -> Result<Option<u64>> {
+        let key = format!("{node:?}");
+        let known = self.counts.lock().ok().and_then(|c| c.get(&key).copied());
+        if let Some(n) = known {
+            return Ok(Some(n));
+        }
         if let Some(n) = self.count_on_paths(node)? {
+            self.remember_count(key, n);
             return Ok(Some(n));
         }
         let plan = self.count_plan(node, None)?;
@@ -176,6 +209,7 @@ impl Selector {
             .block_on(handle)
             .map_err(|e| datafusion::error::DataFusionError::External(Box::new(e)))?
             .map_err(|e| self.named(e.into()))?;
+        self.remember_count(key, n);
         Ok(Some(n))
     }
 
@@ -261,6 +295,16 @@ impl Selector {
         plan: LogicalPlan,
         mut each: impl FnMut(RecordBatch) -> std::result::Result<(), E>,
     ) -> std::result::Result<(), E> {
+        self.batches_while(plan, |b| each(b).map(|()| true))
+    }
+
+    /// Hand each batch to `each` while it returns `true`; on `false` the query stops there
+    /// (its stream is dropped, so no more is read), as for the first ids of a selection.
+    pub fn batches_while<E: From<Error>>(
+        &self,
+        plan: LogicalPlan,
+        mut each: impl FnMut(RecordBatch) -> std::result::Result<bool, E>,
+    ) -> std::result::Result<(), E> {
         self.runtime.block_on(async {
             let df = self
                 .ctx
@@ -270,10 +314,18 @@ impl Selector {
             let mut stream: SendableRecordBatchStream =
                 df.execute_stream().await.map_err(Error::from)?;
             while let Some(batch) = stream.next().await {
-                each(batch.map_err(|e| self.named(Error::from(e)))?)?;
+                if !each(batch.map_err(|e| self.named(Error::from(e)))?)? {
+                    break;
+                }
             }
             Ok(())
         })
+    }
+
+    /// The plan of the tree's selection among the rays of `ranges` (inclusive id ranges,
+    /// ascending, not touching), ids ascending; only those ranges' row groups are read.
+    pub fn plan_within(&self, node: &Node, ranges: &[(u64, u64)]) -> Result<LogicalPlan> {
+        crate::compile::compile_within(node, &self.tables, ranges)
     }
 
     /// The criterion as SQL text for another engine (`duckdb`, `postgres`, `spark`), over

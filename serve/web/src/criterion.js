@@ -52,7 +52,7 @@ export function withRegion(criterion, detector, region) {
  * drawn; with `--skip-damaged`, how many saved rays the damaged parts left out of every answer. */
 export function shownText(meta) {
   let t = `${meta.rays_shown} of ${meta.rays_selected} rays shown`;
-  if (meta.rays_shown < meta.rays_selected) t += ' (sampled evenly over the selection)';
+  if (meta.rays_shown < meta.rays_selected) t += ' (a sample of whole chunks)';
   if (meta.damaged_parts > 0) {
     t += `; ${meta.rays_left_out_damaged} saved rays in ${meta.damaged_parts} damaged part${meta.damaged_parts === 1 ? '' : 's'} left out (--skip-damaged)`;
   }

@@ -33,7 +33,7 @@ test('the region joins the criterion', () => {
 
 test('the shown line says how the sample was drawn and what damaged parts left out', () => {
   assert.equal(shownText({ rays_shown: 10, rays_selected: 10, damaged_parts: 0, rays_left_out_damaged: 0 }), '10 of 10 rays shown');
-  assert.equal(shownText({ rays_shown: 5, rays_selected: 10, damaged_parts: 0, rays_left_out_damaged: 0 }), '5 of 10 rays shown (sampled evenly over the selection)');
+  assert.equal(shownText({ rays_shown: 5, rays_selected: 10, damaged_parts: 0, rays_left_out_damaged: 0 }), '5 of 10 rays shown (a sample of whole chunks)');
   assert.equal(
     shownText({ rays_shown: 5, rays_selected: 5, damaged_parts: 1, rays_left_out_damaged: 7232 }),
     '5 of 5 rays shown; 7232 saved rays in 1 damaged part left out (--skip-damaged)',
