@@ -438,7 +438,7 @@ fn bad_requests_get_a_4xx_that_says_why_and_the_server_goes_on() {
     assert_eq!(r.status, 200, "{}", r.text());
     let (meta, _) = r.wire();
     assert_eq!(meta["limit_capped"], true);
-    assert!(meta["rays_shown"].as_u64().expect("n") <= 20_000);
+    assert!(meta["rays_shown"].as_u64().expect("n") <= 200_000);
     let n = counted(&s, json!({ "ids": 1_000_000_000u64, "flux": false }));
     assert_eq!(n["capped"], true);
     assert!(n["ids"].as_array().expect("ids").len() <= 10_000);

@@ -52,8 +52,9 @@ fn bounded(mut cmd: Command, limit: Duration) -> (bool, String) {
     (ok, text)
 }
 
-/// Run the browser test files `files` (under serve/web) against `raymap serve` on `map`.
-fn in_chromium(map: &Path, files: &[&str]) {
+/// Run the browser test files `files` (under serve/web) against `raymap serve` on `map`,
+/// for at most `limit`.
+fn in_chromium(map: &Path, files: &[&str], limit: Duration) {
     need("node", "the browser tests run on Node's test runner");
     let chromium = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into());
     assert!(
@@ -73,11 +74,12 @@ fn in_chromium(map: &Path, files: &[&str]) {
         .env("RAYMAP_MAP", map)
         .env("RAYMAP_BIN", env!("CARGO_BIN_EXE_raymap"))
         .env("CHROMIUM", &chromium);
-    let (ok, out) = bounded(cmd, Duration::from_secs(300));
+    let (ok, out) = bounded(cmd, limit);
     println!("{out}");
     assert!(
         ok,
-        "the browser tests failed (or ran past 5 minutes):\n{out}"
+        "the browser tests failed (or ran past {} s):\n{out}",
+        limit.as_secs()
     );
     assert!(out.contains("# fail 0"), "{out}");
 }
@@ -86,7 +88,11 @@ fn in_chromium(map: &Path, files: &[&str]) {
 fn the_viewer_in_headless_chromium() {
     let dir = tempfile::tempdir().expect("tmp");
     let map = traced_lens(dir.path(), "20000");
-    in_chromium(&map, &["test/unit.test.mjs", "test/viewer.test.mjs"]);
+    in_chromium(
+        &map,
+        &["test/unit.test.mjs", "test/viewer.test.mjs"],
+        Duration::from_secs(300),
+    );
 }
 
 /// The seed's keypad, traced as the README's example says (200,000 rays).
@@ -94,7 +100,17 @@ fn the_viewer_in_headless_chromium() {
 fn the_keypad_in_headless_chromium() {
     let dir = tempfile::tempdir().expect("tmp");
     let map = common::traced_keypad(dir.path(), None);
-    in_chromium(&map, &["test/keypad.test.mjs"]);
+    in_chromium(&map, &["test/keypad.test.mjs"], Duration::from_secs(300));
+}
+
+/// 20,000 and 200,000 rays on screen, on a lens map of 200,000: drawn, with the answer and
+/// frame times printed.
+#[test]
+fn the_viewer_at_200000_rays() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "200000");
+    // Software WebGL draws 200,000 rays in seconds a frame: a longer bound.
+    in_chromium(&map, &["test/scale.test.mjs"], Duration::from_secs(600));
 }
 
 #[test]

@@ -26,7 +26,9 @@ use crate::wire::{self, Array};
 
 /// Caps: what one answer may hold at most.
 pub const MAX_IDS: usize = 10_000;
-pub const MAX_TRAJECTORIES: usize = 20_000;
+/// The most rays one trajectories answer holds: about 15 bytes a vertex, some 24 MB for
+/// 200,000 lens rays (8 vertices each); four answers are built at a time.
+pub const MAX_TRAJECTORIES: usize = 200_000;
 pub const DEFAULT_TRAJECTORIES: usize = 2_000;
 pub const MAX_PATHS: usize = 1_000;
 pub const MAX_SQL_ROWS: usize = 10_000;

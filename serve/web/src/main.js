@@ -593,7 +593,7 @@ function updateDownloads() {
 }
 
 $('colour').addEventListener('change', (e) => { state.colour = e.target.value; writeHash(); updateDownloads(); loadRays(); });
-$('limit').addEventListener('change', (e) => { state.limit = Math.min(20000, Math.max(1, +e.target.value || 2000)); writeHash(); loadRays(); });
+$('limit').addEventListener('change', (e) => { state.limit = Math.min(200000, Math.max(1, +e.target.value || 2000)); writeHash(); loadRays(); });
 $('map').addEventListener('change', async (e) => { state.map = e.target.value; state.detector = ''; writeHash(); await loadScene(); apply(state.criterion); });
 
 // ---- path table ---------------------------------------------------------------------------
@@ -804,6 +804,8 @@ window.raymap = {
   state, camera, render,
   get controls() { return controls; },
   drawn: () => drawn,
+  /// The line segments the view holds for the rays.
+  segmentsDrawn: () => (rayLines ? rayLines.geometry.attributes.position.count / 2 : 0),
   hideRays(hidden) { if (rayLines) rayLines.visible = !hidden; if (highlight) highlight.visible = !hidden; render(); },
   hideGeometry(hidden) { for (const o of objectMeshes.values()) o.mesh.visible = !hidden; render(); },
   openRay,
