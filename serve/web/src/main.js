@@ -15,7 +15,7 @@ if (query.get('token')) sessionStorage.setItem('raymap-token', TOKEN);
 
 // ---- state in the URL ---------------------------------------------------------------------
 
-const state = { criterion: '', colour: '', limit: 2000, map: '', camera: null, detector: '', scale: 'linear', of: 'all' };
+const state = { context: false, criterion: '', colour: '', limit: 2000, map: '', camera: null, detector: '', scale: 'linear', of: 'all' };
 
 function readHash() {
   const h = new URLSearchParams(location.hash.slice(1));
@@ -26,6 +26,7 @@ function readHash() {
   if (h.has('det')) state.detector = h.get('det');
   if (h.has('scale')) state.scale = h.get('scale');
   if (h.has('of')) state.of = h.get('of');
+  state.context = h.get('ctx') === '1';
   if (h.has('cam')) {
     const v = h.get('cam').split(',').map(Number);
     if (v.length === 6 && v.every(Number.isFinite)) state.camera = v;
@@ -41,6 +42,7 @@ function writeHash() {
   if (state.detector) h.set('det', state.detector);
   h.set('scale', state.scale);
   h.set('of', state.of);
+  if (state.context) h.set('ctx', '1');
   if (camera) {
     const p = camera.position, t = controls.target;
     h.set('cam', [p.x, p.y, p.z, t.x, t.y, t.z].map((x) => +x.toPrecision(6)).join(','));
@@ -116,6 +118,7 @@ let sceneInfo = null;
 let bounds = null;
 const objectMeshes = new Map();
 let rayLines = null;
+let contextLines = null;
 let rayOfSegment = null;
 let drawn = null;
 let highlight = null;
@@ -255,7 +258,7 @@ function updateSection() {
     clipping.push(section);
   }
   for (const o of objectMeshes.values()) { o.mesh.material.needsUpdate = true; o.edges.material.needsUpdate = true; }
-  if (rayLines) rayLines.material.needsUpdate = true;
+  for (const l of [rayLines, contextLines]) if (l) l.material.needsUpdate = true;
   render();
 }
 $('section-axis').addEventListener('change', updateSection);
@@ -274,7 +277,15 @@ async function loadRays() {
       body: withMap({ criterion: state.criterion, limit: state.limit, colour_by: colourMode() }),
     });
     const t = decodeWire(await r.arrayBuffer());
+    // The other rays behind a selection, when asked: a sample of every ray, as large.
+    const context = state.context && state.criterion
+      ? decodeWire(await (await api('/api/trajectories', {
+        method: 'POST', signal: raysAbort.signal,
+        body: withMap({ criterion: '', limit: state.limit, colour_by: 'natural' }),
+      })).arrayBuffer())
+      : null;
     drawRays(t);
+    drawContext(context);
     document.body.dataset.rays = 'done';
   } catch (e) {
     if (e.name === 'AbortError') return;
@@ -288,6 +299,31 @@ async function loadRays() {
 /// slab: 0.85 up to 4,000 segments, falling with the square root beyond, at least 0.15.
 function rayOpacity(segments) {
   return Math.max(0.15, Math.min(0.85, 0.85 * Math.sqrt(4000 / Math.max(1, segments))));
+}
+
+/// Every ray, dim grey behind the selection (`null`: none), so that a rare path is seen in
+/// the light around it.
+function drawContext(t) {
+  if (contextLines) { scene3.remove(contextLines); contextLines.geometry.dispose(); contextLines = null; }
+  if (t) {
+    const { first_vertex: first, positions } = t.arrays;
+    const n = first.length - 1;
+    let segs = 0;
+    for (let i = 0; i < n; i++) segs += Math.max(0, first[i + 1] - first[i] - 1);
+    const pos = new Float32Array(segs * 6);
+    let s = 0;
+    for (let i = 0; i < n; i++) {
+      for (let v = first[i]; v < first[i + 1] - 1; v++, s++) pos.set(positions.subarray(v * 3, v * 3 + 6), s * 6);
+    }
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+    contextLines = new THREE.LineSegments(g, new THREE.LineBasicMaterial({
+      color: 0x9aa4b0, transparent: true, opacity: 0.25 * rayOpacity(segs), depthWrite: false, clippingPlanes: clipping,
+    }));
+    contextLines.renderOrder = 0;
+    scene3.add(contextLines);
+  }
+  render();
 }
 
 function drawRays({ meta, arrays }) {
@@ -592,6 +628,7 @@ function updateDownloads() {
   }
 }
 
+$('context').addEventListener('change', (e) => { state.context = e.target.checked; writeHash(); loadRays(); });
 $('colour').addEventListener('change', (e) => { state.colour = e.target.value; writeHash(); updateDownloads(); loadRays(); });
 $('limit').addEventListener('change', (e) => { state.limit = Math.min(200000, Math.max(1, +e.target.value || 2000)); writeHash(); loadRays(); });
 $('map').addEventListener('change', async (e) => { state.map = e.target.value; state.detector = ''; writeHash(); await loadScene(); apply(state.criterion); });
@@ -767,6 +804,7 @@ async function start() {
   readHash();
   input.value = state.criterion;
   if (state.colour) $('colour').value = state.colour;
+  $('context').checked = state.context;
   $('limit').value = String(state.limit);
   $('scale').value = state.scale;
   $('detector-of').value = state.of;
@@ -806,7 +844,7 @@ window.raymap = {
   drawn: () => drawn,
   /// The line segments the view holds for the rays.
   segmentsDrawn: () => (rayLines ? rayLines.geometry.attributes.position.count / 2 : 0),
-  hideRays(hidden) { if (rayLines) rayLines.visible = !hidden; if (highlight) highlight.visible = !hidden; render(); },
+  hideRays(hidden) { for (const l of [rayLines, contextLines, highlight]) if (l) l.visible = !hidden; render(); },
   hideGeometry(hidden) { for (const o of objectMeshes.values()) o.mesh.visible = !hidden; render(); },
   openRay,
 };

@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { writeFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { BIN, MAP, session, open, shownCount, cliCount, withAndWithoutRays, projectedSegments, raysWhereTheyProject } from './page.mjs';
+import { BIN, MAP, session, open, shownCount, cliCount, withAndWithoutRays, projectedSegments, raysWhereTheyProject, segmentMask, change } from './page.mjs';
 
 function cliColumn(c) {
   try {
@@ -141,4 +141,45 @@ test('the state in the URL opens the same view', async () => {
   assert.equal(await shownCount(), cliCount('detected(sensor)'));
   const legend = await page.textContent('#legend');
   assert.ok(legend.includes('lens1'), legend);
+});
+
+test('with context, every ray is drawn dim behind the selection', async (t) => {
+  const { page } = session;
+  const errorsBefore = page.errors.length;
+  const ghost = 'path(emitted, any*, specular(lens*), any*, specular(lens*), any*, detected(sensor))';
+  const hash = `#c=${encodeURIComponent(ghost)}&limit=300&colour=natural&cam=`;
+  // The same camera for both views: the one the first opens with.
+  await open(`#c=${encodeURIComponent(ghost)}&limit=300&colour=natural`);
+  const cam = await page.evaluate(() => { const c = window.raymap.camera.position, t = window.raymap.controls.target; return [c.x, c.y, c.z, t.x, t.y, t.z].join(','); });
+  await open(hash + cam);
+  const plain = await withAndWithoutRays();
+  await open(hash + cam + '&ctx=1');
+  assert.equal(await page.isChecked('#context'), true);
+  const shots = await withAndWithoutRays();
+  const selection = await projectedSegments({ criterion: ghost, limit: 300 });
+  const every = await projectedSegments({ criterion: '', limit: 300 });
+  const { w, h } = selection;
+  const nearSelection = segmentMask(selection.segs, w, h, 4);
+  const nearEvery = segmentMask(every.segs, w, h, 1);
+  // Pixels on the other rays, away from the selection: drawn with context, not without.
+  let away = 0, drawnWith = 0, drawnWithout = 0, dim = 0, bright = 0, onSelection = 0;
+  for (let i = 0; i < w * h; i++) {
+    if (nearSelection[i]) {
+      const d = change(shots.withRays, shots.without, i);
+      if (d > 30) { bright += d; onSelection++; }
+      continue;
+    }
+    if (!nearEvery[i]) continue;
+    away++;
+    const d = change(shots.withRays, shots.without, i);
+    if (d > 20) { drawnWith++; dim += d; }
+    if (change(plain.withRays, plain.without, i) > 20) drawnWithout++;
+  }
+  t.diagnostic(`${away} pixels on the other rays: ${drawnWith} drawn with context (mean change ${(dim / drawnWith).toFixed(0)}), ${drawnWithout} without; selection mean change ${(bright / onSelection).toFixed(0)}`);
+  assert.ok(away > 1000, `${away} pixels on the other rays`);
+  assert.ok(drawnWith / away > 0.5, `${drawnWith} of ${away} pixels on the other rays are drawn with context`);
+  assert.ok(drawnWithout / away < 0.05, `${drawnWithout} of ${away} are drawn without it`);
+  // Dim behind bright: the other rays change their pixels less than the selection does.
+  assert.ok(dim / drawnWith < 0.5 * (bright / onSelection), `other rays ${dim / drawnWith}, selection ${bright / onSelection}`);
+  assert.deepEqual(page.errors.slice(errorsBefore), []);
 });
