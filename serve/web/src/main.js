@@ -124,7 +124,95 @@ let drawn = null;
 let highlight = null;
 let marker = null;
 
-function render() { renderer.render(scene3, camera); }
+// Density: the rays' segments added up per pixel in a float target (additive blending), then
+// shown through a colour scale (inferno, log of the count up to the 99.5th percentile), so
+// that where light concentrates reads at any ray count.
+const density = {
+  target: null,
+  scene: new THREE.Scene(),
+  lines: null,
+  scale: 1,
+  quadScene: new THREE.Scene(),
+  quadCamera: new THREE.OrthographicCamera(-1, 1, 1, -1, 0, 1),
+  material: null,
+};
+function densityShown() { return colourMode() === 'density' && rayLines !== null && rayLines.visible; }
+
+function render() {
+  if (!densityShown()) { renderer.render(scene3, camera); return; }
+  renderDensity();
+  rayLines.visible = false;
+  renderer.render(scene3, camera);
+  rayLines.visible = true;
+  renderer.autoClear = false;
+  renderer.render(density.quadScene, density.quadCamera);
+  renderer.autoClear = true;
+}
+
+/// The per-pixel segment counts of the current view, into `density.target`.
+function renderDensity() {
+  const size = renderer.getSize(new THREE.Vector2());
+  if (!density.target || density.target.width !== size.x || density.target.height !== size.y) {
+    density.target?.dispose();
+    density.target = new THREE.WebGLRenderTarget(size.x, size.y, { type: THREE.FloatType, depthBuffer: false });
+    if (density.material) density.material.uniforms.counts.value = density.target.texture;
+  }
+  const clear = renderer.getClearColor(new THREE.Color());
+  const alpha = renderer.getClearAlpha();
+  renderer.setRenderTarget(density.target);
+  renderer.setClearColor(0x000000, 0);
+  renderer.clear();
+  renderer.render(density.scene, camera);
+  renderer.setRenderTarget(null);
+  renderer.setClearColor(clear, alpha);
+}
+
+/// The count that the top of the scale stands for: the 99.5th percentile of the pixels that
+/// rays cross (one hot spot does not darken the rest).
+function densityScale() {
+  const { width: w, height: h } = density.target;
+  const px = new Float32Array(w * h * 4);
+  renderer.readRenderTargetPixels(density.target, 0, 0, w, h, px);
+  const values = [];
+  for (let i = 0; i < w * h; i++) if (px[4 * i] > 0) values.push(px[4 * i]);
+  if (!values.length) return 1;
+  values.sort((a, b) => a - b);
+  return Math.max(1, values[Math.min(values.length - 1, Math.floor(values.length * 0.995))]);
+}
+
+function setDensity() {
+  if (density.lines) { density.scene.remove(density.lines); density.lines = null; }
+  if (colourMode() !== 'density' || !rayLines) return;
+  density.lines = new THREE.LineSegments(rayLines.geometry, new THREE.LineBasicMaterial({
+    color: 0xffffff, transparent: true, opacity: 1, blending: THREE.AdditiveBlending, depthTest: false, depthWrite: false, clippingPlanes: clipping,
+  }));
+  density.scene.add(density.lines);
+  if (!density.material) {
+    const lut = new Uint8Array(INFERNO.flatMap((c) => [...c, 255]));
+    const table = new THREE.DataTexture(lut, INFERNO.length, 1, THREE.RGBAFormat);
+    table.magFilter = THREE.LinearFilter;
+    table.minFilter = THREE.LinearFilter;
+    table.needsUpdate = true;
+    density.material = new THREE.ShaderMaterial({
+      uniforms: { counts: { value: null }, table: { value: table }, scale: { value: 1 }, entries: { value: INFERNO.length } },
+      vertexShader: 'varying vec2 vUv; void main() { vUv = uv; gl_Position = vec4(position.xy, 0.0, 1.0); }',
+      fragmentShader: `uniform sampler2D counts; uniform sampler2D table; uniform float scale; uniform float entries; varying vec2 vUv;
+        void main() {
+          float n = texture2D(counts, vUv).r;
+          if (n <= 0.0) discard;
+          float t = clamp(log(1.0 + n) / log(1.0 + scale), 0.0, 1.0);
+          vec3 c = texture2D(table, vec2((0.5 + t * (entries - 1.0)) / entries, 0.5)).rgb;
+          gl_FragColor = vec4(c, 0.45 + 0.55 * t);
+        }`,
+      transparent: true, depthTest: false, depthWrite: false,
+    });
+    density.quadScene.add(new THREE.Mesh(new THREE.PlaneGeometry(2, 2), density.material));
+  }
+  renderDensity();
+  density.material.uniforms.counts.value = density.target.texture;
+  density.scale = densityScale();
+  density.material.uniforms.scale.value = density.scale;
+}
 
 function resize() {
   const w = view.clientWidth || 1, h = view.clientHeight || 1;
@@ -274,7 +362,7 @@ async function loadRays() {
   try {
     const r = await api('/api/trajectories', {
       method: 'POST', signal: raysAbort.signal,
-      body: withMap({ criterion: state.criterion, limit: state.limit, colour_by: colourMode() }),
+      body: withMap({ criterion: state.criterion, limit: state.limit, colour_by: colourMode() === 'density' ? 'natural' : colourMode() }),
     });
     const t = decodeWire(await r.arrayBuffer());
     // The other rays behind a selection, when asked: a sample of every ray, as large.
@@ -353,9 +441,16 @@ function drawRays({ meta, arrays }) {
   scene3.add(rayLines);
   drawn = { ids, first, positions, meta };
   $('shown').textContent = shownText(meta);
+  setDensity();
   const legend = $('legend');
   legend.textContent = '';
-  for (const e of meta.legend) {
+  const entries = colourMode() === 'density'
+    ? [0, 0.5, 1].map((t) => {
+      const n = Math.max(1, Math.round(Math.expm1(t * Math.log1p(density.scale))));
+      return { colour: inferno(t), label: `${n} segment${n === 1 ? '' : 's'} a pixel${t === 1 ? ' and more' : ''}` };
+    })
+    : meta.legend;
+  for (const e of entries) {
     const d = document.createElement('div');
     const i = document.createElement('i');
     i.style.background = `rgb(${e.colour.join(',')})`;
@@ -844,6 +939,7 @@ window.raymap = {
   drawn: () => drawn,
   /// The line segments the view holds for the rays.
   segmentsDrawn: () => (rayLines ? rayLines.geometry.attributes.position.count / 2 : 0),
+  densityScale: () => density.scale,
   hideRays(hidden) { for (const l of [rayLines, contextLines, highlight]) if (l) l.visible = !hidden; render(); },
   hideGeometry(hidden) { for (const o of objectMeshes.values()) o.mesh.visible = !hidden; render(); },
   openRay,

@@ -183,3 +183,43 @@ test('with context, every ray is drawn dim behind the selection', async (t) => {
   assert.ok(dim / drawnWith < 0.5 * (bright / onSelection), `other rays ${dim / drawnWith}, selection ${bright / onSelection}`);
   assert.deepEqual(page.errors.slice(errorsBefore), []);
 });
+
+test('density shows where the rays crowd: the more segments a pixel holds, the hotter it is', async (t) => {
+  const { page } = session;
+  const errorsBefore = page.errors.length;
+  await open('#limit=2000&colour=density');
+  assert.equal(await page.inputValue('#colour'), 'density');
+  const legend = await page.textContent('#legend');
+  assert.match(legend, /segments a pixel and more/);
+  if (process.env.RAYMAP_SCREENSHOTS) {
+    writeFileSync(join(process.env.RAYMAP_SCREENSHOTS, 'lens-density.png'), await page.screenshot());
+  }
+  const shots = await withAndWithoutRays();
+  // Segments of the API's rays through each pixel, counted from their projection.
+  const { segs, w, h } = await projectedSegments({ criterion: '', limit: 2000 });
+  const count = new Uint32Array(w * h);
+  for (const { a, b } of segs) {
+    const n = Math.ceil(Math.hypot(b[0] - a[0], b[1] - a[1])) + 1;
+    if (n > 20000) continue;
+    let last = -1;
+    for (let k = 0; k <= n; k++) {
+      const x = Math.floor(a[0] + ((b[0] - a[0]) * k) / n), y = Math.floor(a[1] + ((b[1] - a[1]) * k) / n);
+      const i = y * w + x;
+      if (x >= 0 && y >= 0 && x < w && y < h && i !== last) { count[i]++; last = i; }
+    }
+  }
+  // Inferno's luminance grows along the scale: mean luminance by projected count.
+  const { rgba } = shots.withRays;
+  const lum = (i) => 0.2126 * rgba[4 * i] + 0.7152 * rgba[4 * i + 1] + 0.0722 * rgba[4 * i + 2];
+  const bands = [[1, 1], [2, 4], [5, 19], [20, 1e9]].map(([lo, hi]) => {
+    let n = 0, sum = 0;
+    for (let i = 0; i < w * h; i++) if (count[i] >= lo && count[i] <= hi) { n++; sum += lum(i); }
+    return { lo, hi, n, mean: n ? sum / n : NaN };
+  });
+  t.diagnostic(bands.map((b) => `${b.lo}-${b.hi}: ${b.n} px, luminance ${b.mean.toFixed(1)}`).join('; ') + `; scale ${await page.evaluate(() => window.raymap.densityScale())}`);
+  for (const b of bands) assert.ok(b.n > 200, `${b.n} pixels hold ${b.lo}-${b.hi} segments`);
+  for (let k = 1; k < bands.length; k++) {
+    assert.ok(bands[k].mean > bands[k - 1].mean, `pixels of ${bands[k].lo}-${bands[k].hi} segments (${bands[k].mean}) are not hotter than of ${bands[k - 1].lo}-${bands[k - 1].hi} (${bands[k - 1].mean})`);
+  }
+  assert.deepEqual(page.errors.slice(errorsBefore), []);
+});
