@@ -439,6 +439,12 @@ fn bad_requests_get_a_4xx_that_says_why_and_the_server_goes_on() {
     let (meta, _) = r.wire();
     assert_eq!(meta["limit_capped"], true);
     assert!(meta["rays_shown"].as_u64().expect("n") <= 200_000);
+    // And a limit of nothing draws nothing.
+    for c in [None, Some(CRITERIA[0])] {
+        let r = s.post("/api/trajectories", &json!({ "criterion": c, "limit": 0 }));
+        assert_eq!(r.status, 200, "{}", r.text());
+        assert_eq!(r.wire().0["rays_shown"], 0);
+    }
     let n = counted(&s, json!({ "ids": 1_000_000_000u64, "flux": false }));
     assert_eq!(n["capped"], true);
     assert!(n["ids"].as_array().expect("ids").len() <= 10_000);

@@ -64,6 +64,16 @@ pub fn sample(
     let map = selector.map();
     let runs = chunks_by_run(map);
     let chunks = map.chunks().len();
+    if limit == 0 {
+        return Ok(Sample {
+            ids: Vec::new(),
+            selected,
+            fraction_of_each_run: 0.0,
+            chunks_read: 0,
+            chunks,
+            selected_in_chunks_read: 0,
+        });
+    }
     if selected <= limit as u64 {
         let ids = ids_of(selector, criterion, None)?;
         return Ok(Sample {
@@ -213,6 +223,7 @@ fn ids_of(
     let plan = match (criterion, ranges) {
         (Some(node), None) => selector.plan(node, None)?,
         (Some(node), Some(r)) => selector.plan_within(node, r)?,
+        (None, Some([])) => return Ok(Vec::new()),
         (None, r) => {
             let inside = r.map_or(String::new(), |r| {
                 let terms: Vec<String> = r
