@@ -41,11 +41,12 @@ export function regionText(shape, u0, v0, u1, v1) {
   return `rect(${r3(a)}, ${r3(c)}, ${r3(b)}, ${r3(d)})`;
 }
 
-/// `criterion and detected(detector, region)`, the criterion in parentheses when it has one.
-export function withRegion(criterion, detector, region) {
+/// `criterion and detected(detector, region)` (or `or`, as `join` says), the criterion in
+/// parentheses when it has one.
+export function withRegion(criterion, detector, region, join = 'and') {
   const leaf = `detected(${detector}, ${region})`;
   const c = criterion.trim();
-  return c ? `(${c}) and ${leaf}` : leaf;
+  return c ? `(${c}) ${join === 'or' ? 'or' : 'and'} ${leaf}` : leaf;
 }
 
 /** The line under the view: how many of the selected rays are drawn, and how the sample was

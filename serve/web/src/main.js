@@ -15,7 +15,7 @@ if (query.get('token')) sessionStorage.setItem('raymap-token', TOKEN);
 
 // ---- state in the URL ---------------------------------------------------------------------
 
-const state = { context: false, criterion: '', colour: '', limit: 2000, map: '', camera: null, detector: '', scale: 'linear', of: 'all' };
+const state = { more: [], context: false, criterion: '', colour: '', limit: 2000, map: '', camera: null, detector: '', scale: 'linear', of: 'all' };
 
 function readHash() {
   const h = new URLSearchParams(location.hash.slice(1));
@@ -27,6 +27,7 @@ function readHash() {
   if (h.has('scale')) state.scale = h.get('scale');
   if (h.has('of')) state.of = h.get('of');
   state.context = h.get('ctx') === '1';
+  state.more = h.get('more') ? h.get('more').split(',') : [];
   if (h.has('cam')) {
     const v = h.get('cam').split(',').map(Number);
     if (v.length === 6 && v.every(Number.isFinite)) state.camera = v;
@@ -43,6 +44,7 @@ function writeHash() {
   h.set('scale', state.scale);
   h.set('of', state.of);
   if (state.context) h.set('ctx', '1');
+  if (state.more.length) h.set('more', state.more.join(','));
   if (camera) {
     const p = camera.position, t = controls.target;
     h.set('cam', [p.x, p.y, p.z, t.x, t.y, t.z].map((x) => +x.toPrecision(6)).join(','));
@@ -726,7 +728,7 @@ function updateDownloads() {
 $('context').addEventListener('change', (e) => { state.context = e.target.checked; writeHash(); loadRays(); });
 $('colour').addEventListener('change', (e) => { state.colour = e.target.value; writeHash(); updateDownloads(); loadRays(); });
 $('limit').addEventListener('change', (e) => { state.limit = Math.min(200000, Math.max(1, +e.target.value || 2000)); writeHash(); loadRays(); });
-$('map').addEventListener('change', async (e) => { state.map = e.target.value; state.detector = ''; writeHash(); await loadScene(); apply(state.criterion); });
+$('map').addEventListener('change', async (e) => { state.map = e.target.value; state.detector = ''; state.more = []; writeHash(); await loadScene(); apply(state.criterion); });
 
 // ---- path table ---------------------------------------------------------------------------
 
@@ -790,104 +792,167 @@ function inferno(t) {
   return INFERNO[i].map((a, j) => Math.round(a + f * (INFERNO[i + 1][j] - a)));
 }
 
-let grid = null;
-async function loadDetector() {
-  const name = $('detector').value;
-  if (!name) return;
-  document.body.dataset.detector = 'loading';
-  try {
+/// A detector panel: its detector menu, image, drag overlay and line of totals. Panel 0 is
+/// the page's own (its detector ranks the path table); "+ panel" adds more side by side.
+class Panel {
+  constructor({ select, image, overlay, info }) {
+    Object.assign(this, { select, image, overlay, info, grid: null, drag: null });
+    const uv = (e) => {
+      const r = overlay.getBoundingClientRect();
+      return [(e.clientX - r.left) / r.width, 1 - (e.clientY - r.top) / r.height];
+    };
+    overlay.addEventListener('pointerdown', (e) => { this.drag = { a: uv(e), b: uv(e) }; overlay.setPointerCapture(e.pointerId); });
+    overlay.addEventListener('pointermove', (e) => {
+      if (!this.drag) return;
+      this.drag.b = uv(e);
+      this.outline();
+    });
+    overlay.addEventListener('pointerup', (e) => {
+      if (!this.drag) return;
+      this.drag.b = uv(e);
+      const { a, b } = this.drag;
+      this.drag = null;
+      if (Math.abs(a[0] - b[0]) < 0.005 || Math.abs(a[1] - b[1]) < 0.005) return;
+      const region = regionText($('shape').value, a[0], a[1], b[0], b[1]);
+      // A region joins the criterion with AND or OR, as the join menu says.
+      apply(withRegion(input.value, this.select.value, region, $('join').value));
+    });
+  }
+
+  outline() {
+    const { overlay, drag } = this;
+    const ctx = overlay.getContext('2d');
+    const W = overlay.width, H = overlay.height;
+    ctx.clearRect(0, 0, W, H);
+    ctx.strokeStyle = '#00e6ff';
+    ctx.lineWidth = 2;
+    const [x0, y0, x1, y1] = [drag.a[0] * W, (1 - drag.a[1]) * H, drag.b[0] * W, (1 - drag.b[1]) * H];
+    ctx.beginPath();
+    if ($('shape').value === 'ellipse') {
+      ctx.ellipse((x0 + x1) / 2, (y0 + y1) / 2, Math.abs(x1 - x0) / 2, Math.abs(y1 - y0) / 2, 0, 0, 2 * Math.PI);
+    } else {
+      ctx.rect(Math.min(x0, x1), Math.min(y0, y1), Math.abs(x1 - x0), Math.abs(y1 - y0));
+    }
+    ctx.stroke();
+  }
+
+  async load() {
+    const name = this.select.value;
+    if (!name) return;
     const body = withMap({ name });
     if (state.of === 'selection' && state.criterion) body.criterion = state.criterion;
-    grid = await (await api('/api/detector', { method: 'POST', body })).json();
-    drawDetector();
+    try {
+      this.grid = await (await api('/api/detector', { method: 'POST', body })).json();
+      this.draw();
+    } catch (e) {
+      this.info.textContent = e.message;
+      throw e;
+    }
+  }
+
+  draw() {
+    const { grid } = this;
+    const [nx, ny] = grid.grid.resolution;
+    const [w0, h0] = grid.grid.size_mm;
+    const W = panels.length > 1 ? 160 : 320;
+    const H = Math.max(30, Math.round((W * h0) / w0));
+    for (const c of [this.image, this.overlay]) { c.width = W; c.height = H; }
+    const off = document.createElement('canvas');
+    off.width = nx; off.height = ny;
+    const octx = off.getContext('2d');
+    const img = octx.createImageData(nx, ny);
+    const e = grid.irradiance_w_m2;
+    const peak = e.reduce((a, b) => Math.max(a, b), 0);
+    const log = state.scale === 'log';
+    for (let cy = 0; cy < ny; cy++) {
+      for (let cx = 0; cx < nx; cx++) {
+        const v = e[cy * nx + cx];
+        const t = peak > 0 ? (log ? (v > 0 ? Math.max(0, (Math.log10(v / peak) + 6) / 6) : 0) : v / peak) : 0;
+        const c = inferno(t);
+        const p = ((ny - 1 - cy) * nx + cx) * 4; // v grows upwards, as in the PNG
+        img.data.set([c[0], c[1], c[2], 255], p);
+      }
+    }
+    octx.putImageData(img, 0, 0);
+    const ctx = this.image.getContext('2d');
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(off, 0, 0, W, H);
+    this.overlay.getContext('2d').clearRect(0, 0, W, H);
+    const t = grid.totals;
+    this.info.textContent = `${grid.grid.detector}: ${nx}x${ny} cells, flux ${t.flux_w.toExponential(4)} W ± ${t.flux_std_error_w.toExponential(2)}, peak ${t.peak_irradiance_w_m2.toExponential(3)} W/m² (${log ? 'log, 6 decades' : 'linear'}; ${grid.where ? 'selection' : 'all rays'}). Drag to select.`;
+  }
+}
+
+const panels = [new Panel({ select: $('detector'), image: $('detector-image'), overlay: $('detector-overlay'), info: $('detector-info') })];
+
+function fillDetectors(select, chosen) {
+  select.textContent = '';
+  for (const d of sceneInfo.detectors) {
+    const o = document.createElement('option');
+    o.value = d.name;
+    o.textContent = d.name;
+    select.append(o);
+  }
+  if (chosen && sceneInfo.detectors.some((d) => d.name === chosen)) select.value = chosen;
+}
+
+/// Another panel, on `name` (else the first detector no panel shows).
+function addPanel(name) {
+  const box = document.createElement('div');
+  box.className = 'panel';
+  const row = document.createElement('div');
+  row.className = 'row';
+  const select = document.createElement('select');
+  select.setAttribute('aria-label', `detector of panel ${panels.length + 1}`);
+  const remove = document.createElement('button');
+  remove.textContent = 'remove';
+  row.append(select, remove);
+  const wrap = document.createElement('div');
+  wrap.className = 'detector-wrap';
+  const image = document.createElement('canvas');
+  const overlay = document.createElement('canvas');
+  overlay.className = 'overlay';
+  wrap.append(image, overlay);
+  const info = document.createElement('div');
+  info.className = 'dim';
+  box.append(row, wrap, info);
+  $('more-panels').append(box);
+  const shown = panels.map((p) => p.select.value);
+  fillDetectors(select, name || sceneInfo.detectors.map((d) => d.name).find((n) => !shown.includes(n)));
+  const panel = new Panel({ select, image, overlay, info });
+  panels.push(panel);
+  const changed = () => { state.more = panels.slice(1).map((p) => p.select.value); writeHash(); };
+  select.addEventListener('change', () => { changed(); loadDetector(); });
+  remove.addEventListener('click', () => { panels.splice(panels.indexOf(panel), 1); box.remove(); changed(); loadDetector(); });
+  changed();
+  return panel;
+}
+
+async function loadDetector() {
+  if (!panels[0].select.value) return;
+  document.body.dataset.detector = 'loading';
+  try {
+    await Promise.all(panels.map((p) => p.load()));
+    for (const p of panels) p.draw();
     document.body.dataset.detector = 'done';
-  } catch (e) {
-    $('detector-info').textContent = e.message;
+  } catch {
     document.body.dataset.detector = 'error';
   }
 }
 
-function drawDetector() {
-  const [nx, ny] = grid.grid.resolution;
-  const [w0, h0] = grid.grid.size_mm;
-  const W = 320, H = Math.max(40, Math.round((W * h0) / w0));
-  for (const id of ['detector-image', 'detector-overlay']) { $(id).width = W; $(id).height = H; }
-  const off = document.createElement('canvas');
-  off.width = nx; off.height = ny;
-  const octx = off.getContext('2d');
-  const img = octx.createImageData(nx, ny);
-  const e = grid.irradiance_w_m2;
-  const peak = e.reduce((a, b) => Math.max(a, b), 0);
-  const log = state.scale === 'log';
-  for (let cy = 0; cy < ny; cy++) {
-    for (let cx = 0; cx < nx; cx++) {
-      const v = e[cy * nx + cx];
-      const t = peak > 0 ? (log ? (v > 0 ? Math.max(0, (Math.log10(v / peak) + 6) / 6) : 0) : v / peak) : 0;
-      const c = inferno(t);
-      const p = ((ny - 1 - cy) * nx + cx) * 4; // v grows upwards, as in the PNG
-      img.data.set([c[0], c[1], c[2], 255], p);
-    }
-  }
-  octx.putImageData(img, 0, 0);
-  const ctx = $('detector-image').getContext('2d');
-  ctx.imageSmoothingEnabled = false;
-  ctx.drawImage(off, 0, 0, W, H);
-  $('detector-overlay').getContext('2d').clearRect(0, 0, W, H);
-  const t = grid.totals;
-  $('detector-info').textContent = `${grid.grid.detector}: ${nx}x${ny} cells, flux ${t.flux_w.toExponential(4)} W ± ${t.flux_std_error_w.toExponential(2)}, peak ${t.peak_irradiance_w_m2.toExponential(3)} W/m² (${log ? 'log, 6 decades' : 'linear'}; ${grid.where ? 'selection' : 'all rays'}). Drag to select.`;
-}
-
-let drag = null;
-const overlay = $('detector-overlay');
-const uv = (e) => {
-  const r = overlay.getBoundingClientRect();
-  return [(e.clientX - r.left) / r.width, 1 - (e.clientY - r.top) / r.height];
-};
-overlay.addEventListener('pointerdown', (e) => { drag = { a: uv(e), b: uv(e) }; overlay.setPointerCapture(e.pointerId); });
-overlay.addEventListener('pointermove', (e) => {
-  if (!drag) return;
-  drag.b = uv(e);
-  const ctx = overlay.getContext('2d');
-  const W = overlay.width, H = overlay.height;
-  ctx.clearRect(0, 0, W, H);
-  ctx.strokeStyle = '#00e6ff';
-  ctx.lineWidth = 2;
-  const [x0, y0, x1, y1] = [drag.a[0] * W, (1 - drag.a[1]) * H, drag.b[0] * W, (1 - drag.b[1]) * H];
-  ctx.beginPath();
-  if ($('shape').value === 'ellipse') {
-    ctx.ellipse((x0 + x1) / 2, (y0 + y1) / 2, Math.abs(x1 - x0) / 2, Math.abs(y1 - y0) / 2, 0, 0, 2 * Math.PI);
-  } else {
-    ctx.rect(Math.min(x0, x1), Math.min(y0, y1), Math.abs(x1 - x0), Math.abs(y1 - y0));
-  }
-  ctx.stroke();
-});
-overlay.addEventListener('pointerup', (e) => {
-  if (!drag) return;
-  drag.b = uv(e);
-  const { a, b } = drag;
-  drag = null;
-  if (Math.abs(a[0] - b[0]) < 0.005 || Math.abs(a[1] - b[1]) < 0.005) return;
-  const region = regionText($('shape').value, a[0], a[1], b[0], b[1]);
-  apply(withRegion(input.value, $('detector').value, region));
-});
+$('add-panel').addEventListener('click', () => { addPanel(); loadDetector(); });
 $('detector').addEventListener('change', (e) => { state.detector = e.target.value; writeHash(); loadDetector(); loadPaths(); });
 $('detector-of').addEventListener('change', (e) => { state.of = e.target.value; writeHash(); loadDetector(); });
-$('scale').addEventListener('change', (e) => { state.scale = e.target.value; writeHash(); if (grid) drawDetector(); });
+$('scale').addEventListener('change', (e) => { state.scale = e.target.value; writeHash(); for (const p of panels) if (p.grid) p.draw(); });
 
 // ---- start --------------------------------------------------------------------------------
 
 async function loadScene() {
   sceneInfo = await (await api(`/api/scene${mapQuery()}`)).json();
   names = sceneNames(sceneInfo);
-  const det = $('detector');
-  det.textContent = '';
-  for (const d of sceneInfo.detectors) {
-    const o = document.createElement('option');
-    o.value = d.name;
-    o.textContent = d.name;
-    det.append(o);
-  }
-  if (state.detector && sceneInfo.detectors.some((d) => d.name === state.detector)) det.value = state.detector;
+  fillDetectors($('detector'), state.detector);
+  for (const p of panels.splice(1)) p.select.closest('.panel').remove();
+  for (const name of state.more) addPanel(name);
   // Until the user chooses, the colour mode that tells this map's rays apart.
   if (!state.colour) $('colour').value = sceneInfo.colour_by_default || 'natural';
   $('detector-wrap').hidden = sceneInfo.detectors.length === 0;

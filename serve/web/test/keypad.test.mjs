@@ -98,3 +98,46 @@ test('the default view of detected(over_key1) shows the light from the LED edge 
   assert.ok(hues.size >= 3, `the rays show ${hues.size} hues`);
   assert.deepEqual(page.errors, []);
 });
+
+/// Drag from (x0, y0) to (x1, y1), relative to `locator`'s box.
+async function drag(locator, x0, y0, x1, y1) {
+  const { page } = session;
+  const box = await locator.boundingBox();
+  await page.mouse.move(box.x + box.width * x0, box.y + box.height * y0);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * (x0 + x1) / 2, box.y + box.height * (y0 + y1) / 2, { steps: 4 });
+  await page.mouse.move(box.x + box.width * x1, box.y + box.height * y1, { steps: 4 });
+  await page.mouse.up();
+}
+
+test('two detector panels side by side: regions on both join the criterion with or', async () => {
+  const { page } = session;
+  const errorsBefore = page.errors.length;
+  await open('');
+  await page.click('#add-panel');
+  const second = page.locator('#more-panels .panel').first();
+  await page.waitForFunction(() => document.body.dataset.detector === 'done');
+  assert.equal(await second.locator('select').inputValue(), 'over_key2', 'the new panel shows the next detector');
+  // Its image is drawn: the detector's cells in inferno, not a blank canvas.
+  const drawn = await second.locator('canvas').first().evaluate((c) => {
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let lit = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] + d[i + 1] + d[i + 2] > 60) lit++;
+    return { lit, w: c.width, h: c.height };
+  });
+  assert.ok(drawn.lit > drawn.w * drawn.h * 0.1, `${drawn.lit} of ${drawn.w * drawn.h} pixels lit`);
+  await page.selectOption('#join', 'or');
+  await drag(page.locator('#detector-overlay'), 0.2, 0.2, 0.6, 0.7);
+  await page.waitForFunction(() => document.getElementById('criterion').value.startsWith('detected(over_key1, rect('));
+  await page.waitForFunction(() => document.body.dataset.detector === 'done');
+  await drag(second.locator('canvas.overlay'), 0.3, 0.3, 0.8, 0.9);
+  await page.waitForFunction(() => document.getElementById('criterion').value.includes('over_key2'));
+  const c = await page.inputValue('#criterion');
+  assert.match(c, /^\(detected\(over_key1, rect\(0\.2, 0\.3, 0\.6, 0\.8\)\)\) or detected\(over_key2, rect\(0\.3, 0\.1, 0\.8, 0\.7\)\)$/);
+  const n = await shownCount();
+  assert.equal(n, cliCount(c));
+  assert.ok(n > cliCount(c.split(' or ')[0].slice(1, -1)), 'the OR adds the rays of the second region');
+  // The panels are in the URL.
+  assert.ok((await page.evaluate(() => location.hash)).includes('more=over_key2'));
+  assert.deepEqual(page.errors.slice(errorsBefore), []);
+});

@@ -29,6 +29,8 @@ test('a drag becomes a region in relative coordinates, whichever way it went', (
 test('the region joins the criterion', () => {
   assert.equal(withRegion('', 'sensor', 'rect(0, 0, 1, 1)'), 'detected(sensor, rect(0, 0, 1, 1))');
   assert.equal(withRegion('a or b', 'sensor', 'rect(0, 0, 1, 1)'), '(a or b) and detected(sensor, rect(0, 0, 1, 1))');
+  assert.equal(withRegion('a and b', 'k2', 'rect(0, 0, 1, 1)', 'or'), '(a and b) or detected(k2, rect(0, 0, 1, 1))');
+  assert.equal(withRegion(' ', 'k2', 'rect(0, 0, 1, 1)', 'or'), 'detected(k2, rect(0, 0, 1, 1))');
 });
 
 test('the shown line says how the sample was drawn and what damaged parts left out', () => {
