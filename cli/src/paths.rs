@@ -7,6 +7,7 @@ use anyhow::Result;
 
 use crate::outln;
 use crate::query::{OpenArgs, open};
+use raymap_sql::paths::DetectorChosen;
 
 #[derive(Debug)]
 pub struct PathsArgs<'a> {
@@ -40,26 +41,23 @@ pub fn paths(a: PathsArgs<'_>) -> Result<()> {
         return Ok(());
     }
     let selected = l.selected_rays;
+    let detectors = &selector.map().manifest().scene.detectors;
     outln!(
         "{selected} rays{} follow {} distinct paths; the top {}{}:",
         a.criterion.map_or(String::new(), |c| format!(" where {c}")),
         l.distinct_paths,
         l.paths.len(),
         match &l.detector {
-            Some(d) if l.detector_chosen == "named by the criterion" => format!(
+            Some(d) if l.detector_chosen == DetectorChosen::NamedByTheCriterion => format!(
                 " by flux onto {d}, the detector the criterion names ({:.6e} W in all; \
                  another with --detector)",
                 l.detector_flux_w
             ),
             Some(d) => format!(" by flux onto {d} ({:.6e} W in all)", l.detector_flux_w),
-            None if l.detector_chosen == "none chosen" => format!(
+            None if l.detector_chosen == DetectorChosen::NoneChosen => format!(
                 " by ray count (the scene has {} detectors: name one with --detector {})",
-                selector.map().manifest().scene.detectors.len(),
-                selector
-                    .map()
-                    .manifest()
-                    .scene
-                    .detectors
+                detectors.len(),
+                detectors
                     .iter()
                     .map(|d| d.name.as_str())
                     .collect::<Vec<_>>()

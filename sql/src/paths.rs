@@ -54,13 +54,32 @@ pub struct PathRow {
     pub criterion: String,
 }
 
+/// Why a path table ranks by its detector (or by ray count).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum DetectorChosen {
+    /// `--detector` (the API's `detector`) named it.
+    #[serde(rename = "given")]
+    Given,
+    /// The scene has one.
+    #[serde(rename = "only detector")]
+    OnlyDetector,
+    /// The first the criterion asks rays to reach.
+    #[serde(rename = "named by the criterion")]
+    NamedByTheCriterion,
+    /// Several, none of them named: by ray count.
+    #[serde(rename = "none chosen")]
+    NoneChosen,
+    /// The scene has none: by ray count.
+    #[serde(rename = "no detector")]
+    NoDetector,
+}
+
 /// The path table of a selection.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct PathList {
     pub detector: Option<String>,
-    /// Why that detector (or why none): `given`, `only detector`, `named by the criterion`,
-    /// or, with several detectors and none of these, `none chosen`.
-    pub detector_chosen: &'static str,
+    /// Why that detector (or why none).
+    pub detector_chosen: DetectorChosen,
     /// The detector's accumulated flux, the whole that shares are of (W).
     pub detector_flux_w: f64,
     pub selected_rays: u64,
@@ -77,11 +96,14 @@ pub fn path_list(selector: &Selector, q: &PathQuery<'_>) -> Result<PathList> {
         .and_then(|c| c.detectors_reached().first().copied())
         .and_then(|d| dict.detectors.get(usize::from(d)));
     let (detector, detector_chosen) = match (q.detector, named) {
-        (Some(name), _) => (Some(name.to_string()), "given"),
-        _ if dict.detectors.len() == 1 => (Some(dict.detectors[0].name.clone()), "only detector"),
-        (None, Some(d)) => (Some(d.name.clone()), "named by the criterion"),
-        (None, None) if dict.detectors.is_empty() => (None, "no detector"),
-        (None, None) => (None, "none chosen"),
+        (Some(name), _) => (Some(name.to_string()), DetectorChosen::Given),
+        _ if dict.detectors.len() == 1 => (
+            Some(dict.detectors[0].name.clone()),
+            DetectorChosen::OnlyDetector,
+        ),
+        (None, Some(d)) => (Some(d.name.clone()), DetectorChosen::NamedByTheCriterion),
+        (None, None) if dict.detectors.is_empty() => (None, DetectorChosen::NoDetector),
+        (None, None) => (None, DetectorChosen::NoneChosen),
     };
     // The detector's accumulated flux: the whole the shares are of. Also checks the name.
     let (det_id, det_total) = match &detector {

@@ -109,13 +109,8 @@ impl Selector {
     /// tree, the sum of the selected paths' ray counts (no ray is read); otherwise counted as
     /// the ids stream by: memory does not grow with the selection.
     pub fn count(&self, node: &Node, limit: Option<usize>) -> Result<u64> {
-        let key = format!("{node:?}");
-        let known = self.counts.lock().ok().and_then(|c| c.get(&key).copied());
+        let (key, known) = self.count_without_scan(node)?;
         if let Some(n) = known {
-            return Ok(limit.map_or(n, |l| n.min(l as u64)));
-        }
-        if let Some(n) = self.count_on_paths(node)? {
-            self.remember_count(key, n);
             return Ok(limit.map_or(n, |l| n.min(l as u64)));
         }
         let plan = self.count_plan(node, limit)?;
@@ -128,6 +123,21 @@ impl Selector {
             self.remember_count(key, n);
         }
         Ok(n)
+    }
+
+    /// The tree's key in the kept counts, and its whole count where it needs no scan: kept
+    /// from an earlier count, or decided on the path tables (then kept).
+    fn count_without_scan(&self, node: &Node) -> Result<(String, Option<u64>)> {
+        let key = format!("{node:?}");
+        let known = self.counts.lock().ok().and_then(|c| c.get(&key).copied());
+        if known.is_some() {
+            return Ok((key, known));
+        }
+        let on_paths = self.count_on_paths(node)?;
+        if let Some(n) = on_paths {
+            self.remember_count(key.clone(), n);
+        }
+        Ok((key, on_paths))
     }
 
     /// Keep a whole count of the tree printed as `key`.
@@ -176,14 +186,9 @@ impl Selector {
         node: &Node,
         mut progress: impl FnMut(u64, u64) -> bool,
     ) -> Result<Option<u64>> {
-        let key = format!("{node:?}");
-        let known = self.counts.lock().ok().and_then(|c| c.get(&key).copied());
-        if let Some(n) = known {
-            return Ok(Some(n));
-        }
-        if let Some(n) = self.count_on_paths(node)? {
-            self.remember_count(key, n);
-            return Ok(Some(n));
+        let (key, known) = self.count_without_scan(node)?;
+        if known.is_some() {
+            return Ok(known);
         }
         let plan = self.count_plan(node, None)?;
         let (total, physical) = self.scanned_plan(plan)?;

@@ -391,20 +391,35 @@ function rayOpacity(segments) {
   return Math.max(0.15, Math.min(0.85, 0.85 * Math.sqrt(4000 / Math.max(1, segments))));
 }
 
+/// The rays' polylines as line segments (two vertices each): positions, the colour of the
+/// vertex each starts at (where `colours` is given), and the ray of each segment.
+function lineSegments(first, positions, colours) {
+  const n = first.length - 1;
+  let segs = 0;
+  for (let i = 0; i < n; i++) segs += Math.max(0, first[i + 1] - first[i] - 1);
+  const pos = new Float32Array(segs * 6);
+  const col = colours ? new Uint8Array(segs * 6) : null;
+  const ray = new Uint32Array(segs);
+  let s = 0;
+  for (let i = 0; i < n; i++) {
+    for (let v = first[i]; v < first[i + 1] - 1; v++, s++) {
+      pos.set(positions.subarray(v * 3, v * 3 + 6), s * 6);
+      if (col) {
+        col.set(colours.subarray(v * 3, v * 3 + 3), s * 6);
+        col.set(colours.subarray(v * 3, v * 3 + 3), s * 6 + 3);
+      }
+      ray[s] = i;
+    }
+  }
+  return { segs, pos, col, ray };
+}
+
 /// Every ray, dim grey behind the selection (`null`: none), so that a rare path is seen in
 /// the light around it.
 function drawContext(t) {
   if (contextLines) { scene3.remove(contextLines); contextLines.geometry.dispose(); contextLines = null; }
   if (t) {
-    const { first_vertex: first, positions } = t.arrays;
-    const n = first.length - 1;
-    let segs = 0;
-    for (let i = 0; i < n; i++) segs += Math.max(0, first[i + 1] - first[i] - 1);
-    const pos = new Float32Array(segs * 6);
-    let s = 0;
-    for (let i = 0; i < n; i++) {
-      for (let v = first[i]; v < first[i + 1] - 1; v++, s++) pos.set(positions.subarray(v * 3, v * 3 + 6), s * 6);
-    }
+    const { segs, pos } = lineSegments(t.arrays.first_vertex, t.arrays.positions, null);
     const g = new THREE.BufferGeometry();
     g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
     contextLines = new THREE.LineSegments(g, new THREE.LineBasicMaterial({
@@ -419,22 +434,8 @@ function drawContext(t) {
 function drawRays({ meta, arrays }) {
   if (rayLines) { scene3.remove(rayLines); rayLines.geometry.dispose(); }
   const { first_vertex: first, positions, colours, ray_id: ids } = arrays;
-  const n = ids.length;
-  let segs = 0;
-  for (let i = 0; i < n; i++) segs += Math.max(0, first[i + 1] - first[i] - 1);
-  const pos = new Float32Array(segs * 6);
-  const col = new Uint8Array(segs * 6);
-  rayOfSegment = new Uint32Array(segs);
-  let s = 0;
-  for (let i = 0; i < n; i++) {
-    for (let v = first[i]; v < first[i + 1] - 1; v++) {
-      pos.set(positions.subarray(v * 3, v * 3 + 6), s * 6);
-      col.set(colours.subarray(v * 3, v * 3 + 3), s * 6);
-      col.set(colours.subarray(v * 3, v * 3 + 3), s * 6 + 3);
-      rayOfSegment[s] = i;
-      s++;
-    }
-  }
+  const { segs, pos, col, ray } = lineSegments(first, positions, colours);
+  rayOfSegment = ray;
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
   g.setAttribute('color', new THREE.BufferAttribute(col, 3, true));
