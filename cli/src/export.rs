@@ -5,7 +5,6 @@
 use std::path::Path;
 
 use anyhow::Result;
-use raymap_format::report;
 use raymap_view::export::Exporter;
 use raymap_view::{PictureOptions, SceneGeometry};
 
@@ -39,20 +38,18 @@ pub fn export(a: ExportArgs<'_>) -> Result<()> {
     let scene = SceneGeometry::new(manifest, facets);
     let mut out = Exporter::create(a.output, manifest, &scene, a.colour_by, a.picture)?;
     let node = a.criterion.map(|c| selector.bind(c)).transpose()?;
-    let mut add = |ray: &raymap_format::RayRecord| -> Result<()> {
-        out.add_ray(&report::build(manifest, ray))?;
-        Ok(())
-    };
+    let preparer = out.preparer();
+    let prepare = |b| -> Result<_> { Ok(preparer.prepare(b)?) };
+    let add = |chunk| -> Result<()> { Ok(out.add(chunk)?) };
     // With a limit, a sample of whole chunks where the selection holds more.
     let sample = match a.limit {
-        Some(limit) => Some(raymap_sql::rays::for_each_sampled(
-            &selector,
-            node.as_ref(),
-            limit,
-            &mut add,
-        )?),
+        Some(limit) => {
+            let sample = raymap_sql::sample::draw(&selector, node.as_ref(), limit)?;
+            raymap_sql::rays::for_each_chunk_of(map, &sample.ids, prepare, add)?;
+            Some(sample)
+        }
         None => {
-            raymap_sql::rays::for_each_selected(&selector, node.as_ref(), None, &mut add)?;
+            raymap_sql::rays::for_each_selected_chunk(&selector, node.as_ref(), prepare, add)?;
             None
         }
     };

@@ -8,8 +8,9 @@ mod common;
 use common::{raymap, stdout_line, text, traced_lens};
 use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use raymap_sql::datafusion::arrow::array::{
-    Array, Float32Array, ListArray, StringArray, UInt16Array, UInt64Array,
+    Array, DictionaryArray, Float32Array, ListArray, StringArray, UInt16Array, UInt64Array,
 };
+use raymap_sql::datafusion::arrow::datatypes::UInt16Type;
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -93,8 +94,10 @@ fn parquet_export_round_trips_against_the_map() {
             .expect("list");
         let object = col("object")
             .as_any()
-            .downcast_ref::<StringArray>()
-            .expect("utf8");
+            .downcast_ref::<DictionaryArray<UInt16Type>>()
+            .expect("names as a dictionary");
+        let object = object.downcast_dict::<StringArray>().expect("utf8 names");
+        use raymap_sql::datafusion::arrow::array::ArrayAccessor;
         let hits = col("hits")
             .as_any()
             .downcast_ref::<ListArray>()
@@ -150,6 +153,122 @@ fn parquet_export_round_trips_against_the_map() {
         )),
         "{t}"
     );
+}
+
+/// The rows of an export as the per-ray report gives them (`docs/export.md`): what the
+/// columnar export must equal, a JSON line per row.
+fn report_rows(map: &Path, ids: &[u64]) -> String {
+    let rm = raymap_format::RayMap::open(map).expect("open");
+    let mut out = String::new();
+    let nan = |x: f64| {
+        if x.is_nan() {
+            serde_json::json!("NaN")
+        } else {
+            serde_json::json!(x)
+        }
+    };
+    for &id in ids {
+        let r = raymap_format::report::report(&rm, id)
+            .expect("read")
+            .expect("saved");
+        let mut before = r.flux_emitted_w;
+        for v in &r.vertices {
+            let s = v.segment.as_ref();
+            let row = serde_json::json!({
+                "ray_id": r.ray_id, "seg": v.index, "run": r.run, "source": r.source,
+                "x": v.position[0], "y": v.position[1], "z": v.position[2],
+                "end_x": s.map(|s| s.end[0]), "end_y": s.map(|s| s.end[1]),
+                "end_z": s.map(|s| s.end[2]),
+                "dir_x": s.map(|s| s.direction[0]), "dir_y": s.map(|s| s.direction[1]),
+                "dir_z": s.map(|s| s.direction[2]), "length": s.map(|s| s.length_mm),
+                "events": v.events, "object": v.object, "face": v.face,
+                "triangle": v.triangle,
+                "normal_x": v.normal.map(|n| n[0]), "normal_y": v.normal.map(|n| n[1]),
+                "normal_z": v.normal.map(|n| n[2]),
+                "medium": s.map(|s| s.medium.clone()),
+                "refractive_index": s.map(|s| nan(s.refractive_index)),
+                "absorption_per_mm": s.map(|s| s.absorption_per_mm),
+                "flux_before": before, "flux": v.flux_w, "colour": v.colour,
+                "wavelength_nm": v.wavelength_nm,
+                "hits": s.map_or(Vec::new(), |s| s.hits.iter().map(|h| serde_json::json!({
+                    "detector": h.detector, "cell_x": h.cell[0], "cell_y": h.cell[1],
+                    "u": h.u, "v": h.v, "cos": h.cos, "flux": h.flux_w,
+                })).collect()),
+            });
+            before = v.flux_w;
+            out.push_str(&row.to_string());
+            out.push('\n');
+        }
+    }
+    out
+}
+
+/// The ray ids of an export, ascending.
+fn exported_ids(out: &Path) -> Vec<u64> {
+    let file = std::fs::File::open(out).expect("export written");
+    let reader = ParquetRecordBatchReaderBuilder::try_new(file)
+        .expect("parquet")
+        .build()
+        .expect("reader");
+    let mut ids = Vec::new();
+    for batch in reader {
+        let b = batch.expect("batch");
+        let c = b.column_by_name("ray_id").expect("ray_id");
+        let c = c.as_any().downcast_ref::<UInt64Array>().expect("u64");
+        ids.extend(c.values().iter().copied());
+    }
+    ids.dedup();
+    ids
+}
+
+/// The columnar export (a chunk's rows at a time, `view/src/table.rs`) read back by pyarrow
+/// and by DuckDB equals, row for row and column for column, what the per-ray report gives:
+/// on the lens (spectral, analytic faces, exact normals) and the keypad (RGB, meshes, four
+/// detectors), for a criterion, for every ray, and for a sample of whole chunks.
+#[test]
+fn parquet_export_equals_the_report_in_pyarrow_and_duckdb() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let lens = traced_lens(dir.path(), "6000");
+    let keypad = common::traced_keypad(dir.path(), Some("3000"));
+    let script = common::example("../cli/tests/scripts/export_equals_report.py");
+    let cases: [(&Path, &str, &[&str]); 4] = [
+        (&lens, "lens-selected", &["--where", SELECTION]),
+        (&lens, "lens-sample", &["--limit", "1500"]),
+        (&keypad, "keypad-all", &[]),
+        (
+            &keypad,
+            "keypad-detected",
+            &["--where", "detected(over_key1) or crossed(key4)"],
+        ),
+    ];
+    for (map, name, args) in cases {
+        let out = dir.path().join(format!("{name}.parquet"));
+        let said = export(map.to_str().expect("utf8"), &out, args);
+        let ids = exported_ids(&out);
+        assert_eq!(exported(&said).0, ids.len() as u64, "{name}: {said}");
+        assert!(
+            ids.len() > 50,
+            "{name}: too few rays to mean much: {}",
+            ids.len()
+        );
+        let expected = dir.path().join(format!("{name}.jsonl"));
+        std::fs::write(&expected, report_rows(map, &ids)).expect("expected rows");
+        let o = std::process::Command::new("python3")
+            .arg(&script)
+            .args([&out, &expected])
+            .output()
+            .expect("python3 must be installed (see README)");
+        assert!(o.status.success(), "{name}: {}", text(&o));
+        let t = String::from_utf8_lossy(&o.stdout);
+        assert!(
+            t.contains("pyarrow: ") && t.contains("duckdb: "),
+            "{name}: {t}"
+        );
+        assert!(
+            t.contains("page index True, statistics True"),
+            "{name}: {t}"
+        );
+    }
 }
 
 #[test]

@@ -552,6 +552,44 @@ impl RayMap {
         })
     }
 
+    /// The four tables' rows of rays `ids` (ascending) of one chunk, for a columnar reader
+    /// (exports). Where they are under a quarter of the chunk's rays, only their rows are
+    /// decoded (the parquet crate's row filter on `ray_id`); else the chunk is decoded whole
+    /// and its rows taken with Arrow's filter kernel, which is cheaper than a row filter
+    /// that keeps most rows. Ids the chunk does not hold are left out.
+    pub fn chunk_batches_of(&self, chunk: &ChunkRef, ids: &[u64]) -> Result<ChunkBatches> {
+        let span = chunk.last_ray - chunk.first_ray + 1;
+        if (ids.len() as u64) * 4 < span {
+            return self.read_chunk_rays(chunk, Some(&Arc::new(ids.to_vec())));
+        }
+        let all = self.read_chunk(chunk)?;
+        let rays = all.rays.num_rows();
+        if rays == ids.len() {
+            return Ok(all);
+        }
+        let path = &self.parts[chunk.part].file(Table::Rays).path;
+        let keep = |batch: &RecordBatch| -> Result<RecordBatch> {
+            let column = batch
+                .column_by_name("ray_id")
+                .and_then(|c| c.as_any().downcast_ref::<UInt64Array>())
+                .ok_or_else(|| Error::corrupt(path, "no UInt64 ray_id column"))?;
+            let mask: arrow_array::BooleanArray = column
+                .values()
+                .iter()
+                .map(|i| Some(ids.binary_search(i).is_ok()))
+                .collect();
+            arrow_select::filter::filter_record_batch(batch, &mask)
+                .map_err(|e| Error::corrupt(path, e.to_string()))
+        };
+        Ok(ChunkBatches {
+            channels: all.channels,
+            segments: keep(&all.segments)?,
+            colours: keep(&all.colours)?,
+            hits: keep(&all.hits)?,
+            rays: keep(&all.rays)?,
+        })
+    }
+
     /// Whole rays of one chunk, in id order.
     pub fn chunk_rays(&self, chunk: &ChunkRef) -> Result<Vec<RayRecord>> {
         let b = self.read_chunk(chunk)?;

@@ -692,10 +692,14 @@ pub async fn export(state: Arc<State>, q: Query) -> Answer {
             };
             let mut out =
                 raymap_view::export::Exporter::create(&path, manifest, &scene, colour_by, picture)?;
-            raymap_sql::rays::for_each_sampled(&s, node.as_ref(), limit, |ray| {
-                out.add_ray(&report::build(manifest, ray))
-                    .map_err(Error::from)
-            })?;
+            let sample = raymap_sql::sample::draw(&s, node.as_ref(), limit)?;
+            let preparer = out.preparer();
+            raymap_sql::rays::for_each_chunk_of(
+                map,
+                &sample.ids,
+                |b| preparer.prepare(b).map_err(Error::from),
+                |chunk| out.add(chunk).map_err(Error::from),
+            )?;
             out.finish()?;
             Ok(std::fs::read(&path)?)
         })

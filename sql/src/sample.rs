@@ -52,6 +52,15 @@ impl Sample {
     }
 }
 
+/// [`sample`] of the selection of `criterion`, counted first (every saved ray when `None`).
+pub fn draw(selector: &Selector, criterion: Option<&Node>, limit: usize) -> Result<Sample> {
+    let selected = match criterion {
+        Some(node) => selector.count(node, None)?,
+        None => selector.map().ray_count(),
+    };
+    sample(selector, criterion, selected, limit)
+}
+
 /// Up to `limit` of the `selected` rays of `criterion` (every saved ray when `None`):
 /// all of them when they are no more than `limit`, else a sample of whole chunks: each run
 /// gives rays in proportion to its selected rays (estimated from its chunks read).

@@ -6,11 +6,14 @@ use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
-use raymap_format::Manifest;
-use raymap_format::report::RayReport;
+use std::sync::Arc;
+
+use arrow_array::RecordBatch;
+use raymap_format::{ChunkBatches, Manifest};
 
 use crate::gltf::GltfWriter;
-use crate::table::TrajectoryWriter;
+use crate::rows::ChunkRows;
+use crate::table::{Names, TrajectoryWriter, chunk_batch};
 use crate::{ColourBy, Error, Painter, Picture, PictureOptions, Raster, SceneGeometry, Svg};
 
 /// The kind of file, from its extension.
@@ -54,8 +57,37 @@ pub struct Exporter<'m> {
     tmp: PathBuf,
     sink: Sink,
     painter: Painter<'m>,
+    preparer: Preparer<'m>,
     rays: u64,
     segments: u64,
+}
+
+/// The part of an export that can run on several chunks side by side: decoding a chunk's
+/// rows, and for a Parquet export building its batch.
+#[derive(Debug, Clone)]
+pub struct Preparer<'m> {
+    manifest: &'m Manifest,
+    names: Arc<Names>,
+    table: bool,
+}
+
+/// A chunk ready for [`Exporter::add`].
+#[derive(Debug)]
+pub struct Prepared {
+    rows: ChunkRows,
+    batch: Option<RecordBatch>,
+}
+
+impl Preparer<'_> {
+    /// Decode the chunk's selected rows (its four tables, `RayMap::chunk_batches_of`).
+    pub fn prepare(&self, batches: ChunkBatches) -> Result<Prepared, Error> {
+        let rows = ChunkRows::new(self.manifest, batches)?;
+        let batch = self
+            .table
+            .then(|| chunk_batch(&rows, &self.names))
+            .transpose()?;
+        Ok(Prepared { rows, batch })
+    }
 }
 
 impl std::fmt::Debug for Exporter<'_> {
@@ -110,21 +142,36 @@ impl<'m> Exporter<'m> {
             tmp,
             sink,
             painter: Painter::new(colour_by, manifest),
+            preparer: Preparer {
+                manifest,
+                names: Arc::new(Names::new(manifest)),
+                table: kind == Kind::Parquet,
+            },
             rays: 0,
             segments: 0,
         })
     }
 
-    pub fn add_ray(&mut self, r: &RayReport) -> Result<(), Error> {
-        self.segments += r.vertices.len().saturating_sub(1) as u64;
-        match &mut self.sink {
-            Sink::Table(w) => w.add_ray(r)?,
-            Sink::Gltf(w) => w.add_ray(r, &mut self.painter)?,
-            Sink::Png(p) => p.add_ray(r, &mut self.painter),
-            Sink::Svg(p) => p.add_ray(r, &mut self.painter),
+    /// What decodes chunks for this export, on any thread.
+    pub fn preparer(&self) -> Preparer<'m> {
+        self.preparer.clone()
+    }
+
+    /// Add a prepared chunk's rays, in order.
+    pub fn add(&mut self, chunk: Prepared) -> Result<(), Error> {
+        let rows = &chunk.rows;
+        self.segments += rows.segments() as u64;
+        self.rays += rows.rays() as u64;
+        if let (Sink::Table(w), Some(batch)) = (&mut self.sink, &chunk.batch) {
+            return w.add_batch(batch);
         }
-        self.rays += 1;
-        Ok(())
+        let colours = self.painter.row_colours(rows, &self.preparer.names)?;
+        match &mut self.sink {
+            Sink::Table(_) => Ok(()),
+            Sink::Gltf(w) => w.add_chunk(rows, &colours),
+            Sink::Png(p) => p.add_chunk(rows, &colours),
+            Sink::Svg(p) => p.add_chunk(rows, &colours),
+        }
     }
 
     pub fn finish(self) -> Result<Exported, Error> {

@@ -16,11 +16,12 @@ use std::fs::File;
 use std::io::{BufWriter, Read, Write};
 use std::path::{Path, PathBuf};
 
-use raymap_format::report::RayReport;
 use serde_json::{Value, json};
 
 use crate::Error;
+#[cfg(doc)]
 use crate::paint::Painter;
+use crate::rows::ChunkRows;
 use crate::scene::{Owner, SceneGeometry};
 
 const ARRAY_BUFFER: u32 = 34962;
@@ -206,21 +207,27 @@ impl GltfWriter {
         self.push("bufferViews", v)
     }
 
-    /// Add one ray: a line per segment, in the painter's colours.
-    pub fn add_ray(&mut self, ray: &RayReport, painter: &mut Painter<'_>) -> Result<(), Error> {
-        let colours = painter.segment_colours(ray);
-        let mut bytes = Vec::with_capacity(colours.len() * 2 * RAY_STRIDE as usize);
-        for (k, c) in colours.iter().enumerate() {
-            for p in [ray.vertices[k].position, ray.vertices[k + 1].position] {
-                for (i, x) in p.iter().enumerate() {
-                    self.min[i] = self.min[i].min(*x);
-                    self.max[i] = self.max[i].max(*x);
+    /// Add a chunk's segments (two vertices each), coloured `colours` (one per row, as
+    /// [`Painter::row_colours`] gives them).
+    pub fn add_chunk(&mut self, rows: &ChunkRows, colours: &[[u8; 3]]) -> Result<(), Error> {
+        let p = rows.positions()?;
+        let segments = rows.segments();
+        let mut bytes = Vec::with_capacity(segments * 2 * RAY_STRIDE as usize);
+        for (i, c) in colours.iter().enumerate().take(rows.rows()) {
+            if !rows.segment[i] {
+                continue;
+            }
+            for v in [i, i + 1] {
+                for (k, axis) in p.iter().enumerate() {
+                    let x = axis[v];
+                    self.min[k] = self.min[k].min(x);
+                    self.max[k] = self.max[k].max(x);
                     bytes.extend_from_slice(&x.to_le_bytes());
                 }
                 bytes.extend_from_slice(&[c[0], c[1], c[2], 255]);
             }
         }
-        self.ray_vertices += 2 * colours.len() as u64;
+        self.ray_vertices += 2 * segments as u64;
         self.write_bytes(&bytes)
     }
 

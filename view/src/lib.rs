@@ -9,6 +9,7 @@ mod font;
 pub mod gltf;
 pub mod paint;
 pub mod picture;
+pub mod rows;
 pub mod scene;
 pub mod table;
 

@@ -6,7 +6,12 @@ use std::collections::BTreeMap;
 use raymap_format::report::RayReport;
 use raymap_format::{ColourSpace, Manifest};
 
+use arrow_array::{Array, Float32Array, UInt16Array, UInt32Array, UInt64Array};
+
+use crate::Error;
 use crate::colour;
+use crate::rows::{ChunkRows, NO_COLOUR, column};
+use crate::table::Names;
 
 /// How segments are coloured.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -186,6 +191,109 @@ impl<'a> Painter<'a> {
             out.push(c);
         }
         out
+    }
+
+    /// The colour of each row of a chunk's rows ([`ChunkRows`]; what a row's segment is
+    /// drawn in, as [`Painter::segment_colours`] gives it ray by ray), computed once per
+    /// distinct colour, source, event set or object of the chunk.
+    pub fn row_colours(&mut self, rows: &ChunkRows, names: &Names) -> Result<Vec<[u8; 3]>, Error> {
+        let s = &rows.batches.segments;
+        let n = rows.rows;
+        let scene = &self.manifest.scene;
+        let position_of = |list: &[String], name: &str| list.iter().position(|x| x == name);
+        Ok(match self.by {
+            ColourBy::Natural => {
+                let lookups = names.lookups();
+                let mut memo: Vec<Option<[u8; 3]>> = vec![None; rows.single.len() + 1];
+                (0..n)
+                    .map(|i| {
+                        let c = rows.colour[i];
+                        let slot = if c == NO_COLOUR {
+                            memo.len() - 1
+                        } else {
+                            c as usize
+                        };
+                        *memo[slot].get_or_insert_with(|| {
+                            let run = rows.run[rows.ray[i] as usize]
+                                .and_then(|r| self.manifest.runs.get(r as usize));
+                            match rows.wavelength(lookups, i) {
+                                Some(nm) => colour::wavelength(nm),
+                                None if run.is_some_and(|r| r.colour.name() == "rgb") => {
+                                    colour::rgb(rows.colour_of(i))
+                                }
+                                None => colour::spectrum(
+                                    rows.colour_of(i),
+                                    run.map_or(&[][..], |r| match &r.colour {
+                                        ColourSpace::Spectral { wavelengths_nm } => wavelengths_nm,
+                                        _ => &[],
+                                    }),
+                                ),
+                            }
+                        })
+                    })
+                    .collect()
+            }
+            ColourBy::Source => {
+                let keys = column::<UInt16Array>(s, "source")?.values();
+                let mut memo: BTreeMap<u16, [u8; 3]> = BTreeMap::new();
+                keys.iter()
+                    .map(|&k| {
+                        *memo.entry(k).or_insert_with(|| {
+                            let name = names.source(k);
+                            let i = scene.sources.iter().position(|s| s.name == name);
+                            self.category(&name, i)
+                        })
+                    })
+                    .collect()
+            }
+            ColourBy::Event => {
+                let events = column::<UInt32Array>(s, "events")?.values();
+                let mut memo: BTreeMap<u32, [u8; 3]> = BTreeMap::new();
+                events
+                    .iter()
+                    .map(|&e| {
+                        *memo.entry(e).or_insert_with(|| {
+                            let e = main_event(&raymap_format::event_names(e));
+                            let bit = raymap_format::event_bit(e, u32::MAX, "event")
+                                .ok()
+                                .map(|b| b.trailing_zeros() as usize);
+                            self.category(e, bit)
+                        })
+                    })
+                    .collect()
+            }
+            ColourBy::Object => {
+                let objects = column::<UInt16Array>(s, "object")?;
+                let mut memo: BTreeMap<Option<u16>, [u8; 3]> = BTreeMap::new();
+                let list: Vec<String> = scene.objects.iter().map(|o| o.name.clone()).collect();
+                (0..n)
+                    .map(|i| {
+                        let key = objects.is_valid(i).then(|| objects.value(i));
+                        *memo.entry(key).or_insert_with(|| {
+                            let name = key.map_or_else(|| "none".to_string(), |k| names.object(k));
+                            let i = position_of(&list, &name);
+                            self.category(&name, i)
+                        })
+                    })
+                    .collect()
+            }
+            ColourBy::Flux => {
+                let flux = column::<Float32Array>(s, "flux")?.values();
+                let emitted = rows.emitted()?;
+                (0..n)
+                    .map(|i| {
+                        let e = emitted[rows.ray[i] as usize];
+                        let t = if e > 0.0 { f64::from(flux[i] / e) } else { 0.0 };
+                        crate::inferno(0.1 + 0.9 * t)
+                    })
+                    .collect()
+            }
+            ColourBy::Ray => column::<UInt64Array>(s, "ray_id")?
+                .values()
+                .iter()
+                .map(|&id| colour::category((id % 10) as usize))
+                .collect(),
+        })
     }
 
     /// Legend lines: a colour and what it means. For flux, the two ends of the scale.

@@ -9,11 +9,11 @@ use std::collections::HashMap;
 use std::io::Write;
 
 use glam::DVec3;
-use raymap_format::report::RayReport;
 
 use crate::Error;
 use crate::font;
 use crate::paint::Painter;
+use crate::rows::ChunkRows;
 use crate::scene::SceneGeometry;
 
 /// Where the picture looks from.
@@ -105,6 +105,13 @@ const TEXT: [u8; 3] = [235, 235, 235];
 pub trait Canvas {
     fn polygon(&mut self, points: &[[f64; 2]], colour: [u8; 3], alpha: f64);
     fn line(&mut self, a: [f64; 2], b: [f64; 2], colour: [u8; 3], alpha: f64);
+    /// Many lines of one opacity, in order: as many calls of [`Canvas::line`], which a
+    /// canvas may draw side by side where the result is the same.
+    fn lines(&mut self, lines: &[Line], alpha: f64) {
+        for l in lines {
+            self.line(l.a, l.b, l.colour, alpha);
+        }
+    }
     /// Text with its top-left corner at (x, y), 14 pixels high.
     fn text(&mut self, x: f64, y: f64, text: &str, colour: [u8; 3]);
 }
@@ -330,23 +337,33 @@ impl<C: Canvas> Picture<C> {
         }
     }
 
-    /// Draw one ray, each segment in the painter's colour.
-    pub fn add_ray(&mut self, ray: &RayReport, painter: &mut Painter<'_>) {
-        let colours = painter.segment_colours(ray);
-        for (k, c) in colours.iter().enumerate() {
-            let a = DVec3::from_array(ray.vertices[k].position.map(f64::from));
-            let b = DVec3::from_array(ray.vertices[k + 1].position.map(f64::from));
-            let Some((a, b)) = self.projection.clip_near(a, b) else {
+    /// Draw a chunk's segments, each in its row's colour ([`Painter::row_colours`]):
+    /// projected and clipped here, then handed to the canvas together, which may draw
+    /// them side by side ([`Canvas::lines`]).
+    pub fn add_chunk(&mut self, rows: &ChunkRows, colours: &[[u8; 3]]) -> Result<(), Error> {
+        let p = rows.positions()?;
+        let (w, h) = (self.options.width as f64, self.options.height as f64);
+        let at = |i: usize| DVec3::new(f64::from(p[0][i]), f64::from(p[1][i]), f64::from(p[2][i]));
+        let mut lines = Vec::with_capacity(rows.segments());
+        for (i, c) in colours.iter().enumerate().take(rows.rows()) {
+            if !rows.segment[i] {
+                continue;
+            }
+            let Some((a, b)) = self.projection.clip_near(at(i), at(i + 1)) else {
                 continue;
             };
             if let (Some((pa, _)), Some((pb, _))) =
                 (self.projection.project(a), self.projection.project(b))
             {
-                self.clipped_line(pa, pb, *c, self.options.ray_alpha);
                 self.segments += 1;
+                if let Some((a, b)) = clip_2d(pa, pb, w, h) {
+                    lines.push(Line { a, b, colour: *c });
+                }
             }
         }
-        self.rays += 1;
+        self.canvas.lines(&lines, self.options.ray_alpha);
+        self.rays += rows.rays() as u64;
+        Ok(())
     }
 
     /// Draw the legend (title, colours, view, scale) and hand back the canvas.
@@ -469,6 +486,18 @@ fn outline_edges(triangles: &[crate::scene::Triangle], p: &Projection) -> Vec<(D
     out
 }
 
+/// A line on the canvas, in pixels.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Line {
+    pub a: [f64; 2],
+    pub b: [f64; 2],
+    pub colour: [u8; 3],
+}
+
+/// Rows of pixels a thread of [`Raster::lines`] draws: a fixed height, so that the bands,
+/// and each pixel's sequence of blends, do not depend on the number of threads.
+const BAND_ROWS: usize = 16;
+
 /// A raster canvas: linear blending in floating point, 8-bit sRGB out.
 #[derive(Debug, Clone)]
 pub struct Raster {
@@ -487,14 +516,13 @@ impl Raster {
     }
 
     fn blend(&mut self, x: i64, y: i64, c: [u8; 3], a: f64) {
-        if x < 0 || y < 0 || x as usize >= self.width || y as usize >= self.height || a <= 0.0 {
-            return;
+        Band {
+            rgb: &mut self.rgb,
+            width: self.width,
+            first_row: 0,
+            rows: self.height,
         }
-        let i = (y as usize * self.width + x as usize) * 3;
-        let a = a.min(1.0) as f32;
-        for (v, c) in self.rgb[i..i + 3].iter_mut().zip(c) {
-            *v = *v * (1.0 - a) + f32::from(c) * a;
-        }
+        .blend(x, y, c, a);
     }
 
     /// The pixel at (x, y), 8-bit RGB.
@@ -553,34 +581,42 @@ impl Canvas for Raster {
     }
 
     fn line(&mut self, a: [f64; 2], b: [f64; 2], colour: [u8; 3], alpha: f64) {
-        // Xiaolin Wu's line: each step along the major axis covers two pixels by distance.
-        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-        let steep = dy.abs() > dx.abs();
-        let (mut a, mut b) = if steep {
-            ([a[1], a[0]], [b[1], b[0]])
-        } else {
-            (a, b)
+        let mut band = Band {
+            rgb: &mut self.rgb,
+            width: self.width,
+            first_row: 0,
+            rows: self.height,
         };
-        if a[0] > b[0] {
-            std::mem::swap(&mut a, &mut b);
-        }
-        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-        let gradient = if dx == 0.0 { 0.0 } else { dy / dx };
-        let start = a[0].round() as i64;
-        let end = b[0].round() as i64;
-        for x in start..=end {
-            let y = a[1] + gradient * (x as f64 - a[0]);
-            let (yf, frac) = (y.floor(), y - y.floor());
-            let (y0, y1) = (yf as i64, yf as i64 + 1);
-            let (c0, c1) = (alpha * (1.0 - frac), alpha * frac);
-            if steep {
-                self.blend(y0, x, colour, c0);
-                self.blend(y1, x, colour, c1);
-            } else {
-                self.blend(x, y0, colour, c0);
-                self.blend(x, y1, colour, c1);
-            }
-        }
+        band.line(a, b, colour, alpha);
+    }
+
+    /// The lines drawn in bands of [`BAND_ROWS`] rows side by side: each band draws every
+    /// line's pixels in its rows, in the lines' order, so that every pixel is blended
+    /// exactly as by one [`Canvas::line`] after another, for any number of threads.
+    fn lines(&mut self, lines: &[Line], alpha: f64) {
+        use rayon::prelude::*;
+        let (width, height) = (self.width, self.height);
+        self.rgb
+            .par_chunks_mut(BAND_ROWS * width * 3)
+            .enumerate()
+            .for_each(|(k, rgb)| {
+                let first_row = k * BAND_ROWS;
+                let mut band = Band {
+                    rgb,
+                    width,
+                    first_row,
+                    rows: BAND_ROWS.min(height - first_row),
+                };
+                // A line's steps reach half a pixel past its ends, and its pixels one row
+                // below its y: two rows of margin.
+                let (lo, hi) = (first_row as f64 - 2.0, (first_row + band.rows) as f64 + 2.0);
+                for l in lines {
+                    if l.a[1].max(l.b[1]) < lo || l.a[1].min(l.b[1]) > hi {
+                        continue;
+                    }
+                    band.line(l.a, l.b, l.colour, alpha);
+                }
+            });
     }
 
     fn text(&mut self, x: f64, y: f64, text: &str, colour: [u8; 3]) {
@@ -594,6 +630,107 @@ impl Canvas for Raster {
                             let py = y + row as i64 * 2 + sy;
                             self.blend(px, py, colour, 1.0);
                         }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// `y.floor()` without the call to libm that `floor` is on a target without SSE 4.1: the
+/// same value for every finite `y` of a picture's coordinates.
+fn floor(y: f64) -> f64 {
+    if y.abs() >= 4_503_599_627_370_496.0 || y.is_nan() {
+        return y.floor();
+    }
+    let t = y as i64 as f64;
+    if t > y { t - 1.0 } else { t }
+}
+
+/// Rows `first_row..first_row + rows` of a raster's pixels, which a line is drawn into
+/// where it crosses them.
+struct Band<'a> {
+    rgb: &'a mut [f32],
+    width: usize,
+    first_row: usize,
+    rows: usize,
+}
+
+impl Band<'_> {
+    fn blend(&mut self, x: i64, y: i64, c: [u8; 3], a: f64) {
+        let y = y - self.first_row as i64;
+        if x < 0 || y < 0 || x as usize >= self.width || y as usize >= self.rows || a <= 0.0 {
+            return;
+        }
+        let i = (y as usize * self.width + x as usize) * 3;
+        let a = a.min(1.0) as f32;
+        for (v, c) in self.rgb[i..i + 3].iter_mut().zip(c) {
+            *v = *v * (1.0 - a) + f32::from(c) * a;
+        }
+    }
+
+    /// Xiaolin Wu's line: each step along the major axis covers two pixels by distance.
+    /// Only the steps whose pixels can fall in the band are walked.
+    fn line(&mut self, a: [f64; 2], b: [f64; 2], colour: [u8; 3], alpha: f64) {
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let steep = dy.abs() > dx.abs();
+        let (mut a, mut b) = if steep {
+            ([a[1], a[0]], [b[1], b[0]])
+        } else {
+            (a, b)
+        };
+        if a[0] > b[0] {
+            std::mem::swap(&mut a, &mut b);
+        }
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let gradient = if dx == 0.0 { 0.0 } else { dy / dx };
+        let mut start = a[0].round() as i64;
+        let mut end = b[0].round() as i64;
+        let (lo, hi) = (self.first_row as i64, (self.first_row + self.rows) as i64);
+        if steep {
+            // The major axis is the image's rows: the band's rows are the steps.
+            start = start.max(lo);
+            end = end.min(hi - 1);
+        } else if gradient != 0.0 {
+            // Steps whose two pixels (floor(y) and the one below) may be in the band.
+            let at = |y: f64| a[0] + (y - a[1]) / gradient;
+            let (x0, x1) = (at(lo as f64 - 1.0), at(hi as f64));
+            let (x0, x1) = (x0.min(x1), x0.max(x1));
+            // (Saturating: a nearly flat line meets the band's edges far outside the image.)
+            start = start.max((x0.floor() as i64).saturating_sub(1));
+            end = end.min((x1.ceil() as i64).saturating_add(1));
+        }
+        // Only the steps whose pixels can be inside the band's width too.
+        let across = if steep {
+            self.rows + self.first_row
+        } else {
+            self.width
+        } as i64;
+        start = start.max(-1);
+        end = end.min(across);
+        let colour = colour.map(f32::from);
+        let (width, rows, first) = (self.width as i64, self.rows as i64, self.first_row as i64);
+        for x in start..=end {
+            let y = a[1] + gradient * (x as f64 - a[0]);
+            let yf = floor(y);
+            let frac = y - yf;
+            let y0 = yf as i64;
+            let (c0, c1) = (alpha * (1.0 - frac), alpha * frac);
+            // The two pixels of the step: (column, row in the band).
+            let (p0, p1) = if steep {
+                ((y0, x - first), (y0 + 1, x - first))
+            } else {
+                ((x, y0 - first), (x, y0 + 1 - first))
+            };
+            for ((px, py), a) in [(p0, c0), (p1, c1)] {
+                if px < 0 || py < 0 || px >= width || py >= rows || a <= 0.0 {
+                    continue;
+                }
+                let i = (py * width + px) as usize * 3;
+                let a = a.min(1.0) as f32;
+                if let Some(v) = self.rgb.get_mut(i..i + 3) {
+                    for k in 0..3 {
+                        v[k] = v[k] * (1.0 - a) + colour[k] * a;
                     }
                 }
             }
@@ -679,6 +816,66 @@ impl<W: Write> Canvas for Svg<W> {
 mod tests {
     use super::*;
 
+    /// Lines drawn in bands side by side give the bytes of one line after another: every
+    /// kind of line (flat, steep, nearly flat, along a band's edge, past the image).
+    #[test]
+    fn lines_in_bands_blend_as_one_after_another() {
+        let (w, h) = (97, 83);
+        let mut lines = Vec::new();
+        let mut state = 12345u64;
+        let mut next = |scale: f64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 11) as f64 / (1u64 << 53) as f64) * scale * 1.4 - 0.2 * scale
+        };
+        for k in 0..3000 {
+            let a = [next(w as f64), next(h as f64)];
+            let b = match k % 4 {
+                0 => [next(w as f64), next(h as f64)],
+                1 => [next(w as f64), a[1] + 1e-9 * next(1.0)],
+                2 => [a[0] + 0.3 * next(1.0), next(h as f64)],
+                // Ends just short of a band, whose last step reaches past the end.
+                _ if k % 8 == 7 => {
+                    let edge = (BAND_ROWS * (1 + k % 4)) as f64;
+                    return_short(&mut lines, edge, k);
+                    continue;
+                }
+                _ => [next(w as f64), (BAND_ROWS as f64) * (k % 5) as f64],
+            };
+            let b = if k % 4 == 3 { [b[0], b[1]] } else { b };
+            let a = if k % 4 == 3 { [a[0], b[1]] } else { a };
+            lines.push(Line {
+                a,
+                b,
+                colour: [(k % 251) as u8, (k % 13) as u8 * 19, 200],
+            });
+        }
+        fn return_short(lines: &mut Vec<Line>, edge: f64, k: usize) {
+            let x = (k % 90) as f64;
+            lines.push(Line {
+                a: [x + 0.5, edge - 2.55],
+                b: [x + 3.5, edge - 1.05],
+                colour: [250, 10, (k % 7) as u8],
+            });
+        }
+        let mut one_by_one = Raster::new(w, h);
+        for l in &lines {
+            one_by_one.line(l.a, l.b, l.colour, 0.4);
+        }
+        let mut banded = Raster::new(w, h);
+        banded.lines(&lines, 0.4);
+        let differ = (0..h)
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .filter(|&(x, y)| {
+                let i = (y * w + x) * 3;
+                one_by_one.rgb[i..i + 3] != banded.rgb[i..i + 3]
+            })
+            .take(5)
+            .collect::<Vec<_>>();
+        assert!(differ.is_empty(), "pixels that differ: {differ:?}");
+    }
+
     #[test]
     fn clipping_keeps_the_inside_part() {
         let (a, b) = clip_2d([-10.0, 5.0], [20.0, 5.0], 10.0, 10.0).expect("crosses");
@@ -741,7 +938,12 @@ mod tests {
             hits: vec![],
         };
         let mut painter = Painter::new(crate::ColourBy::Ray, &manifest);
-        picture.add_ray(&raymap_format::report::build(&manifest, &ray), &mut painter);
+        let mut chunk = raymap_format::ChunkBuilder::new(3);
+        chunk.push(&ray).expect("ray");
+        let rows = ChunkRows::new(&manifest, chunk.finish().expect("chunk")).expect("rows");
+        let names = crate::table::Names::new(&manifest);
+        let colours = painter.row_colours(&rows, &names).expect("colours");
+        picture.add_chunk(&rows, &colours).expect("drawn");
         let p = picture.projection;
         let raster = picture.finish(&painter);
         let at = |y: f64, z: f64| {
