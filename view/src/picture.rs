@@ -262,10 +262,16 @@ fn clip_2d(a: [f64; 2], b: [f64; 2], w: f64, h: f64) -> Option<([f64; 2], [f64; 
     })
 }
 
+/// Ray lines a picture collects before it draws them.
+const PENDING_LINES: usize = 1 << 18;
+
 /// A picture in progress: geometry first, then rays as they come, then the legend.
 #[derive(Debug)]
 pub struct Picture<C: Canvas> {
     canvas: C,
+    /// Ray lines not drawn yet: they are handed to the canvas [`PENDING_LINES`] at a time,
+    /// so that a canvas that draws side by side waits for its slowest band less often.
+    pending: Vec<Line>,
     projection: Projection,
     options: PictureOptions,
     rays: u64,
@@ -281,6 +287,7 @@ impl<C: Canvas> Picture<C> {
         canvas.polygon(&[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]], BACKGROUND, 1.0);
         let mut picture = Picture {
             canvas,
+            pending: Vec::new(),
             projection,
             options,
             rays: 0,
@@ -344,7 +351,7 @@ impl<C: Canvas> Picture<C> {
         let p = rows.positions()?;
         let (w, h) = (self.options.width as f64, self.options.height as f64);
         let at = |i: usize| DVec3::new(f64::from(p[0][i]), f64::from(p[1][i]), f64::from(p[2][i]));
-        let mut lines = Vec::with_capacity(rows.segments());
+        let mut lines = std::mem::take(&mut self.pending);
         for (i, c) in colours.iter().enumerate().take(rows.rows()) {
             if !rows.segment[i] {
                 continue;
@@ -361,13 +368,18 @@ impl<C: Canvas> Picture<C> {
                 }
             }
         }
-        self.canvas.lines(&lines, self.options.ray_alpha);
+        if lines.len() >= PENDING_LINES {
+            self.canvas.lines(&lines, self.options.ray_alpha);
+            lines.clear();
+        }
+        self.pending = lines;
         self.rays += rows.rays() as u64;
         Ok(())
     }
 
     /// Draw the legend (title, colours, view, scale) and hand back the canvas.
     pub fn finish(mut self, painter: &Painter<'_>) -> C {
+        self.canvas.lines(&self.pending, self.options.ray_alpha);
         let mut y = 12.0;
         let mut line = |canvas: &mut C, text: &str, swatch: Option<[u8; 3]>| {
             let x = if let Some(c) = swatch {
@@ -498,12 +510,13 @@ pub struct Line {
 /// and each pixel's sequence of blends, do not depend on the number of threads.
 const BAND_ROWS: usize = 16;
 
-/// A raster canvas: linear blending in floating point, 8-bit sRGB out.
+/// A raster canvas: linear blending in floating point, 8-bit sRGB out. A pixel is four
+/// floats (the fourth unused), so that a blend is one vector operation.
 #[derive(Debug, Clone)]
 pub struct Raster {
     pub width: usize,
     pub height: usize,
-    rgb: Vec<f32>,
+    rgb: Vec<[f32; 4]>,
 }
 
 impl Raster {
@@ -511,7 +524,7 @@ impl Raster {
         Raster {
             width,
             height,
-            rgb: vec![0.0; width * height * 3],
+            rgb: vec![[0.0; 4]; width * height],
         }
     }
 
@@ -527,8 +540,8 @@ impl Raster {
 
     /// The pixel at (x, y), 8-bit RGB.
     pub fn pixel(&self, x: usize, y: usize) -> [u8; 3] {
-        let i = (y * self.width + x) * 3;
-        [0, 1, 2].map(|k| self.rgb[i + k].round().clamp(0.0, 255.0) as u8)
+        let p = self.rgb[y * self.width + x];
+        [0, 1, 2].map(|k| p[k].round().clamp(0.0, 255.0) as u8)
     }
 
     /// As an 8-bit RGB image.
@@ -539,6 +552,7 @@ impl Raster {
             rgb: self
                 .rgb
                 .iter()
+                .flat_map(|p| [p[0], p[1], p[2]])
                 .map(|v| v.round().clamp(0.0, 255.0) as u8)
                 .collect(),
         }
@@ -597,7 +611,7 @@ impl Canvas for Raster {
         use rayon::prelude::*;
         let (width, height) = (self.width, self.height);
         self.rgb
-            .par_chunks_mut(BAND_ROWS * width * 3)
+            .par_chunks_mut(BAND_ROWS * width)
             .enumerate()
             .for_each(|(k, rgb)| {
                 let first_row = k * BAND_ROWS;
@@ -650,7 +664,7 @@ fn floor(y: f64) -> f64 {
 /// Rows `first_row..first_row + rows` of a raster's pixels, which a line is drawn into
 /// where it crosses them.
 struct Band<'a> {
-    rgb: &'a mut [f32],
+    rgb: &'a mut [[f32; 4]],
     width: usize,
     first_row: usize,
     rows: usize,
@@ -662,11 +676,8 @@ impl Band<'_> {
         if x < 0 || y < 0 || x as usize >= self.width || y as usize >= self.rows || a <= 0.0 {
             return;
         }
-        let i = (y as usize * self.width + x as usize) * 3;
-        let a = a.min(1.0) as f32;
-        for (v, c) in self.rgb[i..i + 3].iter_mut().zip(c) {
-            *v = *v * (1.0 - a) + f32::from(c) * a;
-        }
+        let c = [f32::from(c[0]), f32::from(c[1]), f32::from(c[2]), 0.0];
+        blend4(&mut self.rgb[y as usize * self.width + x as usize], c, a);
     }
 
     /// Xiaolin Wu's line: each step along the major axis covers two pixels by distance.
@@ -708,33 +719,52 @@ impl Band<'_> {
         } as i64;
         start = start.max(-1);
         end = end.min(across);
-        let colour = colour.map(f32::from);
+        let c = [
+            f32::from(colour[0]),
+            f32::from(colour[1]),
+            f32::from(colour[2]),
+            0.0,
+        ];
         let (width, rows, first) = (self.width as i64, self.rows as i64, self.first_row as i64);
-        for x in start..=end {
-            let y = a[1] + gradient * (x as f64 - a[0]);
-            let yf = floor(y);
-            let frac = y - yf;
-            let y0 = yf as i64;
-            let (c0, c1) = (alpha * (1.0 - frac), alpha * frac);
-            // The two pixels of the step: (column, row in the band).
-            let (p0, p1) = if steep {
-                ((y0, x - first), (y0 + 1, x - first))
-            } else {
-                ((x, y0 - first), (x, y0 + 1 - first))
-            };
-            for ((px, py), a) in [(p0, c0), (p1, c1)] {
-                if px < 0 || py < 0 || px >= width || py >= rows || a <= 0.0 {
-                    continue;
+        // The pixels of each step: in a steep line the step is a row of the band and the
+        // two pixels are neighbours in it; otherwise the step is a column and the pixels
+        // are one above the other.
+        if steep {
+            for x in start.max(first)..=end.min(first + rows - 1) {
+                let y = a[1] + gradient * (x as f64 - a[0]);
+                let yf = floor(y);
+                let frac = y - yf;
+                let y0 = yf as i64;
+                let row = &mut self.rgb
+                    [((x - first) * width) as usize..((x - first + 1) * width) as usize];
+                for (px, w) in [(y0, alpha * (1.0 - frac)), (y0 + 1, alpha * frac)] {
+                    if px >= 0 && px < width && w > 0.0 {
+                        blend4(&mut row[px as usize], c, w);
+                    }
                 }
-                let i = (py * width + px) as usize * 3;
-                let a = a.min(1.0) as f32;
-                if let Some(v) = self.rgb.get_mut(i..i + 3) {
-                    for k in 0..3 {
-                        v[k] = v[k] * (1.0 - a) + colour[k] * a;
+            }
+        } else {
+            for x in start.max(0)..=end.min(width - 1) {
+                let y = a[1] + gradient * (x as f64 - a[0]);
+                let yf = floor(y);
+                let frac = y - yf;
+                let r0 = yf as i64 - first;
+                for (r, w) in [(r0, alpha * (1.0 - frac)), (r0 + 1, alpha * frac)] {
+                    if r >= 0 && r < rows && w > 0.0 {
+                        blend4(&mut self.rgb[(r * width + x) as usize], c, w);
                     }
                 }
             }
         }
+    }
+}
+
+/// `pixel` blended toward `colour` by `alpha` (at most 1).
+#[inline(always)]
+fn blend4(pixel: &mut [f32; 4], colour: [f32; 4], alpha: f64) {
+    let a = alpha.min(1.0) as f32;
+    for k in 0..4 {
+        pixel[k] = pixel[k] * (1.0 - a) + colour[k] * a;
     }
 }
 
@@ -868,8 +898,8 @@ mod tests {
         let differ = (0..h)
             .flat_map(|y| (0..w).map(move |x| (x, y)))
             .filter(|&(x, y)| {
-                let i = (y * w + x) * 3;
-                one_by_one.rgb[i..i + 3] != banded.rgb[i..i + 3]
+                one_by_one.pixel(x, y) != banded.pixel(x, y)
+                    || one_by_one.rgb[y * w + x] != banded.rgb[y * w + x]
             })
             .take(5)
             .collect::<Vec<_>>();
