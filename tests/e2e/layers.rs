@@ -95,12 +95,16 @@ fn the_object_store_client_sits_on_the_format_alone() {
 
 #[test]
 fn view_knows_the_format_only() {
-    // Pictures, glTF and Parquet exports are drawn from decoded rays: no tracer, no SQL.
+    // Pictures, glTF and Parquet exports are drawn from the map's decoded rows: no tracer,
+    // no SQL. Arrow's buffers build the export's columns; rayon draws a picture's bands and
+    // encodes a row group's columns side by side.
     let allowed = [
         "raymap-format",
         "png",
         "arrow-array",
         "arrow-schema",
+        "arrow-buffer",
+        "rayon",
         "parquet",
         "glam",
         "serde_json",
