@@ -599,8 +599,7 @@ impl RayMap {
     /// The rays `ids` (ascending) of one chunk, whole, in id order; only their rows are
     /// decoded. For a few rays of a chunk; ids the chunk does not hold are left out.
     pub fn chunk_rays_of(&self, chunk: &ChunkRef, ids: &[u64]) -> Result<Vec<RayRecord>> {
-        let keep = Arc::new(ids.to_vec());
-        let b = self.read_chunk_rays(chunk, Some(&keep))?;
+        let b = self.chunk_batches_of(chunk, ids)?;
         decode_rays(&b, &self.parts[chunk.part].file(Table::Rays).path)
     }
 

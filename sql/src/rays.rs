@@ -109,20 +109,9 @@ pub fn for_each_ray<E: From<Error> + Send>(
     mut each: impl FnMut(&RayRecord) -> std::result::Result<(), E>,
 ) -> std::result::Result<(), E> {
     let chunks = map.chunks();
-    let decode = |c: usize, mine: &[u64]| -> Result<Vec<RayRecord>> {
-        let chunk = &chunks[c];
-        let span = chunk.last_ray - chunk.first_ray + 1;
-        Ok(if (mine.len() as u64) * 4 < span {
-            map.chunk_rays_of(chunk, mine)?
-        } else {
-            let all = map.chunk_rays(chunk)?;
-            all.into_iter()
-                .filter(|r| mine.binary_search(&r.id).is_ok())
-                .collect()
-        })
+    let decode = |c: usize, mine: &[u64]| -> std::result::Result<Vec<RayRecord>, E> {
+        Ok(map.chunk_rays_of(&chunks[c], mine).map_err(Error::from)?)
     };
-    let decode =
-        |c: usize, mine: &[u64]| -> std::result::Result<Vec<RayRecord>, E> { Ok(decode(c, mine)?) };
     in_windows(map, &chunk_jobs(map, ids), decode, |rays| {
         rays.iter().try_for_each(&mut each)
     })

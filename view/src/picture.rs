@@ -868,12 +868,12 @@ mod tests {
                 // Ends just short of a band, whose last step reaches past the end.
                 _ if k % 8 == 7 => {
                     let edge = (BAND_ROWS * (1 + k % 4)) as f64;
-                    return_short(&mut lines, edge, k);
+                    short_line_ending_near(&mut lines, edge, k);
                     continue;
                 }
                 _ => [next(w as f64), (BAND_ROWS as f64) * (k % 5) as f64],
             };
-            let b = if k % 4 == 3 { [b[0], b[1]] } else { b };
+            // The fourth kind is flat along a band's edge.
             let a = if k % 4 == 3 { [a[0], b[1]] } else { a };
             lines.push(Line {
                 a,
@@ -881,7 +881,7 @@ mod tests {
                 colour: [(k % 251) as u8, (k % 13) as u8 * 19, 200],
             });
         }
-        fn return_short(lines: &mut Vec<Line>, edge: f64, k: usize) {
+        fn short_line_ending_near(lines: &mut Vec<Line>, edge: f64, k: usize) {
             let x = (k % 90) as f64;
             lines.push(Line {
                 a: [x + 0.5, edge - 2.55],

@@ -184,12 +184,11 @@ fn dictionary(keys: UInt16Array, names: &[String]) -> Result<ArrayRef, Error> {
     Ok(Arc::new(dict))
 }
 
-/// A float column with nulls where `valid` is false.
-fn nullable<T: ArrowPrimitiveType>(values: Vec<T::Native>, valid: &[bool]) -> ArrayRef {
-    let nulls = NullBuffer::from(valid.to_vec());
+/// A float column with nulls where `valid` says so.
+fn nullable<T: ArrowPrimitiveType>(values: Vec<T::Native>, valid: &NullBuffer) -> ArrayRef {
     Arc::new(PrimitiveArray::<T>::new(
         ScalarBuffer::from(values),
-        Some(nulls),
+        Some(valid.clone()),
     ))
 }
 
@@ -329,10 +328,7 @@ pub fn chunk_batch(rows: &ChunkRows, names: &Names) -> Result<RecordBatch, Error
         };
         absorption[i] = names.absorption.get(m).copied().unwrap_or(0.0);
     }
-    let medium_keys = UInt16Array::new(
-        ScalarBuffer::from(medium.to_vec()),
-        Some(NullBuffer::from(seg_ok.clone())),
-    );
+    let medium_keys = ScalarBuffer::from(medium.to_vec());
 
     let flux = column::<Float32Array>(s, "flux")?.values();
     let emitted = rows.emitted()?;
@@ -354,6 +350,10 @@ pub fn chunk_batch(rows: &ChunkRows, names: &Names) -> Result<RecordBatch, Error
         colour_offsets.push(colour_values.len() as i32);
     }
 
+    // One validity buffer per kind of row, shared by the columns that have it.
+    let on_segment = NullBuffer::from(seg_ok.clone());
+    let has_normal = NullBuffer::from(has_normal);
+    let single = NullBuffer::from(single);
     let mut cols: Vec<ArrayRef> = vec![
         col("ray_id")?,
         col("seg")?,
@@ -364,12 +364,12 @@ pub fn chunk_batch(rows: &ChunkRows, names: &Names) -> Result<RecordBatch, Error
         col("z")?,
     ];
     for v in [x, y, z] {
-        cols.push(nullable::<Float32Type>(next(v), seg_ok));
+        cols.push(nullable::<Float32Type>(next(v), &on_segment));
     }
     for d in dir {
-        cols.push(nullable::<Float64Type>(d, seg_ok));
+        cols.push(nullable::<Float64Type>(d, &on_segment));
     }
-    cols.push(nullable::<Float64Type>(length, seg_ok));
+    cols.push(nullable::<Float64Type>(length, &on_segment));
     cols.push(list_of(Arc::new(ev_values), ev_offsets, DataType::Utf8)?);
     cols.push(dictionary(object.clone(), &names.objects)?);
     cols.push(dictionary(face_keys, &names.faces)?);
@@ -377,9 +377,12 @@ pub fn chunk_batch(rows: &ChunkRows, names: &Names) -> Result<RecordBatch, Error
     for v in normal {
         cols.push(nullable::<Float64Type>(v, &has_normal));
     }
-    cols.push(dictionary(medium_keys, &names.media)?);
-    cols.push(nullable::<Float64Type>(index, seg_ok));
-    cols.push(nullable::<Float64Type>(absorption, seg_ok));
+    cols.push(dictionary(
+        UInt16Array::new(medium_keys, Some(on_segment.clone())),
+        &names.media,
+    )?);
+    cols.push(nullable::<Float64Type>(index, &on_segment));
+    cols.push(nullable::<Float64Type>(absorption, &on_segment));
     cols.push(Arc::new(flux_before));
     cols.push(col("flux")?);
     cols.push(list_of(
