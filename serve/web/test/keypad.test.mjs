@@ -99,6 +99,22 @@ test('the default view of detected(over_key1) shows the light from the LED edge 
   assert.deepEqual(page.errors, []);
 });
 
+/// Wait until every load of the page is done and `locator`'s box has stayed where it is for
+/// a quarter of a second (at most 10 s).
+async function steady(locator) {
+  const { page } = session;
+  const done = () => page.evaluate(() => ['detector', 'count', 'rays', 'paths']
+    .every((k) => document.body.dataset[k] === 'done'));
+  let last = null;
+  for (let i = 0; i < 40; i++) {
+    const box = JSON.stringify(await locator.boundingBox());
+    if (box === last && await done()) return;
+    last = box;
+    await new Promise((r) => setTimeout(r, 250));
+  }
+  assert.fail(`${locator} did not settle: ${last}`);
+}
+
 /// Drag from (x0, y0) to (x1, y1), relative to `locator`'s box.
 async function drag(locator, x0, y0, x1, y1) {
   const { page } = session;
@@ -129,7 +145,9 @@ test('two detector panels side by side: regions on both join the criterion with 
   await page.selectOption('#join', 'or');
   await drag(page.locator('#detector-overlay'), 0.2, 0.2, 0.6, 0.7);
   await page.waitForFunction(() => document.getElementById('criterion').value.startsWith('detected(over_key1, rect('));
-  await page.waitForFunction(() => document.body.dataset.detector === 'done');
+  // The new criterion reloads the count, the rays, the path table and the panels, and each
+  // can move the second panel (a line of text more above it): drag on it once it is still.
+  await steady(second.locator('canvas.overlay'));
   await drag(second.locator('canvas.overlay'), 0.3, 0.3, 0.8, 0.9);
   await page.waitForFunction(() => document.getElementById('criterion').value.includes('over_key2'));
   const c = await page.inputValue('#criterion');
