@@ -1,605 +1,17 @@
-//! The scene file (TOML) and the resolved scene the tracer runs on.
-//!
-//! Every name reference in the file is resolved here, so the tracer works with ids only and
-//! every mistake is reported with the file, line and column of the value that caused it.
-//! The format is documented with examples in `docs/scene.md`.
+//! From the file's schema (`raw.rs`) to the model (`model.rs`): every name looked up, every
+//! value checked, every error located at the file, line and column of its value.
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use glam::{DMat3, DQuat, DVec3};
-use serde::Deserialize;
 use toml::Spanned;
 
+use super::model::*;
+use super::raw::*;
 use crate::asphere::Profile;
 use crate::error::{Error, Result, unknown};
 use crate::media::{CATALOGUE, D_LINE_NM, IndexModel, Medium, catalogue};
 use crate::shapes::{Shape, box_planes, prism_planes};
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawScene {
-    name: Option<String>,
-    unit: Option<Spanned<String>>,
-    ambient: Option<Spanned<String>>,
-    #[serde(default)]
-    media: Vec<Spanned<RawMedium>>,
-    #[serde(default)]
-    surfaces: Vec<Spanned<RawSurface>>,
-    #[serde(default)]
-    objects: Vec<Spanned<RawObject>>,
-    #[serde(default)]
-    sources: Vec<Spanned<RawSource>>,
-    #[serde(default)]
-    detectors: Vec<Spanned<RawDetector>>,
-    simulation: Option<RawSimulation>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawMedium {
-    name: Spanned<String>,
-    glass: Option<Spanned<String>>,
-    /// Where `glass` is looked up: a built-in vendor (`SCHOTT`, ...) or an `.agf` file
-    /// relative to the scene file.
-    catalogue: Option<Spanned<String>>,
-    n: Option<Spanned<f64>>,
-    cauchy: Option<Spanned<[f64; 3]>>,
-    sellmeier_b: Option<Spanned<[f64; 3]>>,
-    sellmeier_c: Option<Spanned<[f64; 3]>>,
-    absorption_per_mm: Option<Spanned<f64>>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawSurface {
-    name: Spanned<String>,
-    kind: Spanned<String>,
-    reflectance: Option<Spanned<f64>>,
-    specular: Option<f64>,
-    diffuse: Option<f64>,
-    transmit: Option<f64>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawObject {
-    name: Spanned<String>,
-    shape: Spanned<String>,
-    radius: Option<Spanned<f64>>,
-    size: Option<Spanned<Vec<f64>>>,
-    apex_deg: Option<Spanned<f64>>,
-    side: Option<Spanned<f64>>,
-    height: Option<Spanned<f64>>,
-    r1: Option<Spanned<f64>>,
-    r2: Option<Spanned<f64>>,
-    /// A lens's surfaces in full (instead of `r1`, `r2`): conic and aspheric terms, clear
-    /// diameter.
-    front: Option<Spanned<RawProfile>>,
-    back: Option<Spanned<RawProfile>>,
-    thickness: Option<Spanned<f64>>,
-    diameter: Option<Spanned<f64>>,
-    length: Option<Spanned<f64>>,
-    /// A disc's central hole (an aperture stop).
-    hole_radius: Option<Spanned<f64>>,
-    focal_length: Option<Spanned<f64>>,
-    medium: Option<Spanned<String>>,
-    surface: Option<Spanned<String>>,
-    #[serde(default)]
-    faces: BTreeMap<Spanned<String>, Spanned<String>>,
-    position: Option<Spanned<[f64; 3]>>,
-    rotate_deg: Option<Spanned<[f64; 3]>>,
-    scale: Option<Spanned<f64>>,
-    /// Mesh file (OBJ or STL), relative to the scene file.
-    file: Option<Spanned<String>>,
-    /// A mesh bounds a medium (closed) unless `solid = false`.
-    solid: Option<bool>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawProfile {
-    /// Signed radius of curvature in mm, `inf` for a flat base.
-    radius: Spanned<f64>,
-    #[serde(default)]
-    conic: f64,
-    /// Coefficients of r^2, r^4, ..., r^16 (Zemax EVENASPH's PARM 1..8).
-    aspheric: Option<Spanned<Vec<f64>>>,
-    /// Diameter of the optical surface; the lens's `diameter` when absent.
-    clear_diameter: Option<Spanned<f64>>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawSource {
-    name: Spanned<String>,
-    kind: Spanned<String>,
-    position: Option<Spanned<[f64; 3]>>,
-    direction: Option<Spanned<[f64; 3]>>,
-    up: Option<Spanned<[f64; 3]>>,
-    half_angle_deg: Option<Spanned<f64>>,
-    radius: Option<Spanned<f64>>,
-    /// A `surface` source: the object and face that emit.
-    object: Option<Spanned<String>>,
-    face: Option<Spanned<String>>,
-    size: Option<Spanned<[f64; 2]>>,
-    power_w: Spanned<f64>,
-    rgb: Option<Spanned<[f64; 3]>>,
-    spectrum: Option<Spanned<RawSpectrum>>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawSpectrum {
-    kind: Spanned<String>,
-    temperature_k: Option<f64>,
-    nm: Option<Vec<f64>>,
-    values: Option<Vec<f64>>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawDetector {
-    name: Spanned<String>,
-    center: Spanned<[f64; 3]>,
-    normal: Spanned<[f64; 3]>,
-    up: Option<Spanned<[f64; 3]>>,
-    size: Spanned<[f64; 2]>,
-    resolution: Spanned<[i64; 2]>,
-    #[serde(default)]
-    transparent: bool,
-}
-
-#[derive(Debug, Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-struct RawSimulation {
-    rays: Option<Spanned<u64>>,
-    save: Option<Spanned<u64>>,
-    seed: Option<u64>,
-    colour: Option<Spanned<String>>,
-    wavelengths_nm: Option<Spanned<Vec<f64>>>,
-    time_limit_s: Option<Spanned<f64>>,
-    sources: Option<Vec<Spanned<String>>>,
-    objects: Option<Vec<Spanned<String>>>,
-    detectors: Option<Vec<Spanned<String>>>,
-    max_vertices: Option<Spanned<u32>>,
-    roulette_after: Option<u32>,
-    roulette_survival: Option<Spanned<f64>>,
-    chunk_rays: Option<Spanned<u32>>,
-    part_chunks: Option<Spanned<u32>>,
-    output: Option<String>,
-}
-
-/// How a surface interacts with light.
-#[derive(Debug, Clone, PartialEq)]
-pub enum SurfaceKind {
-    /// Uncoated dielectric interface between the media on its two sides (Fresnel, TIR).
-    Fresnel,
-    /// Specular reflector of the given reflectance; the rest is absorbed.
-    Mirror { reflectance: f64 },
-    /// Lambertian reflector of the given reflectance; the rest is absorbed.
-    Lambertian { reflectance: f64 },
-    /// Absorbs everything.
-    Absorber,
-    /// Lets light through unchanged (a virtual surface).
-    Transparent,
-    /// Probabilities of specular reflection, diffuse reflection and Fresnel transmission;
-    /// the remainder is absorbed.
-    Mixture {
-        specular: f64,
-        diffuse: f64,
-        transmit: f64,
-    },
-}
-
-/// A named surface property.
-#[derive(Debug, Clone)]
-pub struct Surface {
-    pub name: String,
-    pub kind: SurfaceKind,
-}
-
-/// An object placed in the scene.
-#[derive(Debug, Clone)]
-pub struct Object {
-    pub name: String,
-    pub shape: Shape,
-    /// Local-to-world rotation and translation (scale is already in the shape's sizes).
-    pub rotation: DMat3,
-    pub translation: DVec3,
-    /// Medium inside (solids only; the ambient medium for thin shapes).
-    pub medium: u16,
-    /// Surface of each face, by face index.
-    pub face_surfaces: Vec<u16>,
-    pub face_names: Vec<String>,
-}
-
-impl Object {
-    /// A world point in the object's frame.
-    pub fn to_local_point(&self, p: DVec3) -> DVec3 {
-        self.rotation.transpose() * (p - self.translation)
-    }
-
-    /// A world direction in the object's frame.
-    pub fn to_local_dir(&self, d: DVec3) -> DVec3 {
-        self.rotation.transpose() * d
-    }
-}
-
-/// Where emitted rays start and which way they go.
-#[derive(Debug, Clone, PartialEq)]
-pub enum SourceKind {
-    /// Isotropic point source.
-    Point { position: DVec3 },
-    /// Uniform within a cone of half angle `acos(cos_max)`.
-    Spot {
-        position: DVec3,
-        direction: DVec3,
-        cos_max: f64,
-    },
-    /// Collimated beam through an aperture centred on `position`, perpendicular to
-    /// `direction`; `u`, `v` span the aperture plane.
-    Beam {
-        position: DVec3,
-        direction: DVec3,
-        u: DVec3,
-        v: DVec3,
-        aperture: Aperture,
-    },
-    /// Lambertian emitter on a face of an object (an LED die): uniform over the face's area,
-    /// cosine law about its outward normal.
-    Surface {
-        object: u16,
-        face: u16,
-        sampler: FaceSampler,
-    },
-    /// Lambertian emitter: a flat aperture radiating with the cosine law into the side of
-    /// `direction`.
-    Lambertian {
-        position: DVec3,
-        direction: DVec3,
-        u: DVec3,
-        v: DVec3,
-        aperture: Aperture,
-    },
-}
-
-/// Uniform points on an emitting face, in world coordinates.
-#[derive(Debug, Clone, PartialEq)]
-pub enum FaceSampler {
-    /// Planar triangles (mesh faces, box and rectangle faces), chosen by area; `cdf` is the
-    /// running area, `triangle` the index within the face stored in the ray map.
-    Triangles {
-        tris: Vec<[DVec3; 3]>,
-        normals: Vec<DVec3>,
-        cdf: Vec<f64>,
-        triangle: Vec<Option<u32>>,
-    },
-    /// A disc of `radius` spanned by `u`, `v` with normal `n`.
-    Disc {
-        center: DVec3,
-        u: DVec3,
-        v: DVec3,
-        n: DVec3,
-        radius: f64,
-    },
-    /// A whole sphere.
-    Sphere { center: DVec3, radius: f64 },
-}
-
-impl FaceSampler {
-    /// A point, its outward normal, and its triangle.
-    pub fn sample(&self, rng: &mut crate::rng::Rng) -> (DVec3, DVec3, Option<u32>) {
-        match self {
-            FaceSampler::Triangles {
-                tris,
-                normals,
-                cdf,
-                triangle,
-            } => {
-                let total = cdf.last().copied().unwrap_or(0.0);
-                let x = rng.uniform() * total;
-                let i = cdf.partition_point(|c| *c <= x).min(tris.len() - 1);
-                // Uniform on a triangle: fold the unit square (area-preserving).
-                let [mut a, mut b] = rng.uniform2();
-                if a + b > 1.0 {
-                    a = 1.0 - a;
-                    b = 1.0 - b;
-                }
-                let t = &tris[i];
-                (
-                    t[0] + a * (t[1] - t[0]) + b * (t[2] - t[0]),
-                    normals[i],
-                    triangle[i],
-                )
-            }
-            FaceSampler::Disc {
-                center,
-                u,
-                v,
-                n,
-                radius,
-            } => {
-                let d = crate::sampling::sample_concentric_disc(rng.uniform2());
-                (
-                    *center + *u * d[0] * *radius + *v * d[1] * *radius,
-                    *n,
-                    None,
-                )
-            }
-            FaceSampler::Sphere { center, radius } => {
-                let n = crate::sampling::sample_uniform_sphere(rng.uniform2());
-                (*center + n * *radius, n, None)
-            }
-        }
-    }
-
-    /// The face's area, mm^2.
-    pub fn area(&self) -> f64 {
-        match self {
-            FaceSampler::Triangles { cdf, .. } => cdf.last().copied().unwrap_or(0.0),
-            FaceSampler::Disc { radius, .. } => std::f64::consts::PI * radius * radius,
-            FaceSampler::Sphere { radius, .. } => 4.0 * std::f64::consts::PI * radius * radius,
-        }
-    }
-}
-
-/// The sampler of `face` of `obj`, or why that face cannot emit.
-fn face_sampler(obj: &Object, face: u16) -> std::result::Result<FaceSampler, String> {
-    let world = |p: DVec3| obj.rotation * p + obj.translation;
-    let from_tris = |tris: Vec<[DVec3; 3]>, triangle: Vec<Option<u32>>| {
-        let tris: Vec<[DVec3; 3]> = tris.into_iter().map(|t| t.map(world)).collect();
-        let normals = tris
-            .iter()
-            .map(|t| (t[1] - t[0]).cross(t[2] - t[0]).normalize_or_zero())
-            .collect();
-        let mut acc = 0.0;
-        let cdf = tris
-            .iter()
-            .map(|t| {
-                acc += (t[1] - t[0]).cross(t[2] - t[0]).length() / 2.0;
-                acc
-            })
-            .collect();
-        FaceSampler::Triangles {
-            tris,
-            normals,
-            cdf,
-            triangle,
-        }
-    };
-    match &obj.shape {
-        Shape::Mesh { mesh, .. } => {
-            let (tris, idx): (Vec<_>, Vec<_>) = mesh
-                .triangles
-                .iter()
-                .zip(&mesh.face_of)
-                .zip(&mesh.index_in_face)
-                .filter(|((_, f), _)| **f == face)
-                .map(|((t, _), i)| (*t, Some(*i)))
-                .unzip();
-            Ok(from_tris(tris, idx))
-        }
-        Shape::Rectangle { half } => {
-            let c = |x: f64, y: f64| DVec3::new(x * half[0], y * half[1], 0.0);
-            Ok(from_tris(
-                vec![
-                    [c(-1., -1.), c(1., -1.), c(1., 1.)],
-                    [c(-1., -1.), c(1., 1.), c(-1., 1.)],
-                ],
-                vec![None, None],
-            ))
-        }
-        Shape::Polyhedron { planes }
-            if planes.len() == 6
-                && planes.iter().enumerate().all(|(i, p)| {
-                    p.0.abs().max_element() == 1.0 && (i % 2 == 1) == (p.0.max_element() > 0.0)
-                }) =>
-        {
-            // A box: face i is the side along axis i / 2, at -h (even i) or +h (odd i).
-            let h = DVec3::new(planes[1].1, planes[3].1, planes[5].1);
-            let axis = usize::from(face) / 2;
-            let sign = if face % 2 == 1 { 1.0 } else { -1.0 };
-            let (a1, a2) = ((axis + 1) % 3, (axis + 2) % 3);
-            let corner = |s1: f64, s2: f64| {
-                let mut p = DVec3::ZERO;
-                p[axis] = sign * h[axis];
-                p[a1] = s1 * h[a1];
-                p[a2] = s2 * h[a2];
-                p
-            };
-            let (p00, p10, p11, p01) = (
-                corner(-1., -1.),
-                corner(1., -1.),
-                corner(1., 1.),
-                corner(-1., 1.),
-            );
-            // Wind each triangle so that its normal points out.
-            let tris = if sign > 0.0 {
-                vec![[p00, p10, p11], [p00, p11, p01]]
-            } else {
-                vec![[p00, p11, p10], [p00, p01, p11]]
-            };
-            Ok(from_tris(tris, vec![None, None]))
-        }
-        Shape::Disc { hole, .. } if *hole > 0.0 => {
-            Err("a disc with a hole cannot emit yet (emitting faces: mesh faces, box faces, rectangles, whole discs, spheres)".into())
-        }
-        Shape::Disc { radius, .. } => {
-            let n = obj.rotation * DVec3::Z;
-            Ok(FaceSampler::Disc {
-                center: obj.translation,
-                u: obj.rotation * DVec3::X,
-                v: obj.rotation * DVec3::Y,
-                n,
-                radius: *radius,
-            })
-        }
-        Shape::Sphere { radius } => Ok(FaceSampler::Sphere {
-            center: obj.translation,
-            radius: *radius,
-        }),
-        other => Err(format!(
-            "faces of a {} cannot emit yet (emitting faces: mesh faces, box faces, rectangles, discs, spheres)",
-            match other {
-                Shape::Lens { .. } => "lens",
-                Shape::Tube { .. } => "tube",
-                Shape::Paraboloid { .. } => "paraboloid",
-                _ => "prism",
-            }
-        )),
-    }
-}
-
-/// The shape of an emitting aperture.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Aperture {
-    Circle { radius: f64 },
-    Rect { half: [f64; 2] },
-}
-
-impl Aperture {
-    /// Area in square scene units.
-    pub fn area(&self) -> f64 {
-        match *self {
-            Aperture::Circle { radius } => std::f64::consts::PI * radius * radius,
-            Aperture::Rect { half } => 4.0 * half[0] * half[1],
-        }
-    }
-}
-
-/// Spectral power distribution of a source, relative.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Spectrum {
-    Flat,
-    Blackbody { kelvin: f64 },
-    Table { nm: Vec<f64>, values: Vec<f64> },
-}
-
-impl Spectrum {
-    /// Relative power at `nm`.
-    pub fn at(&self, nm: f64) -> f64 {
-        match self {
-            Spectrum::Flat => 1.0,
-            Spectrum::Blackbody { kelvin } => {
-                // Planck's law; constant factors dropped (relative).
-                let l = nm * 1e-9;
-                let c2 = 1.438_776_877e-2; // m K
-                1.0 / (l.powi(5) * ((c2 / (l * kelvin)).exp() - 1.0))
-            }
-            Spectrum::Table { nm: xs, values } => {
-                if xs.is_empty() {
-                    return 0.0;
-                }
-                if nm <= xs[0] {
-                    return values[0];
-                }
-                for i in 1..xs.len() {
-                    if nm <= xs[i] {
-                        let f = (nm - xs[i - 1]) / (xs[i] - xs[i - 1]);
-                        return values[i - 1] + f * (values[i] - values[i - 1]);
-                    }
-                }
-                values[values.len() - 1]
-            }
-        }
-    }
-}
-
-/// A light source.
-#[derive(Debug, Clone)]
-pub struct Source {
-    pub name: String,
-    pub kind: SourceKind,
-    pub power_w: f64,
-    pub rgb: [f64; 3],
-    pub spectrum: Spectrum,
-}
-
-/// A planar rectangular virtual detector.
-#[derive(Debug, Clone)]
-pub struct Detector {
-    pub name: String,
-    /// Corner at relative coordinates (0, 0).
-    pub origin: DVec3,
-    /// Unit vectors along the detector's width and height.
-    pub u: DVec3,
-    pub v: DVec3,
-    /// Unit normal `u x v`: the detector's direction.
-    pub normal: DVec3,
-    pub size: [f64; 2],
-    pub resolution: [u16; 2],
-    pub transparent: bool,
-}
-
-/// The colour mode of a simulation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ColourMode {
-    Rgb,
-    Spectral,
-    /// Spectral when a selected object's medium is dispersive, else RGB.
-    Auto,
-}
-
-impl ColourMode {
-    /// Parse `rgb`, `spectral` or `auto`.
-    pub fn parse(s: &str) -> Option<Self> {
-        match s {
-            "rgb" => Some(ColourMode::Rgb),
-            "spectral" => Some(ColourMode::Spectral),
-            "auto" => Some(ColourMode::Auto),
-            _ => None,
-        }
-    }
-}
-
-/// The simulation settings of the scene file (the paper's "simulation").
-#[derive(Debug, Clone)]
-pub struct Simulation {
-    pub rays: u64,
-    /// Rays whose histories are saved (the first `save` ids).
-    pub save: u64,
-    pub seed: u64,
-    pub colour: ColourMode,
-    pub wavelengths_nm: Vec<f64>,
-    pub time_limit_s: Option<f64>,
-    pub sources: Vec<u16>,
-    pub objects: Vec<u16>,
-    pub detectors: Vec<u16>,
-    /// Path cap: a ray with this many vertices is ended with `PathLimit`.
-    pub max_vertices: u32,
-    /// Russian roulette from this many vertices on (0: never).
-    pub roulette_after: u32,
-    /// Probability of surviving each roulette (the survivor's weight is divided by it).
-    pub roulette_survival: f64,
-    pub chunk_rays: u32,
-    /// Chunks per part; 0 when the scene leaves it to the tracer (sized by the ray count).
-    pub part_chunks: u32,
-    /// Where `raymap trace` writes the map when `-o` is not given.
-    pub output: Option<PathBuf>,
-}
-
-/// A loaded, validated scene.
-#[derive(Debug, Clone)]
-pub struct Scene {
-    pub path: PathBuf,
-    pub name: String,
-    pub media: Vec<Medium>,
-    pub surfaces: Vec<Surface>,
-    pub objects: Vec<Object>,
-    pub sources: Vec<Source>,
-    pub detectors: Vec<Detector>,
-    /// Medium outside every object.
-    pub ambient: u16,
-    pub simulation: Simulation,
-    /// Problems that were repaired while loading (dropped degenerate triangles, ...).
-    pub warnings: Vec<String>,
-}
-
-/// Default wavelengths of a spectral run: 10 from 420 to 690 nm.
-pub const DEFAULT_WAVELENGTHS_NM: [f64; 10] = [
-    420.0, 450.0, 480.0, 510.0, 540.0, 570.0, 600.0, 630.0, 660.0, 690.0,
-];
 
 struct Ctx<'a> {
     path: &'a Path,
@@ -779,53 +191,114 @@ fn plane_axes(ctx: &Ctx, n: DVec3, up: Option<&Spanned<[f64; 3]>>) -> Result<(DV
     Ok((u, n.cross(u)))
 }
 
-impl Scene {
-    /// Replace the simulation's choice of sources, objects or detectors by these names
-    /// (`None` keeps the scene's). An unknown name is an error that lists the close ones.
-    pub fn select(
-        &mut self,
-        sources: Option<&[String]>,
-        objects: Option<&[String]>,
-        detectors: Option<&[String]>,
-    ) -> Result<()> {
-        fn ids(kind: &str, wanted: &[String], names: Vec<&str>) -> Result<Vec<u16>> {
-            wanted
+/// The sampler of `face` of `obj`, or why that face cannot emit.
+fn face_sampler(obj: &Object, face: u16) -> std::result::Result<FaceSampler, String> {
+    let world = |p: DVec3| obj.rotation * p + obj.translation;
+    let from_tris = |tris: Vec<[DVec3; 3]>, triangle: Vec<Option<u32>>| {
+        let tris: Vec<[DVec3; 3]> = tris.into_iter().map(|t| t.map(world)).collect();
+        let normals = tris
+            .iter()
+            .map(|t| (t[1] - t[0]).cross(t[2] - t[0]).normalize_or_zero())
+            .collect();
+        let mut acc = 0.0;
+        let cdf = tris
+            .iter()
+            .map(|t| {
+                acc += (t[1] - t[0]).cross(t[2] - t[0]).length() / 2.0;
+                acc
+            })
+            .collect();
+        FaceSampler::Triangles {
+            tris,
+            normals,
+            cdf,
+            triangle,
+        }
+    };
+    match &obj.shape {
+        Shape::Mesh { mesh, .. } => {
+            let (tris, idx): (Vec<_>, Vec<_>) = mesh
+                .triangles
                 .iter()
-                .map(|w| {
-                    names
-                        .iter()
-                        .position(|n| n == w)
-                        .map(|i| i as u16)
-                        .ok_or_else(|| Error::Settings {
-                            message: unknown(kind, w, &names),
-                        })
-                })
-                .collect()
+                .zip(&mesh.face_of)
+                .zip(&mesh.index_in_face)
+                .filter(|((_, f), _)| **f == face)
+                .map(|((t, _), i)| (*t, Some(*i)))
+                .unzip();
+            Ok(from_tris(tris, idx))
         }
-        if let Some(w) = sources {
-            self.simulation.sources = ids(
-                "source",
-                w,
-                self.sources.iter().map(|s| s.name.as_str()).collect(),
-            )?;
+        Shape::Rectangle { half } => {
+            let c = |x: f64, y: f64| DVec3::new(x * half[0], y * half[1], 0.0);
+            Ok(from_tris(
+                vec![
+                    [c(-1., -1.), c(1., -1.), c(1., 1.)],
+                    [c(-1., -1.), c(1., 1.), c(-1., 1.)],
+                ],
+                vec![None, None],
+            ))
         }
-        if let Some(w) = objects {
-            self.simulation.objects = ids(
-                "object",
-                w,
-                self.objects.iter().map(|s| s.name.as_str()).collect(),
-            )?;
+        Shape::Polyhedron { planes }
+            if planes.len() == 6
+                && planes.iter().enumerate().all(|(i, p)| {
+                    p.0.abs().max_element() == 1.0 && (i % 2 == 1) == (p.0.max_element() > 0.0)
+                }) =>
+        {
+            // A box: face i is the side along axis i / 2, at -h (even i) or +h (odd i).
+            let h = DVec3::new(planes[1].1, planes[3].1, planes[5].1);
+            let axis = usize::from(face) / 2;
+            let sign = if face % 2 == 1 { 1.0 } else { -1.0 };
+            let (a1, a2) = ((axis + 1) % 3, (axis + 2) % 3);
+            let corner = |s1: f64, s2: f64| {
+                let mut p = DVec3::ZERO;
+                p[axis] = sign * h[axis];
+                p[a1] = s1 * h[a1];
+                p[a2] = s2 * h[a2];
+                p
+            };
+            let (p00, p10, p11, p01) = (
+                corner(-1., -1.),
+                corner(1., -1.),
+                corner(1., 1.),
+                corner(-1., 1.),
+            );
+            // Wind each triangle so that its normal points out.
+            let tris = if sign > 0.0 {
+                vec![[p00, p10, p11], [p00, p11, p01]]
+            } else {
+                vec![[p00, p11, p10], [p00, p01, p11]]
+            };
+            Ok(from_tris(tris, vec![None, None]))
         }
-        if let Some(w) = detectors {
-            self.simulation.detectors = ids(
-                "detector",
-                w,
-                self.detectors.iter().map(|s| s.name.as_str()).collect(),
-            )?;
+        Shape::Disc { hole, .. } if *hole > 0.0 => {
+            Err("a disc with a hole cannot emit yet (emitting faces: mesh faces, box faces, rectangles, whole discs, spheres)".into())
         }
-        Ok(())
+        Shape::Disc { radius, .. } => {
+            let n = obj.rotation * DVec3::Z;
+            Ok(FaceSampler::Disc {
+                center: obj.translation,
+                u: obj.rotation * DVec3::X,
+                v: obj.rotation * DVec3::Y,
+                n,
+                radius: *radius,
+            })
+        }
+        Shape::Sphere { radius } => Ok(FaceSampler::Sphere {
+            center: obj.translation,
+            radius: *radius,
+        }),
+        other => Err(format!(
+            "faces of a {} cannot emit yet (emitting faces: mesh faces, box faces, rectangles, discs, spheres)",
+            match other {
+                Shape::Lens { .. } => "lens",
+                Shape::Tube { .. } => "tube",
+                Shape::Paraboloid { .. } => "paraboloid",
+                _ => "prism",
+            }
+        )),
     }
+}
 
+impl Scene {
     /// Load and validate the scene file at `path`.
     pub fn load(path: &Path) -> Result<Scene> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
@@ -1209,57 +682,6 @@ impl Scene {
             simulation,
             warnings,
         })
-    }
-
-    /// Centre and radius of a sphere around every object, source and detector, with margin:
-    /// escaping rays end on it.
-    pub fn bounds(&self) -> (DVec3, f64) {
-        let mut pts: Vec<(DVec3, f64)> = Vec::new();
-        for o in &self.objects {
-            pts.push((o.translation, o.shape.bounding_radius()));
-        }
-        for s in &self.sources {
-            let p = match &s.kind {
-                // On an object, which is bounded already.
-                SourceKind::Surface { object, .. } => {
-                    self.objects[usize::from(*object)].translation
-                }
-                SourceKind::Point { position }
-                | SourceKind::Spot { position, .. }
-                | SourceKind::Beam { position, .. }
-                | SourceKind::Lambertian { position, .. } => *position,
-            };
-            let r = match &s.kind {
-                SourceKind::Beam { aperture, .. } | SourceKind::Lambertian { aperture, .. } => {
-                    match *aperture {
-                        Aperture::Circle { radius } => radius,
-                        Aperture::Rect { half } => half[0].hypot(half[1]),
-                    }
-                }
-                _ => 0.0,
-            };
-            pts.push((p, r));
-        }
-        for d in &self.detectors {
-            pts.push((
-                d.origin + d.u * d.size[0] / 2.0 + d.v * d.size[1] / 2.0,
-                d.size[0].hypot(d.size[1]) / 2.0,
-            ));
-        }
-        if pts.is_empty() {
-            return (DVec3::ZERO, 1.0);
-        }
-        let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
-        for (p, r) in &pts {
-            lo = lo.min(*p - DVec3::splat(*r));
-            hi = hi.max(*p + DVec3::splat(*r));
-        }
-        let c = (lo + hi) / 2.0;
-        let r = pts
-            .iter()
-            .map(|(p, r)| (*p - c).length() + r)
-            .fold(0.0, f64::max);
-        (c, (r * 1.1).max(1e-3))
     }
 }
 

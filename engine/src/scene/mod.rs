@@ -1,0 +1,15 @@
+//! The scene file (TOML) and the resolved scene the tracer runs on.
+//!
+//! Every name reference in the file is resolved here, so the tracer works with ids only and
+//! every mistake is reported with the file, line and column of the value that caused it.
+//! The format is documented with examples in `docs/scene.md`.
+//!
+//! - `raw.rs`: the file's schema as TOML gives it (names, spans);
+//! - `model.rs`: the resolved scene (ids, validated values) that the tracer reads;
+//! - `resolve.rs`: from the one to the other, with the located errors.
+
+mod model;
+mod raw;
+mod resolve;
+
+pub use model::*;

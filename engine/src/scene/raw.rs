@@ -1,0 +1,161 @@
+//! The scene file's schema as TOML gives it: names unresolved, every value with its span,
+//! so that resolution (`resolve.rs`) can point at the value that is wrong.
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+use toml::Spanned;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawScene {
+    pub(super) name: Option<String>,
+    pub(super) unit: Option<Spanned<String>>,
+    pub(super) ambient: Option<Spanned<String>>,
+    #[serde(default)]
+    pub(super) media: Vec<Spanned<RawMedium>>,
+    #[serde(default)]
+    pub(super) surfaces: Vec<Spanned<RawSurface>>,
+    #[serde(default)]
+    pub(super) objects: Vec<Spanned<RawObject>>,
+    #[serde(default)]
+    pub(super) sources: Vec<Spanned<RawSource>>,
+    #[serde(default)]
+    pub(super) detectors: Vec<Spanned<RawDetector>>,
+    pub(super) simulation: Option<RawSimulation>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawMedium {
+    pub(super) name: Spanned<String>,
+    pub(super) glass: Option<Spanned<String>>,
+    /// Where `glass` is looked up: a built-in vendor (`SCHOTT`, ...) or an `.agf` file
+    /// relative to the scene file.
+    pub(super) catalogue: Option<Spanned<String>>,
+    pub(super) n: Option<Spanned<f64>>,
+    pub(super) cauchy: Option<Spanned<[f64; 3]>>,
+    pub(super) sellmeier_b: Option<Spanned<[f64; 3]>>,
+    pub(super) sellmeier_c: Option<Spanned<[f64; 3]>>,
+    pub(super) absorption_per_mm: Option<Spanned<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawSurface {
+    pub(super) name: Spanned<String>,
+    pub(super) kind: Spanned<String>,
+    pub(super) reflectance: Option<Spanned<f64>>,
+    pub(super) specular: Option<f64>,
+    pub(super) diffuse: Option<f64>,
+    pub(super) transmit: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawObject {
+    pub(super) name: Spanned<String>,
+    pub(super) shape: Spanned<String>,
+    pub(super) radius: Option<Spanned<f64>>,
+    pub(super) size: Option<Spanned<Vec<f64>>>,
+    pub(super) apex_deg: Option<Spanned<f64>>,
+    pub(super) side: Option<Spanned<f64>>,
+    pub(super) height: Option<Spanned<f64>>,
+    pub(super) r1: Option<Spanned<f64>>,
+    pub(super) r2: Option<Spanned<f64>>,
+    /// A lens's surfaces in full (instead of `r1`, `r2`): conic and aspheric terms, clear
+    /// diameter.
+    pub(super) front: Option<Spanned<RawProfile>>,
+    pub(super) back: Option<Spanned<RawProfile>>,
+    pub(super) thickness: Option<Spanned<f64>>,
+    pub(super) diameter: Option<Spanned<f64>>,
+    pub(super) length: Option<Spanned<f64>>,
+    /// A disc's central hole (an aperture stop).
+    pub(super) hole_radius: Option<Spanned<f64>>,
+    pub(super) focal_length: Option<Spanned<f64>>,
+    pub(super) medium: Option<Spanned<String>>,
+    pub(super) surface: Option<Spanned<String>>,
+    #[serde(default)]
+    pub(super) faces: BTreeMap<Spanned<String>, Spanned<String>>,
+    pub(super) position: Option<Spanned<[f64; 3]>>,
+    pub(super) rotate_deg: Option<Spanned<[f64; 3]>>,
+    pub(super) scale: Option<Spanned<f64>>,
+    /// Mesh file (OBJ or STL), relative to the scene file.
+    pub(super) file: Option<Spanned<String>>,
+    /// A mesh bounds a medium (closed) unless `solid = false`.
+    pub(super) solid: Option<bool>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawProfile {
+    /// Signed radius of curvature in mm, `inf` for a flat base.
+    pub(super) radius: Spanned<f64>,
+    #[serde(default)]
+    pub(super) conic: f64,
+    /// Coefficients of r^2, r^4, ..., r^16 (Zemax EVENASPH's PARM 1..8).
+    pub(super) aspheric: Option<Spanned<Vec<f64>>>,
+    /// Diameter of the optical surface; the lens's `diameter` when absent.
+    pub(super) clear_diameter: Option<Spanned<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawSource {
+    pub(super) name: Spanned<String>,
+    pub(super) kind: Spanned<String>,
+    pub(super) position: Option<Spanned<[f64; 3]>>,
+    pub(super) direction: Option<Spanned<[f64; 3]>>,
+    pub(super) up: Option<Spanned<[f64; 3]>>,
+    pub(super) half_angle_deg: Option<Spanned<f64>>,
+    pub(super) radius: Option<Spanned<f64>>,
+    /// A `surface` source: the object and face that emit.
+    pub(super) object: Option<Spanned<String>>,
+    pub(super) face: Option<Spanned<String>>,
+    pub(super) size: Option<Spanned<[f64; 2]>>,
+    pub(super) power_w: Spanned<f64>,
+    pub(super) rgb: Option<Spanned<[f64; 3]>>,
+    pub(super) spectrum: Option<Spanned<RawSpectrum>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawSpectrum {
+    pub(super) kind: Spanned<String>,
+    pub(super) temperature_k: Option<f64>,
+    pub(super) nm: Option<Vec<f64>>,
+    pub(super) values: Option<Vec<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawDetector {
+    pub(super) name: Spanned<String>,
+    pub(super) center: Spanned<[f64; 3]>,
+    pub(super) normal: Spanned<[f64; 3]>,
+    pub(super) up: Option<Spanned<[f64; 3]>>,
+    pub(super) size: Spanned<[f64; 2]>,
+    pub(super) resolution: Spanned<[i64; 2]>,
+    #[serde(default)]
+    pub(super) transparent: bool,
+}
+
+#[derive(Debug, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawSimulation {
+    pub(super) rays: Option<Spanned<u64>>,
+    pub(super) save: Option<Spanned<u64>>,
+    pub(super) seed: Option<u64>,
+    pub(super) colour: Option<Spanned<String>>,
+    pub(super) wavelengths_nm: Option<Spanned<Vec<f64>>>,
+    pub(super) time_limit_s: Option<Spanned<f64>>,
+    pub(super) sources: Option<Vec<Spanned<String>>>,
+    pub(super) objects: Option<Vec<Spanned<String>>>,
+    pub(super) detectors: Option<Vec<Spanned<String>>>,
+    pub(super) max_vertices: Option<Spanned<u32>>,
+    pub(super) roulette_after: Option<u32>,
+    pub(super) roulette_survival: Option<Spanned<f64>>,
+    pub(super) chunk_rays: Option<Spanned<u32>>,
+    pub(super) part_chunks: Option<Spanned<u32>>,
+    pub(super) output: Option<String>,
+}
