@@ -168,5 +168,49 @@ fn hot_paths(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, traces, imported_lens, hot_paths);
+/// Issue 31's cost goals, side by side on the Cooke triplet example: polarization traced
+/// (the default) against the per-bounce average (`polarization = false`), and every lens
+/// face coated with a quarter-wave MgF2 layer against bare faces. Saving off (the tracer
+/// alone), 2 threads; the goals are ratios of these lines.
+fn surface_physics(c: &mut Criterion) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let path = root.join("examples/lens.toml");
+    let text = std::fs::read_to_string(&path).expect("lens example");
+    let coated = text.replace(
+        "[[objects]]\nname = \"lens",
+        "[[objects]]\ncoating = \"mgf2\"\nname = \"lens",
+    ) + "\n[[coatings]]\nname = \"mgf2\"\nkind = \"stack\"\nreference_nm = 550.0\nlayers = [{ material = \"MgF2\", waves = 0.25 }]\n";
+    assert_eq!(coated.matches("coating = \"mgf2\"").count(), 3);
+    let with = |t: &str, polarization: bool| {
+        let t = format!("{t}\n").replace(
+            "[simulation]\n",
+            &format!("[simulation]\npolarization = {polarization}\n"),
+        );
+        Scene::parse(&path, &t).expect("scene")
+    };
+    let dir = tempfile::tempdir().expect("tmp");
+    let mut g = c.benchmark_group("trace_lens_surface_physics");
+    g.sample_size(10);
+    g.throughput(Throughput::Elements(RAYS));
+    for (label, scene) in [
+        ("bare_average", with(&text, false)),
+        ("bare_polarized", with(&text, true)),
+        ("coated_average", with(&coated, false)),
+        ("coated_polarized", with(&coated, true)),
+    ] {
+        let out = dir.path().join(label);
+        let opts = TraceOptions {
+            rays: Some(RAYS),
+            threads: Some(2),
+            no_save: true,
+            ..Default::default()
+        };
+        g.bench_function(label, |b| {
+            b.iter(|| trace(&scene, &out, &opts).expect("trace"))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, traces, imported_lens, hot_paths, surface_physics);
 criterion_main!(benches);

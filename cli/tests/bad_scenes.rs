@@ -68,6 +68,15 @@ bad_scene! {
     clear_wider_than_the_lens: "[[objects]]\nname = \"o\"\nshape = \"lens\"\nfront = { radius = 30.0, clear_diameter = 12.0 }\nr2 = inf\nthickness = 5.0\ndiameter = 10.0\n", "bad.toml:4:", "clear diameter 12 mm is larger than the lens's diameter 10 mm";
     asphere_edge_thinner_than_zero: "[[objects]]\nname = \"o\"\nshape = \"lens\"\nfront = { radius = 12.0, conic = -1.0 }\nback = { radius = -12.0, conic = -1.0 }\nthickness = 1.0\ndiameter = 10.0\n", "bad.toml:1:1", "its surfaces cross inside the diameter";
     r1_and_front_both: "[[objects]]\nname = \"o\"\nshape = \"lens\"\nr1 = 20.0\nfront = { radius = 20.0 }\nr2 = inf\nthickness = 2.0\ndiameter = 10.0\n", "bad.toml:4:", "give `r1` or `front`, not both";
+    coating_layer_of_unknown_material: "[[coatings]]\nname = \"c\"\nkind = \"stack\"\nlayers = [{ material = \"MgF\", thickness_nm = 100.0 }]\n", "bad.toml:4:24", "did you mean `MgF2`";
+    coating_layer_of_negative_thickness: "[[coatings]]\nname = \"c\"\nkind = \"stack\"\nlayers = [{ material = \"MgF2\", thickness_nm = -5.0 }]\n", "bad.toml:4:47", "thickness must be positive, not -5 nm";
+    coating_layer_in_waves_without_reference: "[[coatings]]\nname = \"c\"\nkind = \"stack\"\nlayers = [{ material = \"MgF2\", waves = 0.25 }]\n", "bad.toml:4:40", "needs the coating's `reference_nm`";
+    ideal_coating_that_makes_light: "[[coatings]]\nname = \"c\"\nkind = \"ideal\"\nreflectance = 0.5\ntransmittance = 0.6\n", "bad.toml:5:17", "R + T must be at most 1";
+    coating_material_short_of_the_wavelengths: "[[materials]]\nname = \"narrow\"\nnm = [500.0, 600.0]\nn = [1.4, 1.4]\n[[coatings]]\nname = \"c\"\nkind = \"stack\"\nlayers = [{ material = \"narrow\", thickness_nm = 100.0 }]\n", "bad.toml:2:8", "is known from 500 to 600 nm, but the scene traces 420 to 690 nm";
+    unknown_coating_on_a_face: "[[coatings]]\nname = \"ar1\"\nkind = \"ideal\"\ntransmittance = 0.99\n[[objects]]\nname = \"o\"\nshape = \"box\"\nsize = [1.0, 1.0, 1.0]\ncoating = \"ar\"\n", "bad.toml:9:11", "did you mean `ar1`";
+    coating_on_a_mirror_face: "[[coatings]]\nname = \"ar\"\nkind = \"ideal\"\ntransmittance = 0.99\n[[surfaces]]\nname = \"m\"\nkind = \"mirror\"\nreflectance = 0.9\n[[objects]]\nname = \"o\"\nshape = \"box\"\nsize = [1.0, 1.0, 1.0]\nfaces = { \"+z\" = \"m\" }\ncoatings = { \"+z\" = \"ar\" }\n", "bad.toml:14:", "is not a refracting (`fresnel`) face";
+    unknown_polarization_kind: prism_with("power_w = 1.0", "power_w = 1.0\npolarization = { kind = \"circular\" }"), "bad.toml:28:", "unknown polarization `circular`";
+    mirror_with_metal_and_reflectance: "[[surfaces]]\nname = \"m\"\nkind = \"mirror\"\nmetal = \"Al\"\nreflectance = 0.9\n", "bad.toml:5:15", "a `reflectance` or a `metal`, not both";
     hole_as_wide_as_the_disc: "[[objects]]\nname = \"o\"\nshape = \"disc\"\nradius = 2.0\nhole_radius = 2.0\nsurface = \"fresnel\"\n", "bad.toml:5:15", "smaller than the radius";
 }
 

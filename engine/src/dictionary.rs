@@ -104,6 +104,8 @@ pub fn dictionary(scene: &Scene) -> SceneDictionary {
                     .map(|(i, n)| FaceEntry {
                         name: n.clone(),
                         surface: o.face_surfaces[i],
+                        coating: o.face_coatings[i]
+                            .map(|c| scene.coatings[usize::from(c)].name.clone()),
                         triangles: match &o.shape {
                             Shape::Mesh { mesh, .. } => {
                                 mesh.face_of
@@ -187,6 +189,25 @@ pub fn dictionary(scene: &Scene) -> SceneDictionary {
                     SurfaceKind::Lambertian { reflectance } => {
                         p.insert("reflectance".into(), json!(reflectance));
                         "lambertian"
+                    }
+                    SurfaceKind::MetalMirror { metal, coating } => {
+                        p.insert(
+                            "metal".into(),
+                            json!(scene.materials[usize::from(metal)].name),
+                        );
+                        if let Some(c) = coating {
+                            p.insert("coating".into(), json!(scene.coatings[usize::from(c)].name));
+                        }
+                        "mirror"
+                    }
+                    SurfaceKind::Polarizer { axis } => {
+                        p.insert("axis".into(), json!(axis.to_array()));
+                        "polarizer"
+                    }
+                    SurfaceKind::WavePlate { fast_axis, waves } => {
+                        p.insert("fast_axis".into(), json!(fast_axis.to_array()));
+                        p.insert("retardance_waves".into(), json!(waves));
+                        "waveplate"
                     }
                     SurfaceKind::Absorber => "absorber",
                     SurfaceKind::Transparent => "transparent",

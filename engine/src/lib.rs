@@ -19,6 +19,7 @@
 //! ```
 
 pub mod asphere;
+pub mod coating;
 pub mod dictionary;
 pub mod error;
 pub mod glass;
@@ -26,6 +27,7 @@ pub mod grids;
 pub mod media;
 pub mod mesh;
 pub mod optics;
+pub mod polarization;
 pub mod rng;
 pub mod sampling;
 pub mod scene;

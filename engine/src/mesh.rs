@@ -238,12 +238,18 @@ impl Mesh {
 
     /// Nearest triangle hit with `t` in `(t_min, t_max)`: `(t, triangle)`.
     pub fn intersect(&self, o: DVec3, d: DVec3, t_min: f64, t_max: f64) -> Option<(f64, usize)> {
+        // The f32 traversal culls a triangle met within ~1e-6 of the origin's scale (a ray
+        // leaving one face of a box next to its edge, 3e-5 mm from the next face: issue 31's
+        // stability run found it). It starts `back` behind the origin instead: culling only,
+        // every candidate is tested in f64 from the true origin.
+        let back = 1e-4 * (1.0 + o.abs().max_element());
+        let start = o - back * d;
         let ray = Ray::new(
-            Vec3A::new(o.x as f32, o.y as f32, o.z as f32),
+            Vec3A::new(start.x as f32, start.y as f32, start.z as f32),
             Vec3A::new(d.x as f32, d.y as f32, d.z as f32),
             0.0,
             if t_max.is_finite() {
-                (t_max * (1.0 + 1e-6)) as f32 + 1e-6
+                ((t_max + back) * (1.0 + 1e-6)) as f32 + 1e-6
             } else {
                 f32::INFINITY
             },
@@ -256,7 +262,7 @@ impl Mesh {
                 Some(t) if t > t_min && t < t_max && best.is_none_or(|b| t < b.0) => {
                     best = Some((t, tri));
                     // Widen a little: the f32 traversal must not cull a slightly nearer f64 hit.
-                    (t * (1.0 + 1e-6)) as f32 + 1e-6
+                    ((t + back) * (1.0 + 1e-6)) as f32 + 1e-6
                 }
                 _ => f32::INFINITY,
             }
@@ -371,6 +377,56 @@ mod tests {
                     "hit {p} not on the cube (tri {tri})"
                 );
             }
+        }
+    }
+}
+#[cfg(test)]
+mod near_origin {
+    use super::*;
+
+    /// A ray that leaves a box's -x face 2.6e-5 mm from its edge with the -z face must meet
+    /// the -z face (3.8e-5 mm on): the f32 traversal culled it before it started behind the
+    /// origin, and the ray left the closed mirror box (a ray of
+    /// `mirror_enclosures_keep_every_ray_for_thousands_of_bounces`, seed 3).
+    #[test]
+    fn the_bvh_finds_a_face_next_to_the_origin() {
+        let h = DVec3::new(30.0, 20.0, 10.0);
+        let n = 4;
+        let mut tris = Vec::new();
+        for axis in 0..3 {
+            for sign in [-1.0, 1.0] {
+                let w =
+                    DVec3::from_array(std::array::from_fn(|i| if i == axis { sign } else { 0.0 }));
+                let u = DVec3::from_array(std::array::from_fn(|i| {
+                    if i == (axis + 1) % 3 { 1.0 } else { 0.0 }
+                }));
+                let v = w.cross(u);
+                let at = |i: usize, j: usize| {
+                    let (a, b) = (
+                        i as f64 / n as f64 * 2.0 - 1.0,
+                        j as f64 / n as f64 * 2.0 - 1.0,
+                    );
+                    (w + a * u + b * v) * h
+                };
+                for i in 0..n {
+                    for j in 0..n {
+                        tris.push([at(i, j), at(i + 1, j), at(i + 1, j + 1)]);
+                        tris.push([at(i, j), at(i + 1, j + 1), at(i, j + 1)]);
+                    }
+                }
+            }
+        }
+        let m = Mesh::build(tris.clone(), vec![0; tris.len()]);
+        let d = DVec3::new(27.085, 17.247, -29.906).normalize();
+        for dz in [-1e-5, 0.0, 1e-5, 2e-5] {
+            let o = DVec3::new(-30.0, -7.601285, -9.999974 + dz);
+            let brute = tris
+                .iter()
+                .enumerate()
+                .filter_map(|(i, t)| watertight(o, d, t).filter(|t| *t > 1e-6).map(|t| (t, i)))
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+            assert!(brute.is_some_and(|b| b.0 < 1e-4));
+            assert_eq!(m.intersect(o, d, 1e-6, f64::INFINITY), brute, "dz {dz}");
         }
     }
 }

@@ -19,17 +19,20 @@ use raymap_format::{
     Vertex,
 };
 
+use crate::coating::Prepared;
 use crate::dictionary::dictionary;
 use crate::error::{Error, Result};
 pub use crate::grids::{DetectorGrids, Grid};
 use crate::media::D_LINE_NM;
-use crate::optics::{fresnel_dielectric, reflect, refract};
+use crate::optics::{Amplitudes, fresnel_amplitudes, fresnel_dielectric, reflect, refract};
+use crate::polarization::{Field, Split, polarizer, wave_plate};
 use crate::rng::{Rng, appended_run_seed};
 use crate::sampling::{
     sample_concentric_disc, sample_cosine_hemisphere, sample_uniform_cone, sample_uniform_sphere,
     to_world,
 };
 use crate::scene::{Aperture, ColourMode, Scene, SourceKind, SurfaceKind};
+use num_complex::Complex64;
 
 /// Smallest distance along a ray at which a surface counts as hit, in mm: keeps a ray from
 /// re-hitting the surface it leaves (f64 roots of that surface are ~1e-12 mm from 0).
@@ -133,6 +136,16 @@ struct Setup<'a> {
     /// Russian roulette from this vertex count on (0: off) with this survival probability.
     roulette_after: usize,
     roulette_survival: f64,
+    /// Whether rays carry their polarization state (the scene's `polarization`).
+    polarized: bool,
+    /// Whether channels are wavelengths (a spectral run), and each channel's wavelength, nm
+    /// (RGB: the d line in every channel).
+    spectral: bool,
+    wavelengths: Vec<f64>,
+    /// Each coating made ready for each channel's wavelength.
+    coatings: Vec<Vec<Prepared>>,
+    /// Each coating material's complex index per channel (metal mirrors).
+    materials: Vec<Vec<Complex64>>,
 }
 
 /// Effective settings of a run after the options override the scene's.
@@ -273,6 +286,23 @@ impl<'a> Setup<'a> {
             max_vertices: scene.simulation.max_vertices as usize,
             roulette_after: scene.simulation.roulette_after as usize,
             roulette_survival: scene.simulation.roulette_survival,
+            polarized: scene.simulation.polarization,
+            spectral,
+            coatings: scene
+                .coatings
+                .iter()
+                .map(|c| {
+                    wl.iter()
+                        .map(|&w| Prepared::new(c, &scene.materials, w))
+                        .collect()
+                })
+                .collect(),
+            materials: scene
+                .materials
+                .iter()
+                .map(|m| wl.iter().map(|&w| m.index(w)).collect())
+                .collect(),
+            wavelengths: wl,
         }
     }
 }
@@ -289,6 +319,8 @@ struct RayState {
     spare: Vec<Vec<u16>>,
     /// Set when the ray's position or direction stopped being finite (it is then ended).
     non_finite: bool,
+    /// The ray's polarization state (unit power; unused when the scene traces none).
+    field: Field,
 }
 
 /// What a tracing thread keeps from part to part (see `trace`).
@@ -518,6 +550,10 @@ impl Setup<'_> {
         st.spare.extend(rec.colours.drain(..).map(|c| c.channels));
         rec.clear();
         let (source, mut pos, mut dir, on_face) = self.sample_source(rng);
+        if self.polarized {
+            let s = &self.scene.sources[usize::from(source)];
+            st.field = Field::emitted(s.polarization, rng, dir, s.reference);
+        }
         let flux = self.flux_per_ray;
         // The ray's weight: constant under the analog events, raised only by surviving
         // Russian roulette (when the scene enables it).
@@ -784,26 +820,97 @@ impl Setup<'_> {
         let surface = &self.scene.surfaces[usize::from(obj.face_surfaces[usize::from(face)])];
         // Normal facing the incident side.
         let n_in = if dir.dot(n_out) < 0.0 { n_out } else { -n_out };
-        let diffuse = |rng: &mut Rng| to_world(sample_cosine_hemisphere(rng.uniform2()), n_in);
+        let polarized = self.polarized;
+        let coating = obj.face_coatings[usize::from(face)];
+        // A diffuse reflection: a new direction, and (polarized) a new random pure state.
+        let diffuse = |rng: &mut Rng, st: &mut RayState| {
+            let d = to_world(sample_cosine_hemisphere(rng.uniform2()), n_in);
+            if polarized {
+                st.field = Field::random(rng, d);
+            }
+            d
+        };
+        // A specular reflection off an ideal mirror (the phases of a perfect conductor).
+        let mirror = |st: &mut RayState| {
+            let d = reflect(dir, n_in);
+            if polarized {
+                let one = Complex64::new(1.0, 0.0);
+                st.field = Split::new(&st.field, dir, n_in).leave(-one, one, d);
+            }
+            d
+        };
+        let pass = |st: &mut RayState| {
+            if obj.shape.is_solid() {
+                self.cross(obj.medium, dir.dot(n_out) < 0.0, into, st);
+            }
+            (Event::PassedThrough.bit(), Some(dir))
+        };
         let u = rng.uniform();
         match surface.kind {
             SurfaceKind::Absorber => (Event::SurfaceAbsorption.bit(), None),
-            SurfaceKind::Transparent => {
-                if obj.shape.is_solid() {
-                    self.cross(obj.medium, dir.dot(n_out) < 0.0, into, st);
-                }
-                (Event::PassedThrough.bit(), Some(dir))
-            }
+            SurfaceKind::Transparent => pass(st),
             SurfaceKind::Mirror { reflectance } => {
                 if u < reflectance {
-                    (Event::SpecularReflection.bit(), Some(reflect(dir, n_in)))
+                    (Event::SpecularReflection.bit(), Some(mirror(st)))
                 } else {
                     (Event::SurfaceAbsorption.bit(), None)
                 }
             }
+            SurfaceKind::MetalMirror { metal, coating } => {
+                let events = self.choose_wavelength(rng, st);
+                let ch = st.single.unwrap_or(0);
+                let here = *st.stack.last().unwrap_or(&self.scene.ambient);
+                let n1 = self.index[usize::from(here)][ch];
+                let n_metal = self.materials[usize::from(metal)][ch];
+                let cos_i = -dir.dot(n_in);
+                let a = match coating {
+                    Some(c) => self.coatings[usize::from(c)][ch].amplitudes(
+                        n1,
+                        n_metal,
+                        cos_i,
+                        true,
+                        self.wavelengths[ch],
+                    ),
+                    None => fresnel_amplitudes(cos_i, n1, n_metal),
+                };
+                let d = reflect(dir, n_in);
+                let split = polarized.then(|| Split::new(&st.field, dir, n_in));
+                let p = split.map_or(a.r_unpolarized(), |s| s.power(a.r_s, a.r_p));
+                if u < p {
+                    if let Some(s) = split {
+                        st.field = s.leave(a.rs, a.rp, d);
+                    }
+                    (events | Event::SpecularReflection.bit(), Some(d))
+                } else {
+                    (events | Event::SurfaceAbsorption.bit(), None)
+                }
+            }
+            SurfaceKind::Polarizer { axis } => {
+                let t = if polarized {
+                    let (t, f) = polarizer(&st.field, dir, obj.rotation * axis);
+                    if u < t {
+                        st.field = f;
+                    }
+                    t
+                } else {
+                    // Unpolarized light on average: half passes.
+                    0.5
+                };
+                if u < t {
+                    pass(st)
+                } else {
+                    (Event::SurfaceAbsorption.bit(), None)
+                }
+            }
+            SurfaceKind::WavePlate { fast_axis, waves } => {
+                if polarized {
+                    st.field = wave_plate(&st.field, dir, obj.rotation * fast_axis, waves);
+                }
+                pass(st)
+            }
             SurfaceKind::Lambertian { reflectance } => {
                 if u < reflectance {
-                    (Event::DiffuseReflection.bit(), Some(diffuse(rng)))
+                    (Event::DiffuseReflection.bit(), Some(diffuse(rng, st)))
                 } else {
                     (Event::SurfaceAbsorption.bit(), None)
                 }
@@ -814,12 +921,12 @@ impl Setup<'_> {
                 transmit,
             } => {
                 if u < specular {
-                    (Event::SpecularReflection.bit(), Some(reflect(dir, n_in)))
+                    (Event::SpecularReflection.bit(), Some(mirror(st)))
                 } else if u < specular + pd {
-                    (Event::DiffuseReflection.bit(), Some(diffuse(rng)))
+                    (Event::DiffuseReflection.bit(), Some(diffuse(rng, st)))
                 } else if u < specular + pd + transmit {
                     if obj.shape.is_solid() {
-                        self.fresnel(obj.medium, n_out, dir, into, rng, st)
+                        self.fresnel(obj.medium, n_out, dir, into, coating, rng, st)
                     } else {
                         (Event::PassedThrough.bit(), Some(dir))
                     }
@@ -827,8 +934,33 @@ impl Setup<'_> {
                     (Event::SurfaceAbsorption.bit(), None)
                 }
             }
-            SurfaceKind::Fresnel => self.fresnel(obj.medium, n_out, dir, into, rng, st),
+            SurfaceKind::Fresnel => self.fresnel(obj.medium, n_out, dir, into, coating, rng, st),
         }
+    }
+
+    /// In a spectral run, a ray of several wavelengths meeting a surface that depends on
+    /// wavelength continues with one, chosen with probability equal to its share of the
+    /// ray's energy (the paper's dispersion): the `Dispersion` event bit, else 0.
+    fn choose_wavelength(&self, rng: &mut Rng, st: &mut RayState) -> u32 {
+        if !self.spectral || st.single.is_some() {
+            return 0;
+        }
+        let x = rng.uniform();
+        let mut acc = 0.0;
+        let mut k = st.colour.len() - 1;
+        for (i, c) in st.colour.iter().enumerate() {
+            acc += c;
+            if x < acc {
+                k = i;
+                break;
+            }
+        }
+        st.colour
+            .iter_mut()
+            .enumerate()
+            .for_each(|(i, c)| *c = if i == k { 1.0 } else { 0.0 });
+        st.single = Some(k);
+        Event::Dispersion.bit()
     }
 
     /// Enter (`entering`) or leave the solid of medium `inside`; at a cemented interface
@@ -846,6 +978,9 @@ impl Setup<'_> {
         }
     }
 
+    /// A refracting interface, bare or coated (`coating`): reflect, refract or (coated)
+    /// absorb, with the probabilities of the ray's own polarization state where it carries
+    /// one.
     #[allow(clippy::too_many_arguments)] // as `interact`
     fn fresnel(
         &self,
@@ -853,6 +988,7 @@ impl Setup<'_> {
         n_out: DVec3,
         dir: DVec3,
         into: Option<u16>,
+        coating: Option<u16>,
         rng: &mut Rng,
         st: &mut RayState,
     ) -> (u32, Option<DVec3>) {
@@ -868,27 +1004,11 @@ impl Setup<'_> {
             self.scene.ambient
         };
         let mut events = 0;
-        if st.single.is_none()
-            && (self.dispersive[usize::from(here)] || self.dispersive[usize::from(there)])
+        if self.dispersive[usize::from(here)]
+            || self.dispersive[usize::from(there)]
+            || coating.is_some()
         {
-            // The paper's dispersion: continue with one wavelength, chosen with probability
-            // equal to its share of the ray's energy.
-            let x = rng.uniform();
-            let mut acc = 0.0;
-            let mut k = st.colour.len() - 1;
-            for (i, c) in st.colour.iter().enumerate() {
-                acc += c;
-                if x < acc {
-                    k = i;
-                    break;
-                }
-            }
-            st.colour
-                .iter_mut()
-                .enumerate()
-                .for_each(|(i, c)| *c = if i == k { 1.0 } else { 0.0 });
-            st.single = Some(k);
-            events |= Event::Dispersion.bit();
+            events |= self.choose_wavelength(rng, st);
         }
         let ch = st.single.unwrap_or(0);
         let (n1, n2) = (
@@ -897,23 +1017,65 @@ impl Setup<'_> {
         );
         let n_in = if entering { n_out } else { -n_out };
         let cos_i = -dir.dot(n_in);
-        let r = fresnel_dielectric(cos_i, n1, n2);
-        match refract(dir, n_in, n1, n2) {
-            None => (
-                events | Event::TotalInternalReflection.bit(),
-                Some(reflect(dir, n_in)),
-            ),
-            Some(t) => {
-                if rng.uniform() < r {
-                    (
-                        events | Event::SpecularReflection.bit(),
-                        Some(reflect(dir, n_in)),
-                    )
-                } else {
-                    self.cross(inside, entering, into, st);
-                    (events | Event::Refraction.bit(), Some(t))
+        let refracted = refract(dir, n_in, n1, n2);
+        let d_r = reflect(dir, n_in);
+        if coating.is_none() && !self.polarized {
+            // The per-bounce average of a bare interface (the draws of earlier versions).
+            let r = fresnel_dielectric(cos_i, n1, n2);
+            return match refracted {
+                None => (events | Event::TotalInternalReflection.bit(), Some(d_r)),
+                Some(t) => {
+                    if rng.uniform() < r {
+                        (events | Event::SpecularReflection.bit(), Some(d_r))
+                    } else {
+                        self.cross(inside, entering, into, st);
+                        (events | Event::Refraction.bit(), Some(t))
+                    }
                 }
+            };
+        }
+        let bare = || fresnel_amplitudes(cos_i, n1, Complex64::new(n2, 0.0));
+        let a: Amplitudes = match coating.map(|c| &self.coatings[usize::from(c)][ch]) {
+            None => bare(),
+            // Beyond the critical angle an ideal or measured coating reflects everything,
+            // with the phases of total internal reflection; a stack computes its own.
+            Some(Prepared::Ideal { .. } | Prepared::Table { .. }) if refracted.is_none() => bare(),
+            Some(p) => p.amplitudes(
+                n1,
+                Complex64::new(n2, 0.0),
+                cos_i,
+                entering,
+                self.wavelengths[ch],
+            ),
+        };
+        let split = self.polarized.then(|| Split::new(&st.field, dir, n_in));
+        let (p_r, p_t) = match split {
+            Some(s) => (s.power(a.r_s, a.r_p), s.power(a.t_s, a.t_p)),
+            None => (a.r_unpolarized(), a.t_unpolarized()),
+        };
+        // A bare interface loses nothing: what is not reflected is transmitted exactly.
+        let p_t = if coating.is_none() { 1.0 - p_r } else { p_t };
+        let x = rng.uniform();
+        let reflected = |st: &mut RayState| {
+            if let Some(s) = split {
+                st.field = s.leave(a.rs, a.rp, d_r);
             }
+            Some(d_r)
+        };
+        match refracted {
+            None if coating.is_none() || x < p_r => {
+                (events | Event::TotalInternalReflection.bit(), reflected(st))
+            }
+            None => (events | Event::SurfaceAbsorption.bit(), None),
+            Some(_) if x < p_r => (events | Event::SpecularReflection.bit(), reflected(st)),
+            Some(t) if x < p_r + p_t => {
+                if let Some(s) = split {
+                    st.field = s.leave(a.ts, a.tp, t);
+                }
+                self.cross(inside, entering, into, st);
+                (events | Event::Refraction.bit(), Some(t))
+            }
+            Some(_) => (events | Event::SurfaceAbsorption.bit(), None),
         }
     }
 }
@@ -1140,6 +1302,10 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
                 colour32: Vec::new(),
                 spare: Vec::new(),
                 non_finite: false,
+                field: Field {
+                    re: DVec3::ZERO,
+                    im: DVec3::ZERO,
+                },
             },
             rec: RayRecord::default(),
         })

@@ -244,6 +244,9 @@ pub struct FaceEntry {
     pub name: String,
     /// Surface property of the face (id into `surfaces`).
     pub surface: u16,
+    /// The coating on the face, by name (absent: bare; maps before coatings have none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coating: Option<String>,
     /// Triangles in the face; 0 for an analytic surface.
     #[serde(default)]
     pub triangles: u32,

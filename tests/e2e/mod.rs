@@ -4,6 +4,7 @@ mod known_answers;
 mod layers;
 mod path_index;
 mod physics;
+mod polarization;
 mod stability;
 
 use std::path::{Path, PathBuf};

@@ -4,8 +4,10 @@ use std::path::PathBuf;
 
 use glam::{DMat3, DVec3};
 
+use crate::coating::{Coating, Material};
 use crate::error::{Error, Result, unknown};
 use crate::media::Medium;
+pub use crate::polarization::SourcePolarization;
 use crate::shapes::Shape;
 
 /// How a surface interacts with light.
@@ -15,6 +17,15 @@ pub enum SurfaceKind {
     Fresnel,
     /// Specular reflector of the given reflectance; the rest is absorbed.
     Mirror { reflectance: f64 },
+    /// A metal mirror: the complex Fresnel reflection of the metal (a coating material), under
+    /// a stack of layers when `coating` is given; the rest is absorbed.
+    MetalMirror { metal: u16, coating: Option<u16> },
+    /// An ideal linear polarizer passing the field along `axis` (object frame); the rest is
+    /// absorbed.
+    Polarizer { axis: DVec3 },
+    /// A lossless wave plate: the field along `fast_axis` (object frame) leads the other by
+    /// `waves` of retardance.
+    WavePlate { fast_axis: DVec3, waves: f64 },
     /// Lambertian reflector of the given reflectance; the rest is absorbed.
     Lambertian { reflectance: f64 },
     /// Absorbs everything.
@@ -49,6 +60,8 @@ pub struct Object {
     pub medium: u16,
     /// Surface of each face, by face index.
     pub face_surfaces: Vec<u16>,
+    /// Coating of each face (id into the scene's coatings), by face index.
+    pub face_coatings: Vec<Option<u16>>,
     pub face_names: Vec<String>,
 }
 
@@ -245,6 +258,10 @@ pub struct Source {
     pub power_w: f64,
     pub rgb: [f64; 3],
     pub spectrum: Spectrum,
+    pub polarization: SourcePolarization,
+    /// The axis a stated polarization's azimuth is measured from (projected onto the plane
+    /// perpendicular to each ray).
+    pub reference: DVec3,
 }
 
 /// A planar rectangular virtual detector.
@@ -308,6 +325,8 @@ pub struct Simulation {
     pub part_chunks: u32,
     /// Where `raymap trace` writes the map when `-o` is not given.
     pub output: Option<PathBuf>,
+    /// Whether each ray carries its polarization state (see [`crate::polarization`]).
+    pub polarization: bool,
 }
 
 /// A loaded, validated scene.
@@ -317,6 +336,9 @@ pub struct Scene {
     pub name: String,
     pub media: Vec<Medium>,
     pub surfaces: Vec<Surface>,
+    /// Coating materials the scene uses (its own, then the built-in ones it names).
+    pub materials: Vec<Material>,
+    pub coatings: Vec<Coating>,
     pub objects: Vec<Object>,
     pub sources: Vec<Source>,
     pub detectors: Vec<Detector>,

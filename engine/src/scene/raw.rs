@@ -15,6 +15,10 @@ pub(super) struct RawScene {
     #[serde(default)]
     pub(super) media: Vec<Spanned<RawMedium>>,
     #[serde(default)]
+    pub(super) materials: Vec<Spanned<RawMaterial>>,
+    #[serde(default)]
+    pub(super) coatings: Vec<Spanned<RawCoating>>,
+    #[serde(default)]
     pub(super) surfaces: Vec<Spanned<RawSurface>>,
     #[serde(default)]
     pub(super) objects: Vec<Spanned<RawObject>>,
@@ -49,6 +53,56 @@ pub(super) struct RawSurface {
     pub(super) specular: Option<f64>,
     pub(super) diffuse: Option<f64>,
     pub(super) transmit: Option<f64>,
+    /// A metal mirror: the metal (a coating material), and the stack over it.
+    pub(super) metal: Option<Spanned<String>>,
+    pub(super) coating: Option<Spanned<String>>,
+    /// A polarizer's transmission axis, a wave plate's fast axis (object frame).
+    pub(super) axis: Option<Spanned<[f64; 3]>>,
+    pub(super) fast_axis: Option<Spanned<[f64; 3]>>,
+    pub(super) retardance_waves: Option<Spanned<f64>>,
+}
+
+/// A coating material of the user's: a table of wavelength, n, k inline or in a file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawMaterial {
+    pub(super) name: Spanned<String>,
+    pub(super) nm: Option<Spanned<Vec<f64>>>,
+    pub(super) n: Option<Spanned<Vec<f64>>>,
+    pub(super) k: Option<Spanned<Vec<f64>>>,
+    /// Rows of `nm n k` (whitespace or commas; `#` comments), relative to the scene file.
+    pub(super) file: Option<Spanned<String>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawCoating {
+    pub(super) name: Spanned<String>,
+    pub(super) kind: Spanned<String>,
+    pub(super) reflectance: Option<Spanned<f64>>,
+    pub(super) transmittance: Option<Spanned<f64>>,
+    pub(super) layers: Option<Spanned<Vec<Spanned<RawLayer>>>>,
+    /// The wavelength that `waves` thicknesses refer to.
+    pub(super) reference_nm: Option<Spanned<f64>>,
+    /// A measured table: `nm, deg, Rs, Rp, Ts, Tp` rows.
+    pub(super) file: Option<Spanned<String>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawLayer {
+    pub(super) material: Spanned<String>,
+    pub(super) thickness_nm: Option<Spanned<f64>>,
+    /// Optical thickness `n d / reference_nm`.
+    pub(super) waves: Option<Spanned<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawPolarization {
+    pub(super) kind: Spanned<String>,
+    pub(super) azimuth_deg: Option<Spanned<f64>>,
+    pub(super) ellipticity_deg: Option<Spanned<f64>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -77,6 +131,10 @@ pub(super) struct RawObject {
     pub(super) surface: Option<Spanned<String>>,
     #[serde(default)]
     pub(super) faces: BTreeMap<Spanned<String>, Spanned<String>>,
+    /// One coating on every refracting face, or coatings by face name.
+    pub(super) coating: Option<Spanned<String>>,
+    #[serde(default)]
+    pub(super) coatings: BTreeMap<Spanned<String>, Spanned<String>>,
     pub(super) position: Option<Spanned<[f64; 3]>>,
     pub(super) rotate_deg: Option<Spanned<[f64; 3]>>,
     pub(super) scale: Option<Spanned<f64>>,
@@ -97,6 +155,8 @@ pub(super) struct RawProfile {
     pub(super) aspheric: Option<Spanned<Vec<f64>>>,
     /// Diameter of the optical surface; the lens's `diameter` when absent.
     pub(super) clear_diameter: Option<Spanned<f64>>,
+    /// The coating of this surface of the lens.
+    pub(super) coating: Option<Spanned<String>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -116,6 +176,7 @@ pub(super) struct RawSource {
     pub(super) power_w: Spanned<f64>,
     pub(super) rgb: Option<Spanned<[f64; 3]>>,
     pub(super) spectrum: Option<Spanned<RawSpectrum>>,
+    pub(super) polarization: Option<Spanned<RawPolarization>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -158,4 +219,6 @@ pub(super) struct RawSimulation {
     pub(super) chunk_rays: Option<Spanned<u32>>,
     pub(super) part_chunks: Option<Spanned<u32>>,
     pub(super) output: Option<String>,
+    /// Trace each ray's polarization state (default); `false`: the per-bounce average.
+    pub(super) polarization: Option<bool>,
 }

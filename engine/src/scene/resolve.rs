@@ -6,74 +6,15 @@ use std::path::{Path, PathBuf};
 use glam::{DMat3, DQuat, DVec3};
 use toml::Spanned;
 
+use super::coatings;
+use super::context::{Ctx, lookup, plane_axes, unique};
 use super::model::*;
 use super::raw::*;
+use super::surfaces::resolve_surface;
 use crate::asphere::Profile;
 use crate::error::{Error, Result, unknown};
 use crate::media::{CATALOGUE, D_LINE_NM, IndexModel, Medium, catalogue};
 use crate::shapes::{Shape, box_planes, prism_planes};
-
-struct Ctx<'a> {
-    path: &'a Path,
-    text: &'a str,
-}
-
-impl Ctx<'_> {
-    fn err<T>(&self, span: std::ops::Range<usize>, msg: impl Into<String>) -> Result<T> {
-        Err(Error::scene(self.path, self.text, Some(span), msg))
-    }
-
-    fn finite<const N: usize>(&self, v: &Spanned<[f64; N]>, what: &str) -> Result<[f64; N]> {
-        if v.get_ref().iter().all(|x| x.is_finite()) {
-            Ok(*v.get_ref())
-        } else {
-            self.err(v.span(), format!("{what} must be finite numbers"))
-        }
-    }
-
-    fn positive(
-        &self,
-        v: Option<&Spanned<f64>>,
-        what: &str,
-        entry: std::ops::Range<usize>,
-    ) -> Result<f64> {
-        match v {
-            None => self.err(entry, format!("missing `{what}`")),
-            Some(s) if s.get_ref().is_finite() && *s.get_ref() > 0.0 => Ok(*s.get_ref()),
-            Some(s) => self.err(
-                s.span(),
-                format!(
-                    "`{what}` must be a positive finite number, not {}",
-                    s.get_ref()
-                ),
-            ),
-        }
-    }
-
-    fn unit_vector(&self, v: &Spanned<[f64; 3]>, what: &str) -> Result<DVec3> {
-        let a = self.finite(v, what)?;
-        DVec3::from_array(a).try_normalize().map_or_else(
-            || self.err(v.span(), format!("{what} must not be the zero vector")),
-            Ok,
-        )
-    }
-
-    fn fraction(
-        &self,
-        v: Option<&Spanned<f64>>,
-        what: &str,
-        entry: std::ops::Range<usize>,
-    ) -> Result<f64> {
-        match v {
-            None => self.err(entry, format!("missing `{what}`")),
-            Some(s) if (0.0..=1.0).contains(s.get_ref()) => Ok(*s.get_ref()),
-            Some(s) => self.err(
-                s.span(),
-                format!("`{what}` must be between 0 and 1, not {}", s.get_ref()),
-            ),
-        }
-    }
-}
 
 /// The glass `g` of a medium: `None` for one of the seven built-in glasses (searched first
 /// when no `catalogue` is named, so older scenes trace as before), else the catalogue's
@@ -150,45 +91,6 @@ fn find_glass(
         Some(glass) => model(glass),
         None => not_found(&[catalogue_ref], &[]),
     }
-}
-
-fn lookup(ctx: &Ctx, kind: &str, name: &Spanned<String>, names: &[&str]) -> Result<u16> {
-    match names.iter().position(|n| *n == name.get_ref().as_str()) {
-        Some(i) => Ok(i as u16),
-        None => ctx.err(name.span(), unknown(kind, name.get_ref(), names)),
-    }
-}
-
-fn unique<'a>(
-    ctx: &Ctx,
-    kind: &str,
-    names: impl Iterator<Item = &'a Spanned<String>>,
-) -> Result<()> {
-    let mut seen = std::collections::HashSet::new();
-    for n in names {
-        if n.get_ref().is_empty() {
-            return ctx.err(n.span(), format!("a {kind} needs a non-empty name"));
-        }
-        if !seen.insert(n.get_ref().clone()) {
-            return ctx.err(n.span(), format!("two {kind}s are named `{}`", n.get_ref()));
-        }
-    }
-    Ok(())
-}
-
-/// An orthonormal pair spanning the plane perpendicular to `n`, with `v` as close to `up` as
-/// possible (any `up` not parallel to `n`).
-fn plane_axes(ctx: &Ctx, n: DVec3, up: Option<&Spanned<[f64; 3]>>) -> Result<(DVec3, DVec3)> {
-    let upv = match up {
-        Some(u) => ctx.unit_vector(u, "up")?,
-        None if n.y.abs() < 0.9 => DVec3::Y,
-        None => DVec3::Z,
-    };
-    let Some(u) = upv.cross(n).try_normalize() else {
-        let span = up.map_or(0..0, |u| u.span());
-        return ctx.err(span, "`up` must not be parallel to the normal/direction");
-    };
-    Ok((u, n.cross(u)))
 }
 
 /// The sampler of `face` of `obj`, or why that face cannot emit.
@@ -417,6 +319,11 @@ impl Scene {
             None => 0,
         };
 
+        // Coating materials and coatings, named by surfaces and faces.
+        let mut warnings = Vec::new();
+        let (mut lib, coating_spans) =
+            coatings::resolve(&ctx, &raw.materials, &raw.coatings, &mut warnings)?;
+
         // Surfaces: `fresnel` built in (id 0), the default of solids.
         unique(
             &ctx,
@@ -427,60 +334,15 @@ impl Scene {
             name: "fresnel".into(),
             kind: SurfaceKind::Fresnel,
         }];
-        for s in &raw.surfaces {
-            let span = s.span();
-            let s = s.get_ref();
+        for spanned in &raw.surfaces {
+            let s = spanned.get_ref();
             if s.name.get_ref() == "fresnel" {
                 return ctx.err(
                     s.name.span(),
                     "`fresnel` is built in; give your surface another name",
                 );
             }
-            let kind = match s.kind.get_ref().as_str() {
-                "fresnel" => SurfaceKind::Fresnel,
-                "mirror" => SurfaceKind::Mirror {
-                    reflectance: ctx.fraction(s.reflectance.as_ref(), "reflectance", span)?,
-                },
-                "lambertian" => SurfaceKind::Lambertian {
-                    reflectance: ctx.fraction(s.reflectance.as_ref(), "reflectance", span)?,
-                },
-                "absorber" => SurfaceKind::Absorber,
-                "transparent" => SurfaceKind::Transparent,
-                "mixture" => {
-                    let (sp, di, tr) = (
-                        s.specular.unwrap_or(0.0),
-                        s.diffuse.unwrap_or(0.0),
-                        s.transmit.unwrap_or(0.0),
-                    );
-                    if [sp, di, tr].iter().any(|x| !(0.0..=1.0).contains(x))
-                        || sp + di + tr > 1.0 + 1e-12
-                    {
-                        return ctx.err(span, "mixture probabilities `specular`, `diffuse`, `transmit` must each be in [0, 1] and sum to at most 1 (the rest is absorbed)");
-                    }
-                    SurfaceKind::Mixture {
-                        specular: sp,
-                        diffuse: di,
-                        transmit: tr,
-                    }
-                }
-                other => {
-                    return ctx.err(
-                        s.kind.span(),
-                        unknown(
-                            "surface kind",
-                            other,
-                            &[
-                                "fresnel",
-                                "mirror",
-                                "lambertian",
-                                "absorber",
-                                "transparent",
-                                "mixture",
-                            ],
-                        ),
-                    );
-                }
-            };
+            let kind = resolve_surface(&ctx, spanned, &mut lib)?;
             surfaces.push(Surface {
                 name: s.name.get_ref().clone(),
                 kind,
@@ -495,7 +357,7 @@ impl Scene {
             raw.objects.iter().map(|o| &o.get_ref().name),
         )?;
         let mut objects = Vec::new();
-        let mut warnings = Vec::new();
+        let coating_names: Vec<&str> = lib.coatings.iter().map(|c| c.name.as_str()).collect();
         for o in &raw.objects {
             objects.push(resolve_object(
                 &ctx,
@@ -503,6 +365,7 @@ impl Scene {
                 &medium_refs,
                 &surface_refs,
                 &surfaces,
+                &coating_names,
                 ambient,
                 &mut warnings,
             )?);
@@ -648,6 +511,7 @@ impl Scene {
             detectors: sel_detectors,
             max_vertices: max_vertices.max(2),
             output: sim.output.as_ref().map(PathBuf::from),
+            polarization: sim.polarization.unwrap_or(true),
             roulette_after: sim.roulette_after.unwrap_or(0),
             roulette_survival: match &sim.roulette_survival {
                 None => 0.9,
@@ -670,11 +534,20 @@ impl Scene {
             path.file_stem()
                 .map_or_else(|| "scene".into(), |s| s.to_string_lossy().into_owned())
         });
+        // Every wavelength traced must lie where the coatings are known: the d line in RGB,
+        // the simulation's wavelengths too where the run may be spectral.
+        let mut traced = vec![D_LINE_NM];
+        if simulation.colour != ColourMode::Rgb {
+            traced.extend(&simulation.wavelengths_nm);
+        }
+        lib.check_wavelengths(&ctx, &traced, &coating_spans)?;
         Ok(Scene {
             path: path.to_path_buf(),
             name,
             media,
             surfaces,
+            materials: lib.materials,
+            coatings: lib.coatings,
             objects,
             sources,
             detectors,
@@ -692,6 +565,7 @@ fn resolve_object(
     media: &[&str],
     surface_names: &[&str],
     surfaces: &[Surface],
+    coatings: &[&str],
     ambient: u16,
     warnings: &mut Vec<String>,
 ) -> Result<Object> {
@@ -1036,6 +910,7 @@ fn resolve_object(
             }
         }
     }
+    let face_coatings = face_coatings(ctx, o, &face_names, &face_surfaces, surfaces, coatings)?;
     let rot = o
         .rotate_deg
         .as_ref()
@@ -1059,8 +934,61 @@ fn resolve_object(
         translation,
         medium,
         face_surfaces,
+        face_coatings,
         face_names,
     })
+}
+
+/// The coating of each face of object `o`: its `coating` on every refracting face, then
+/// `coatings` by face name and the lens tables' `coating`; only refracting (`fresnel`) faces
+/// take one.
+fn face_coatings(
+    ctx: &Ctx,
+    o: &RawObject,
+    face_names: &[String],
+    face_surfaces: &[u16],
+    surfaces: &[Surface],
+    coatings: &[&str],
+) -> Result<Vec<Option<u16>>> {
+    let refracts =
+        |fi: usize| surfaces[usize::from(face_surfaces[fi])].kind == SurfaceKind::Fresnel;
+    let mut out = vec![None; face_names.len()];
+    if let Some(c) = &o.coating {
+        let id = lookup(ctx, "coating", c, coatings)?;
+        for (fi, slot) in out.iter_mut().enumerate() {
+            if refracts(fi) {
+                *slot = Some(id);
+            }
+        }
+    }
+    let mut named: Vec<(&Spanned<String>, Spanned<String>)> =
+        o.coatings.iter().map(|(f, c)| (c, f.clone())).collect();
+    for (table, face) in [(&o.front, "front"), (&o.back, "back")] {
+        if let Some(c) = table.as_ref().and_then(|t| t.get_ref().coating.as_ref()) {
+            named.push((c, Spanned::new(c.span(), face.to_string())));
+        }
+    }
+    let refs: Vec<&str> = face_names.iter().map(String::as_str).collect();
+    for (coating, face) in named {
+        let fi = usize::from(lookup(
+            ctx,
+            &format!("face of this {}", o.shape.get_ref()),
+            &face,
+            &refs,
+        )?);
+        let id = lookup(ctx, "coating", coating, coatings)?;
+        if !refracts(fi) {
+            return ctx.err(
+                coating.span(),
+                format!(
+                    "face `{}` is not a refracting (`fresnel`) face: coatings go on refracting faces (a mirror takes `metal` and `coating` on its surface)",
+                    face_names[fi]
+                ),
+            );
+        }
+        out[fi] = Some(id);
+    }
+    Ok(out)
 }
 
 fn resolve_source(ctx: &Ctx, s: &Spanned<RawSource>, objects: &[Object]) -> Result<Source> {
@@ -1223,11 +1151,109 @@ fn resolve_source(ctx: &Ctx, s: &Spanned<RawSource>, objects: &[Object]) -> Resu
             }
         }
     };
+    let reference = match &kind {
+        SourceKind::Beam { u, .. } | SourceKind::Lambertian { u, .. } => *u,
+        SourceKind::Spot { direction, .. } => plane_axes(ctx, *direction, s.up.as_ref())?.0,
+        SourceKind::Point { .. } => plane_axes(ctx, DVec3::Z, s.up.as_ref())?.0,
+        SourceKind::Surface { object, .. } => objects[usize::from(*object)].rotation * DVec3::X,
+    };
     Ok(Source {
         name: s.name.get_ref().clone(),
         kind,
         power_w,
         rgb,
         spectrum,
+        polarization: source_polarization(ctx, s.polarization.as_ref())?,
+        reference,
+    })
+}
+
+fn source_polarization(
+    ctx: &Ctx,
+    p: Option<&Spanned<RawPolarization>>,
+) -> Result<SourcePolarization> {
+    let Some(p) = p else {
+        return Ok(SourcePolarization::Unpolarized);
+    };
+    let span = p.span();
+    let p = p.get_ref();
+    let angle = |v: &Option<Spanned<f64>>, what: &str, lo: f64, hi: f64| -> Result<f64> {
+        match v {
+            None => Ok(0.0),
+            Some(a) if a.get_ref().is_finite() && (lo..=hi).contains(a.get_ref()) => {
+                Ok(a.get_ref().to_radians())
+            }
+            Some(a) => ctx.err(
+                a.span(),
+                format!("`{what}` must be in [{lo}, {hi}] degrees"),
+            ),
+        }
+    };
+    let azimuth = angle(&p.azimuth_deg, "azimuth_deg", -360.0, 360.0)?;
+    let chi = angle(&p.ellipticity_deg, "ellipticity_deg", -45.0, 45.0)?;
+    let no = |v: &Option<Spanned<f64>>, what: &str| -> Result<()> {
+        match v {
+            Some(a) => ctx.err(
+                a.span(),
+                format!("`{what}` does not apply to `{}` light", p.kind.get_ref()),
+            ),
+            None => Ok(()),
+        }
+    };
+    let quarter = std::f64::consts::FRAC_PI_4;
+    Ok(match p.kind.get_ref().as_str() {
+        "unpolarized" => {
+            no(&p.azimuth_deg, "azimuth_deg")?;
+            no(&p.ellipticity_deg, "ellipticity_deg")?;
+            SourcePolarization::Unpolarized
+        }
+        "linear" => {
+            no(&p.ellipticity_deg, "ellipticity_deg")?;
+            SourcePolarization::Pure {
+                azimuth,
+                ellipticity: 0.0,
+            }
+        }
+        "circular-left" | "circular-right" => {
+            no(&p.azimuth_deg, "azimuth_deg")?;
+            no(&p.ellipticity_deg, "ellipticity_deg")?;
+            let sign = if p.kind.get_ref() == "circular-left" {
+                1.0
+            } else {
+                -1.0
+            };
+            SourcePolarization::Pure {
+                azimuth: 0.0,
+                ellipticity: sign * quarter,
+            }
+        }
+        "elliptical" => {
+            if p.ellipticity_deg.is_none() {
+                return ctx.err(
+                    span,
+                    "elliptical light needs `ellipticity_deg` (and `azimuth_deg`)",
+                );
+            }
+            SourcePolarization::Pure {
+                azimuth,
+                ellipticity: chi,
+            }
+        }
+        other => {
+            return ctx.err(
+                p.kind.span(),
+                unknown(
+                    "polarization",
+                    other,
+                    &[
+                        "unpolarized",
+                        "linear",
+                        "circular-left",
+                        "circular-right",
+                        "elliptical",
+                    ],
+                ),
+            );
+        }
     })
 }

@@ -61,6 +61,7 @@ pub fn dictionary() -> SceneDictionary {
                     .map(|(f, s)| FaceEntry {
                         name: f.to_string(),
                         surface: *s,
+                        coating: None,
                         triangles: 4,
                         geometry: None,
                     })

@@ -1,0 +1,166 @@
+//! Thin-film stacks by the characteristic-matrix (transfer-matrix) method, for s and p, with
+//! absorbing layers: Born & Wolf ch. 1.6, in the form of S. Byrnes's `tmm` package (the
+//! independent implementation the tests compare against to 1e-9).
+
+use num_complex::Complex64;
+
+use crate::optics::{Amplitudes, forward_cos, interface, power_ratio_p, power_ratio_s};
+
+/// One layer: its complex index at the wavelength in question and its physical thickness.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Layer {
+    pub n: Complex64,
+    pub thickness_nm: f64,
+}
+
+/// The attenuation a single layer may apply, `exp(35)`: thicker absorbing layers are opaque
+/// and their exponentials would overflow the matrices (`tmm` caps `Im(delta)` the same way).
+const MAX_DECAY: f64 = 35.0;
+
+/// The amplitudes of the stack `layers` (in the order the light meets them) between the
+/// incident medium `n_in` and the exit medium `n_out`, at `nm`, with `cos_in` the cosine of
+/// the angle of incidence in `n_in`.
+pub fn stack(n_in: f64, layers: &[Layer], n_out: Complex64, cos_in: f64, nm: f64) -> Amplitudes {
+    let cos_in = cos_in.clamp(0.0, 1.0);
+    let n0 = Complex64::new(n_in, 0.0);
+    let c0 = Complex64::new(cos_in, 0.0);
+    let n_sin = Complex64::new(n_in * (1.0 - cos_in * cos_in).max(0.0).sqrt(), 0.0);
+    let count = layers.len() + 2;
+    let index = |j: usize| -> Complex64 {
+        match j {
+            0 => n0,
+            _ if j == count - 1 => n_out,
+            _ => layers[j - 1].n,
+        }
+    };
+    let cosines: Vec<Complex64> = (0..count)
+        .map(|j| {
+            if j == 0 {
+                c0
+            } else {
+                forward_cos(index(j), n_sin)
+            }
+        })
+        .collect();
+    // M = (1/t01) [[1, r01], [r01, 1]] * prod_j P_j (1/t_j,j+1) [[1, r], [r, 1]].
+    let one = Complex64::new(1.0, 0.0);
+    let mut ms = [[one, Complex64::ZERO], [Complex64::ZERO, one]];
+    let mut mp = ms;
+    for j in 0..count - 1 {
+        if j > 0 {
+            let l = layers[j - 1];
+            let mut delta =
+                2.0 * std::f64::consts::PI * index(j) * cosines[j] * l.thickness_nm / nm;
+            if delta.im > MAX_DECAY {
+                delta.im = MAX_DECAY;
+            }
+            let (a, b) = (
+                (-Complex64::i() * delta).exp(),
+                (Complex64::i() * delta).exp(),
+            );
+            for m in [&mut ms, &mut mp] {
+                *m = [[m[0][0] * a, m[0][1] * b], [m[1][0] * a, m[1][1] * b]];
+            }
+        }
+        let f = interface(index(j), cosines[j], index(j + 1), cosines[j + 1]);
+        for (m, r, t) in [(&mut ms, f.rs, f.ts), (&mut mp, f.rp, f.tp)] {
+            let inv = one / t;
+            *m = [
+                [(m[0][0] + m[0][1] * r) * inv, (m[0][0] * r + m[0][1]) * inv],
+                [(m[1][0] + m[1][1] * r) * inv, (m[1][0] * r + m[1][1]) * inv],
+            ];
+        }
+    }
+    let (rs, ts) = (ms[1][0] / ms[0][0], one / ms[0][0]);
+    let (rp, tp) = (mp[1][0] / mp[0][0], one / mp[0][0]);
+    let (nl, cl) = (index(count - 1), cosines[count - 1]);
+    Amplitudes {
+        rs,
+        rp,
+        ts,
+        tp,
+        r_s: rs.norm_sqr(),
+        r_p: rp.norm_sqr(),
+        t_s: ts.norm_sqr() * power_ratio_s(n0, c0, nl, cl),
+        t_p: tp.norm_sqr() * power_ratio_p(n0, c0, nl, cl),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::optics::fresnel_amplitudes;
+
+    fn real(n: f64) -> Complex64 {
+        Complex64::new(n, 0.0)
+    }
+
+    #[test]
+    fn closed_forms_of_single_layers() {
+        let (n0, n1, ns, nm) = (1.0, 1.38, 1.52, 550.0);
+        let quarter = Layer {
+            n: real(n1),
+            thickness_nm: nm / (4.0 * n1),
+        };
+        // A quarter-wave layer at normal incidence: R = ((n0 ns - n1^2) / (n0 ns + n1^2))^2.
+        let a = stack(n0, &[quarter], real(ns), 1.0, nm);
+        let r = ((n0 * ns - n1 * n1) / (n0 * ns + n1 * n1)).powi(2);
+        assert!(
+            (a.r_s - r).abs() < 1e-14 && (a.r_p - r).abs() < 1e-14,
+            "{a:?}"
+        );
+        assert!(
+            (a.r_s + a.t_s - 1.0).abs() < 1e-13,
+            "a lossless stack conserves energy"
+        );
+        // n1 = sqrt(n0 ns) reflects nothing.
+        let perfect = Layer {
+            n: real((n0 * ns).sqrt()),
+            thickness_nm: nm / (4.0 * (n0 * ns).sqrt()),
+        };
+        assert!(stack(n0, &[perfect], real(ns), 1.0, nm).r_s < 1e-28);
+        // A half-wave layer is absent, at normal incidence: bare glass.
+        let half = Layer {
+            n: real(n1),
+            thickness_nm: nm / (2.0 * n1),
+        };
+        let bare = fresnel_amplitudes(1.0, n0, real(ns));
+        let h = stack(n0, &[half], real(ns), 1.0, nm);
+        assert!((h.r_s - bare.r_s).abs() < 1e-14 && (h.r_p - bare.r_p).abs() < 1e-14);
+        // No layers at all: the bare interface at any angle, phases included.
+        for deg in [0.0f64, 30.0, 60.0, 85.0] {
+            let c = deg.to_radians().cos();
+            let (s, b) = (
+                stack(n0, &[], real(ns), c, nm),
+                fresnel_amplitudes(c, n0, real(ns)),
+            );
+            assert!((s.rs - b.rs).norm() < 1e-14 && (s.rp - b.rp).norm() < 1e-14);
+            assert!((s.ts - b.ts).norm() < 1e-14 && (s.tp - b.tp).norm() < 1e-14);
+            assert!((s.t_p - b.t_p).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn light_from_the_substrate_side_sees_the_same_reflectance_of_a_lossless_stack() {
+        // Reciprocity: a lossless stack reflects the same fraction from either side (at
+        // angles related by Snell's law), though with other phases.
+        let layers = [
+            Layer {
+                n: real(2.3),
+                thickness_nm: 61.0,
+            },
+            Layer {
+                n: real(1.38),
+                thickness_nm: 102.0,
+            },
+        ];
+        let th = 30f64.to_radians();
+        let a = stack(1.0, &layers, real(1.5), th.cos(), 530.0);
+        let mut back = layers;
+        back.reverse();
+        let th_glass = (th.sin() / 1.5).asin();
+        let b = stack(1.5, &back, real(1.0), th_glass.cos(), 530.0);
+        assert!((a.r_s - b.r_s).abs() < 1e-13 && (a.r_p - b.r_p).abs() < 1e-13);
+        assert!((a.t_s - b.t_s).abs() < 1e-13 && (a.t_p - b.t_p).abs() < 1e-13);
+    }
+}
