@@ -417,7 +417,7 @@ mod near_origin {
             }
         }
         let m = Mesh::build(tris.clone(), vec![0; tris.len()]);
-        let d = DVec3::new(27.085, 17.247, -29.906).normalize();
+        let d = DVec3::new(27.085, 17.247, -29.906).normalize_or_zero();
         for dz in [-1e-5, 0.0, 1e-5, 2e-5] {
             let o = DVec3::new(-30.0, -7.601285, -9.999974 + dz);
             let brute = tris

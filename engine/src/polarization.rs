@@ -195,7 +195,7 @@ mod tests {
         // The mean Stokes vector of the drawn states is (1, 0, 0, 0) within its standard
         // error (each component has variance 1/3 on the sphere).
         let mut rng = Rng::for_chunk(7, 0);
-        let d = DVec3::new(0.3, -0.4, 0.866).normalize();
+        let d = DVec3::new(0.3, -0.4, 0.866).normalize_or_zero();
         let (x, y) = frame(d, DVec3::X);
         let n = 200_000;
         let mut sum = [0.0; 4];

@@ -398,37 +398,17 @@ colour = "rgb"
     within("metal at 45 deg", reflected(45.0), (rs + rp) / 2.0, n);
 }
 
-/// The shipped achromat pair (RGB, so every coating is seen at the d line) with its four air
-/// faces bare or coated with a quarter-wave MgF2 layer at 587.6 nm.
+/// The shipped achromat pair (RGB, so every coating is seen at the d line), bare
+/// (`examples/achromat-pair.toml`) or with its four air faces coated with a quarter-wave MgF2
+/// layer at 587.6 nm (`examples/achromat-pair-mgf2.toml`).
 fn achromat(coated: bool, polarization: bool) -> raymap_engine::Scene {
     let sim = format!("[simulation]\ncolour = \"rgb\"\npolarization = {polarization}\n");
-    let mut edits = vec![("[simulation]\n", sim.as_str())];
-    let faces = [
-        (
-            "front = { radius = 129.93999999999988, clear_diameter = 25.0 }",
-            "front = { radius = 129.93999999999988, clear_diameter = 25.0, coating = \"mgf2\" }",
-        ),
-        (
-            "back = { radius = -61.46999999999995, clear_diameter = 25.0 }",
-            "back = { radius = -61.46999999999995, clear_diameter = 25.0, coating = \"mgf2\" }",
-        ),
-        (
-            "front = { radius = 61.46999999999995, clear_diameter = 25.0 }",
-            "front = { radius = 61.46999999999995, clear_diameter = 25.0, coating = \"mgf2\" }",
-        ),
-        (
-            "back = { radius = -129.93999999999988, clear_diameter = 25.0 }",
-            "back = { radius = -129.93999999999988, clear_diameter = 25.0, coating = \"mgf2\" }",
-        ),
-        (
-            "# The first field of the lens file.",
-            "[[coatings]]\nname = \"mgf2\"\nkind = \"stack\"\nreference_nm = 587.6\nlayers = [{ material = \"MgF2\", waves = 0.25 }]\n\n# The first field of the lens file.",
-        ),
-    ];
-    if coated {
-        edits.extend(faces);
-    }
-    super::example("examples/achromat-pair.toml", &edits)
+    let file = if coated {
+        "examples/achromat-pair-mgf2.toml"
+    } else {
+        "examples/achromat-pair.toml"
+    };
+    super::example(file, &[("[simulation]\n", sim.as_str())])
 }
 
 /// Two-reflection ghosts on the sensor: (object, face) of both reflections -> (rays, flux),
@@ -543,7 +523,7 @@ fn coated_achromat_ghost_dims_as_its_coatings_predict() {
                 continue;
             }
             let p = |q: [f32; 3]| glam::DVec3::from_array(q.map(f64::from));
-            let d = (p(v.position) - p(r.vertices[k - 1].position)).normalize();
+            let d = (p(v.position) - p(r.vertices[k - 1].position)).normalize_or_zero();
             let geometry = dict.objects[usize::from(o)].faces[usize::from(f)]
                 .geometry
                 .expect("analytic face");

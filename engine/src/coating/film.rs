@@ -25,55 +25,46 @@ pub fn stack(n_in: f64, layers: &[Layer], n_out: Complex64, cos_in: f64, nm: f64
     let n0 = Complex64::new(n_in, 0.0);
     let c0 = Complex64::new(cos_in, 0.0);
     let n_sin = Complex64::new(n_in * (1.0 - cos_in * cos_in).max(0.0).sqrt(), 0.0);
-    let count = layers.len() + 2;
-    let index = |j: usize| -> Complex64 {
-        match j {
-            0 => n0,
-            _ if j == count - 1 => n_out,
-            _ => layers[j - 1].n,
-        }
-    };
-    let cosines: Vec<Complex64> = (0..count)
-        .map(|j| {
-            if j == 0 {
-                c0
-            } else {
-                forward_cos(index(j), n_sin)
-            }
-        })
-        .collect();
-    // M = (1/t01) [[1, r01], [r01, 1]] * prod_j P_j (1/t_j,j+1) [[1, r], [r, 1]].
+    // M = (1/t01) [[1, r01], [r01, 1]] * prod_j P_j (1/t_j,j+1) [[1, r], [r, 1]], walked
+    // medium by medium without allocating (the tracer calls this at every coated hit).
     let one = Complex64::new(1.0, 0.0);
     let mut ms = [[one, Complex64::ZERO], [Complex64::ZERO, one]];
     let mut mp = ms;
-    for j in 0..count - 1 {
+    let (mut n_here, mut c_here) = (n0, c0);
+    for j in 0..=layers.len() {
         if j > 0 {
             let l = layers[j - 1];
-            let mut delta =
-                2.0 * std::f64::consts::PI * index(j) * cosines[j] * l.thickness_nm / nm;
+            let mut delta = 2.0 * std::f64::consts::PI * n_here * c_here * l.thickness_nm / nm;
             if delta.im > MAX_DECAY {
                 delta.im = MAX_DECAY;
             }
-            let (a, b) = (
-                (-Complex64::i() * delta).exp(),
-                (Complex64::i() * delta).exp(),
-            );
+            let a = (-Complex64::i() * delta).exp();
+            let b = one / a;
             for m in [&mut ms, &mut mp] {
                 *m = [[m[0][0] * a, m[0][1] * b], [m[1][0] * a, m[1][1] * b]];
             }
         }
-        let f = interface(index(j), cosines[j], index(j + 1), cosines[j + 1]);
+        let n_next = if j == layers.len() { n_out } else { layers[j].n };
+        let c_next = forward_cos(n_next, n_sin);
+        let f = interface(n_here, c_here, n_next, c_next);
         for (m, r, t) in [(&mut ms, f.rs, f.ts), (&mut mp, f.rp, f.tp)] {
             let inv = one / t;
             *m = [
-                [(m[0][0] + m[0][1] * r) * inv, (m[0][0] * r + m[0][1]) * inv],
-                [(m[1][0] + m[1][1] * r) * inv, (m[1][0] * r + m[1][1]) * inv],
+                [
+                    (m[0][0] + m[0][1] * r) * inv,
+                    (m[0][0] * r + m[0][1]) * inv,
+                ],
+                [
+                    (m[1][0] + m[1][1] * r) * inv,
+                    (m[1][0] * r + m[1][1]) * inv,
+                ],
             ];
         }
+        (n_here, c_here) = (n_next, c_next);
     }
     let (rs, ts) = (ms[1][0] / ms[0][0], one / ms[0][0]);
     let (rp, tp) = (mp[1][0] / mp[0][0], one / mp[0][0]);
-    let (nl, cl) = (index(count - 1), cosines[count - 1]);
+    let (nl, cl) = (n_here, c_here);
     Amplitudes {
         rs,
         rp,

@@ -209,7 +209,7 @@ mod tests {
             assert!(!m.source.is_empty());
         }
         // Values printed by refractiveindex.info for these sources.
-        let at = |name: &str, nm: f64| builtin(name).unwrap().index(nm);
+        let at = |name: &str, nm: f64| builtin(name).expect("built in").index(nm);
         assert!((at("SiO2", 587.6).re - 1.4585).abs() < 1e-4);
         assert!((at("MgF2", 550.0).re - 1.3786).abs() < 1e-3);
         assert!((at("Al2O3", 587.6).re - 1.7682).abs() < 1e-3);
