@@ -143,6 +143,10 @@ enum Command {
         ray_id: u64,
         #[arg(long)]
         json: bool,
+        /// Trace the ray again from its scene (the map's own) to show its polarization
+        /// state on each segment, which the map does not store.
+        #[arg(long, value_name = "SCENE")]
+        scene: Option<PathBuf>,
     },
     /// A detector's irradiance grid from the accumulated results of every finished run (or
     /// from the saved hits of selected rays, with --where), with totals (flux, peak, mean,
@@ -527,7 +531,12 @@ fn run(cli: Cli) -> Result<ExitCode> {
             info::info(&map, json)?;
             Ok(ExitCode::SUCCESS)
         }
-        Command::Report { map, ray_id, json } => {
+        Command::Report {
+            map,
+            ray_id,
+            json,
+            scene,
+        } => {
             let m = raymap_format::RayMap::open(&map)?;
             let Some(r) = raymap_format::report::report(&m, ray_id)? else {
                 let ids: Vec<String> = m
@@ -547,10 +556,34 @@ fn run(cli: Cli) -> Result<ExitCode> {
                     }
                 );
             };
+            let states = match &scene {
+                Some(path) => Some(report_polarization(&m, path, ray_id, &r)?),
+                None => None,
+            };
             if json {
-                outln!("{}", serde_json::to_string_pretty(&r)?);
+                let mut v = serde_json::to_value(&r)?;
+                if let Some(states) = &states {
+                    v["polarization"] = serde_json::to_value(states)?;
+                }
+                outln!("{}", serde_json::to_string_pretty(&v)?);
             } else {
                 outln!("{r}");
+                if let Some(states) = &states {
+                    outln!(
+                        "polarization after each vertex (azimuth from world x projected across the ray, toward d x x):"
+                    );
+                    for s in states {
+                        outln!(
+                            "  {:>4}  azimuth {:>8.3} deg  ellipticity {:>7.3} deg  Stokes ({:.4}, {:.4}, {:.4})",
+                            s.vertex,
+                            s.azimuth_deg,
+                            s.ellipticity_deg,
+                            s.stokes[0],
+                            s.stokes[1],
+                            s.stokes[2]
+                        );
+                    }
+                }
             }
             Ok(ExitCode::SUCCESS)
         }
@@ -922,4 +955,71 @@ fn run(cli: Cli) -> Result<ExitCode> {
             }
         }
     }
+}
+
+/// A ray's polarization state after one vertex: a pure state (degree of polarization 1).
+#[derive(serde::Serialize)]
+struct PolarizationState {
+    vertex: usize,
+    azimuth_deg: f64,
+    ellipticity_deg: f64,
+    /// Normalized Stokes `S1, S2, S3` in the same frame.
+    stokes: [f64; 3],
+}
+
+/// Re-trace ray `ray_id` of map `m` from `scene` (which must be the map's) and give the
+/// state after each vertex; refuses another scene, or a history that differs from the
+/// stored one.
+fn report_polarization(
+    m: &raymap_format::RayMap,
+    scene: &std::path::Path,
+    ray_id: u64,
+    r: &raymap_format::report::RayReport,
+) -> anyhow::Result<Vec<PolarizationState>> {
+    use raymap_engine::polarization::frame;
+    let scene = raymap_engine::Scene::load(scene)?;
+    if raymap_engine::dictionary::dictionary(&scene) != m.manifest().scene {
+        anyhow::bail!(
+            "{}: not the scene this map was traced from (names, geometry or materials differ)",
+            scene.path.display()
+        );
+    }
+    let run = m
+        .manifest()
+        .runs
+        .iter()
+        .find(|run| ray_id >= run.first_ray_id && ray_id < run.first_ray_id + run.rays_requested)
+        .ok_or_else(|| anyhow::anyhow!("ray {ray_id} is in no run of this map"))?;
+    let (rec, fields) = raymap_engine::tracer::retrace(&scene, run, ray_id)?;
+    let stored: Vec<[f32; 3]> = r.vertices.iter().map(|v| v.position).collect();
+    let again: Vec<[f32; 3]> = rec.vertices.iter().map(|v| v.position).collect();
+    if stored != again || fields.len() != rec.vertices.len() {
+        anyhow::bail!(
+            "ray {ray_id} traced again from {} does not follow its stored history (was the map traced with another version or options?)",
+            scene.path.display()
+        );
+    }
+    let p = |q: [f32; 3]| glam::DVec3::from_array(q.map(f64::from));
+    Ok(fields
+        .iter()
+        .enumerate()
+        .map(|(i, f)| {
+            // The direction of the segment that starts here (the arriving one at the end).
+            let (a, b) = if i + 1 < stored.len() {
+                (i, i + 1)
+            } else {
+                (i.saturating_sub(1), i)
+            };
+            let d = (p(stored[b]) - p(stored[a])).normalize_or_zero();
+            let (x, y) = frame(d, glam::DVec3::X);
+            let s = f.stokes(x, y);
+            let s0 = s[0].max(f64::MIN_POSITIVE);
+            PolarizationState {
+                vertex: i,
+                azimuth_deg: 0.5 * s[2].atan2(s[1]).to_degrees(),
+                ellipticity_deg: 0.5 * (s[3] / s0).clamp(-1.0, 1.0).asin().to_degrees(),
+                stokes: [s[1] / s0, s[2] / s0, s[3] / s0],
+            }
+        })
+        .collect())
 }

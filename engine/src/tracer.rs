@@ -321,6 +321,8 @@ struct RayState {
     non_finite: bool,
     /// The ray's polarization state (unit power; unused when the scene traces none).
     field: Field,
+    /// When re-tracing a ray for its report ([`retrace`]): the state after each vertex.
+    fields: Option<Vec<Field>>,
 }
 
 /// What a tracing thread keeps from part to part (see `trace`).
@@ -598,6 +600,9 @@ impl Setup<'_> {
             first.triangle = triangle;
         }
         rec.vertices.push(first);
+        if let Some(f) = st.fields.as_mut() {
+            f.push(st.field);
+        }
         self.push_colour(0, st, rec);
 
         loop {
@@ -643,6 +648,9 @@ impl Setup<'_> {
                     Event::BulkAbsorption.bit(),
                     medium,
                 ));
+                if let Some(f) = st.fields.as_mut() {
+                    f.push(st.field);
+                }
                 return;
             }
             match next {
@@ -660,6 +668,9 @@ impl Setup<'_> {
                         Event::LeftScene.bit(),
                         medium,
                     ));
+                    if let Some(f) = st.fields.as_mut() {
+                        f.push(st.field);
+                    }
                     return;
                 }
                 Next::Detector { t, detector } => {
@@ -670,6 +681,9 @@ impl Setup<'_> {
                     rec.vertices[seg].events |= Event::Detected.bit();
                     let ev = Event::Detected.bit() | Event::SurfaceAbsorption.bit();
                     rec.vertices.push(vertex(None, None, p, None, ev, medium));
+                    if let Some(f) = st.fields.as_mut() {
+                        f.push(st.field);
+                    }
                     return;
                 }
                 Next::Object { t, hit, partner } => {
@@ -728,6 +742,9 @@ impl Setup<'_> {
                     );
                     v.triangle = triangle;
                     rec.vertices.push(v);
+                    if let Some(f) = st.fields.as_mut() {
+                        f.push(st.field);
+                    }
                     if events & Event::Dispersion.bit() != 0 {
                         let k = rec.vertices.len() - 1;
                         self.push_colour(k, st, rec);
@@ -1164,6 +1181,73 @@ struct PartResult {
 }
 
 /// Trace `scene` into the ray map at `out` (created, or appended to with `opts.append`).
+/// Trace ray `ray_id` of `run` again from `scene` (the map's own scene), for what the map
+/// does not store: its history and the polarization state after each vertex (the state on
+/// the segment that starts there). The ray's chunk is traced from its first ray to this one
+/// with the chunk's own random stream, so the history is the stored one when the scene is.
+pub fn retrace(scene: &Scene, run: &RunInfo, ray_id: u64) -> Result<(RayRecord, Vec<Field>)> {
+    let k = ray_id
+        .checked_sub(run.first_ray_id)
+        .filter(|k| *k < run.rays_requested)
+        .ok_or_else(|| Error::Settings {
+            message: format!("ray {ray_id} is not a ray of run {}", run.run),
+        })?;
+    if !scene.simulation.polarization {
+        return Err(Error::Settings {
+            message: format!(
+                "{}: the scene traces no polarization (`[simulation] polarization = false`)",
+                scene.path.display()
+            ),
+        });
+    }
+    let mut scene = scene.clone();
+    scene.simulation.sources = run.sources.clone();
+    scene.simulation.objects = run.objects.clone();
+    scene.simulation.detectors = run.detectors.clone();
+    let plan = RunPlan {
+        rays: run.rays_requested,
+        save: run.save_limit,
+        seed: run.seed,
+        colour: run.colour.clone(),
+        time_limit_s: None,
+        chunk_rays: run.chunk_rays,
+        part_chunks: run.part_chunks,
+    };
+    let setup = Setup::new(&scene, &plan);
+    let chunk_rays = u64::from(run.chunk_rays);
+    let c = k / chunk_rays;
+    let mut rng = Rng::for_chunk(run.seed, c);
+    let mut st = RayState {
+        colour: Vec::new(),
+        single: None,
+        stack: Vec::new(),
+        quantized: Vec::new(),
+        colour32: Vec::new(),
+        spare: Vec::new(),
+        non_finite: false,
+        field: Field {
+            re: DVec3::ZERO,
+            im: DVec3::ZERO,
+        },
+        fields: None,
+    };
+    let mut rec = RayRecord::default();
+    let mut grids = DetectorGrids::new(&scene, setup.channels);
+    for i in c * chunk_rays..=k {
+        if i == k {
+            st.fields = Some(Vec::new());
+        }
+        setup.trace_ray(
+            run.first_ray_id + i,
+            &mut rng,
+            &mut st,
+            &mut rec,
+            &mut grids,
+        );
+    }
+    Ok((rec, st.fields.unwrap_or_default()))
+}
+
 pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSummary> {
     let plan = plan(scene, opts)?;
     let setup = Setup::new(scene, &plan);
@@ -1306,6 +1390,7 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
                     re: DVec3::ZERO,
                     im: DVec3::ZERO,
                 },
+                fields: None,
             },
             rec: RayRecord::default(),
         })

@@ -44,20 +44,18 @@ pub fn stack(n_in: f64, layers: &[Layer], n_out: Complex64, cos_in: f64, nm: f64
                 *m = [[m[0][0] * a, m[0][1] * b], [m[1][0] * a, m[1][1] * b]];
             }
         }
-        let n_next = if j == layers.len() { n_out } else { layers[j].n };
+        let n_next = if j == layers.len() {
+            n_out
+        } else {
+            layers[j].n
+        };
         let c_next = forward_cos(n_next, n_sin);
         let f = interface(n_here, c_here, n_next, c_next);
         for (m, r, t) in [(&mut ms, f.rs, f.ts), (&mut mp, f.rp, f.tp)] {
             let inv = one / t;
             *m = [
-                [
-                    (m[0][0] + m[0][1] * r) * inv,
-                    (m[0][0] * r + m[0][1]) * inv,
-                ],
-                [
-                    (m[1][0] + m[1][1] * r) * inv,
-                    (m[1][0] * r + m[1][1]) * inv,
-                ],
+                [(m[0][0] + m[0][1] * r) * inv, (m[0][0] * r + m[0][1]) * inv],
+                [(m[1][0] + m[1][1] * r) * inv, (m[1][0] * r + m[1][1]) * inv],
             ];
         }
         (n_here, c_here) = (n_next, c_next);
