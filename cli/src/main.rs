@@ -561,11 +561,19 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 None => None,
             };
             if json {
-                let mut v = serde_json::to_value(&r)?;
-                if let Some(states) = &states {
-                    v["polarization"] = serde_json::to_value(states)?;
+                // Serialized as the report itself (f32 values keep their shortest form).
+                #[derive(serde::Serialize)]
+                struct WithStates<'a> {
+                    #[serde(flatten)]
+                    report: &'a raymap_format::report::RayReport,
+                    #[serde(skip_serializing_if = "Option::is_none")]
+                    polarization: Option<&'a Vec<PolarizationState>>,
                 }
-                outln!("{}", serde_json::to_string_pretty(&v)?);
+                let out = WithStates {
+                    report: &r,
+                    polarization: states.as_ref(),
+                };
+                outln!("{}", serde_json::to_string_pretty(&out)?);
             } else {
                 outln!("{r}");
                 if let Some(states) = &states {
