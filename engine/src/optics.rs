@@ -141,6 +141,28 @@ pub fn power_ratio_p(n1: Complex64, c1: Complex64, n2: Complex64, c2: Complex64)
 /// `|rs| = |rp| = 1` with their phases, and nothing is transmitted.
 pub fn fresnel_amplitudes(cos_i: f64, n1: f64, n2: Complex64) -> Amplitudes {
     let cos_i = cos_i.clamp(0.0, 1.0);
+    let sin_t = n1 / n2.re * (1.0 - cos_i * cos_i).max(0.0).sqrt();
+    if n2.im == 0.0 && sin_t < 1.0 {
+        // Two dielectrics below the critical angle: every coefficient is real (the tracer's
+        // most frequent case, in real arithmetic).
+        let (n2, cos_t) = (n2.re, (1.0 - sin_t * sin_t).sqrt());
+        let (a, b) = (n1 * cos_i, n2 * cos_t);
+        let (c, d) = (n2 * cos_i, n1 * cos_t);
+        let (rs, ts) = ((a - b) / (a + b), 2.0 * a / (a + b));
+        let (rp, tp) = ((c - d) / (c + d), 2.0 * a / (c + d));
+        let ratio = if a > 0.0 { b / a } else { 0.0 };
+        let real = |x: f64| Complex64::new(x, 0.0);
+        return Amplitudes {
+            rs: real(rs),
+            rp: real(rp),
+            ts: real(ts),
+            tp: real(tp),
+            r_s: rs * rs,
+            r_p: rp * rp,
+            t_s: ts * ts * ratio,
+            t_p: tp * tp * ratio,
+        };
+    }
     let n1c = Complex64::new(n1, 0.0);
     let n_sin = Complex64::new(n1 * (1.0 - cos_i * cos_i).max(0.0).sqrt(), 0.0);
     let c1 = Complex64::new(cos_i, 0.0);

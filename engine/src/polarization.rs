@@ -131,10 +131,13 @@ pub fn frame(d: DVec3, u: DVec3) -> (DVec3, DVec3) {
 /// The s axis of an interface met along `d` with normal `n`: `d x n` normalized; at normal
 /// incidence, where every axis is one, `d`'s [`frame`] axis.
 pub fn s_axis(d: DVec3, n: DVec3) -> DVec3 {
-    d.cross(n)
-        .try_normalize()
-        .filter(|_| d.cross(n).length_squared() > 1e-24)
-        .unwrap_or_else(|| frame(d, DVec3::ZERO).0)
+    let c = d.cross(n);
+    let l2 = c.length_squared();
+    if l2 > 1e-24 {
+        c * (1.0 / l2.sqrt())
+    } else {
+        frame(d, DVec3::ZERO).0
+    }
 }
 
 /// A field split into the s and p components of an interface.
@@ -163,7 +166,11 @@ impl Split {
 
     /// The field that leaves along `d_out` with amplitudes `a_s`, `a_p`, normalized.
     pub fn leave(&self, a_s: Complex64, a_p: Complex64, d_out: DVec3) -> Field {
-        Field::new(a_s * self.es, self.s, a_p * self.ep, d_out.cross(self.s)).normalized()
+        // s and d_out x s are orthonormal: the power is that of the two components.
+        let (es, ep) = (a_s * self.es, a_p * self.ep);
+        let power = es.norm_sqr() + ep.norm_sqr();
+        let k = if power > 0.0 { 1.0 / power.sqrt() } else { 0.0 };
+        Field::new(es * k, self.s, ep * k, d_out.cross(self.s))
     }
 }
 

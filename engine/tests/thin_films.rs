@@ -12,9 +12,11 @@ fn random_stacks_agree_with_the_tmm_package() {
     let mut cases = Vec::new();
     for i in 0..400 {
         let count = 1 + (rng.uniform() * 9.0) as usize;
+        // Every fourth stack lossless on a glass (the real-arithmetic path of `stack`).
+        let lossless = i % 4 == 1;
         let layers: Vec<Layer> = (0..count)
             .map(|_| {
-                if rng.uniform() < 0.2 {
+                if !lossless && rng.uniform() < 0.2 {
                     // A metal film, thin enough to let light through (opaque films are
                     // capped the same way in both: see `film::MAX_DECAY`).
                     Layer {
@@ -23,7 +25,10 @@ fn random_stacks_agree_with_the_tmm_package() {
                     }
                 } else {
                     Layer {
-                        n: Complex64::new(1.3 + rng.uniform() * 1.2, rng.uniform() * 0.01),
+                        n: Complex64::new(
+                            1.3 + rng.uniform() * 1.2,
+                            if lossless { 0.0 } else { rng.uniform() * 0.01 },
+                        ),
                         thickness_nm: 5.0 + rng.uniform() * 300.0,
                     }
                 }
@@ -32,7 +37,7 @@ fn random_stacks_agree_with_the_tmm_package() {
         let n_in = if i % 2 == 0 { 1.0 } else { 1.5 };
         let n_out = match i % 3 {
             // A bulk metal (a coated mirror), or a glass.
-            0 => Complex64::new(0.1 + rng.uniform(), 2.0 + rng.uniform() * 6.0),
+            0 if !lossless => Complex64::new(0.1 + rng.uniform(), 2.0 + rng.uniform() * 6.0),
             _ => Complex64::new(1.4 + rng.uniform() * 0.6, 0.0),
         };
         let deg = rng.uniform() * 85.0;

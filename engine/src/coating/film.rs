@@ -25,6 +25,11 @@ pub fn stack(n_in: f64, layers: &[Layer], n_out: Complex64, cos_in: f64, nm: f64
     let n0 = Complex64::new(n_in, 0.0);
     let c0 = Complex64::new(cos_in, 0.0);
     let n_sin = Complex64::new(n_in * (1.0 - cos_in * cos_in).max(0.0).sqrt(), 0.0);
+    if let Some(a) =
+        lossless(n_in, layers, n_out.re, cos_in, n_sin.re, nm).filter(|_| n_out.im == 0.0)
+    {
+        return a;
+    }
     // M = (1/t01) [[1, r01], [r01, 1]] * prod_j P_j (1/t_j,j+1) [[1, r], [r, 1]], walked
     // medium by medium without allocating (the tracer calls this at every coated hit).
     let one = Complex64::new(1.0, 0.0);
@@ -73,6 +78,80 @@ pub fn stack(n_in: f64, layers: &[Layer], n_out: Complex64, cos_in: f64, nm: f64
         t_s: ts.norm_sqr() * power_ratio_s(n0, c0, nl, cl),
         t_p: tp.norm_sqr() * power_ratio_p(n0, c0, nl, cl),
     }
+}
+
+/// [`stack`] where every index is real and the light propagates in every layer and the exit
+/// medium (no evanescent wave): the interface coefficients and angles in real arithmetic,
+/// only the layers' phases complex. `None` where that does not hold.
+fn lossless(
+    n_in: f64,
+    layers: &[Layer],
+    n_out: f64,
+    cos_in: f64,
+    n_sin: f64,
+    nm: f64,
+) -> Option<Amplitudes> {
+    if layers.iter().any(|l| l.n.im != 0.0) {
+        return None;
+    }
+    let cos_of = |n: f64| {
+        let s = n_sin / n;
+        (s < 1.0).then(|| (1.0 - s * s).sqrt())
+    };
+    let one = Complex64::new(1.0, 0.0);
+    let mut ms = [[one, Complex64::ZERO], [Complex64::ZERO, one]];
+    let mut mp = ms;
+    let (mut n_here, mut c_here) = (n_in, cos_in);
+    for j in 0..=layers.len() {
+        if j > 0 {
+            let delta =
+                2.0 * std::f64::consts::PI * n_here * c_here * layers[j - 1].thickness_nm / nm;
+            let (sin, cos) = delta.sin_cos();
+            let (a, b) = (Complex64::new(cos, -sin), Complex64::new(cos, sin));
+            for m in [&mut ms, &mut mp] {
+                *m = [[m[0][0] * a, m[0][1] * b], [m[1][0] * a, m[1][1] * b]];
+            }
+        }
+        let n_next = if j == layers.len() {
+            n_out
+        } else {
+            layers[j].n.re
+        };
+        let c_next = cos_of(n_next)?;
+        let (a, b) = (n_here * c_here, n_next * c_next);
+        let (c, d) = (n_next * c_here, n_here * c_next);
+        for (m, r, inv) in [
+            (&mut ms, (a - b) / (a + b), (a + b) / (2.0 * a)),
+            (
+                &mut mp,
+                (c - d) / (c + d),
+                (c + d) / (2.0 * n_here * c_here),
+            ),
+        ] {
+            *m = [
+                [(m[0][0] + m[0][1] * r) * inv, (m[0][0] * r + m[0][1]) * inv],
+                [(m[1][0] + m[1][1] * r) * inv, (m[1][0] * r + m[1][1]) * inv],
+            ];
+        }
+        (n_here, c_here) = (n_next, c_next);
+    }
+    let (rs, ts) = (ms[1][0] / ms[0][0], one / ms[0][0]);
+    let (rp, tp) = (mp[1][0] / mp[0][0], one / mp[0][0]);
+    let ratio = if cos_in > 0.0 {
+        (n_here * c_here) / (n_in * cos_in)
+    } else {
+        0.0
+    };
+    Some(Amplitudes {
+        rs,
+        rp,
+        ts,
+        tp,
+        r_s: rs.norm_sqr(),
+        r_p: rp.norm_sqr(),
+        t_s: ts.norm_sqr() * ratio,
+        t_p: tp.norm_sqr() * ratio,
+    })
 }
 
 #[cfg(test)]
