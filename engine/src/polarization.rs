@@ -85,11 +85,22 @@ impl Field {
     /// A pure state drawn uniformly over the Poincare sphere for a ray along `d`.
     pub fn random(rng: &mut Rng, d: DVec3) -> Field {
         let [a, b] = rng.uniform2();
-        // Uniform on the sphere: sin(2 chi) uniform in [-1, 1], 2 psi uniform in [0, 2 pi).
-        let chi = 0.5 * (1.0 - 2.0 * a).clamp(-1.0, 1.0).asin();
-        let psi = std::f64::consts::PI * b;
-        let (x, y) = frame(d, DVec3::ZERO);
-        Field::elliptical(psi, chi, x, y)
+        // Uniform on the sphere: sin(2 chi) uniform in [-1, 1], 2 psi uniform in [0, 2 pi);
+        // cos chi and sin chi from sin(2 chi) by half angles (no inverse sine per ray).
+        let s2 = (1.0 - 2.0 * a).clamp(-1.0, 1.0);
+        let c2 = (1.0 - s2 * s2).max(0.0).sqrt();
+        let (cos_chi, sin_chi) = (
+            (0.5 * (1.0 + c2)).sqrt(),
+            (0.5 * (1.0 - c2)).max(0.0).sqrt().copysign(s2),
+        );
+        let (s, c) = (std::f64::consts::PI * b).sin_cos();
+        let x = d.any_orthonormal_vector();
+        Field::new(
+            Complex64::new(cos_chi * c, -sin_chi * s),
+            x,
+            Complex64::new(cos_chi * s, sin_chi * c),
+            d.cross(x),
+        )
     }
 
     /// The state a source emits along `d`, with `u` its reference axis.

@@ -325,6 +325,25 @@ struct RayState {
     fields: Option<Vec<Field>>,
 }
 
+impl RayState {
+    fn new() -> RayState {
+        RayState {
+            colour: Vec::new(),
+            single: None,
+            stack: Vec::new(),
+            quantized: Vec::new(),
+            colour32: Vec::new(),
+            spare: Vec::new(),
+            non_finite: false,
+            field: Field {
+                re: DVec3::ZERO,
+                im: DVec3::ZERO,
+            },
+            fields: None,
+        }
+    }
+}
+
 /// What a tracing thread keeps from part to part (see `trace`).
 struct PartScratch {
     builder: ChunkBuilder,
@@ -1217,20 +1236,7 @@ pub fn retrace(scene: &Scene, run: &RunInfo, ray_id: u64) -> Result<(RayRecord, 
     let chunk_rays = u64::from(run.chunk_rays);
     let c = k / chunk_rays;
     let mut rng = Rng::for_chunk(run.seed, c);
-    let mut st = RayState {
-        colour: Vec::new(),
-        single: None,
-        stack: Vec::new(),
-        quantized: Vec::new(),
-        colour32: Vec::new(),
-        spare: Vec::new(),
-        non_finite: false,
-        field: Field {
-            re: DVec3::ZERO,
-            im: DVec3::ZERO,
-        },
-        fields: None,
-    };
+    let mut st = RayState::new();
     let mut rec = RayRecord::default();
     let mut grids = DetectorGrids::new(&scene, setup.channels);
     for i in c * chunk_rays..=k {
@@ -1378,20 +1384,7 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
         builder.set_position_quantum(quantum)?;
         Ok(PartScratch {
             builder,
-            st: RayState {
-                colour: Vec::new(),
-                single: None,
-                stack: Vec::new(),
-                quantized: Vec::new(),
-                colour32: Vec::new(),
-                spare: Vec::new(),
-                non_finite: false,
-                field: Field {
-                    re: DVec3::ZERO,
-                    im: DVec3::ZERO,
-                },
-                fields: None,
-            },
+            st: RayState::new(),
             rec: RayRecord::default(),
         })
     };

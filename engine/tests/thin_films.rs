@@ -11,7 +11,12 @@ fn random_stacks_agree_with_the_tmm_package() {
     let mut rng = Rng::for_chunk(31, 0);
     let mut cases = Vec::new();
     for i in 0..400 {
-        let count = 1 + (rng.uniform() * 9.0) as usize;
+        // A fifth of the stacks have one layer (`film::stack` sums those in closed form).
+        let count = if i % 5 == 2 {
+            1
+        } else {
+            1 + (rng.uniform() * 9.0) as usize
+        };
         // Every fourth stack lossless on a glass (the real-arithmetic path of `stack`).
         let lossless = i % 4 == 1;
         let layers: Vec<Layer> = (0..count)

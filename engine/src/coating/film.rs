@@ -99,6 +99,49 @@ fn lossless(
         (s < 1.0).then(|| (1.0 - s * s).sqrt())
     };
     let one = Complex64::new(1.0, 0.0);
+    if let [layer] = layers {
+        // One layer (the commonest coating): the Airy sum of its two interfaces,
+        // r = (r01 + r12 e^2id) / (1 + r01 r12 e^2id), t = t01 t12 e^id / (1 + r01 r12 e^2id).
+        let n1 = layer.n.re;
+        let (c1, c2) = (cos_of(n1)?, cos_of(n_out)?);
+        let coefficients = |na: f64, ca: f64, nb: f64, cb: f64| {
+            let (a, b) = (na * ca, nb * cb);
+            let (c, d) = (nb * ca, na * cb);
+            [
+                (a - b) / (a + b),
+                2.0 * a / (a + b),
+                (c - d) / (c + d),
+                2.0 * a / (c + d),
+            ]
+        };
+        let [rs01, ts01, rp01, tp01] = coefficients(n_in, cos_in, n1, c1);
+        let [rs12, ts12, rp12, tp12] = coefficients(n1, c1, n_out, c2);
+        let delta = 2.0 * std::f64::consts::PI * n1 * c1 * layer.thickness_nm / nm;
+        let (sin, cos) = delta.sin_cos();
+        let e1 = Complex64::new(cos, sin);
+        let e2 = e1 * e1;
+        let airy = |r01: f64, t01: f64, r12: f64, t12: f64| {
+            let den = one + r01 * r12 * e2;
+            ((r01 + r12 * e2) / den, t01 * t12 * e1 / den)
+        };
+        let (rs, ts) = airy(rs01, ts01, rs12, ts12);
+        let (rp, tp) = airy(rp01, tp01, rp12, tp12);
+        let ratio = if cos_in > 0.0 {
+            (n_out * c2) / (n_in * cos_in)
+        } else {
+            0.0
+        };
+        return Some(Amplitudes {
+            rs,
+            rp,
+            ts,
+            tp,
+            r_s: rs.norm_sqr(),
+            r_p: rp.norm_sqr(),
+            t_s: ts.norm_sqr() * ratio,
+            t_p: tp.norm_sqr() * ratio,
+        });
+    }
     let mut ms = [[one, Complex64::ZERO], [Complex64::ZERO, one]];
     let mut mp = ms;
     let (mut n_here, mut c_here) = (n_in, cos_in);

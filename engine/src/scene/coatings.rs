@@ -127,23 +127,27 @@ fn number_rows(path: &Path, columns: usize) -> Result<Vec<(usize, Vec<f64>)>> {
     Ok(rows)
 }
 
+/// The file `f` names, relative to the scene file; an error at `f` when it is not there.
+fn existing(ctx: &Ctx, f: &Spanned<String>, what: &str) -> Result<std::path::PathBuf> {
+    let file = ctx
+        .path
+        .parent()
+        .unwrap_or(Path::new("."))
+        .join(f.get_ref());
+    if file.is_file() {
+        Ok(file)
+    } else {
+        ctx.err(f.span(), format!("{what} {} not found", file.display()))
+    }
+}
+
 fn user_material(ctx: &Ctx, m: &Spanned<RawMaterial>) -> Result<Material> {
     let span = m.span();
     let m = m.get_ref();
     let name = m.name.get_ref();
     let (rows, source): (Vec<(f64, f64, f64)>, String) = match (&m.file, &m.nm) {
         (Some(f), None) if m.n.is_none() && m.k.is_none() => {
-            let file = ctx
-                .path
-                .parent()
-                .unwrap_or(Path::new("."))
-                .join(f.get_ref());
-            if !file.is_file() {
-                return ctx.err(
-                    f.span(),
-                    format!("material table {} not found", file.display()),
-                );
-            }
+            let file = existing(ctx, f, "material table")?;
             let rows = number_rows(&file, 3)?;
             (
                 rows.into_iter().map(|(_, v)| (v[0], v[1], v[2])).collect(),
@@ -184,17 +188,7 @@ fn user_material(ctx: &Ctx, m: &Spanned<RawMaterial>) -> Result<Material> {
 }
 
 fn measured_table(ctx: &Ctx, f: &Spanned<String>) -> Result<MeasuredTable> {
-    let file = ctx
-        .path
-        .parent()
-        .unwrap_or(Path::new("."))
-        .join(f.get_ref());
-    if !file.is_file() {
-        return ctx.err(
-            f.span(),
-            format!("coating table {} not found", file.display()),
-        );
-    }
+    let file = existing(ctx, f, "coating table")?;
     let rows = number_rows(&file, 6)?;
     let bad = |msg: String| {
         ctx.err::<MeasuredTable>(f.span(), format!("coating table {}: {msg}", file.display()))
