@@ -73,6 +73,8 @@ bad_scene! {
     coating_layer_in_waves_without_reference: "[[coatings]]\nname = \"c\"\nkind = \"stack\"\nlayers = [{ material = \"MgF2\", waves = 0.25 }]\n", "bad.toml:4:40", "needs the coating's `reference_nm`";
     ideal_coating_that_makes_light: "[[coatings]]\nname = \"c\"\nkind = \"ideal\"\nreflectance = 0.5\ntransmittance = 0.6\n", "bad.toml:5:17", "R + T must be at most 1";
     coating_material_short_of_the_wavelengths: "[[materials]]\nname = \"narrow\"\nnm = [500.0, 600.0]\nn = [1.4, 1.4]\n[[coatings]]\nname = \"c\"\nkind = \"stack\"\nlayers = [{ material = \"narrow\", thickness_nm = 100.0 }]\n", "bad.toml:2:8", "is known from 500 to 600 nm, but the scene traces 420 to 690 nm";
+    missing_coating_table: "[[coatings]]\nname = \"c\"\nkind = \"table\"\nfile = \"nothere.csv\"\n", "bad.toml:4:8", "nothere.csv not found";
+    unknown_coating_kind: "[[coatings]]\nname = \"c\"\nkind = \"stak\"\n", "bad.toml:3:8", "did you mean `stack`";
     unknown_coating_on_a_face: "[[coatings]]\nname = \"ar1\"\nkind = \"ideal\"\ntransmittance = 0.99\n[[objects]]\nname = \"o\"\nshape = \"box\"\nsize = [1.0, 1.0, 1.0]\ncoating = \"ar\"\n", "bad.toml:9:11", "did you mean `ar1`";
     coating_on_a_mirror_face: "[[coatings]]\nname = \"ar\"\nkind = \"ideal\"\ntransmittance = 0.99\n[[surfaces]]\nname = \"m\"\nkind = \"mirror\"\nreflectance = 0.9\n[[objects]]\nname = \"o\"\nshape = \"box\"\nsize = [1.0, 1.0, 1.0]\nfaces = { \"+z\" = \"m\" }\ncoatings = { \"+z\" = \"ar\" }\n", "bad.toml:14:", "is not a refracting (`fresnel`) face";
     unknown_polarization_kind: prism_with("power_w = 1.0", "power_w = 1.0\npolarization = { kind = \"circular\" }"), "bad.toml:28:", "unknown polarization `circular`";

@@ -349,6 +349,23 @@ layers = [{ material = "film", waves = 0.25 }]"#;
         n,
     );
     within("ideal slab", s.detector_flux_w[0], slab_t(0.01, 0.99), n);
+    // A measured table (a grid of nm x deg; here the same values everywhere, absorbing
+    // 2 %), read from its file and interpolated.
+    let dir = tempfile::tempdir().expect("tmp");
+    let table = dir.path().join("ar.csv");
+    let mut rows = String::from("nm, deg, Rs, Rp, Ts, Tp\n");
+    for nm in [300.0, 600.0, 2000.0] {
+        for deg in [0.0, 30.0, 60.0, 90.0] {
+            rows += &format!("{nm}, {deg}, 0.03, 0.03, 0.95, 0.95\n");
+        }
+    }
+    std::fs::write(&table, rows).expect("table");
+    let measured = format!(
+        "name = \"c\"\nkind = \"table\"\nfile = {:?}",
+        table.to_str().expect("utf8")
+    );
+    let s = run(&coated_slab(&measured, ""), n);
+    within("measured slab", s.detector_flux_w[0], slab_t(0.03, 0.95), n);
 }
 
 /// A metal mirror at normal incidence reflects ((n - 1)^2 + k^2) / ((n + 1)^2 + k^2), and
