@@ -126,6 +126,19 @@ pub fn interface(n1: Complex64, c1: Complex64, n2: Complex64, c2: Complex64) -> 
     }
 }
 
+/// [`interface`] between real indices with real cosines (no absorption, no evanescent
+/// wave): `[rs, ts, rp, tp]`.
+pub fn real_coefficients(n1: f64, c1: f64, n2: f64, c2: f64) -> [f64; 4] {
+    let (a, b) = (n1 * c1, n2 * c2);
+    let (c, d) = (n2 * c1, n1 * c2);
+    [
+        (a - b) / (a + b),
+        2.0 * a / (a + b),
+        (c - d) / (c + d),
+        2.0 * a / (c + d),
+    ]
+}
+
 /// `|t|^2` to transmitted power for s waves: `Re(n2 cos2) / Re(n1 cos1)`.
 pub fn power_ratio_s(n1: Complex64, c1: Complex64, n2: Complex64, c2: Complex64) -> f64 {
     (n2 * c2).re / (n1 * c1).re
@@ -146,10 +159,8 @@ pub fn fresnel_amplitudes(cos_i: f64, n1: f64, n2: Complex64) -> Amplitudes {
         // Two dielectrics below the critical angle: every coefficient is real (the tracer's
         // most frequent case, in real arithmetic).
         let (n2, cos_t) = (n2.re, (1.0 - sin_t * sin_t).sqrt());
+        let [rs, ts, rp, tp] = real_coefficients(n1, cos_i, n2, cos_t);
         let (a, b) = (n1 * cos_i, n2 * cos_t);
-        let (c, d) = (n2 * cos_i, n1 * cos_t);
-        let (rs, ts) = ((a - b) / (a + b), 2.0 * a / (a + b));
-        let (rp, tp) = ((c - d) / (c + d), 2.0 * a / (c + d));
         let ratio = if a > 0.0 { b / a } else { 0.0 };
         let real = |x: f64| Complex64::new(x, 0.0);
         return Amplitudes {

@@ -418,14 +418,15 @@ colour = "rgb"
 /// The shipped achromat pair (RGB, so every coating is seen at the d line), bare
 /// (`examples/achromat-pair.toml`) or with its four air faces coated with a quarter-wave MgF2
 /// layer at 587.6 nm (`examples/achromat-pair-mgf2.toml`).
-fn achromat(coated: bool, polarization: bool) -> raymap_engine::Scene {
-    let sim = format!("[simulation]\ncolour = \"rgb\"\npolarization = {polarization}\n");
+fn achromat(coated: bool) -> raymap_engine::Scene {
+    // The per-bounce average: the prediction below is then an exact product.
+    let sim = "[simulation]\ncolour = \"rgb\"\npolarization = false\n";
     let file = if coated {
         "examples/achromat-pair-mgf2.toml"
     } else {
         "examples/achromat-pair.toml"
     };
-    super::example(file, &[("[simulation]\n", sim.as_str())])
+    super::example(file, &[("[simulation]\n", sim)])
 }
 
 /// Two-reflection ghosts on the sensor: (object, face) of both reflections -> (rays, flux),
@@ -475,7 +476,7 @@ fn coated_achromat_ghost_dims_as_its_coatings_predict() {
         let dir = tempfile::tempdir().expect("tmp");
         let out = dir.path().join("m");
         trace(
-            &achromat(coated, false),
+            &achromat(coated),
             &out,
             &TraceOptions {
                 rays: Some(rays),

@@ -4,7 +4,9 @@
 
 use num_complex::Complex64;
 
-use crate::optics::{Amplitudes, forward_cos, interface, power_ratio_p, power_ratio_s};
+use crate::optics::{
+    Amplitudes, forward_cos, interface, power_ratio_p, power_ratio_s, real_coefficients,
+};
 
 /// One layer: its complex index at the wavelength in question and its physical thickness.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -16,6 +18,25 @@ pub struct Layer {
 /// The attenuation a single layer may apply, `exp(35)`: thicker absorbing layers are opaque
 /// and their exponentials would overflow the matrices (`tmm` caps `Im(delta)` the same way).
 const MAX_DECAY: f64 = 35.0;
+
+/// A characteristic matrix (one per polarization).
+type Matrix = [[Complex64; 2]; 2];
+
+/// `M P`: through a layer whose phase factors are `a = exp(-i delta)` and `b = 1 / a`.
+fn propagate(m: &mut Matrix, a: Complex64, b: Complex64) {
+    *m = [[m[0][0] * a, m[0][1] * b], [m[1][0] * a, m[1][1] * b]];
+}
+
+/// `M (1/t) [[1, r], [r, 1]]`: across an interface of amplitudes `r`, `t` (`inv = 1/t`).
+fn cross<T: Copy>(m: &mut Matrix, r: T, inv: T)
+where
+    Complex64: std::ops::Mul<T, Output = Complex64>,
+{
+    *m = [
+        [(m[0][0] + m[0][1] * r) * inv, (m[0][0] * r + m[0][1]) * inv],
+        [(m[1][0] + m[1][1] * r) * inv, (m[1][0] * r + m[1][1]) * inv],
+    ];
+}
 
 /// The amplitudes of the stack `layers` (in the order the light meets them) between the
 /// incident medium `n_in` and the exit medium `n_out`, at `nm`, with `cos_in` the cosine of
@@ -45,9 +66,8 @@ pub fn stack(n_in: f64, layers: &[Layer], n_out: Complex64, cos_in: f64, nm: f64
             }
             let a = (-Complex64::i() * delta).exp();
             let b = one / a;
-            for m in [&mut ms, &mut mp] {
-                *m = [[m[0][0] * a, m[0][1] * b], [m[1][0] * a, m[1][1] * b]];
-            }
+            propagate(&mut ms, a, b);
+            propagate(&mut mp, a, b);
         }
         let n_next = if j == layers.len() {
             n_out
@@ -56,13 +76,8 @@ pub fn stack(n_in: f64, layers: &[Layer], n_out: Complex64, cos_in: f64, nm: f64
         };
         let c_next = forward_cos(n_next, n_sin);
         let f = interface(n_here, c_here, n_next, c_next);
-        for (m, r, t) in [(&mut ms, f.rs, f.ts), (&mut mp, f.rp, f.tp)] {
-            let inv = one / t;
-            *m = [
-                [(m[0][0] + m[0][1] * r) * inv, (m[0][0] * r + m[0][1]) * inv],
-                [(m[1][0] + m[1][1] * r) * inv, (m[1][0] * r + m[1][1]) * inv],
-            ];
-        }
+        cross(&mut ms, f.rs, one / f.ts);
+        cross(&mut mp, f.rp, one / f.tp);
         (n_here, c_here) = (n_next, c_next);
     }
     let (rs, ts) = (ms[1][0] / ms[0][0], one / ms[0][0]);
@@ -104,18 +119,8 @@ fn lossless(
         // r = (r01 + r12 e^2id) / (1 + r01 r12 e^2id), t = t01 t12 e^id / (1 + r01 r12 e^2id).
         let n1 = layer.n.re;
         let (c1, c2) = (cos_of(n1)?, cos_of(n_out)?);
-        let coefficients = |na: f64, ca: f64, nb: f64, cb: f64| {
-            let (a, b) = (na * ca, nb * cb);
-            let (c, d) = (nb * ca, na * cb);
-            [
-                (a - b) / (a + b),
-                2.0 * a / (a + b),
-                (c - d) / (c + d),
-                2.0 * a / (c + d),
-            ]
-        };
-        let [rs01, ts01, rp01, tp01] = coefficients(n_in, cos_in, n1, c1);
-        let [rs12, ts12, rp12, tp12] = coefficients(n1, c1, n_out, c2);
+        let [rs01, ts01, rp01, tp01] = real_coefficients(n_in, cos_in, n1, c1);
+        let [rs12, ts12, rp12, tp12] = real_coefficients(n1, c1, n_out, c2);
         let delta = 2.0 * std::f64::consts::PI * n1 * c1 * layer.thickness_nm / nm;
         let (sin, cos) = delta.sin_cos();
         let e1 = Complex64::new(cos, sin);
@@ -151,9 +156,8 @@ fn lossless(
                 2.0 * std::f64::consts::PI * n_here * c_here * layers[j - 1].thickness_nm / nm;
             let (sin, cos) = delta.sin_cos();
             let (a, b) = (Complex64::new(cos, -sin), Complex64::new(cos, sin));
-            for m in [&mut ms, &mut mp] {
-                *m = [[m[0][0] * a, m[0][1] * b], [m[1][0] * a, m[1][1] * b]];
-            }
+            propagate(&mut ms, a, b);
+            propagate(&mut mp, a, b);
         }
         let n_next = if j == layers.len() {
             n_out
@@ -161,21 +165,9 @@ fn lossless(
             layers[j].n.re
         };
         let c_next = cos_of(n_next)?;
-        let (a, b) = (n_here * c_here, n_next * c_next);
-        let (c, d) = (n_next * c_here, n_here * c_next);
-        for (m, r, inv) in [
-            (&mut ms, (a - b) / (a + b), (a + b) / (2.0 * a)),
-            (
-                &mut mp,
-                (c - d) / (c + d),
-                (c + d) / (2.0 * n_here * c_here),
-            ),
-        ] {
-            *m = [
-                [(m[0][0] + m[0][1] * r) * inv, (m[0][0] * r + m[0][1]) * inv],
-                [(m[1][0] + m[1][1] * r) * inv, (m[1][0] * r + m[1][1]) * inv],
-            ];
-        }
+        let [rs, ts, rp, tp] = real_coefficients(n_here, c_here, n_next, c_next);
+        cross(&mut ms, rs, 1.0 / ts);
+        cross(&mut mp, rp, 1.0 / tp);
         (n_here, c_here) = (n_next, c_next);
     }
     let (rs, ts) = (ms[1][0] / ms[0][0], one / ms[0][0]);

@@ -81,18 +81,6 @@ pub struct Coating {
 }
 
 impl Coating {
-    /// The wavelengths (nm) this coating is defined for, given the scene's materials.
-    pub fn range_nm(&self, materials: &[Material]) -> (f64, f64) {
-        match &self.kind {
-            CoatingKind::Ideal { .. } => (0.0, f64::INFINITY),
-            CoatingKind::Stack { layers } => layers.iter().fold((0.0, f64::INFINITY), |r, l| {
-                let m = materials[usize::from(l.material)].range_nm;
-                (r.0.max(m.0), r.1.min(m.1))
-            }),
-            CoatingKind::Table(t) => (t.nm[0], t.nm[t.nm.len() - 1]),
-        }
-    }
-
     /// The layers' complex indices and thicknesses at `nm`, in the order seen from outside.
     pub fn layers_at(&self, materials: &[Material], nm: f64) -> Vec<Layer> {
         match &self.kind {
