@@ -485,6 +485,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 progress: std::io::stderr().is_terminal(),
                 on_warning: Some(|w| eprintln!("warning: {w}")),
                 shard,
+                control: None,
             };
             // Into an object store: traced into a local staging map, then uploaded in the
             // order that keeps the map's commit rules (`raymap_format::store::upload`).
@@ -577,22 +578,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
         } => {
             let m = raymap_format::RayMap::open(&map)?;
             let Some(r) = raymap_format::report::report(&m, ray_id)? else {
-                let ids: Vec<String> = m
-                    .chunks()
-                    .first()
-                    .zip(m.chunks().last())
-                    .map(|(a, b)| format!("{}..={}", a.first_ray, b.last_ray))
-                    .into_iter()
-                    .collect();
-                anyhow::bail!(
-                    "{}: ray {ray_id} is not saved in this map (saved ids: {})",
-                    map.display(),
-                    if ids.is_empty() {
-                        "none".to_string()
-                    } else {
-                        ids.join("")
-                    }
-                );
+                anyhow::bail!("{}", raymap_format::report::not_saved(&m, &map, ray_id));
             };
             let states = match &scene {
                 Some(path) => Some(report_polarization(&m, path, ray_id, &r)?),

@@ -38,4 +38,4 @@ pub mod tracer;
 
 pub use error::{Error, Result};
 pub use scene::{ColourMode, Scene};
-pub use tracer::{TraceOptions, TraceSummary, trace};
+pub use tracer::{TraceControl, TraceOptions, TraceSummary, trace};

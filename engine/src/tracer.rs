@@ -71,6 +71,22 @@ pub struct TraceOptions {
     /// Trace only shard K of N of the run: the parts `p % N == K`, into a map of their own
     /// that `raymap_format::shard::merge` joins with the other shards.
     pub shard: Option<raymap_format::shard::ShardInfo>,
+    /// Shared with the caller while the run traces: the rays traced so far, and a switch
+    /// that stops it as a time limit does (no new chunk starts; what was traced is committed,
+    /// its rays traced short of those requested).
+    pub control: Option<std::sync::Arc<TraceControl>>,
+}
+
+/// A running trace's progress and stop switch, for a caller on another thread
+/// ([`TraceOptions::control`]).
+#[derive(Debug, Default)]
+pub struct TraceControl {
+    /// Rays traced so far.
+    pub done: AtomicU64,
+    /// The rays the run traces in all, set when it starts.
+    pub total: AtomicU64,
+    /// Set to stop starting new chunks.
+    pub stop: AtomicBool,
 }
 
 /// The terminal events counted in [`TraceSummary::ends`], in order.
@@ -1782,8 +1798,12 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
     let chunks = plan.rays.div_ceil(chunk_rays);
     let parts = chunks.div_ceil(u64::from(plan.part_chunks));
     let start = Instant::now();
-    let done = AtomicU64::new(0);
-    let stop = AtomicBool::new(false);
+    // The caller's stop switch and counter (the Python module's Ctrl-C and progress bar), or
+    // the run's own.
+    let own = TraceControl::default();
+    let control = opts.control.as_deref().unwrap_or(&own);
+    control.total.store(plan.rays, Ordering::Relaxed);
+    let (done, stop) = (&control.done, &control.stop);
     let finished = AtomicBool::new(false);
 
     // Grids of parts already added, cleared for reuse: a new grid per part would be
@@ -1922,7 +1942,7 @@ pub fn trace(scene: &Scene, out: &Path, opts: &TraceOptions) -> Result<TraceSumm
             let _ = std::thread::Builder::new()
                 .name("raymap-progress".into())
                 .spawn_scoped(scope, || {
-                    progress_loop(&done, &finished, plan.rays, start);
+                    progress_loop(done, &finished, plan.rays, start);
                 });
         }
         let (tx, rx) = std::sync::mpsc::channel::<(u64, Result<PartResult>)>();

@@ -44,6 +44,7 @@
 //! # Ok(()) }
 //! ```
 
+pub mod describe;
 pub mod detector;
 pub mod dispersion;
 pub mod encode;

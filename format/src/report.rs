@@ -122,6 +122,21 @@ pub struct HitReport {
     pub flux_w: f32,
 }
 
+/// What to say when ray `id` is not saved in the map opened from `path`: the saved ids.
+pub fn not_saved(map: &RayMap, path: &std::path::Path, id: u64) -> String {
+    let ids = map
+        .chunks()
+        .first()
+        .zip(map.chunks().last())
+        .map_or("none".to_string(), |(a, b)| {
+            format!("{}..={}", a.first_ray, b.last_ray)
+        });
+    format!(
+        "{}: ray {id} is not saved in this map (saved ids: {ids})",
+        path.display()
+    )
+}
+
 /// The report of ray `id`, or `None` when the map did not save it.
 pub fn report(map: &RayMap, id: u64) -> Result<Option<RayReport>> {
     Ok(map.ray(id)?.map(|r| build(map.manifest(), &r)))

@@ -327,6 +327,25 @@ impl Selector {
         })
     }
 
+    /// Start a logical plan and hand back its batches as an iterator that pulls them one at
+    /// a time (blocking on this selector's runtime), an Arrow [`RecordBatchReader`]: what
+    /// crosses to another runtime (the Python module's Arrow streams) without collecting
+    /// the result first. The reader holds the selector, so it may outlive the caller's.
+    pub fn stream(self: &Arc<Self>, plan: LogicalPlan) -> Result<BatchStream> {
+        let stream = self
+            .runtime
+            .block_on(async {
+                let df = self.ctx.execute_logical_plan(plan).await?;
+                Ok::<_, Error>(df.execute_stream().await?)
+            })
+            .map_err(|e| self.named(e))?;
+        Ok(BatchStream {
+            schema: stream.schema(),
+            stream: Some(stream),
+            selector: Arc::clone(self),
+        })
+    }
+
     /// The plan of the tree's selection among the rays of `ranges` (inclusive id ranges,
     /// ascending, not touching), ids ascending; only those ranges' row groups are read.
     pub fn plan_within(&self, node: &Node, ranges: &[(u64, u64)]) -> Result<LogicalPlan> {
@@ -411,6 +430,56 @@ impl Selector {
             }
             Ok(out)
         })
+    }
+}
+
+/// A running query's batches ([`Selector::stream`]).
+pub struct BatchStream {
+    schema: arrow_schema::SchemaRef,
+    stream: Option<SendableRecordBatchStream>,
+    selector: Arc<Selector>,
+}
+
+impl std::fmt::Debug for BatchStream {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("BatchStream")
+            .field("schema", &self.schema)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Iterator for BatchStream {
+    type Item = std::result::Result<RecordBatch, arrow_schema::ArrowError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        let stream = self.stream.as_mut()?;
+        let next = self.selector.runtime.block_on(stream.next());
+        match next {
+            Some(Ok(batch)) => Some(Ok(batch)),
+            Some(Err(e)) => {
+                self.stream = None;
+                let e = self.selector.named(Error::from(e));
+                Some(Err(arrow_schema::ArrowError::ExternalError(Box::new(e))))
+            }
+            None => {
+                self.stream = None;
+                None
+            }
+        }
+    }
+}
+
+impl arrow_array::RecordBatchReader for BatchStream {
+    fn schema(&self) -> arrow_schema::SchemaRef {
+        Arc::clone(&self.schema)
+    }
+}
+
+impl Drop for BatchStream {
+    fn drop(&mut self) {
+        // A stream dropped part-way stops its tasks inside the runtime it runs on.
+        let _inside = self.selector.runtime.enter();
+        self.stream = None;
     }
 }
 
