@@ -196,15 +196,43 @@ fn example_and_test_builds_resolve_the_same_features() {
         }
         out
     };
-    let example = tree(&["-p", "raymap-cli", "-e", "no-dev"]);
     let tests = tree(&["--workspace"]);
-    assert!(example.len() > 100, "{} packages", example.len());
-    for (package, features) in &example {
-        let in_tests = tests.get(package);
-        assert_eq!(
-            in_tests,
-            Some(features),
-            "{package}: features {features:?} in the example build, {in_tests:?} in the test build"
+    // The README's example, and the Python package's build (`pip install ./python` builds
+    // `-p raymap-python` alone; issue 34: no second build of Arrow or DataFusion).
+    for package_build in ["raymap-cli", "raymap-python"] {
+        let example = tree(&["-p", package_build, "-e", "no-dev"]);
+        assert!(example.len() > 100, "{} packages", example.len());
+        for (package, features) in &example {
+            let in_tests = tests.get(package);
+            assert_eq!(
+                in_tests,
+                Some(features),
+                "{package}: features {features:?} in the build of {package_build}, {in_tests:?} in the test build"
+            );
+        }
+    }
+}
+
+/// The Python package sits on top: it uses the libraries (never the CLI, whose logic it would
+/// then have to run as a program), and nothing depends on it.
+#[test]
+fn the_python_package_sits_above_the_libraries() {
+    let python = dependencies("python");
+    for lib in [
+        "raymap-format",
+        "raymap-sql",
+        "raymap-engine",
+        "raymap-view",
+    ] {
+        assert!(python.iter().any(|d| d == lib), "python/ uses {lib}");
+    }
+    assert!(!python.iter().any(|d| d == "raymap-cli"));
+    for krate in [
+        "format", "engine", "import", "sql", "view", "serve", "cli", "store",
+    ] {
+        assert!(
+            !dependencies(krate).iter().any(|d| d == "raymap-python"),
+            "{krate} depends on the Python package"
         );
     }
 }
@@ -256,7 +284,9 @@ fn module_graph(
 /// `format`'s reader, writer and manifest and `engine`'s tracer and dictionary).
 #[test]
 fn modules_within_each_crate_do_not_import_in_circles() {
-    for krate in ["format", "engine", "import", "sql", "view", "serve", "cli"] {
+    for krate in [
+        "format", "engine", "import", "sql", "view", "serve", "cli", "python",
+    ] {
         let graph = module_graph(krate);
         // Depth-first search for a back edge, reporting the cycle it closes.
         fn visit(
