@@ -7,8 +7,9 @@
 Traces examples/lens.toml into a ray map (unless --map names one), then for each criterion
 compares the CLI's own query time, as `raymap select --count` and `raymap select -o
 ids.parquet` report it on stderr ("selected N of M rays in X s": the selection once the map
-is open, process start and map opening left out), with the time of `m.count(c)` and `m.select(c)` on a map opened in this
-interpreter (parse, bind, plan and run; the ids handed over as an Arrow array), medians of
+is open, process start and map opening left out), with the time of `m.count(c)` and
+`m.select(c)` on a map opened afresh in this interpreter for each call (parse, bind, plan
+and run; the ids handed over as an Arrow array), medians of
 --repeat alternating runs. Then the handover of the largest selection to numpy and pyarrow
 (the goal: a million ids in under 10 ms beyond the query). Prints a Markdown table with the
 machine.
@@ -78,11 +79,15 @@ def main():
         for _ in range(a.repeat):
             n, s = cli_seconds(map_dir, c, True)
             cc.append(s)
+            # A map opened afresh for each call, as each CLI run opens its own: a selector
+            # keeps the whole counts it made, and a second count of a criterion is free.
+            m = raymap.open(map_dir)
             t = time.perf_counter()
             assert m.count(c) == n
             pc.append(time.perf_counter() - t)
             n2, s = cli_seconds(map_dir, c, False)
             cs.append(s)
+            m = raymap.open(map_dir)
             t = time.perf_counter()
             ids = m.select(c)
             ps.append(time.perf_counter() - t)

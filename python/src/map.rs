@@ -104,6 +104,11 @@ impl RayMap {
     }
 }
 
+/// A criterion, where one is given, bound against the map.
+fn bind(s: &Selector, criterion: Option<&str>) -> PyResult<Option<raymap_sql::Node>> {
+    criterion.map(|c| s.bind(c)).transpose().map_err(error::sql)
+}
+
 fn regions(texts: &[String]) -> PyResult<Vec<Region>> {
     texts
         .iter()
@@ -210,11 +215,7 @@ impl RayMap {
         self.run(py, move |s| {
             let map = s.map();
             let names = raymap_view::table::Names::new(map.manifest());
-            let node = criterion
-                .as_deref()
-                .map(|c| s.bind(c))
-                .transpose()
-                .map_err(error::sql)?;
+            let node = bind(s, criterion.as_deref())?;
             let prepare = |b| -> Result<_, Fail> {
                 let rows = raymap_view::rows::ChunkRows::new(map.manifest(), b)?;
                 Ok(raymap_view::table::chunk_batch(&rows, &names)?)
@@ -277,11 +278,7 @@ impl RayMap {
         decode: bool,
     ) -> PyResult<String> {
         self.run(py, move |s| {
-            let node = criterion
-                .as_deref()
-                .map(|c| s.bind(c))
-                .transpose()
-                .map_err(error::sql)?;
+            let node = bind(s, criterion.as_deref())?;
             let l = raymap_sql::paths::path_list(
                 s,
                 &raymap_sql::paths::PathQuery {
@@ -382,10 +379,7 @@ fn export(
         },
     )
     .map_err(error::view)?;
-    let node = criterion
-        .map(|c| s.bind(c))
-        .transpose()
-        .map_err(error::sql)?;
+    let node = bind(s, criterion)?;
     let preparer = out.preparer();
     let prepare = |b| -> Result<_, Fail> { Ok(preparer.prepare(b)?) };
     let add = |chunk| -> Result<(), Fail> { Ok(out.add(chunk)?) };
