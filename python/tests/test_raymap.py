@@ -426,3 +426,95 @@ def test_the_example_notebook_runs(repo, tmp_path, monkeypatch):
     frame = nb.cells[-1].outputs[0]["data"]["text/html"]
     assert "<iframe" in frame and "token=" in frame
     assert (tmp_path / "lens.raymap").is_dir()
+
+
+# ---- object storage, imports, the GIL -------------------------------------------------------
+
+
+def test_an_s3_map_opens_as_the_cli_reads_it(cli, repo, tmp_path, monkeypatch):
+    """A map traced by the CLI into moto's S3 server on 127.0.0.1 (from .ci/deps)."""
+    import socket
+    import time
+    import urllib.request
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    moto = subprocess.Popen(
+        [sys.executable, "-m", "moto.server", "-H", "127.0.0.1", "-p", str(port)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    try:
+        endpoint = f"http://127.0.0.1:{port}"
+        for _ in range(600):
+            try:
+                urllib.request.urlopen(urllib.request.Request(endpoint + "/maps", method="PUT"), timeout=1)
+                break
+            except OSError:
+                time.sleep(0.1)
+        else:
+            pytest.fail("the moto server did not answer within 60 s")
+        for k, v in {
+            "AWS_ENDPOINT_URL": endpoint,
+            "AWS_ALLOW_HTTP": "true",
+            "AWS_ACCESS_KEY_ID": "testing",
+            "AWS_SECRET_ACCESS_KEY": "testing",
+            "AWS_REGION": "us-east-1",
+        }.items():
+            monkeypatch.setenv(k, v)
+        url = "s3://maps/lens.raymap"
+        cli("trace", Path(repo) / "examples" / "lens.toml", "-o", url, "--rays", "20000")
+        m = raymap.open(url)
+        assert m.rays == 20000
+        assert m.count(GHOSTS) == int(cli("select", url, GHOSTS, "--count").stdout)
+        assert m.select(GHOSTS).tolist() == ids_of(cli("select", url, GHOSTS))
+        assert m.info()["rays"] == cli("info", url, "--json", json_out=True)["rays"]
+    finally:
+        moto.kill()
+        moto.wait()
+
+
+def test_raymap_imports_and_selects_without_pyarrow_or_numpy(map_path):
+    script = textwrap.dedent(
+        f"""
+        import sys
+        sys.modules["pyarrow"] = None   # any import of them fails
+        sys.modules["numpy"] = None
+        sys.modules["polars"] = None
+        import raymap
+        m = raymap.open({map_path!r})
+        print(m.count("detected(sensor)"), len(m.select("detected(sensor)")), len(m.paths()["paths"]))
+        """
+    )
+    p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    n, k, paths = map(int, p.stdout.split())
+    assert n == k > 0 and paths > 0
+
+
+def test_the_gil_is_released_while_the_engine_works(m):
+    """A Python thread keeps running while a long call (all trajectories) works."""
+    import time
+
+    ticks = [0]
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks[0] += 1
+            time.sleep(0.001)
+
+    t = threading.Thread(target=count)
+    t.start()
+    start = time.perf_counter()
+    m.trajectories().to_pyarrow()
+    elapsed = time.perf_counter() - start
+    done.set()
+    t.join()
+    # Native code that held the GIL would never hand it over (the switch interval applies to
+    # a thread running bytecode), so the other thread would not tick at all during the call;
+    # released, it ticks about once a millisecond (fewer when the engine's threads take both
+    # cores).
+    assert elapsed > 0.2, f"the call took {elapsed:.3f} s: too short to tell"
+    assert ticks[0] >= 20, (ticks[0], elapsed)
