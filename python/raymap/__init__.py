@@ -399,8 +399,9 @@ def trace(
 ) -> dict:
     """Trace a scene (TOML) into a ray map, as ``raymap trace`` does; returns the run's
     summary (rays traced and saved, rows, hits, seconds, seed, how rays ended, flux per
-    detector). ``progress``: a bar (tqdm's, in a terminal or Jupyter, when installed), False,
-    or a callable taking (rays traced, rays in all). Ctrl-C stops the run as a time limit
+    detector). ``progress``: tqdm's bar (``tqdm.auto``: text in a terminal, a widget in
+    Jupyter where ipywidgets is installed), False, or a callable taking (rays traced, rays in
+    all). Ctrl-C stops the run as a time limit
     does, leaving a readable map with what was traced, and raises KeyboardInterrupt."""
     summary = json.loads(
         _raymap._trace(

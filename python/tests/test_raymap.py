@@ -229,6 +229,15 @@ def test_trace_writes_the_clis_map(cli, repo, tmp_path):
     assert all(t == 20000 for _, t in seen if t)
 
 
+def test_trace_shows_a_progress_bar(repo, tmp_path):
+    scene = Path(repo) / "examples" / "lens.toml"
+    script = f"import raymap; raymap.trace({str(scene)!r}, 'bar.raymap', rays=300_000, threads=1)"
+    p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    # tqdm's bar on stderr, ending at all the rays.
+    assert "tracing" in p.stderr and "100%" in p.stderr and "300k/300k" in p.stderr, p.stderr
+
+
 def test_import_zmx_is_the_clis(cli, repo, tmp_path):
     import warnings
 
