@@ -517,13 +517,15 @@ def test_the_gil_is_released_while_the_engine_works(m):
     t = threading.Thread(target=count)
     t.start()
     start = time.perf_counter()
-    m.trajectories().to_pyarrow()
+    calls = 0
+    while time.perf_counter() - start < 0.6:
+        m.trajectories().to_pyarrow()
+        calls += 1
     elapsed = time.perf_counter() - start
     done.set()
     t.join()
     # Native code that held the GIL would never hand it over (the switch interval applies to
-    # a thread running bytecode), so the other thread would not tick at all during the call;
-    # released, it ticks about once a millisecond (fewer when the engine's threads take both
-    # cores).
-    assert elapsed > 0.2, f"the call took {elapsed:.3f} s: too short to tell"
-    assert ticks[0] >= 20, (ticks[0], elapsed)
+    # a thread running bytecode), so the other thread could tick only between calls, about
+    # once a call; released, it ticks about once a millisecond (fewer when the engine's
+    # threads take both cores).
+    assert ticks[0] >= 20 + 2 * calls, (ticks[0], calls, elapsed)
