@@ -42,30 +42,16 @@ pub fn export(a: ExportArgs<'_>) -> Result<()> {
     let prepare = |b| -> Result<_> { Ok(preparer.prepare(b)?) };
     let add = |chunk| -> Result<()> { Ok(out.add(chunk)?) };
     // With a limit, a sample of whole chunks where the selection holds more.
-    let sample = match a.limit {
-        Some(limit) => {
-            let sample = raymap_sql::sample::draw(&selector, node.as_ref(), limit)?;
-            raymap_sql::rays::for_each_chunk_of(map, &sample.ids, prepare, add)?;
-            Some(sample)
-        }
-        None => {
-            raymap_sql::rays::for_each_selected_chunk(&selector, node.as_ref(), prepare, add)?;
-            None
-        }
-    };
+    let sample =
+        raymap_sql::rays::for_each_chunk_up_to(&selector, node.as_ref(), a.limit, prepare, add)?;
     let done = out.finish()?;
     let (exported, segments, what) = (done.rays, done.segments, done.what);
     outln!(
         "exported {exported} rays ({segments} segments) to {} ({what})",
         a.output.display()
     );
-    if let Some(s) = sample.filter(|s| (s.ids.len() as u64) < s.selected) {
-        outln!(
-            "{} of {} selected rays: {}",
-            s.ids.len(),
-            s.selected,
-            s.description()
-        );
+    if let Some(line) = sample.and_then(|s| s.shortfall()) {
+        outln!("{line}");
     }
     Ok(())
 }

@@ -227,23 +227,9 @@ impl RayMap {
                 }
                 Ok(())
             };
-            let mut note = String::new();
-            match limit {
-                Some(limit) => {
-                    let sample =
-                        raymap_sql::sample::draw(s, node.as_ref(), limit).map_err(error::sql)?;
-                    raymap_sql::rays::for_each_chunk_of(map, &sample.ids, prepare, add)?;
-                    if (sample.ids.len() as u64) < sample.selected {
-                        note = format!(
-                            "{} of {} selected rays: {}",
-                            sample.ids.len(),
-                            sample.selected,
-                            sample.description()
-                        );
-                    }
-                }
-                None => raymap_sql::rays::for_each_selected_chunk(s, node.as_ref(), prepare, add)?,
-            }
+            let sample =
+                raymap_sql::rays::for_each_chunk_up_to(s, node.as_ref(), limit, prepare, add)?;
+            let note = sample.and_then(|s| s.shortfall()).unwrap_or_default();
             Ok((
                 Stream::of_batches(raymap_view::table::trajectory_schema(), batches),
                 note,
@@ -383,13 +369,7 @@ fn export(
     let preparer = out.preparer();
     let prepare = |b| -> Result<_, Fail> { Ok(preparer.prepare(b)?) };
     let add = |chunk| -> Result<(), Fail> { Ok(out.add(chunk)?) };
-    match limit {
-        Some(limit) => {
-            let sample = raymap_sql::sample::draw(s, node.as_ref(), limit).map_err(error::sql)?;
-            raymap_sql::rays::for_each_chunk_of(map, &sample.ids, prepare, add)?;
-        }
-        None => raymap_sql::rays::for_each_selected_chunk(s, node.as_ref(), prepare, add)?,
-    }
+    raymap_sql::rays::for_each_chunk_up_to(s, node.as_ref(), limit, prepare, add)?;
     let done = out.finish().map_err(error::view)?;
     Ok(format!(
         "exported {} rays ({} segments) to {} ({})",

@@ -692,11 +692,11 @@ pub async fn export(state: Arc<State>, q: Query) -> Answer {
             };
             let mut out =
                 raymap_view::export::Exporter::create(&path, manifest, &scene, colour_by, picture)?;
-            let sample = raymap_sql::sample::draw(&s, node.as_ref(), limit)?;
             let preparer = out.preparer();
-            raymap_sql::rays::for_each_chunk_of(
-                map,
-                &sample.ids,
+            raymap_sql::rays::for_each_chunk_up_to(
+                &s,
+                node.as_ref(),
+                Some(limit),
                 |b| preparer.prepare(b).map_err(Error::from),
                 |chunk| out.add(chunk).map_err(Error::from),
             )?;

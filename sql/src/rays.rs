@@ -141,6 +141,30 @@ pub fn for_each_chunk_of<T: Send, E: From<Error> + Send>(
     )
 }
 
+/// The chunks of up to `limit` selected rays (every saved ray without a criterion), as
+/// exports take them: with a limit, the rays [`crate::sample::draw`] draws (all of them where
+/// they are no more, else a sample of whole chunks) through [`for_each_chunk_of`], and what
+/// was drawn comes back; without, [`for_each_selected_chunk`].
+pub fn for_each_chunk_up_to<T: Send, E: From<Error> + Send>(
+    selector: &Selector,
+    criterion: Option<&Node>,
+    limit: Option<usize>,
+    prepare: impl Fn(ChunkBatches) -> std::result::Result<T, E> + Sync,
+    each: impl FnMut(T) -> std::result::Result<(), E>,
+) -> std::result::Result<Option<crate::sample::Sample>, E> {
+    match limit {
+        Some(limit) => {
+            let sample = crate::sample::draw(selector, criterion, limit)?;
+            for_each_chunk_of(selector.map(), &sample.ids, prepare, each)?;
+            Ok(Some(sample))
+        }
+        None => {
+            for_each_selected_chunk(selector, criterion, prepare, each)?;
+            Ok(None)
+        }
+    }
+}
+
 /// [`for_each_chunk_of`] of every selected ray (every saved ray without a criterion),
 /// streamed: the ids come from the query in order and a window of chunks is handed on as
 /// soon as the ids pass it, so memory holds a window of chunks, not the selection.

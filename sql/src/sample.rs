@@ -34,6 +34,19 @@ pub struct Sample {
 }
 
 impl Sample {
+    /// What a limit left out, as the exports say it (`N of M selected rays: ...`); `None`
+    /// where the sample holds every selected ray.
+    pub fn shortfall(&self) -> Option<String> {
+        ((self.ids.len() as u64) < self.selected).then(|| {
+            format!(
+                "{} of {} selected rays: {}",
+                self.ids.len(),
+                self.selected,
+                self.description()
+            )
+        })
+    }
+
     /// One line for the answer's header.
     pub fn description(&self) -> String {
         if self.ids.len() as u64 >= self.selected {
