@@ -230,6 +230,41 @@ pub fn write_indexed_map(
     RayMap::open(dir).expect("open")
 }
 
+/// A map of `n` rays made by `ray(id)` one chunk at a time (ids 0..n, no path cap), so that
+/// a large map is written without holding its rays.
+pub fn write_generated_map(
+    dir: &Path,
+    n: u64,
+    chunk_rays: u32,
+    part_chunks: u32,
+    ray: impl Fn(u64) -> RayRecord,
+) -> RayMap {
+    let mut run = RunInfo::new(ColourSpace::Rgb, 1, n);
+    run.chunk_rays = chunk_rays;
+    run.part_chunks = part_chunks;
+    let writer = MapWriter::create(dir, Manifest::new(dictionary(), "test"), run).expect("create");
+    let per_part = u64::from(chunk_rays * part_chunks);
+    for p in 0..n.div_ceil(per_part) {
+        let mut part = writer.part(p as u32).expect("part");
+        let mut b = ChunkBuilder::new(3);
+        b.start_part_capped(0, p as u32, usize::MAX);
+        let ids = p * per_part..((p + 1) * per_part).min(n);
+        for from in ids.clone().step_by(chunk_rays as usize) {
+            for id in from..(from + u64::from(chunk_rays)).min(ids.end) {
+                b.push(&ray(id)).expect("push");
+            }
+            part.write_chunk(&b.finish().expect("finish"))
+                .expect("write");
+        }
+        if let Some(paths) = b.take_paths().expect("paths") {
+            part.set_paths(paths);
+        }
+        part.finish().expect("part finish");
+    }
+    writer.finish(n, Default::default()).expect("finish");
+    RayMap::open(dir).expect("open")
+}
+
 /// Random path expressions (the inside of `path(..)`): steps of event sets at places,
 /// object and face name patterns, `any`, repetitions, groups and alternations.
 pub fn pattern() -> impl Strategy<Value = String> {
