@@ -40,7 +40,11 @@ fn vertex(events: u32, place: Option<(u16, u16)>) -> Vertex {
 
 /// Ray `id`: one in ten crosses `barrel.inner`, the others `lens.front`; two paths in all.
 fn ray(id: u64) -> RayRecord {
-    let place = if id % 10 == 0 { (1, 0) } else { (0, 0) };
+    let place = if id.is_multiple_of(10) {
+        (1, 0)
+    } else {
+        (0, 0)
+    };
     RayRecord {
         id,
         source: 0,
