@@ -1,7 +1,6 @@
 //! What a ray map holds and what it costs on disk: `raymap info`'s figures, for the CLI's
 //! text and JSON and for the Python module's `info()`.
 
-use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use serde_json::{Value, json};
@@ -192,14 +191,8 @@ impl Description {
 /// bytes; a path table that does not read costs its part the index (said in `warnings`).
 fn path_index(map: &RayMap, warnings: &mut Vec<String>) -> Result<PathIndexInfo> {
     let mut out = PathIndexInfo::default();
-    let sizes: HashMap<String, u64> = store::list_sizes(&map.root().join(crate::paths::PATHS_DIR))?
-        .into_iter()
-        .collect();
-    let tables: Vec<&PathBuf> = map
-        .parts()
-        .iter()
-        .filter_map(|p| p.paths.as_ref())
-        .collect();
+    let tables: Vec<&crate::reader::Part> =
+        map.parts().iter().filter(|p| p.paths.is_some()).collect();
     // Side by side: on a store each table is a request, which one after another cost the
     // round trip each (a local disk answers at once, one table after another).
     let workers = if store::is_remote(map.root()) {
@@ -208,9 +201,9 @@ fn path_index(map: &RayMap, warnings: &mut Vec<String>) -> Result<PathIndexInfo>
         1
     };
     let read = store::parallel_map(tables.len(), workers, |i| {
-        crate::reader::read_path_table(tables[i])
+        tables[i].path_table().unwrap_or_else(|| Ok(Vec::new()))
     });
-    for (path, table) in tables.into_iter().zip(read) {
+    for (part, table) in tables.into_iter().zip(read) {
         let table = match table {
             Ok(t) => t,
             Err(e) => {
@@ -221,11 +214,7 @@ fn path_index(map: &RayMap, warnings: &mut Vec<String>) -> Result<PathIndexInfo>
             }
         };
         out.parts += 1;
-        out.bytes += path
-            .file_name()
-            .and_then(|n| sizes.get(n.to_string_lossy().as_ref()))
-            .copied()
-            .unwrap_or(0);
+        out.bytes += part.paths_bytes;
         out.paths += table.len() as u64;
         out.rays += table.iter().map(|p| p.rays).sum::<u64>();
     }

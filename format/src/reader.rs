@@ -59,6 +59,8 @@ pub struct Part {
     pub files: BTreeMap<Table, TableFile>,
     /// The part's path table (`paths/`, format 1.3), when it has one.
     pub paths: Option<PathBuf>,
+    /// Its size in bytes, as listed when the map was opened (0 without one).
+    pub paths_bytes: u64,
 }
 
 impl Part {
@@ -144,6 +146,13 @@ impl Part {
             ));
         }
         Ok(out)
+    }
+
+    /// The part's path table, `None` where it has none. Read with the size listed when the
+    /// map was opened: on a store, one request.
+    pub fn path_table(&self) -> Option<Result<Vec<TablePath>>> {
+        let path = self.paths.as_ref()?;
+        Some(store::open_sized(path, self.paths_bytes).and_then(|f| path_table_of(path, f)))
     }
 
     /// The first and last ray id of the part (`None` for a part without rays).
@@ -667,8 +676,8 @@ impl RayMap {
             for t in Table::ALL {
                 part.file(t).check_pages(None)?;
             }
-            if let Some(path) = &part.paths {
-                read_path_table(path)?;
+            if let Some(table) = part.path_table() {
+                table?;
             }
             Ok(())
         })
@@ -690,8 +699,8 @@ impl RayMap {
             for c in self.chunks.iter().filter(|c| c.part == pi) {
                 rays += self.chunk_rays(c)?.len() as u64;
             }
-            if let Some(path) = &self.parts[pi].paths {
-                read_path_table(path)?;
+            if let Some(table) = self.parts[pi].path_table() {
+                table?;
             }
             Ok::<u64, Error>(rays)
         });
@@ -759,7 +768,10 @@ pub struct TablePath {
 /// A part's path table, path by path in file order; damage (a wrong schema, steps out of
 /// order) is an error naming the file.
 pub fn read_path_table(path: &Path) -> Result<Vec<TablePath>> {
-    let file = store::open(path)?;
+    path_table_of(path, store::open(path)?)
+}
+
+fn path_table_of(path: &Path, file: Source) -> Result<Vec<TablePath>> {
     let expected = crate::paths::paths_schema();
     let mut out: Vec<TablePath> = Vec::new();
     for batch in crate::page::read_small_table(path, file)? {
@@ -864,12 +876,16 @@ fn open_parts(
             }
             match first_error {
                 Some(e) => Err(e),
-                None if opened.len() == tables => Ok(Part {
-                    run: c.0,
-                    index: c.1,
-                    files: opened,
-                    paths: Some(root.join(PATHS_DIR).join(&c.2)).filter(|p| sizes.contains_key(p)),
-                }),
+                None if opened.len() == tables => {
+                    let (paths, paths_bytes) = path_table_in(root, &c.2, sizes);
+                    Ok(Part {
+                        run: c.0,
+                        index: c.1,
+                        files: opened,
+                        paths,
+                        paths_bytes,
+                    })
+                }
                 // A run the manifest lacks or a missing file: the local path's message.
                 None => open(c),
             }
@@ -905,13 +921,27 @@ fn open_part(
         };
         files.insert(t, open_table_file(&path, t, bytes)?);
     }
-    let paths = Some(root.join(PATHS_DIR).join(name)).filter(|p| sizes.contains_key(p));
+    let (paths, paths_bytes) = path_table_in(root, name, sizes);
     Ok(Part {
         run,
         index,
         files,
         paths,
+        paths_bytes,
     })
+}
+
+/// The path table of the part named `name` and its size, where the listing has one.
+fn path_table_in(
+    root: &Path,
+    name: &str,
+    sizes: &BTreeMap<PathBuf, u64>,
+) -> (Option<PathBuf>, u64) {
+    let path = root.join(PATHS_DIR).join(name);
+    match sizes.get(&path) {
+        Some(&bytes) => (Some(path), bytes),
+        None => (None, 0),
+    }
 }
 
 fn open_table_file(path: &Path, table: Table, bytes: u64) -> Result<TableFile> {

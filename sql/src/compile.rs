@@ -164,8 +164,8 @@ fn pattern_keys(node: &Node, cover: &IndexCoverage) -> Result<Vec<(Leaf, Vec<u64
     if out.is_empty() {
         return Ok(out);
     }
-    for path in cover.parts.iter().filter_map(|p| p.paths.as_ref()) {
-        for p in raymap_format::reader::read_path_table(path)? {
+    for table in cover.parts.iter().filter_map(|p| p.path_table()) {
+        for p in table? {
             let steps: Vec<_> = p
                 .steps
                 .iter()
