@@ -252,6 +252,8 @@ fn a_map_traced_into_s3_reads_as_the_local_one() {
         vec!["verify"],
         vec!["select", criterion, "--count"],
         vec!["select", "detected(sensor)", "--limit", "20"],
+        // Decided on the path tables alone, which a store's scan reads side by side.
+        vec!["select", "refraction(lens1) >= 2", "--limit", "1000"],
         vec!["sql", "SELECT count(*) AS n, sum(flux) AS f FROM hits"],
         vec![
             "sql",

@@ -34,6 +34,7 @@ use datafusion::common::runtime::SpawnedTask;
 use datafusion::common::tree_node::TreeNodeRecursion;
 use datafusion::common::{DFSchema, DataFusionError, internal_err};
 use datafusion::datasource::TableType;
+use datafusion::execution::session_state::{SessionState, SessionStateBuilder};
 use datafusion::execution::{SendableRecordBatchStream, TaskContext};
 use datafusion::logical_expr::Expr;
 use datafusion::physical_expr::{
@@ -51,6 +52,8 @@ use std::fmt;
 use std::sync::Arc;
 
 type DfResult<T> = datafusion::error::Result<T>;
+/// Per-row tests (a leaf's expressions), physical over a scan's schema.
+type Tests = Vec<Arc<dyn PhysicalExpr>>;
 
 /// Where a leaf's value comes from.
 #[derive(Debug, Clone)]
@@ -375,7 +378,15 @@ impl PerRaySelection {
         ) else {
             return Ok(None);
         };
-        let (plan, tests) = scan_for(state, &self.tables.paths, "path", &["rays"], rows).await?;
+        let (plan, tests) = scan_partitioned(
+            state,
+            self.tables.paths_partitions,
+            &self.tables.paths,
+            "path",
+            &["rays"],
+            rows,
+        )
+        .await?;
         let side = PathSide {
             plan,
             tests,
@@ -467,15 +478,16 @@ fn intersect(a: &[(u64, u64)], b: &[(u64, u64)]) -> Vec<(u64, u64)> {
     out
 }
 
-/// Scan `provider` with `key` first, then `extra`, then the columns `exprs` read; the exprs
-/// as physical expressions over the scan's schema.
-async fn scan_for(
+/// The columns a scan of `provider` reads for `key`, `extra` and `exprs`, and `exprs` made
+/// physical over them, without scanning (which, for a listing table, lists its files and
+/// reads their footers).
+fn projection_for(
     state: &dyn Session,
     provider: &Arc<dyn TableProvider>,
     key: &str,
     extra: &[&str],
     exprs: &[Expr],
-) -> DfResult<(Arc<dyn ExecutionPlan>, Vec<Arc<dyn PhysicalExpr>>)> {
+) -> DfResult<(Vec<usize>, Tests)> {
     let schema = provider.schema();
     let mut projection = vec![schema.index_of(key)?];
     let names = extra
@@ -493,13 +505,48 @@ async fn scan_for(
             projection.push(i);
         }
     }
-    let plan = provider.scan(state, Some(&projection), &[], None).await?;
-    let df_schema = DFSchema::try_from(plan.schema().as_ref().clone())?;
+    let df_schema = DFSchema::try_from(schema.project(&projection)?)?;
     let physical = exprs
         .iter()
         .map(|e| state.create_physical_expr(e.clone(), &df_schema))
         .collect::<DfResult<Vec<_>>>()?;
+    Ok((projection, physical))
+}
+
+/// Scan `provider` with `key` first, then `extra`, then the columns `exprs` read; the exprs
+/// as physical expressions over the scan's schema.
+async fn scan_for(
+    state: &dyn Session,
+    provider: &Arc<dyn TableProvider>,
+    key: &str,
+    extra: &[&str],
+    exprs: &[Expr],
+) -> DfResult<(Arc<dyn ExecutionPlan>, Tests)> {
+    let (projection, physical) = projection_for(state, provider, key, extra, exprs)?;
+    let plan = provider.scan(state, Some(&projection), &[], None).await?;
     Ok((plan, physical))
+}
+
+/// [`scan_for`] with `partitions` partitions instead of the session's, where given.
+async fn scan_partitioned(
+    state: &dyn Session,
+    partitions: Option<usize>,
+    provider: &Arc<dyn TableProvider>,
+    key: &str,
+    extra: &[&str],
+    exprs: &[Expr],
+) -> DfResult<(Arc<dyn ExecutionPlan>, Tests)> {
+    let session = state.as_any().downcast_ref::<SessionState>();
+    match (partitions, session) {
+        (Some(n), Some(s)) if n != s.config().target_partitions() => {
+            let config = s.config().clone().with_target_partitions(n);
+            let wider = SessionStateBuilder::new_from_existing(s.clone())
+                .with_config(config)
+                .build();
+            scan_for(&wider, provider, key, extra, exprs).await
+        }
+        _ => scan_for(state, provider, key, extra, exprs).await,
+    }
 }
 
 #[async_trait]
@@ -541,11 +588,33 @@ impl TableProvider for PerRaySelection {
                 Input::Hits => &self.tables.hits,
                 _ => &self.tables.segments,
             };
-            let (plan, tests) = scan_for(state, provider, "ray_id", &[], rows).await?;
+            // Rows are read for the rays the index leaves undecided only: a map the index
+            // covers whole is not scanned (not even planned: a plan of a listing table has
+            // read every file's footer, a request each on a store).
+            let undecided = match (table, index) {
+                (Input::Segments, Some(cover)) => !cover.unindexed.is_empty(),
+                _ => true,
+            };
+            let (plan, tests) = if undecided {
+                let (plan, tests) = scan_for(state, provider, "ray_id", &[], rows).await?;
+                (Some(plan), tests)
+            } else {
+                (
+                    None,
+                    projection_for(state, provider, "ray_id", &[], rows)?.1,
+                )
+            };
             let (paths, child) = match (table, index) {
                 (Input::Segments, Some(cover)) => {
-                    let (paths, path_tests) =
-                        scan_for(state, &self.tables.paths, "path", &[], rows).await?;
+                    let (paths, path_tests) = scan_partitioned(
+                        state,
+                        self.tables.paths_partitions,
+                        &self.tables.paths,
+                        "path",
+                        &[],
+                        rows,
+                    )
+                    .await?;
                     let side = PathSide {
                         plan: paths,
                         tests: path_tests,
@@ -555,12 +624,15 @@ impl TableProvider for PerRaySelection {
                         }),
                         values: Arc::new(tokio::sync::OnceCell::new()),
                     };
-                    let child = (!cover.unindexed.is_empty())
-                        .then(|| self.restricted(plan, Some(&cover.unindexed), state))
+                    let child = plan
+                        .map(|plan| self.restricted(plan, Some(&cover.unindexed), state))
                         .transpose()?;
                     (Some(side), child)
                 }
-                _ => (None, Some(self.restricted(plan, None, state)?)),
+                _ => (
+                    None,
+                    plan.map(|p| self.restricted(p, None, state)).transpose()?,
+                ),
             };
             let child = child.map(|c| {
                 children.push(c);

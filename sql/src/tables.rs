@@ -115,6 +115,10 @@ pub struct MapTables {
     pub index: Option<Arc<IndexCoverage>>,
     /// [`QueryOptions::path_index_always`].
     pub index_always: bool,
+    /// For a map on an object store, how many path tables a scan reads side by side (one
+    /// partition each): they are a few kilobytes, so their requests, not their bytes, take
+    /// the time. `None` for a local map: the session's partitions.
+    pub paths_partitions: Option<usize>,
 }
 
 /// What a map's path index covers: the parts with a path table, and the ray-id ranges whose
@@ -192,6 +196,10 @@ pub fn map_tables(map: &RayMap, options: QueryOptions) -> Result<MapTables> {
             .flatten()
             .map(Arc::new),
         index_always: options.path_index_always,
+        paths_partitions: raymap_format::store::is_remote(map.root()).then(|| {
+            let tables = map.parts().iter().filter(|p| p.paths.is_some()).count();
+            tables.clamp(1, raymap_format::store::requests_in_flight())
+        }),
     })
 }
 
