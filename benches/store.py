@@ -3,10 +3,14 @@
 
     cargo build --release -p raymap-cli                 # or RAYMAP=path/to/raymap
     .ci/deps                                            # moto[server]
-    python3 benches/store.py [--rays 4000000] [--latency-ms 20]
+    python3 benches/store.py [--rays 4000000] [--latency-ms 20] [--store moto|s3s-fs]
 
-Starts moto's S3 server on 127.0.0.1 (on this machine: its cores serve the store too, so the
-store's figures are what a store next to the machine costs, not a remote one), traces
+Starts an S3 server on 127.0.0.1 (on this machine: its cores serve the store too, so the
+store's figures are what a store next to the machine costs, not a remote one): moto's
+(Python; about 4 ms of this machine's CPU a request), or with `--store s3s-fs` the s3s
+project's file-system server (Rust, async; `cargo install s3s-fs@0.14.1 --features binary
+--locked`, or S3S_FS=path/to/s3s-fs), whose own cost per request is small beside a real
+store's latency. Then it traces
 examples/lens.toml (all rays saved) into a local directory and into s3://bench/..., as one
 map and as 2 shards merged in the store, and times the suite's selective and whole-tree
 criteria on both. Prints a Markdown table of wall seconds.
@@ -77,13 +81,23 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--rays", type=int, default=4_000_000)
     ap.add_argument("--latency-ms", type=float, default=0.0)
+    ap.add_argument("--store", choices=["moto", "s3s-fs"], default="moto")
     a = ap.parse_args()
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
-    moto = subprocess.Popen([sys.executable, "-m", "moto.server", "-H", "127.0.0.1", "-p", str(port)],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     tmp = tempfile.mkdtemp(prefix="raymap-store-bench-")
+    if a.store == "moto":
+        server = [sys.executable, "-m", "moto.server", "-H", "127.0.0.1", "-p", str(port)]
+    else:
+        exe = os.environ.get("S3S_FS") or shutil.which("s3s-fs")
+        if not exe:
+            sys.exit("--store s3s-fs: no s3s-fs on PATH (cargo install s3s-fs@0.14.1 --features binary --locked)")
+        root = os.path.join(tmp, "store")
+        os.makedirs(os.path.join(root, "bench"))  # a bucket is a directory
+        server = [exe, "--host", "127.0.0.1", "--port", str(port),
+                  "--access-key", "bench", "--secret-key", "bench", root]
+    moto = subprocess.Popen(server, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         for _ in range(100):
             try:
@@ -91,8 +105,9 @@ def main():
                 break
             except OSError:
                 time.sleep(0.1)
-        import urllib.request
-        urllib.request.urlopen(urllib.request.Request(f"http://127.0.0.1:{port}/bench", method="PUT"))
+        if a.store == "moto":
+            import urllib.request
+            urllib.request.urlopen(urllib.request.Request(f"http://127.0.0.1:{port}/bench", method="PUT"))
         via = latency_proxy(port, a.latency_ms / 1000) if a.latency_ms else port
         env = dict(os.environ, AWS_ENDPOINT_URL=f"http://127.0.0.1:{via}", AWS_ALLOW_HTTP="true",
                    AWS_ACCESS_KEY_ID="bench", AWS_SECRET_ACCESS_KEY="bench", AWS_REGION="us-east-1")
@@ -138,9 +153,9 @@ def main():
                 sys.exit(f"{what}: the answers differ\n{ol}\n{os3}")
             rows.append((what, tl, ts))
         print(f"{os.cpu_count()} cores, {platform.processor() or platform.machine()}; "
-              f"moto S3 server on the same machine"
+              f"{a.store} S3 server on the same machine"
               + (f", {a.latency_ms:g} ms added to each request" if a.latency_ms else "") + "\n")
-        print("| step | local disk (s) | moto S3 on 127.0.0.1 (s) |")
+        print(f"| step | local disk (s) | {a.store} S3 on 127.0.0.1 (s) |")
         print("|---|---|---|")
         for what, tl, ts in rows:
             print(f"| {what} | {tl:.2f} | {ts:.2f} |")
