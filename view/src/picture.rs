@@ -651,16 +651,6 @@ impl Canvas for Raster {
     }
 }
 
-/// `y.floor()` without the call to libm that `floor` is on a target without SSE 4.1: the
-/// same value for every finite `y` of a picture's coordinates.
-fn floor(y: f64) -> f64 {
-    if y.abs() >= 4_503_599_627_370_496.0 || y.is_nan() {
-        return y.floor();
-    }
-    let t = y as i64 as f64;
-    if t > y { t - 1.0 } else { t }
-}
-
 /// Rows `first_row..first_row + rows` of a raster's pixels, which a line is drawn into
 /// where it crosses them.
 struct Band<'a> {
@@ -725,37 +715,65 @@ impl Band<'_> {
             f32::from(colour[2]),
             0.0,
         ];
+        let alpha = alpha.min(1.0) as f32;
         let (width, rows, first) = (self.width as i64, self.rows as i64, self.first_row as i64);
+        // The minor coordinate of each step in 32.32 fixed point, from the line's own first
+        // step: integer steps, so that a step has the same value whichever band walks it
+        // (and no floor per step: its integer part is the pixel, its fraction the weight).
+        let first_step = a[0].round() as i64;
+        let y_first = fixed(a[1] + gradient * (first_step as f64 - a[0]));
+        let g = fixed(gradient);
+        let at = |x: i64| y_first.wrapping_add(g.wrapping_mul(x - first_step));
         // The pixels of each step: in a steep line the step is a row of the band and the
         // two pixels are neighbours in it; otherwise the step is a column and the pixels
         // are one above the other.
         if steep {
-            for x in start.max(first)..=end.min(first + rows - 1) {
-                let y = a[1] + gradient * (x as f64 - a[0]);
-                let yf = floor(y);
-                let frac = y - yf;
-                let y0 = yf as i64;
+            let (s, e) = (start.max(first), end.min(first + rows - 1));
+            let mut y = at(s);
+            for x in s..=e {
+                let (y0, w1) = (y >> 32, alpha * fraction(y));
                 let row = &mut self.rgb
                     [((x - first) * width) as usize..((x - first + 1) * width) as usize];
-                for (px, w) in [(y0, alpha * (1.0 - frac)), (y0 + 1, alpha * frac)] {
-                    if px >= 0 && px < width && w > 0.0 {
-                        blend4(&mut row[px as usize], c, w);
-                    }
+                if let Some(p) = usize::try_from(y0).ok().and_then(|i| row.get_mut(i)) {
+                    blend_f32(p, c, alpha - w1);
                 }
+                if let Some(p) = usize::try_from(y0 + 1).ok().and_then(|i| row.get_mut(i)) {
+                    blend_f32(p, c, w1);
+                }
+                y = y.wrapping_add(g);
             }
         } else {
-            for x in start.max(0)..=end.min(width - 1) {
-                let y = a[1] + gradient * (x as f64 - a[0]);
-                let yf = floor(y);
-                let frac = y - yf;
-                let r0 = yf as i64 - first;
-                for (r, w) in [(r0, alpha * (1.0 - frac)), (r0 + 1, alpha * frac)] {
-                    if r >= 0 && r < rows && w > 0.0 {
-                        blend4(&mut self.rgb[(r * width + x) as usize], c, w);
-                    }
+            let (s, e) = (start.max(0), end.min(width - 1));
+            let mut y = at(s);
+            for x in s..=e {
+                let (r0, w1) = ((y >> 32) - first, alpha * fraction(y));
+                if (0..rows).contains(&r0) {
+                    blend_f32(&mut self.rgb[(r0 * width + x) as usize], c, alpha - w1);
                 }
+                if (0..rows).contains(&(r0 + 1)) {
+                    blend_f32(&mut self.rgb[((r0 + 1) * width + x) as usize], c, w1);
+                }
+                y = y.wrapping_add(g);
             }
         }
+    }
+}
+
+/// `v` in 32.32 fixed point (a picture's coordinates are far inside its range).
+fn fixed(v: f64) -> i64 {
+    (v * 4_294_967_296.0).round() as i64
+}
+
+/// The fractional part of a 32.32 fixed-point value, in [0, 1] (f32 rounds the largest up).
+fn fraction(v: i64) -> f32 {
+    (v as u32) as f32 * (1.0 / 4_294_967_296.0)
+}
+
+/// `pixel` blended toward `colour` by `a` (in [0, 1]).
+#[inline(always)]
+fn blend_f32(pixel: &mut [f32; 4], colour: [f32; 4], a: f32) {
+    for k in 0..4 {
+        pixel[k] += (colour[k] - pixel[k]) * a;
     }
 }
 
