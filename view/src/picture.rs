@@ -610,10 +610,34 @@ impl Canvas for Raster {
     fn lines(&mut self, lines: &[Line], alpha: f64) {
         use rayon::prelude::*;
         let (width, height) = (self.width, self.height);
+        // Each band's lines, in the lines' order: found once here rather than by every band
+        // testing every line. A line's steps reach half a pixel past its ends, and its pixels
+        // one row below its y: two rows of margin.
+        let bands = height.div_ceil(BAND_ROWS);
+        let mut of_band: Vec<Vec<u32>> = vec![Vec::new(); bands];
+        for (i, l) in lines.iter().enumerate() {
+            let (y0, y1) = (l.a[1].min(l.b[1]), l.a[1].max(l.b[1]));
+            // A range of bands that holds every band the test below keeps.
+            let band_of = |y: f64| ((y / BAND_ROWS as f64).max(0.0) as usize).min(bands - 1);
+            for (k, band) in of_band
+                .iter_mut()
+                .enumerate()
+                .take(band_of(y1 + 2.0) + 1)
+                .skip(band_of(y0 - 2.0 - BAND_ROWS as f64))
+            {
+                let first_row = k * BAND_ROWS;
+                let rows = BAND_ROWS.min(height - first_row);
+                let (lo, hi) = (first_row as f64 - 2.0, (first_row + rows) as f64 + 2.0);
+                if y1 >= lo && y0 <= hi {
+                    band.push(i as u32);
+                }
+            }
+        }
         self.rgb
             .par_chunks_mut(BAND_ROWS * width)
+            .zip(of_band.par_iter())
             .enumerate()
-            .for_each(|(k, rgb)| {
+            .for_each(|(k, (rgb, of_band))| {
                 let first_row = k * BAND_ROWS;
                 let mut band = Band {
                     rgb,
@@ -621,13 +645,8 @@ impl Canvas for Raster {
                     first_row,
                     rows: BAND_ROWS.min(height - first_row),
                 };
-                // A line's steps reach half a pixel past its ends, and its pixels one row
-                // below its y: two rows of margin.
-                let (lo, hi) = (first_row as f64 - 2.0, (first_row + band.rows) as f64 + 2.0);
-                for l in lines {
-                    if l.a[1].max(l.b[1]) < lo || l.a[1].min(l.b[1]) > hi {
-                        continue;
-                    }
+                for &i in of_band {
+                    let l = &lines[i as usize];
                     band.line(l.a, l.b, l.colour, alpha);
                 }
             });
