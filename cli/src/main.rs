@@ -17,6 +17,7 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand, ValueEnum};
+use raymap_engine::ray_states::PolarizationState;
 use raymap_engine::{ColourMode, Scene, TraceOptions};
 
 #[derive(Parser, Debug)]
@@ -295,6 +296,11 @@ enum Command {
         /// Requests that may do work at once; the others wait.
         #[arg(long, default_value_t = 4)]
         slots: usize,
+        /// A served map's scene (repeatable): a ray's report then shows its polarization
+        /// state on each segment, traced again as `raymap report --scene` does, for the
+        /// maps traced from one of these scenes.
+        #[arg(long, value_name = "SCENE")]
+        scene: Vec<PathBuf>,
         #[command(flatten)]
         query: query::OpenArgs,
     },
@@ -787,6 +793,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             bind,
             open,
             slots,
+            scene,
             query,
         } => {
             if !bind.is_loopback() {
@@ -802,6 +809,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 query: query::options(query)?,
                 skip_damaged: query.skip_damaged,
                 slots,
+                ray_states: serve_states(&scene)?,
             };
             raymap_serve::run(options, |l| {
                 if l.maps == 0 {
@@ -1103,69 +1111,54 @@ fn run(cli: Cli) -> Result<ExitCode> {
     }
 }
 
-/// A ray's polarization state after one vertex: a pure state (degree of polarization 1).
-#[derive(serde::Serialize)]
-struct PolarizationState {
-    vertex: usize,
-    azimuth_deg: f64,
-    ellipticity_deg: f64,
-    /// Normalized Stokes `S1, S2, S3` in the same frame.
-    stokes: [f64; 3],
+/// The server's ray states from the scene files given to `serve --scene` (loaded now, so
+/// that a wrong one is refused at start): each map's rays are traced again from the scene
+/// that is its own.
+fn serve_states(scenes: &[PathBuf]) -> anyhow::Result<Option<raymap_serve::RayStates>> {
+    if scenes.is_empty() {
+        return Ok(None);
+    }
+    let scenes = scenes
+        .iter()
+        .map(|p| Scene::load(p))
+        .collect::<Result<Vec<_>, _>>()?;
+    let names = scenes
+        .iter()
+        .map(|s| s.path.display().to_string())
+        .collect::<Vec<_>>()
+        .join(", ");
+    Ok(Some(raymap_serve::RayStates(std::sync::Arc::new(
+        move |m: &raymap_format::RayMap, ray_id: u64, r: &raymap_format::report::RayReport| {
+            let scene = scenes
+                .iter()
+                .find(|s| raymap_engine::ray_states::is_scene_of(s, m.manifest()))
+                .ok_or_else(|| {
+                    format!(
+                        "this map was traced from none of the scenes given to --scene ({names}): names, geometry or materials differ"
+                    )
+                })?;
+            let stored: Vec<[f32; 3]> = r.vertices.iter().map(|v| v.position).collect();
+            raymap_engine::ray_states::polarization_states(scene, m.manifest(), ray_id, &stored)
+                .map_err(|e| e.to_string())
+                .and_then(|states| serde_json::to_value(states).map_err(|e| e.to_string()))
+        },
+    ))))
 }
 
-/// Re-trace ray `ray_id` of map `m` from `scene` (which must be the map's) and give the
-/// state after each vertex; refuses another scene, or a history that differs from the
-/// stored one.
+/// Re-trace ray `ray_id` of map `m` from the scene file `scene` (which must be the map's)
+/// and give the state after each vertex.
 fn report_polarization(
     m: &raymap_format::RayMap,
     scene: &std::path::Path,
     ray_id: u64,
     r: &raymap_format::report::RayReport,
 ) -> anyhow::Result<Vec<PolarizationState>> {
-    use raymap_engine::polarization::frame;
     let scene = raymap_engine::Scene::load(scene)?;
-    if raymap_engine::dictionary::dictionary(&scene) != m.manifest().scene {
-        anyhow::bail!(
-            "{}: not the scene this map was traced from (names, geometry or materials differ)",
-            scene.path.display()
-        );
-    }
-    let run = m
-        .manifest()
-        .runs
-        .iter()
-        .find(|run| ray_id >= run.first_ray_id && ray_id < run.first_ray_id + run.rays_requested)
-        .ok_or_else(|| anyhow::anyhow!("ray {ray_id} is in no run of this map"))?;
-    let (rec, fields) = raymap_engine::tracer::retrace(&scene, run, ray_id)?;
     let stored: Vec<[f32; 3]> = r.vertices.iter().map(|v| v.position).collect();
-    let again: Vec<[f32; 3]> = rec.vertices.iter().map(|v| v.position).collect();
-    if stored != again || fields.len() != rec.vertices.len() {
-        anyhow::bail!(
-            "ray {ray_id} traced again from {} does not follow its stored history (was the map traced with another version or options?)",
-            scene.path.display()
-        );
-    }
-    let p = |q: [f32; 3]| glam::DVec3::from_array(q.map(f64::from));
-    Ok(fields
-        .iter()
-        .enumerate()
-        .map(|(i, f)| {
-            // The direction of the segment that starts here (the arriving one at the end).
-            let (a, b) = if i + 1 < stored.len() {
-                (i, i + 1)
-            } else {
-                (i.saturating_sub(1), i)
-            };
-            let d = (p(stored[b]) - p(stored[a])).normalize_or_zero();
-            let (x, y) = frame(d, glam::DVec3::X);
-            let s = f.stokes(x, y);
-            let s0 = s[0].max(f64::MIN_POSITIVE);
-            PolarizationState {
-                vertex: i,
-                azimuth_deg: 0.5 * s[2].atan2(s[1]).to_degrees(),
-                ellipticity_deg: 0.5 * (s[3] / s0).clamp(-1.0, 1.0).asin().to_degrees(),
-                stokes: [s[1] / s0, s[2] / s0, s[3] / s0],
-            }
-        })
-        .collect())
+    Ok(raymap_engine::ray_states::polarization_states(
+        &scene,
+        m.manifest(),
+        ray_id,
+        &stored,
+    )?)
 }

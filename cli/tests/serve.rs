@@ -307,6 +307,9 @@ fn reports_are_the_clis(s: &Server, m: &str) {
         let obj = r.as_object_mut().expect("object");
         obj.remove("optics");
         obj.remove("text");
+        // Started without --scene: no states, and a note that says how to see them.
+        let note = obj.remove("polarization_note").expect("polarization_note");
+        assert!(note.as_str().expect("note").contains("--scene"), "{note}");
         assert_eq!(r, cli_json(&["report", m, &id.to_string(), "--json"]));
         let o = raymap(&["report", m, &id.to_string()]);
         assert_eq!(
@@ -887,4 +890,64 @@ fn the_flux_line_of_an_importance_sampled_map_sums_the_rays_weights() {
             "{c}: weights {lo} .. {hi}"
         );
     }
+}
+
+/// With the map's scene (`--scene`), a ray's report carries the polarization state after
+/// each vertex that `raymap report --scene` prints; a map traced from none of the scenes
+/// given gets a note that says so, and a scene file that does not load stops the server
+/// before it serves, naming the file.
+#[test]
+fn with_its_scene_a_rays_report_shows_its_polarization() {
+    let dir = tempfile::tempdir().expect("tmp");
+    let map = traced_lens(dir.path(), "3000");
+    let m = map.to_str().expect("utf8");
+    let lens = common::example("lens.toml");
+    let lens = lens.to_str().expect("utf8");
+    let s = Server::start_with(&map, &["--scene", lens]);
+    let ids = select_ids(m, "refraction(lens1) >= 2 and detected(sensor)");
+    assert!(ids.len() >= 3, "{ids:?}");
+    for &id in ids.iter().take(3) {
+        let r = s.get(&format!("/api/rays/{id}"));
+        assert_eq!(r.status, 200, "{}", r.text());
+        let r = r.json();
+        assert!(r.get("polarization_note").is_none(), "{r}");
+        let cli = cli_json(&["report", m, &id.to_string(), "--json", "--scene", lens]);
+        assert_eq!(r["polarization"], cli["polarization"], "ray {id}");
+        let states = r["polarization"].as_array().expect("states");
+        assert_eq!(states.len(), r["vertices"].as_array().expect("v").len());
+        // Pure states: the normalized Stokes vector has length 1.
+        for st in states {
+            let v: Vec<f64> = st["stokes"]
+                .as_array()
+                .expect("stokes")
+                .iter()
+                .map(|x| x.as_f64().expect("f"))
+                .collect();
+            let len = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            assert!((len - 1.0).abs() < 1e-9, "ray {id}: {st}");
+        }
+    }
+
+    let prism = common::example("prism.toml");
+    let other = Server::start_with(&map, &["--scene", prism.to_str().expect("utf8")]);
+    let r = other.get(&format!("/api/rays/{}", ids[0])).json();
+    assert!(r.get("polarization").is_none(), "{r}");
+    let note = r["polarization_note"].as_str().expect("note");
+    assert!(
+        note.contains("prism.toml") && note.contains("none of the scenes"),
+        "{note}"
+    );
+
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(&bad, "[simulation\n").expect("write");
+    let o = raymap(&[
+        "serve",
+        m,
+        "--port",
+        "0",
+        "--scene",
+        bad.to_str().expect("utf8"),
+    ]);
+    assert!(!o.status.success());
+    assert!(text(&o).contains("bad.toml"), "{}", text(&o));
 }

@@ -52,9 +52,10 @@ fn bounded(mut cmd: Command, limit: Duration) -> (bool, String) {
     (ok, text)
 }
 
-/// Run the browser test files `files` (under serve/web) against `raymap serve` on `map`,
-/// for at most `limit`.
-fn in_chromium(map: &Path, files: &[&str], limit: Duration) {
+/// Run the browser test files `files` (under serve/web) against `raymap serve` on `map`
+/// (started with `--scene scene` where one is given, passed on as RAYMAP_SCENE), for at most
+/// `limit`.
+fn in_chromium(map: &Path, scene: Option<&Path>, files: &[&str], limit: Duration) {
     need("node", "the browser tests run on Node's test runner");
     let chromium = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into());
     assert!(
@@ -65,8 +66,15 @@ fn in_chromium(map: &Path, files: &[&str], limit: Duration) {
         web().join("node_modules/playwright-core").is_dir(),
         "serve/web/node_modules is missing: run `npm ci --prefix serve/web` (the README's test command does)"
     );
-    let s = Server::start(map);
+    let scene_args: Vec<&str> = scene
+        .iter()
+        .flat_map(|p| ["--scene", p.to_str().expect("utf8")])
+        .collect();
+    let s = Server::start_with(map, &scene_args);
     let mut cmd = Command::new("node");
+    if let Some(p) = scene {
+        cmd.env("RAYMAP_SCENE", p);
+    }
     cmd.current_dir(web())
         .args(["--test", "--test-concurrency=1"])
         .args(files)
@@ -90,6 +98,7 @@ fn the_viewer_in_headless_chromium() {
     let map = traced_lens(dir.path(), "20000");
     in_chromium(
         &map,
+        Some(&common::example("lens.toml")),
         &["test/unit.test.mjs", "test/viewer.test.mjs"],
         Duration::from_secs(300),
     );
@@ -100,7 +109,12 @@ fn the_viewer_in_headless_chromium() {
 fn the_keypad_in_headless_chromium() {
     let dir = tempfile::tempdir().expect("tmp");
     let map = common::traced_keypad(dir.path(), None);
-    in_chromium(&map, &["test/keypad.test.mjs"], Duration::from_secs(300));
+    in_chromium(
+        &map,
+        None,
+        &["test/keypad.test.mjs"],
+        Duration::from_secs(300),
+    );
 }
 
 /// 20,000 and 200,000 rays on screen, on a lens map of 200,000: drawn, with the answer and
@@ -110,7 +124,12 @@ fn the_viewer_at_200000_rays() {
     let dir = tempfile::tempdir().expect("tmp");
     let map = traced_lens(dir.path(), "200000");
     // Software WebGL draws 200,000 rays in seconds a frame: a longer bound.
-    in_chromium(&map, &["test/scale.test.mjs"], Duration::from_secs(600));
+    in_chromium(
+        &map,
+        None,
+        &["test/scale.test.mjs"],
+        Duration::from_secs(600),
+    );
 }
 
 #[test]

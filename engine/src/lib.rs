@@ -28,6 +28,7 @@ pub mod media;
 pub mod mesh;
 pub mod optics;
 pub mod polarization;
+pub mod ray_states;
 pub mod rng;
 pub mod sampling;
 pub mod scatter;

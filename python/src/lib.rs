@@ -184,6 +184,7 @@ fn _serve(py: Python<'_>, path: PathBuf) -> PyResult<String> {
                 query: raymap_sql::QueryOptions::default(),
                 skip_damaged: false,
                 slots: 4,
+                ray_states: None,
             };
             let served = raymap_serve::run(options, move |l| {
                 let _ = ready.send(Ok(l.url.clone()));

@@ -504,11 +504,30 @@ pub async fn ray(state: Arc<State>, q: Query, id: u64) -> Answer {
                 report: &'a report::RayReport,
                 optics: Vec<report::VertexOptics>,
                 text: String,
+                #[serde(skip_serializing_if = "Option::is_none")]
+                polarization: Option<serde_json::Value>,
+                #[serde(skip_serializing_if = "Option::is_none")]
+                polarization_note: Option<String>,
             }
+            let (polarization, polarization_note) = match &st.ray_states {
+                Some(states) => match (states.0)(s.map(), id, &r) {
+                    Ok(v) => (Some(v), None),
+                    Err(why) => (None, Some(why)),
+                },
+                None => (
+                    None,
+                    Some(
+                        "the map stores no polarization: `raymap serve --scene SCENE` (the map's own scene) traces a ray again to show it"
+                            .to_string(),
+                    ),
+                ),
+            };
             let answer = RayAnswer {
                 report: &r,
                 optics: r.optics(),
                 text: r.to_string(),
+                polarization,
+                polarization_note,
             };
             serde_json::to_string(&answer)
                 .map_err(|e| Error::Io(std::io::Error::other(e.to_string())))

@@ -41,6 +41,28 @@ pub struct Options {
     pub skip_damaged: bool,
     /// Requests doing work at once (the rest wait).
     pub slots: usize,
+    /// What a ray's report adds that its map does not store (its polarization states, from
+    /// the ray traced again): given by the caller, which knows the tracer.
+    pub ray_states: Option<RayStates>,
+}
+
+/// A ray's states, computed from its map, id and stored report: a JSON array, or why not.
+pub type RayStatesFn = dyn Fn(
+        &raymap_format::RayMap,
+        u64,
+        &raymap_format::report::RayReport,
+    ) -> std::result::Result<serde_json::Value, String>
+    + Send
+    + Sync;
+
+/// [`RayStatesFn`] shared by the requests; it says nothing of itself in `Debug`.
+#[derive(Clone)]
+pub struct RayStates(pub Arc<RayStatesFn>);
+
+impl std::fmt::Debug for RayStates {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("RayStates")
+    }
 }
 
 /// Where the server listens, once it does.
@@ -108,6 +130,7 @@ pub fn run(options: Options, ready: impl FnOnce(&Listening)) -> Result<()> {
             hosts,
             any_ip_port,
             slots: Arc::new(tokio::sync::Semaphore::new(options.slots.max(1))),
+            ray_states: options.ray_states,
         });
         ready(&Listening {
             addr,

@@ -23,6 +23,8 @@ pub struct State {
     /// Queries and decodes running at once; the others wait for a slot. Each answer is
     /// capped, so memory is bounded by the slots times the largest answer.
     pub slots: Arc<Semaphore>,
+    /// The ray report's polarization states, where the server was given the scenes.
+    pub ray_states: Option<crate::RayStates>,
 }
 
 /// How long a request waits for a slot before it is answered 503.

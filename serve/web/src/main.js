@@ -523,13 +523,21 @@ async function openRay(id, drawnIndex = null) {
     head.dataset.ray = String(r.ray_id);
     head.textContent = `ray ${r.ray_id} from ${r.source}, run ${r.run ?? '-'}, ${r.colour_space}, ${fmt(r.flux_emitted_w)} W emitted, ended by ${r.ended_by.join('+')}`;
     const t = document.createElement('table');
-    t.innerHTML = '<thead><tr><th>#</th><th>events</th><th>place</th><th>AOI°</th><th>n in/out</th><th>OPL mm</th><th>flux W</th></tr></thead>';
+    // The polarization state after each vertex, where the server traced the ray again
+    // (`raymap serve --scene`); otherwise a line says how to see it.
+    const pol = Array.isArray(r.polarization) ? r.polarization : null;
+    const polHead = pol ? '<th title="azimuth of the polarization ellipse from world x projected across the ray">azimuth°</th><th title="ellipticity angle: ±45° is circular">ellipticity°</th>' : '';
+    t.innerHTML = `<thead><tr><th>#</th><th>events</th><th>place</th><th>AOI°</th><th>n in/out</th><th>OPL mm</th><th>flux W</th>${polHead}</tr></thead>`;
     const tb = document.createElement('tbody');
     r.vertices.forEach((v, k) => {
       const o = r.optics[k];
       const tr = document.createElement('tr');
       const place = v.object ? `${v.object}${v.face ? `.${v.face}` : ''}` : '';
       const cells = [k, v.events.join('+'), place, fmt(o.incidence_deg), `${fmt(o.index_before)} / ${fmt(o.index_after)}`, fmt(o.optical_path_mm, 6), fmt(v.flux_w)];
+      if (pol) {
+        const p = pol.find((x) => x.vertex === k);
+        cells.push(p ? p.azimuth_deg.toFixed(2) : '', p ? p.ellipticity_deg.toFixed(2) : '');
+      }
       for (const c of cells) { const td = document.createElement('td'); td.textContent = String(c); tr.append(td); }
       tr.title = `position ${v.position.map((x) => fmt(x, 6)).join(', ')}`;
       tr.addEventListener('click', () => {
@@ -540,7 +548,15 @@ async function openRay(id, drawnIndex = null) {
       tb.append(tr);
     });
     t.append(tb);
+    t.id = 'report-vertices';
     box.append(head, t);
+    if (!pol && r.polarization_note) {
+      const note = document.createElement('div');
+      note.id = 'report-polarization-note';
+      note.className = 'note';
+      note.textContent = `polarization: ${r.polarization_note}`;
+      box.append(note);
+    }
   } catch (e) {
     box.textContent = e.message;
   }

@@ -104,8 +104,21 @@ test('clicking a ray opens its report with its id', async () => {
   await page.waitForSelector('#report-head');
   assert.equal(Number(await page.getAttribute('#report-head', 'data-ray')), pick.ray);
   const rows = await page.locator('#report tbody tr').count();
-  const report = JSON.parse(execFileSync(BIN, ['report', MAP, String(pick.ray), '--json'], { encoding: 'utf8' }));
+  // The server was started with the map's scene (--scene): the panel shows the state after
+  // each vertex that `raymap report --scene` prints.
+  const scene = process.env.RAYMAP_SCENE;
+  assert.ok(scene, 'RAYMAP_SCENE: the scene the server was started with (cli/tests/viewer.rs passes it)');
+  const report = JSON.parse(execFileSync(BIN, ['report', MAP, String(pick.ray), '--json', '--scene', scene], { encoding: 'utf8' }));
   assert.equal(rows, report.vertices.length);
+  const heads = await page.locator('#report thead th').allTextContents();
+  const [az, el] = [heads.indexOf('azimuth°'), heads.indexOf('ellipticity°')];
+  assert.ok(az > 0 && el > 0, `the panel's columns: ${heads.join(' | ')}`);
+  assert.equal(report.polarization.length, report.vertices.length);
+  for (let k = 0; k < rows; k++) {
+    const cells = await page.locator('#report tbody tr').nth(k).locator('td').allTextContents();
+    assert.equal(cells[az], report.polarization[k].azimuth_deg.toFixed(2), `azimuth after vertex ${k}`);
+    assert.equal(cells[el], report.polarization[k].ellipticity_deg.toFixed(2), `ellipticity after vertex ${k}`);
+  }
   // The report's vertices are clickable: the view turns to the vertex.
   await page.locator('#report tbody tr').nth(1).click();
   const target = await page.evaluate(() => window.raymap.controls.target.toArray());
