@@ -1,75 +1,103 @@
-//! A 5x7 pixel font for the characters the pictures label with (digits, letters, the
-//! punctuation of criteria); anything else draws as a box. Each row is 5 bits, most significant on the left.
+//! Text in the pictures: DejaVu Sans (a subset embedded from `view/fonts/`, its licence in
+//! `view/fonts/LICENSE`), its outlines rasterized to coverage by `ab_glyph`. The same text
+//! at the same place gives the same pixels: the rasterizer is plain f32 arithmetic, no
+//! hinting and no system fonts.
 
-pub(crate) fn glyph(c: char) -> [u8; 7] {
-    match c {
-        '0' => [0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E],
-        '1' => [0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E],
-        '2' => [0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F],
-        '3' => [0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E],
-        '4' => [0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02],
-        '5' => [0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E],
-        '6' => [0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E],
-        '7' => [0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08],
-        '8' => [0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E],
-        '9' => [0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C],
-        '.' => [0, 0, 0, 0, 0, 0x0C, 0x0C],
-        '-' => [0, 0, 0, 0x1F, 0, 0, 0],
-        '+' => [0, 0x04, 0x04, 0x1F, 0x04, 0x04, 0],
-        '/' => [0, 0x01, 0x02, 0x04, 0x08, 0x10, 0],
-        '^' => [0x04, 0x0A, 0x11, 0, 0, 0, 0],
-        '_' => [0, 0, 0, 0, 0, 0, 0x1F],
-        ' ' => [0; 7],
-        ',' => [0, 0, 0, 0, 0x0C, 0x04, 0x08],
-        ':' => [0, 0x0C, 0x0C, 0, 0x0C, 0x0C, 0],
-        ';' => [0, 0x0C, 0x0C, 0, 0x0C, 0x04, 0x08],
-        '(' => [0x02, 0x04, 0x08, 0x08, 0x08, 0x04, 0x02],
-        ')' => [0x08, 0x04, 0x02, 0x02, 0x02, 0x04, 0x08],
-        '=' => [0, 0, 0x1F, 0, 0x1F, 0, 0],
-        '<' => [0x02, 0x04, 0x08, 0x10, 0x08, 0x04, 0x02],
-        '>' => [0x08, 0x04, 0x02, 0x01, 0x02, 0x04, 0x08],
-        '|' => [0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04],
-        '#' => [0x0A, 0x0A, 0x1F, 0x0A, 0x1F, 0x0A, 0x0A],
-        '%' => [0x18, 0x19, 0x02, 0x04, 0x08, 0x13, 0x03],
-        '*' => [0, 0x04, 0x15, 0x0E, 0x15, 0x04, 0],
-        '!' => [0x04, 0x04, 0x04, 0x04, 0x04, 0, 0x04],
-        '\'' | '"' => [0x04, 0x04, 0x08, 0, 0, 0, 0],
-        'e' => [0, 0, 0x0E, 0x11, 0x1F, 0x10, 0x0E],
-        'm' => [0, 0, 0x1A, 0x15, 0x15, 0x11, 0x11],
-        'W' => [0x11, 0x11, 0x11, 0x15, 0x15, 0x15, 0x0A],
-        c if c.is_ascii_alphabetic() => letter(c.to_ascii_lowercase()),
-        _ => [0x1F, 0x11, 0x11, 0x11, 0x11, 0x11, 0x1F],
+use std::sync::OnceLock;
+
+use ab_glyph::{Font, FontRef, GlyphId, PxScale, ScaleFont, point};
+
+static FONT_FILE: &[u8] = include_bytes!("../fonts/DejaVuSans-subset.ttf");
+
+fn font() -> &'static FontRef<'static> {
+    static FONT: OnceLock<FontRef<'static>> = OnceLock::new();
+    FONT.get_or_init(|| {
+        // The file is part of the source, checked by the tests: it parses.
+        FontRef::try_from_slice(FONT_FILE).expect("the embedded font parses")
+    })
+}
+
+/// The glyph of `c`, or of a question mark for a character the subset lacks (rather than
+/// the font's empty box, which reads as a fault in a report).
+fn glyph_id(f: &FontRef<'static>, c: char) -> GlyphId {
+    match f.glyph_id(c) {
+        GlyphId(0) => f.glyph_id('?'),
+        id => id,
     }
 }
 
-/// Lower-case letters (for detector names).
-fn letter(c: char) -> [u8; 7] {
-    match c {
-        'a' => [0, 0, 0x0E, 0x01, 0x0F, 0x11, 0x0F],
-        'b' => [0x10, 0x10, 0x16, 0x19, 0x11, 0x11, 0x1E],
-        'c' => [0, 0, 0x0E, 0x10, 0x10, 0x11, 0x0E],
-        'd' => [0x01, 0x01, 0x0D, 0x13, 0x11, 0x11, 0x0F],
-        'e' => [0, 0, 0x0E, 0x11, 0x1F, 0x10, 0x0E],
-        'f' => [0x06, 0x09, 0x08, 0x1C, 0x08, 0x08, 0x08],
-        'g' => [0, 0x0F, 0x11, 0x11, 0x0F, 0x01, 0x0E],
-        'h' => [0x10, 0x10, 0x16, 0x19, 0x11, 0x11, 0x11],
-        'i' => [0x04, 0, 0x0C, 0x04, 0x04, 0x04, 0x0E],
-        'j' => [0x02, 0, 0x06, 0x02, 0x02, 0x12, 0x0C],
-        'k' => [0x10, 0x10, 0x12, 0x14, 0x18, 0x14, 0x12],
-        'l' => [0x0C, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E],
-        'm' => [0, 0, 0x1A, 0x15, 0x15, 0x11, 0x11],
-        'n' => [0, 0, 0x16, 0x19, 0x11, 0x11, 0x11],
-        'o' => [0, 0, 0x0E, 0x11, 0x11, 0x11, 0x0E],
-        'p' => [0, 0, 0x1E, 0x11, 0x1E, 0x10, 0x10],
-        'q' => [0, 0, 0x0D, 0x13, 0x0F, 0x01, 0x01],
-        'r' => [0, 0, 0x16, 0x19, 0x10, 0x10, 0x10],
-        's' => [0, 0, 0x0E, 0x10, 0x0E, 0x01, 0x1E],
-        't' => [0x08, 0x08, 0x1C, 0x08, 0x08, 0x09, 0x06],
-        'u' => [0, 0, 0x11, 0x11, 0x11, 0x13, 0x0D],
-        'v' => [0, 0, 0x11, 0x11, 0x11, 0x0A, 0x04],
-        'w' => [0, 0, 0x11, 0x11, 0x15, 0x15, 0x0A],
-        'x' => [0, 0, 0x11, 0x0A, 0x04, 0x0A, 0x11],
-        'y' => [0, 0, 0x11, 0x11, 0x0F, 0x01, 0x0E],
-        _ => [0, 0, 0x1F, 0x02, 0x04, 0x08, 0x1F], // z
+/// Draw `text` with the top of its line at `(x, y)` and its line `size` pixels high (the
+/// font's ascent to descent): `plot(px, py, coverage)` for every pixel a glyph covers,
+/// coverage in (0, 1]. Returns the advance: the width the text takes.
+pub(crate) fn draw(
+    text: &str,
+    x: f32,
+    y: f32,
+    size: f32,
+    mut plot: impl FnMut(i64, i64, f32),
+) -> f32 {
+    let f = font();
+    let scaled = f.as_scaled(PxScale::from(size));
+    let baseline = y + scaled.ascent();
+    let mut pen = x;
+    let mut last: Option<GlyphId> = None;
+    for c in text.chars() {
+        let id = glyph_id(f, c);
+        if let Some(prev) = last {
+            pen += scaled.kern(prev, id);
+        }
+        let glyph = id.with_scale_and_position(scaled.scale, point(pen, baseline));
+        if let Some(outlined) = f.outline_glyph(glyph) {
+            let b = outlined.px_bounds();
+            outlined.draw(|gx, gy, coverage| {
+                if coverage > 0.0 {
+                    plot(
+                        b.min.x as i64 + i64::from(gx),
+                        b.min.y as i64 + i64::from(gy),
+                        coverage.min(1.0),
+                    );
+                }
+            });
+        }
+        pen += scaled.h_advance(id);
+        last = Some(id);
+    }
+    pen - x
+}
+
+/// The width `text` takes at `size` (as [`draw`] would return it).
+#[cfg(test)]
+pub(crate) fn width(text: &str, size: f32) -> f32 {
+    draw(text, 0.0, 0.0, size, |_, _, _| {})
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_embedded_font_has_every_character_the_labels_use() {
+        let f = font();
+        for c in (' '..='~').chain("°µ±×λ–—≤≥…".chars()) {
+            assert_ne!(f.glyph_id(c), GlyphId(0), "{c:?} is not in the subset");
+        }
+    }
+
+    #[test]
+    fn text_covers_pixels_inside_its_line_and_wider_text_takes_more_room() {
+        let mut box_ = (i64::MAX, i64::MAX, i64::MIN, i64::MIN);
+        let mut ink = 0.0;
+        let advance = draw("W/m^2 1.234e-3", 10.0, 20.0, 14.0, |x, y, c| {
+            box_ = (box_.0.min(x), box_.1.min(y), box_.2.max(x), box_.3.max(y));
+            ink += c;
+        });
+        assert!(
+            box_.0 >= 10 && box_.1 >= 20 && box_.3 <= 20 + 14,
+            "{box_:?}"
+        );
+        assert!(box_.2 as f32 - 10.0 <= advance + 1.0, "{box_:?} {advance}");
+        assert!(ink > 20.0, "{ink}");
+        assert!(width("mmmm", 14.0) > width("iiii", 14.0));
+        assert!((width("ab", 28.0) - 2.0 * width("ab", 14.0)).abs() < 0.5);
     }
 }

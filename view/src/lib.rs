@@ -1,7 +1,8 @@
 //! What the engineer looks at: a detector's irradiance as a false-colour PNG with a colour bar
 //! in W/m^2 ([`detector_image`]), and selected trajectories with the scene's geometry as a
 //! picture ([`picture`]: PNG or SVG), as glTF ([`gltf`]) or as a decoded Parquet table
-//! ([`table`]). Text is drawn with a built-in 5x7 pixel font, so no font files are needed.
+//! ([`table`]). Text is drawn in an embedded DejaVu Sans (`view/fonts/`), so no system fonts are
+//! needed and a picture's pixels depend on its inputs alone.
 
 pub mod colour;
 pub mod export;
@@ -75,17 +76,20 @@ impl Image {
         }
     }
 
-    fn text(&mut self, x: usize, y: usize, s: &str, scale: usize, c: [u8; 3]) {
-        for (i, ch) in s.chars().enumerate() {
-            let glyph = font::glyph(ch);
-            for (row, bits) in glyph.iter().enumerate() {
-                for col in 0..5 {
-                    if bits & (0b10000 >> col) != 0 {
-                        self.rect(x + (i * 6 + col) * scale, y + row * scale, scale, scale, c);
-                    }
+    /// `s` with the top of its line at `(x, y)`, `size` pixels high, blended by coverage.
+    fn text(&mut self, x: usize, y: usize, s: &str, size: f32, c: [u8; 3]) {
+        font::draw(s, x as f32, y as f32, size, |px, py, coverage| {
+            let (Ok(px), Ok(py)) = (usize::try_from(px), usize::try_from(py)) else {
+                return;
+            };
+            if px < self.width && py < self.height {
+                let i = (py * self.width + px) * 3;
+                for (v, c) in self.rgb[i..i + 3].iter_mut().zip(c) {
+                    let old = f32::from(*v);
+                    *v = (old + (f32::from(c) - old) * coverage).round() as u8;
                 }
             }
-        }
+        });
     }
 
     /// Encode as PNG into `out`.
@@ -119,6 +123,10 @@ pub fn inferno(t: f64) -> [u8; 3] {
     let f = t - i as f64;
     [0, 1, 2].map(|k| (P[i][k] + f * (P[i + 1][k] - P[i][k])).round() as u8)
 }
+
+/// The height of a detector image's labels and title, in pixels (a line, ascent to descent).
+const LABEL: f32 = 12.0;
+const TITLE: f32 = 20.0;
 
 /// The detector's irradiance as a false-colour image: cell (0, 0) at the bottom left (v up),
 /// a colour bar from 0 to the peak on the right, labelled in W/m^2, the title, and the
@@ -190,19 +198,19 @@ pub fn detector_image(grid: &DetectorGrid, regions: &[Region]) -> Image {
         img.rect(bx, top + y, bar_w, 1, c);
     }
     let lx = bx + bar_w + 6;
-    img.text(lx, top, &format!("{peak:.3e}"), 1, [0, 0, 0]);
+    img.text(lx, top, &format!("{peak:.3e}"), LABEL, [0, 0, 0]);
     img.text(
         lx,
-        top + bar_h / 2 - 3,
+        top + bar_h / 2 - 6,
         &format!("{:.3e}", peak / 2.0),
-        1,
+        LABEL,
         [0, 0, 0],
     );
-    img.text(lx, top + bar_h - 7, "0", 1, [0, 0, 0]);
-    img.text(lx, top + 12, "W/m^2", 1, [0, 0, 0]);
+    img.text(lx, top + bar_h - 12, "0", LABEL, [0, 0, 0]);
+    img.text(lx, top + 14, "W/m²", LABEL, [0, 0, 0]);
     let t = grid.totals();
     let title = format!("{}  {:.4e} W", grid.detector, t.flux_w);
-    img.text(margin, margin / 2, &title, 2, [0, 0, 0]);
+    img.text(margin, margin / 2 - 4, &title, TITLE, [0, 0, 0]);
     img
 }
 

@@ -100,6 +100,8 @@ impl Default for PictureOptions {
 const BACKGROUND: [u8; 3] = [16, 20, 26];
 const OUTLINE: [u8; 3] = [170, 180, 195];
 const TEXT: [u8; 3] = [235, 235, 235];
+/// The height of a picture's legend lines, in pixels (ascent to descent of its font).
+const TEXT_SIZE: f64 = 18.0;
 
 /// What a picture is drawn on. Coordinates are pixels, y down.
 pub trait Canvas {
@@ -653,20 +655,15 @@ impl Canvas for Raster {
     }
 
     fn text(&mut self, x: f64, y: f64, text: &str, colour: [u8; 3]) {
-        let (x, y) = (x.round() as i64, y.round() as i64);
-        for (i, ch) in text.chars().enumerate() {
-            for (row, bits) in font::glyph(ch).iter().enumerate() {
-                for col in 0..5 {
-                    if bits & (0b10000 >> col) != 0 {
-                        for (sx, sy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
-                            let px = x + (i as i64 * 6 + col) * 2 + sx;
-                            let py = y + row as i64 * 2 + sy;
-                            self.blend(px, py, colour, 1.0);
-                        }
-                    }
-                }
-            }
-        }
+        font::draw(
+            text,
+            x as f32,
+            y as f32,
+            TEXT_SIZE as f32,
+            |px, py, coverage| {
+                self.blend(px, py, colour, f64::from(coverage));
+            },
+        );
     }
 }
 
@@ -872,8 +869,9 @@ impl<W: Write> Canvas for Svg<W> {
             .replace('<', "&lt;")
             .replace('>', "&gt;");
         self.put(format_args!(
-            "<text x=\"{x:.1}\" y=\"{:.1}\" font-family=\"monospace\" font-size=\"14\" fill=\"{}\">{escaped}</text>\n",
-            y + 12.0,
+            "<text x=\"{x:.1}\" y=\"{:.1}\" font-family=\"DejaVu Sans, Verdana, sans-serif\" font-size=\"{:.1}\" fill=\"{}\">{escaped}</text>\n",
+            y + TEXT_SIZE * 0.928 / 1.164,
+            TEXT_SIZE / 1.164,
             hex(colour)
         ));
     }
