@@ -252,6 +252,60 @@ fn trajectories_are_the_maps_vertices(s: &Server, m: &str) {
             "{mode}"
         );
         assert!(arrays["colours"].iter().any(|&b| b != 0), "{mode}");
+        colours_are_the_reports(m, mode, &arrays);
+    }
+}
+
+/// The colour of every vertex of a trajectories answer (coloured `mode`) is what the ray's
+/// own report gives it: the segment that starts there, as the painter colours a report's
+/// segments, the last vertex its ray's last segment's colour.
+fn colours_are_the_reports(
+    m: &str,
+    mode: &str,
+    arrays: &std::collections::BTreeMap<String, Vec<u8>>,
+) {
+    use raymap_format::report::{RayReport, report};
+    let map = raymap_format::RayMap::open(m).expect("open");
+    let manifest = map.manifest();
+    let by = raymap_view::ColourBy::parse(mode);
+    let mut painter = by.map(|b| raymap_view::Painter::new(b, manifest));
+    let ids = u64s(&arrays["ray_id"]);
+    let first = u32s(&arrays["first_vertex"]);
+    let colours = &arrays["colours"];
+    let segment_colours = |painter: &mut Option<raymap_view::Painter<'_>>, r: &RayReport| {
+        let nv = r.vertices.len();
+        match (painter, mode) {
+            (Some(p), _) => p.segment_colours(r),
+            (None, "flux_log") => r.vertices[..nv.saturating_sub(1)]
+                .iter()
+                .map(|v| {
+                    let rel = if r.flux_emitted_w > 0.0 {
+                        f64::from(v.flux_w / r.flux_emitted_w)
+                    } else {
+                        0.0
+                    };
+                    let t = (rel.max(1e-4).log10() + 4.0) / 4.0;
+                    raymap_view::inferno(0.1 + 0.9 * t)
+                })
+                .collect(),
+            (None, "vertices") => vec![raymap_view::colour::category(nv); nv.saturating_sub(1)],
+            (None, other) => panic!("no colouring {other}"),
+        }
+    };
+    for (k, &id) in ids.iter().enumerate() {
+        let r = report(&map, id).expect("read").expect("saved");
+        let seg = segment_colours(&mut painter, &r);
+        let (a, b) = (first[k] as usize, first[k + 1] as usize);
+        assert_eq!(b - a, r.vertices.len(), "ray {id}");
+        for v in 0..b - a {
+            let want = seg
+                .get(v)
+                .or_else(|| seg.last())
+                .copied()
+                .unwrap_or([150, 150, 150]);
+            let got = &colours[3 * (a + v)..3 * (a + v) + 3];
+            assert_eq!(got, want, "{mode}: ray {id}, vertex {v}");
+        }
     }
 }
 

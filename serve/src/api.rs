@@ -15,6 +15,8 @@ use raymap_sql::datafusion::arrow::array::RecordBatch;
 use raymap_sql::datafusion::arrow::array::cast::AsArray;
 use raymap_sql::datafusion::arrow::datatypes::UInt64Type;
 use raymap_sql::datafusion::logical_expr::LogicalPlanBuilder;
+use raymap_view::rows::ChunkRows;
+use raymap_view::trajectories::{VertexColours, ViewerRays};
 use raymap_view::{ColourBy, Painter, SceneGeometry};
 use serde::Deserialize;
 use serde_json::{Value, json};
@@ -399,47 +401,30 @@ fn draw(
         _ => ColourBy::Natural,
     };
     let mut painter = Painter::new(by, manifest);
-    let mut ray_ids = Vec::with_capacity(sample.ids.len());
-    let mut first = vec![0u32];
-    let mut positions: Vec<f32> = Vec::new();
-    let mut colours: Vec<u8> = Vec::new();
-    let mut counts = std::collections::BTreeSet::new();
-    raymap_sql::rays::for_each_ray(s.map(), &sample.ids, |ray| -> Result<()> {
-        let r = report::build(manifest, ray);
-        let nv = r.vertices.len();
-        let seg: Vec<[u8; 3]> = match colour {
-            Colouring::Painter(_) => painter.segment_colours(&r),
-            Colouring::FluxLog => r.vertices[..nv.saturating_sub(1)]
-                .iter()
-                .map(|v| {
-                    let rel = if r.flux_emitted_w > 0.0 {
-                        f64::from(v.flux_w / r.flux_emitted_w)
-                    } else {
-                        0.0
-                    };
-                    // Four decades: 1e-4 of the emitted flux and below are darkest.
-                    let t = (rel.max(1e-4).log10() + 4.0) / 4.0;
-                    raymap_view::inferno(0.1 + 0.9 * t)
-                })
-                .collect(),
-            Colouring::Vertices => {
-                counts.insert(nv);
-                vec![raymap_view::colour::category(nv); nv.saturating_sub(1)]
-            }
-        };
-        for (k, v) in r.vertices.iter().enumerate() {
-            positions.extend(v.position);
-            let c = seg
-                .get(k)
-                .or_else(|| seg.last())
-                .copied()
-                .unwrap_or([150, 150, 150]);
-            colours.extend(c);
-        }
-        ray_ids.push(r.ray_id);
-        first.push(u32::try_from(positions.len() / 3).unwrap_or(u32::MAX));
-        Ok(())
-    })?;
+    // Columnar, a chunk's rows at a time (decoded side by side), as the exports are.
+    let how = match colour {
+        Colouring::Painter(b) => VertexColours::By(b),
+        Colouring::FluxLog => VertexColours::FluxLog,
+        Colouring::Vertices => VertexColours::Vertices,
+    };
+    let names = raymap_view::table::Names::new(manifest);
+    let mut rays = ViewerRays::default();
+    raymap_sql::rays::for_each_chunk_of(
+        s.map(),
+        &sample.ids,
+        |b| ChunkRows::new(manifest, b).map_err(Error::from),
+        |rows| {
+            rays.add_chunk(&rows, how, &mut painter, &names)
+                .map_err(Error::from)
+        },
+    )?;
+    let ViewerRays {
+        ray_ids,
+        first_vertex: first,
+        positions,
+        colours,
+        vertex_counts: counts,
+    } = rays;
     let legend: Vec<Value> = match colour {
         Colouring::Painter(_) => painter
             .legend()

@@ -13,6 +13,7 @@ pub mod picture;
 pub mod rows;
 pub mod scene;
 pub mod table;
+pub mod trajectories;
 
 pub use paint::{ColourBy, Painter};
 pub use picture::{Canvas, Geometry, Picture, PictureOptions, Raster, Svg, View};
