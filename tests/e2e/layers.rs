@@ -97,10 +97,11 @@ fn the_object_store_client_sits_on_the_format_alone() {
 fn view_knows_the_format_only() {
     // Pictures, glTF and Parquet exports are drawn from the map's decoded rows: no tracer,
     // no SQL. Arrow's buffers build the export's columns; rayon draws a picture's bands and
-    // encodes a row group's columns side by side.
+    // encodes a row group's columns side by side; ab_glyph rasterizes the labels' font.
     let allowed = [
         "raymap-format",
         "png",
+        "ab_glyph",
         "arrow-array",
         "arrow-schema",
         "arrow-buffer",
