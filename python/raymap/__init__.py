@@ -297,9 +297,11 @@ class RayMap:
         stream, note = self._m._trajectories(None if criterion is None else _criterion(criterion), limit)
         return Table(stream, note)
 
-    def report(self, ray_id: int) -> dict:
-        """Every event along one ray (``raymap report --json``)."""
-        return json.loads(self._m._report(int(ray_id)))
+    def report(self, ray_id: int, scene: Optional[PathLike] = None) -> dict:
+        """Every event along one ray (``raymap report --json``). With ``scene``, the map's own
+        scene file, the ray is traced again and ``polarization`` gives its state after each
+        vertex (``raymap report --json --scene``)."""
+        return json.loads(self._m._report(int(ray_id), None if scene is None else os.fspath(scene)))
 
     def paths(
         self,

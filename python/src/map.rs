@@ -238,18 +238,49 @@ impl RayMap {
     }
 
     /// Every event along one ray, as `raymap report --json` prints it (JSON text).
-    fn _report(&self, py: Python<'_>, ray_id: u64) -> PyResult<String> {
+    #[pyo3(signature = (ray_id, scene = None))]
+    fn _report(&self, py: Python<'_>, ray_id: u64, scene: Option<PathBuf>) -> PyResult<String> {
         let path = self.path.clone();
         self.run(py, move |s| {
             let r = raymap_format::report::report(s.map(), ray_id).map_err(error::format)?;
-            match r {
-                Some(r) => serde_json::to_string(&r).map_err(|e| error::message(e.to_string())),
-                None => Err(error::message(raymap_format::report::not_saved(
+            let Some(r) = r else {
+                return Err(error::message(raymap_format::report::not_saved(
                     s.map(),
                     &path,
                     ray_id,
-                ))),
+                )));
+            };
+            // With the map's scene, the polarization state after each vertex, traced again
+            // (`raymap report --scene`).
+            let polarization = match &scene {
+                Some(scene) => {
+                    let scene = raymap_engine::Scene::load(scene).map_err(error::engine)?;
+                    let stored: Vec<[f32; 3]> = r.vertices.iter().map(|v| v.position).collect();
+                    Some(
+                        raymap_engine::ray_states::polarization_states(
+                            &scene,
+                            s.map().manifest(),
+                            ray_id,
+                            &stored,
+                        )
+                        .map_err(error::engine)?,
+                    )
+                }
+                None => None,
+            };
+            // Serialized as the report itself, so that its f32 values print as the CLI's.
+            #[derive(serde::Serialize)]
+            struct WithStates<'a> {
+                #[serde(flatten)]
+                report: &'a raymap_format::report::RayReport,
+                #[serde(skip_serializing_if = "Option::is_none")]
+                polarization: Option<Vec<raymap_engine::ray_states::PolarizationState>>,
             }
+            serde_json::to_string(&WithStates {
+                report: &r,
+                polarization,
+            })
+            .map_err(|e| error::message(e.to_string()))
         })
     }
 

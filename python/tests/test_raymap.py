@@ -182,6 +182,18 @@ def test_report_is_the_clis(m, cli, map_path):
     assert m.report(ray) == cli("report", map_path, ray, "--json", json_out=True)
 
 
+def test_report_with_its_scene_shows_the_polarization_the_cli_shows(m, cli, map_path, repo):
+    scene = Path(repo) / "examples" / "lens.toml"
+    ray = m.select(GHOSTS, limit=1).tolist()[0]
+    mine = m.report(ray, scene=scene)
+    assert mine == cli("report", map_path, ray, "--json", "--scene", scene, json_out=True)
+    assert len(mine["polarization"]) == len(mine["vertices"])
+    assert "polarization" not in m.report(ray)
+    with pytest.raises(raymap.RaymapError) as e:
+        m.report(ray, scene=Path(repo) / "examples" / "prism.toml")
+    assert "not the scene this map was traced from" in str(e.value)
+
+
 def test_paths_are_the_clis(m, cli, map_path):
     assert m.paths() == cli("paths", map_path, "--json", json_out=True)
     assert m.paths(top=3, where=GHOSTS) == cli("paths", map_path, "--top", "3", "--where", GHOSTS, "--json", json_out=True)
