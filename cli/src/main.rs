@@ -587,7 +587,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 anyhow::bail!("{}", raymap_format::report::not_saved(&m, &map, ray_id));
             };
             let states = match &scene {
-                Some(path) => Some(report_polarization(&m, path, ray_id, &r)?),
+                Some(path) => Some(report_polarization(&m, path, &r)?),
                 None => None,
             };
             if json {
@@ -1128,7 +1128,7 @@ fn serve_states(scenes: &[PathBuf]) -> anyhow::Result<Option<raymap_serve::RaySt
         .collect::<Vec<_>>()
         .join(", ");
     Ok(Some(raymap_serve::RayStates(std::sync::Arc::new(
-        move |m: &raymap_format::RayMap, ray_id: u64, r: &raymap_format::report::RayReport| {
+        move |m: &raymap_format::RayMap, r: &raymap_format::report::RayReport| {
             let scene = scenes
                 .iter()
                 .find(|s| raymap_engine::ray_states::is_scene_of(s, m.manifest()))
@@ -1137,28 +1137,24 @@ fn serve_states(scenes: &[PathBuf]) -> anyhow::Result<Option<raymap_serve::RaySt
                         "this map was traced from none of the scenes given to --scene ({names}): names, geometry or materials differ"
                     )
                 })?;
-            let stored: Vec<[f32; 3]> = r.vertices.iter().map(|v| v.position).collect();
-            raymap_engine::ray_states::polarization_states(scene, m.manifest(), ray_id, &stored)
+            raymap_engine::ray_states::polarization_states(scene, m.manifest(), r)
                 .map_err(|e| e.to_string())
                 .and_then(|states| serde_json::to_value(states).map_err(|e| e.to_string()))
         },
     ))))
 }
 
-/// Re-trace ray `ray_id` of map `m` from the scene file `scene` (which must be the map's)
-/// and give the state after each vertex.
+/// Re-trace the ray of report `r` (of map `m`) from the scene file `scene` (which must be
+/// the map's) and give the state after each vertex.
 fn report_polarization(
     m: &raymap_format::RayMap,
     scene: &std::path::Path,
-    ray_id: u64,
     r: &raymap_format::report::RayReport,
 ) -> anyhow::Result<Vec<PolarizationState>> {
     let scene = raymap_engine::Scene::load(scene)?;
-    let stored: Vec<[f32; 3]> = r.vertices.iter().map(|v| v.position).collect();
     Ok(raymap_engine::ray_states::polarization_states(
         &scene,
         m.manifest(),
-        ray_id,
-        &stored,
+        r,
     )?)
 }

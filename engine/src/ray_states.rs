@@ -4,6 +4,7 @@
 
 use glam::DVec3;
 use raymap_format::Manifest;
+use raymap_format::report::RayReport;
 
 use crate::dictionary::dictionary;
 use crate::error::{Error, Result};
@@ -31,15 +32,16 @@ pub fn is_scene_of(scene: &Scene, manifest: &Manifest) -> bool {
     dictionary(scene) == manifest.scene
 }
 
-/// Trace ray `ray_id` of the map of `manifest` again from `scene` and give its state after
-/// each vertex. `stored` is the ray's stored vertex positions: the history traced again
-/// must be that one (refused otherwise, as is a scene that is not the map's).
+/// Trace the ray of `report` (a ray of the map of `manifest`) again from `scene` and give
+/// its state after each vertex. The history traced again must be the stored one (refused
+/// otherwise, as is a scene that is not the map's).
 pub fn polarization_states(
     scene: &Scene,
     manifest: &Manifest,
-    ray_id: u64,
-    stored: &[[f32; 3]],
+    report: &RayReport,
 ) -> Result<Vec<PolarizationState>> {
+    let ray_id = report.ray_id;
+    let stored: Vec<[f32; 3]> = report.vertices.iter().map(|v| v.position).collect();
     let refuse = |message: String| Error::Settings { message };
     if !is_scene_of(scene, manifest) {
         return Err(refuse(format!(
@@ -54,7 +56,7 @@ pub fn polarization_states(
         .ok_or_else(|| refuse(format!("ray {ray_id} is in no run of this map")))?;
     let (rec, fields) = retrace(scene, run, ray_id)?;
     let again: Vec<[f32; 3]> = rec.vertices.iter().map(|v| v.position).collect();
-    if stored != again.as_slice() || fields.len() != rec.vertices.len() {
+    if stored != again || fields.len() != rec.vertices.len() {
         return Err(refuse(format!(
             "ray {ray_id} traced again from {} does not follow its stored history (was the map traced with another version or options?)",
             scene.path.display()

@@ -255,13 +255,11 @@ impl RayMap {
             let polarization = match &scene {
                 Some(scene) => {
                     let scene = raymap_engine::Scene::load(scene).map_err(error::engine)?;
-                    let stored: Vec<[f32; 3]> = r.vertices.iter().map(|v| v.position).collect();
                     Some(
                         raymap_engine::ray_states::polarization_states(
                             &scene,
                             s.map().manifest(),
-                            ray_id,
-                            &stored,
+                            &r,
                         )
                         .map_err(error::engine)?,
                     )

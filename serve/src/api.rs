@@ -495,7 +495,7 @@ pub async fn ray(state: Arc<State>, q: Query, id: u64) -> Answer {
                 polarization_note: Option<String>,
             }
             let (polarization, polarization_note) = match &st.ray_states {
-                Some(states) => match (states.0)(s.map(), id, &r) {
+                Some(states) => match (states.0)(s.map(), &r) {
                     Ok(v) => (Some(v), None),
                     Err(why) => (None, Some(why)),
                 },

@@ -46,10 +46,9 @@ pub struct Options {
     pub ray_states: Option<RayStates>,
 }
 
-/// A ray's states, computed from its map, id and stored report: a JSON array, or why not.
+/// A ray's states, computed from its map and stored report: a JSON array, or why not.
 pub type RayStatesFn = dyn Fn(
         &raymap_format::RayMap,
-        u64,
         &raymap_format::report::RayReport,
     ) -> std::result::Result<serde_json::Value, String>
     + Send
