@@ -231,6 +231,9 @@ enum Command {
         /// reference the index is tested against).
         #[arg(long)]
         decode: bool,
+        /// Also say where the flux comes from: the path flux tables (format 1.7) or the hits.
+        #[arg(long)]
+        explain: bool,
         #[command(flatten)]
         open: query::OpenArgs,
     },
@@ -656,6 +659,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             detector,
             json,
             decode,
+            explain,
             open,
         } => {
             paths::paths(paths::PathsArgs {
@@ -665,6 +669,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 detector: detector.as_deref(),
                 json,
                 decode,
+                explain,
                 open,
             })?;
             Ok(ExitCode::SUCCESS)

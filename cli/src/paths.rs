@@ -19,6 +19,8 @@ pub struct PathsArgs<'a> {
     /// Rebuild every selected ray instead of reading the path index (the reference the
     /// index is tested against).
     pub decode: bool,
+    /// Also say where the flux came from.
+    pub explain: bool,
     pub open: OpenArgs,
 }
 
@@ -66,6 +68,17 @@ pub fn paths(a: PathsArgs<'_>) -> Result<()> {
             None => " by ray count (the scene has no detector)".to_string(),
         }
     );
+    if a.explain {
+        outln!(
+            "flux: {}",
+            match l.flux_from {
+                raymap_sql::paths::FluxFrom::PathFluxTables =>
+                    "from the parts' path flux tables (format 1.7); no hit read for the rays with a path key",
+                raymap_sql::paths::FluxFrom::Hits => "from the selected rays' saved hits",
+                raymap_sql::paths::FluxFrom::NoDetector => "none (no detector)",
+            }
+        );
+    }
     for (i, p) in l.paths.iter().enumerate() {
         let share = if selected > 0 {
             100.0 * p.rays as f64 / selected as f64

@@ -342,10 +342,16 @@ fn select_on(s: &Selector, a: &SelectArgs) -> Result<()> {
     } else {
         s.plan(&node, a.limit)?
     };
+    let on_paths = counting && a.limit.is_none() && raymap_sql::on_paths::applies(s, &node);
     if a.explain {
-        if counting && s.count_on_paths(&node)?.is_some() {
+        if on_paths {
+            let unindexed = s
+                .tables()
+                .index
+                .as_ref()
+                .map_or(0, |c| c.rays_in_unindexed_chunks());
             outln!(
-                "count: the path index decides the whole tree; the count is the sum of the selected paths' ray counts in the path tables (paths.rays), and no ray is read. Selecting the ids runs:"
+                "count: the path index decides the whole tree; the count is the sum of the selected paths' ray counts in the path tables (paths.rays), and no ray is read but those of the chunks with rays without a path key ({unindexed} rays), decided ray by ray. Selecting the ids runs:"
             );
         }
         outln!("{}", s.explain(plan)?.trim_end());
@@ -353,8 +359,16 @@ fn select_on(s: &Selector, a: &SelectArgs) -> Result<()> {
     }
     let start = Instant::now();
     if counting {
-        // Counted as the ids stream by: constant memory however many rays are selected.
-        let n = s.count(&node, a.limit)?;
+        // From the path tables where they decide the tree; otherwise counted as the ids
+        // stream by: constant memory however many rays are selected.
+        let n = match on_paths
+            .then(|| raymap_sql::on_paths::answer(s, &node, false))
+            .transpose()?
+            .flatten()
+        {
+            Some(answer) => answer.rays,
+            None => s.count(&node, a.limit)?,
+        };
         let total = say_selected(s, n, start);
         if a.json {
             let v = serde_json::json!({

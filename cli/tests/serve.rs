@@ -104,7 +104,25 @@ fn every_endpoint_answers_what_the_cli_prints() {
             "{c}"
         );
         let det = cli_json(&["detector", m, "sensor", "--where", c, "--format", "json"]);
-        assert_eq!(n["flux"][0]["flux_w"], det["totals"]["flux_w"], "{c}");
+        // From the path flux tables where the index decides the whole tree (summed path by
+        // path, so equal but for the order of the sum), from the hits otherwise.
+        let per_path = !c.starts_with("detected(");
+        let (f, d) = (
+            n["flux"][0]["flux_w"].as_f64().expect("flux"),
+            det["totals"]["flux_w"].as_f64().expect("flux"),
+        );
+        assert!(
+            (f - d).abs() <= 1e-12 * d.abs(),
+            "{c}: {f} W, `detector --where` {d} W"
+        );
+        let from = if per_path { "path flux tables" } else { "hits" };
+        assert_eq!(n["flux"][0]["from"], from, "{c}");
+        assert_eq!(
+            n["plan"].as_str().expect("plan").starts_with("path index"),
+            per_path,
+            "{c}: {}",
+            n["plan"]
+        );
         let share = n["flux"][0]["share"].as_f64().expect("share");
         assert!((0.0..=1.0).contains(&share), "{share}");
     }
@@ -742,10 +760,37 @@ fn maps_appended_to_or_added_while_served_are_picked_up() {
         json!({ "criterion": "detected(sensor)", "flux": false }),
     )["rays"]
         .clone();
-    // Append a run: the next request sees it.
+    // The scene answer and the detector totals are kept while the map is unchanged...
+    let scene0 = s.get("/api/scene").json();
+    assert_eq!(s.get("/api/scene").json(), scene0);
+    let c = "refraction(lens1) >= 2 and not tir(lens2)";
+    let f0 = counted(&s, json!({ "criterion": c }))["flux"][0].clone();
+    // Append a run: the next request sees it, and what was kept is made again.
     common::trace("lens.toml", &map, &["--rays", "2000", "--append"]);
     let all = counted(&s, json!({ "flux": false }));
     assert_eq!(all["rays"], 5000);
+    let scene1 = s.get("/api/scene").json();
+    assert_eq!(scene1["rays_saved"], 5000);
+    let m = map.to_str().expect("utf8");
+    let total =
+        cli_json(&["detector", m, "sensor", "--format", "json"])["totals"]["flux_w"].clone();
+    assert_eq!(scene1["detectors"][0]["flux_w"], total);
+    assert_ne!(
+        scene1["detectors"][0]["flux_w"],
+        scene0["detectors"][0]["flux_w"]
+    );
+    let f1 = counted(&s, json!({ "criterion": c }))["flux"][0].clone();
+    assert_eq!(f1["detector_flux_w"], total);
+    assert_ne!(f1["flux_w"], f0["flux_w"]);
+    let d =
+        cli_json(&["detector", m, "sensor", "--where", c, "--format", "json"])["totals"]["flux_w"]
+            .as_f64()
+            .expect("flux");
+    let f = f1["flux_w"].as_f64().expect("flux");
+    assert!(
+        (f - d).abs() <= 1e-12 * d,
+        "{f} W, `detector --where` {d} W"
+    );
     let n1 = counted(
         &s,
         json!({ "criterion": "detected(sensor)", "flux": false }),
@@ -926,7 +971,25 @@ fn the_flux_line_of_an_importance_sampled_map_sums_the_rays_weights() {
         let flux = n["flux"][0]["flux_w"].as_f64().expect("flux");
         assert!((flux - sum).abs() <= 1e-6 * sum, "{c}: {flux} vs {sum}");
         let det = cli_json(&["detector", m, "sensor", "--where", c, "--format", "json"]);
-        assert_eq!(n["flux"][0]["flux_w"], det["totals"]["flux_w"], "{c}");
+        // From the path flux tables where the index decides the whole tree (summed path by
+        // path, so equal but for the order of the sum), from the hits otherwise.
+        let per_path = !c.starts_with("detected(");
+        let (f, d) = (
+            n["flux"][0]["flux_w"].as_f64().expect("flux"),
+            det["totals"]["flux_w"].as_f64().expect("flux"),
+        );
+        assert!(
+            (f - d).abs() <= 1e-12 * d.abs(),
+            "{c}: {f} W, `detector --where` {d} W"
+        );
+        let from = if per_path { "path flux tables" } else { "hits" };
+        assert_eq!(n["flux"][0]["from"], from, "{c}");
+        assert_eq!(
+            n["plan"].as_str().expect("plan").starts_with("path index"),
+            per_path,
+            "{c}: {}",
+            n["plan"]
+        );
         // A count would not give this flux: the ghost's rays carry (R / q)^2 of theirs, the
         // scattered rays weights that differ by orders of magnitude.
         let unweighted: f64 = weights.len() as f64;

@@ -73,6 +73,7 @@ pub fn map_bytes(path: &Path) -> Result<u64> {
                 .map(|t| t.name())
                 .chain([
                     crate::paths::PATHS_DIR,
+                    crate::paths::PATH_FLUX_DIR,
                     crate::shard::DETECTOR_PARTS_DIR,
                     "detector_results",
                 ])
@@ -220,7 +221,7 @@ fn path_index(map: &RayMap, warnings: &mut Vec<String>) -> Result<PathIndexInfo>
             }
         };
         out.parts += 1;
-        out.bytes += part.paths_bytes;
+        out.bytes += part.paths_bytes + part.path_flux_bytes;
         out.paths += table.len() as u64;
         out.rays += table.iter().map(|p| p.rays).sum::<u64>();
     }

@@ -275,6 +275,54 @@ impl SavedSample {
     }
 }
 
+/// A selection's total flux onto one detector, from sums of its saved hits' flux and
+/// squares (per ray, or per path of the path index), on the scale of [`SelectedGrid`]'s
+/// totals: the same estimate over every traced ray, with its standard error.
+#[derive(Debug, Clone)]
+pub struct SelectedTotal {
+    sample: SavedSample,
+    /// Per run: scaled sums of `w` and `w^2`.
+    per_run: std::collections::BTreeMap<u32, (f64, f64)>,
+}
+
+impl SelectedTotal {
+    pub fn new(manifest: &crate::Manifest) -> SelectedTotal {
+        SelectedTotal {
+            sample: SavedSample::new(manifest),
+            per_run: Default::default(),
+        }
+    }
+
+    /// Add the sums over some saved hits (of `w` and of `w^2`) of rays of the run that ray
+    /// `ray_id` belongs to; hits of rays outside finished runs are left out, as
+    /// [`SelectedGrid::add`] leaves them.
+    pub fn add(&mut self, ray_id: u64, flux: f64, flux_sq: f64) {
+        let Some(r) = self.sample.run_of(ray_id) else {
+            return;
+        };
+        let e = self.per_run.entry(r.run).or_default();
+        e.0 += r.per_saved * flux;
+        e.1 += r.per_saved * r.per_saved * flux_sq;
+    }
+
+    /// The total (W) and its standard error (W), combined over the runs as
+    /// [`SelectedGrid::finish`] combines them.
+    pub fn finish(&self) -> (f64, f64) {
+        let (mut total, mut var) = (0.0, 0.0);
+        for (run, &(f, m2)) in &self.per_run {
+            let Some(r) = self.sample.runs.iter().find(|r| r.run == *run) else {
+                continue;
+            };
+            if r.share <= 0.0 || r.saved == 0 {
+                continue;
+            }
+            total += r.share * f;
+            var += r.share * r.share * (m2 - f * f / r.saved as f64).max(0.0);
+        }
+        (total, var.sqrt())
+    }
+}
+
 impl SelectedGrid {
     pub fn new(map: &RayMap, name: &str) -> Result<SelectedGrid> {
         let (id, grid, _) = empty_grid(map, name)?;

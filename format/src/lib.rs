@@ -9,6 +9,7 @@
 //! MAP/hits/part-...                     one row per detector registration
 //! MAP/rays/part-...                     one summary row per ray; the part's commit marker
 //! MAP/polarization/part-...             optional: each vertex's polarization state (1.6)
+//! MAP/paths/part-...                    the part's unique paths (1.3) and, in path_flux/, their detector sums (1.7)
 //! MAP/detector_results/run-RRRR.parquet accumulated detector grids of each finished run
 //! MAP/geometry.parquet                 the scene's surfaces as triangles, for pictures
 //! ```
@@ -83,6 +84,6 @@ pub use writer::{MapWriter, PartWriter};
 /// Major version of the format this crate writes and the newest it reads.
 pub const FORMAT_MAJOR: u32 = 1;
 /// Minor version this crate writes.
-pub const FORMAT_MINOR: u32 = 6;
+pub const FORMAT_MINOR: u32 = 7;
 /// `"MAJOR.MINOR"`, as stored in every file's `raymap.version` metadata.
-pub const FORMAT_VERSION: &str = "1.6";
+pub const FORMAT_VERSION: &str = "1.7";

@@ -15,13 +15,20 @@
 use std::collections::HashMap;
 use std::sync::Arc;
 
-use arrow_array::{ArrayRef, RecordBatch, UInt16Array, UInt32Array, UInt64Array};
+use arrow_array::{
+    ArrayRef, Float64Array, ListArray, RecordBatch, UInt16Array, UInt32Array, UInt64Array,
+};
+use arrow_buffer::OffsetBuffer;
 use arrow_schema::{DataType, Field, Schema, SchemaRef};
 
 use crate::error::{Error, Result};
 
 /// Directory of the path tables, one file per committed part (`paths/part-RRRR-IIIIII.parquet`).
 pub const PATHS_DIR: &str = "paths";
+
+/// Directory of the paths' detector sums (format 1.7), one file per part that has a path
+/// table (`path_flux/part-RRRR-IIIIII.parquet`).
+pub const PATH_FLUX_DIR: &str = "path_flux";
 
 /// Distinct paths a part's table takes at least room for; a larger part gets one path per
 /// [`RAYS_PER_PATH`] rays ([`path_cap`]). Measured (2026-12-16, docs/format.md "paths"): the
@@ -83,6 +90,60 @@ pub fn paths_schema() -> SchemaRef {
     ]))
 }
 
+/// Schema of a part's path flux table (format 1.7): one row per (path, detector) that the
+/// path's rays registered on, sorted by `path`, then `detector`. `flux` and `flux_sq` are
+/// the sums over those rays' saved hits of the hit flux `w` (as `hits.flux` stores it) and
+/// of `w^2`; `channel_flux[k]` and `channel_flux_sq[k]` the same with the stored colour
+/// channel `c_k` of the hit (`w c_k`, `w^2 c_k`), as `detector_results` keeps its channels.
+pub fn path_flux_schema() -> SchemaRef {
+    use DataType::*;
+    let item = || Arc::new(Field::new("item", Float64, false));
+    Arc::new(Schema::new(vec![
+        Field::new("path", UInt64, false),
+        Field::new("detector", UInt16, false),
+        Field::new("hits", UInt64, false),
+        Field::new("flux", Float64, false),
+        Field::new("flux_sq", Float64, false),
+        Field::new("channel_flux", List(item()), false),
+        Field::new("channel_flux_sq", List(item()), false),
+    ]))
+}
+
+/// What one path's rays registered on one detector: sums over their saved hits.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DetectorSums {
+    pub detector: u16,
+    pub hits: u64,
+    /// Sum of the hits' flux `w` (W).
+    pub flux: f64,
+    /// Sum of `w^2`.
+    pub flux_sq: f64,
+    /// Per colour channel: sum of `w c_k` and of `w^2 c_k`.
+    pub channel_flux: Vec<f64>,
+    pub channel_flux_sq: Vec<f64>,
+}
+
+impl DetectorSums {
+    fn new(detector: u16, channels: usize) -> DetectorSums {
+        DetectorSums {
+            detector,
+            hits: 0,
+            flux: 0.0,
+            flux_sq: 0.0,
+            channel_flux: vec![0.0; channels],
+            channel_flux_sq: vec![0.0; channels],
+        }
+    }
+}
+
+/// A part's two path tables, written when it commits: the steps ([`paths_schema`]) and the
+/// detector sums ([`path_flux_schema`]).
+#[derive(Debug, Clone)]
+pub struct PathTables {
+    pub steps: RecordBatch,
+    pub flux: RecordBatch,
+}
+
 /// A multiply-rotate hash (the one rustc uses for its own tables) for the step sequences:
 /// std's SipHash, which resists chosen keys we do not have here, cost ~5 % of a trace with
 /// saving on the lens example, hashing ~100 bytes per saved ray.
@@ -135,6 +196,8 @@ pub struct PathIndex {
     ids: StepMap,
     /// Paths by local id, with their ray counts.
     paths: Vec<(Vec<PathStep>, u64)>,
+    /// Paths by local id: the sums of each detector their rays registered on.
+    flux: Vec<Vec<DetectorSums>>,
     key: Vec<PathStep>,
 }
 
@@ -146,6 +209,7 @@ impl PathIndex {
         self.cap = cap;
         self.ids.clear();
         self.paths.clear();
+        self.flux.clear();
     }
 
     /// The key of the path of a ray with these steps (one per vertex), adding the path
@@ -159,6 +223,7 @@ impl PathIndex {
                 let id = self.paths.len() as u32;
                 self.ids.insert(self.key.clone(), id);
                 self.paths.push((self.key.clone(), 0));
+                self.flux.push(Vec::new());
                 id
             }
             None => return None,
@@ -166,6 +231,39 @@ impl PathIndex {
         let key = path_key(self.run, self.part, local)?;
         self.paths[local as usize].1 += 1;
         Some(key)
+    }
+
+    /// Add one saved hit of a ray on path `key` (from [`PathIndex::key_of`]) to the path's
+    /// sums: its flux `flux` on `detector`, and per channel with `colour`, the ray's stored
+    /// colour at the hit's vertex (`channels` wide, each `round(c * 65535)`).
+    pub fn add_hit(
+        &mut self,
+        key: u64,
+        detector: u16,
+        flux: f32,
+        colour: Option<&[u16]>,
+        channels: usize,
+    ) {
+        let Some(sums) = self.flux.get_mut((key & 0xFF_FFFF) as usize) else {
+            return;
+        };
+        let at = match sums.iter().position(|s| s.detector == detector) {
+            Some(i) => i,
+            None => {
+                sums.push(DetectorSums::new(detector, channels));
+                sums.len() - 1
+            }
+        };
+        let s = &mut sums[at];
+        let w = f64::from(flux);
+        s.hits += 1;
+        s.flux += w;
+        s.flux_sq += w * w;
+        for (k, &q) in colour.unwrap_or(&[]).iter().enumerate().take(channels) {
+            let ck = f64::from(q) / 65535.0;
+            s.channel_flux[k] += w * ck;
+            s.channel_flux_sq[k] += w * w * ck;
+        }
     }
 
     /// The most paths this part's table takes.
@@ -217,6 +315,67 @@ impl PathIndex {
         ];
         RecordBatch::try_new(paths_schema(), columns)
             .map_err(|e| Error::invalid(format!("internal: path table: {e}")))
+    }
+
+    /// The part's path flux table (schema [`path_flux_schema`]).
+    pub fn flux_batch(&self) -> Result<RecordBatch> {
+        let mut path = Vec::new();
+        let mut detector = Vec::new();
+        let mut hits = Vec::new();
+        let mut flux = Vec::new();
+        let mut flux_sq = Vec::new();
+        let (mut ch, mut ch_sq, mut offsets) = (Vec::new(), Vec::new(), vec![0i32]);
+        for (local, sums) in self.flux.iter().enumerate() {
+            let key = path_key(self.run, self.part, local as u32)
+                .ok_or_else(|| Error::invalid("internal: path key out of range"))?;
+            let mut sorted: Vec<&DetectorSums> = sums.iter().collect();
+            sorted.sort_by_key(|s| s.detector);
+            for s in sorted {
+                path.push(key);
+                detector.push(s.detector);
+                hits.push(s.hits);
+                flux.push(s.flux);
+                flux_sq.push(s.flux_sq);
+                ch.extend_from_slice(&s.channel_flux);
+                ch_sq.extend_from_slice(&s.channel_flux_sq);
+                offsets.push(i32::try_from(ch.len()).map_err(|_| {
+                    Error::invalid("internal: path flux table too large for one batch")
+                })?);
+            }
+        }
+        let schema = path_flux_schema();
+        let list = |values: Vec<f64>, field: usize| -> Result<ArrayRef> {
+            let DataType::List(item) = schema.field(field).data_type() else {
+                return Err(Error::invalid("internal: path flux schema"));
+            };
+            ListArray::try_new(
+                Arc::clone(item),
+                OffsetBuffer::new(offsets.clone().into()),
+                Arc::new(Float64Array::from(values)),
+                None,
+            )
+            .map(|a| Arc::new(a) as ArrayRef)
+            .map_err(|e| Error::invalid(format!("internal: path flux table: {e}")))
+        };
+        let columns: Vec<ArrayRef> = vec![
+            Arc::new(UInt64Array::from(path)),
+            Arc::new(UInt16Array::from(detector)),
+            Arc::new(UInt64Array::from(hits)),
+            Arc::new(Float64Array::from(flux)),
+            Arc::new(Float64Array::from(flux_sq)),
+            list(ch, 5)?,
+            list(ch_sq, 6)?,
+        ];
+        RecordBatch::try_new(Arc::clone(&schema), columns)
+            .map_err(|e| Error::invalid(format!("internal: path flux table: {e}")))
+    }
+
+    /// Both of the part's tables.
+    pub fn tables(&self) -> Result<PathTables> {
+        Ok(PathTables {
+            steps: self.batch()?,
+            flux: self.flux_batch()?,
+        })
     }
 }
 

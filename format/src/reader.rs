@@ -16,7 +16,7 @@ use crate::FORMAT_MAJOR;
 use crate::error::{Error, Result};
 use crate::files::{DETECTOR_RESULTS_DIR, parse_part_file_name};
 use crate::manifest::Manifest;
-use crate::paths::{PATHS_DIR, PathStep};
+use crate::paths::{DetectorSums, PATH_FLUX_DIR, PATHS_DIR, PathStep};
 use crate::record::{ChunkBatches, RayRecord, RayStates, column, decode_rays};
 use crate::schema::{Table, detector_results_schema};
 use crate::store::{self, Source, list_names};
@@ -61,6 +61,10 @@ pub struct Part {
     pub paths: Option<PathBuf>,
     /// Its size in bytes, as listed when the map was opened (0 without one).
     pub paths_bytes: u64,
+    /// The paths' detector sums (`path_flux/`, format 1.7), where the part has them; a part
+    /// with a path table but none of these was written before 1.7.
+    pub path_flux: Option<PathBuf>,
+    pub path_flux_bytes: u64,
 }
 
 impl Part {
@@ -158,6 +162,14 @@ impl Part {
     pub fn path_table(&self) -> Option<Result<Vec<TablePath>>> {
         let path = self.paths.as_ref()?;
         Some(store::open_sized(path, self.paths_bytes).and_then(|f| path_table_of(path, f)))
+    }
+
+    /// The part's path flux table (format 1.7), `None` where it has none (or no path table,
+    /// which it belongs to).
+    pub fn path_flux_table(&self) -> Option<Result<Vec<PathFlux>>> {
+        self.paths.as_ref()?;
+        let path = self.path_flux.as_ref()?;
+        Some(store::open_sized(path, self.path_flux_bytes).and_then(|f| path_flux_of(path, f)))
     }
 
     /// The first and last ray id of the part (`None` for a part without rays).
@@ -268,7 +280,7 @@ impl RayMap {
             .into_iter()
             .chain(Table::OPTIONAL)
             .map(|t| root.join(t.name()))
-            .chain(std::iter::once(root.join(PATHS_DIR)))
+            .chain([root.join(PATHS_DIR), root.join(PATH_FLUX_DIR)])
             .collect();
         let workers = if store::is_remote(&root) {
             dirs.len()
@@ -351,7 +363,9 @@ impl RayMap {
     /// open part has that file.
     pub fn leave_out(&mut self, file: &Path, why: Error) -> bool {
         let Some(i) = self.parts.iter().position(|p| {
-            p.paths.as_deref() == Some(file) || p.files.values().any(|f| f.path == file)
+            p.paths.as_deref() == Some(file)
+                || p.path_flux.as_deref() == Some(file)
+                || p.files.values().any(|f| f.path == file)
         }) else {
             return false;
         };
@@ -738,8 +752,31 @@ impl RayMap {
     pub fn verify(&self) -> (Vec<Error>, u64) {
         let per_part = store::parallel_map(self.parts.len(), self.part_readers(), |pi| {
             let mut rays = 0u64;
+            let part = &self.parts[pi];
+            // The path flux table (1.7) is checked against the part's own hits.
+            let flux_table = part.path_flux_table();
+            let keys = match &flux_table {
+                Some(_) => Some(part.path_keys()?),
+                None => None,
+            };
+            let mut sums: BTreeMap<(u64, u16), (u64, f64)> = BTreeMap::new();
             for c in self.chunks.iter().filter(|c| c.part == pi) {
                 let decoded = self.chunk_rays(c)?;
+                if let Some(k) = &keys {
+                    for r in &decoded {
+                        let Some(key) = k.position(r.id).map(|i| k.keys[i]) else {
+                            continue;
+                        };
+                        if key == NO_KEY {
+                            continue;
+                        }
+                        for h in &r.hits {
+                            let e = sums.entry((key, h.detector)).or_default();
+                            e.0 += 1;
+                            e.1 += f64::from(h.flux);
+                        }
+                    }
+                }
                 if let (Some(states), Some(file)) = (
                     self.chunk_states(c)?,
                     self.parts[pi].optional(Table::Polarization),
@@ -748,8 +785,11 @@ impl RayMap {
                 }
                 rays += decoded.len() as u64;
             }
-            if let Some(table) = self.parts[pi].path_table() {
+            if let Some(table) = part.path_table() {
                 table?;
+            }
+            if let (Some(table), Some(file)) = (flux_table, &part.path_flux) {
+                check_path_flux(&table?, &sums, file)?;
             }
             Ok::<u64, Error>(rays)
         });
@@ -780,6 +820,43 @@ impl RayMap {
         }
         (problems, rays)
     }
+}
+
+/// That a part's path flux table holds, per (path, detector), the hits of the part's rays
+/// on that path and their flux, as `sums` adds them up from the part's `hits`.
+fn check_path_flux(
+    table: &[PathFlux],
+    sums: &BTreeMap<(u64, u16), (u64, f64)>,
+    path: &Path,
+) -> Result<()> {
+    let listed: BTreeMap<(u64, u16), (u64, f64)> = table
+        .iter()
+        .map(|r| ((r.key, r.sums.detector), (r.sums.hits, r.sums.flux)))
+        .collect();
+    for (k, &(n, f)) in sums.iter() {
+        let (tn, tf) = listed.get(k).copied().unwrap_or((0, 0.0));
+        // The writer adds the same f32 values in the same order: equal but for a
+        // reader's rounding, which f64 sums of at most 2^24 terms keep far below 1e-9.
+        if tn != n || (tf - f).abs() > 1e-9 * f.abs().max(f64::MIN_POSITIVE) {
+            return Err(Error::corrupt(
+                path,
+                format!(
+                    "path {} on detector {}: the table says {tn} hits, {tf} W; the part's hits give {n}, {f} W",
+                    k.0, k.1
+                ),
+            ));
+        }
+    }
+    if let Some(k) = listed.keys().find(|k| !sums.contains_key(k)) {
+        return Err(Error::corrupt(
+            path,
+            format!(
+                "path {} on detector {}: listed, but no ray of the part on that path has a hit there",
+                k.0, k.1
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// That a chunk's stored polarization states are one per vertex of each of its rays.
@@ -891,6 +968,75 @@ fn path_table_of(path: &Path, file: Source) -> Result<Vec<TablePath>> {
     Ok(out)
 }
 
+/// One row of a part's path flux table ([`crate::paths::path_flux_schema`]): what the rays of
+/// path `key` registered on one detector.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PathFlux {
+    pub key: u64,
+    pub sums: DetectorSums,
+}
+
+/// A part's path flux table, row by row in file order; damage (a wrong schema, channel lists
+/// of unequal lengths) is an error naming the file.
+pub fn read_path_flux(path: &Path) -> Result<Vec<PathFlux>> {
+    path_flux_of(path, store::open(path)?)
+}
+
+fn path_flux_of(path: &Path, file: Source) -> Result<Vec<PathFlux>> {
+    use arrow_array::{Float64Array, ListArray};
+    let expected = crate::paths::path_flux_schema();
+    let mut out = Vec::new();
+    for batch in crate::page::read_small_table(path, file)? {
+        if batch.schema().fields() != expected.fields() {
+            return Err(Error::corrupt(
+                path,
+                format!("path flux table columns {:?}", batch.schema().fields()),
+            ));
+        }
+        let key = column::<UInt64Array>(&batch, "path", path)?;
+        let detector = column::<UInt16Array>(&batch, "detector", path)?;
+        let hits = column::<UInt64Array>(&batch, "hits", path)?;
+        let flux = column::<Float64Array>(&batch, "flux", path)?;
+        let flux_sq = column::<Float64Array>(&batch, "flux_sq", path)?;
+        let ch = column::<ListArray>(&batch, "channel_flux", path)?;
+        let ch_sq = column::<ListArray>(&batch, "channel_flux_sq", path)?;
+        let values = |l: &ListArray, i: usize| -> Result<Vec<f64>> {
+            let v = l.value(i);
+            let v = v
+                .as_any()
+                .downcast_ref::<Float64Array>()
+                .ok_or_else(|| Error::corrupt(path, "channel flux values are not f64"))?;
+            Ok(v.values().to_vec())
+        };
+        for i in 0..batch.num_rows() {
+            let (c, c2) = (values(ch, i)?, values(ch_sq, i)?);
+            if c.len() != c2.len() {
+                return Err(Error::corrupt(
+                    path,
+                    format!(
+                        "path {}: {} channel sums and {} of squares",
+                        key.value(i),
+                        c.len(),
+                        c2.len()
+                    ),
+                ));
+            }
+            out.push(PathFlux {
+                key: key.value(i),
+                sums: DetectorSums {
+                    detector: detector.value(i),
+                    hits: hits.value(i),
+                    flux: flux.value(i),
+                    flux_sq: flux_sq.value(i),
+                    channel_flux: c,
+                    channel_flux_sq: c2,
+                },
+            });
+        }
+    }
+    Ok(out)
+}
+
 fn arrow_select_concat(
     schema: &arrow_schema::SchemaRef,
     batches: &[RecordBatch],
@@ -957,13 +1103,17 @@ fn open_parts(
                 None if Table::ALL.iter().all(|t| opened.contains_key(t))
                     && optional_tables_present(manifest, c.0, &opened) =>
                 {
-                    let (paths, paths_bytes) = path_table_in(root, &c.2, sizes);
+                    let (paths, paths_bytes) = path_table_in(root, PATHS_DIR, &c.2, sizes);
+                    let (path_flux, path_flux_bytes) =
+                        path_table_in(root, PATH_FLUX_DIR, &c.2, sizes);
                     Ok(Part {
                         run: c.0,
                         index: c.1,
                         files: opened,
                         paths,
                         paths_bytes,
+                        path_flux,
+                        path_flux_bytes,
                     })
                 }
                 // A run the manifest lacks or a missing file: the local path's message.
@@ -1014,13 +1164,16 @@ fn open_part(
             table: t.name(),
         });
     }
-    let (paths, paths_bytes) = path_table_in(root, name, sizes);
+    let (paths, paths_bytes) = path_table_in(root, PATHS_DIR, name, sizes);
+    let (path_flux, path_flux_bytes) = path_table_in(root, PATH_FLUX_DIR, name, sizes);
     Ok(Part {
         run,
         index,
         files,
         paths,
         paths_bytes,
+        path_flux,
+        path_flux_bytes,
     })
 }
 
@@ -1038,13 +1191,15 @@ fn optional_tables_present(
     !stores || files.contains_key(&Table::Polarization)
 }
 
-/// The path table of the part named `name` and its size, where the listing has one.
+/// The path table (in `dir`: [`PATHS_DIR`] or [`PATH_FLUX_DIR`]) of the part named `name`
+/// and its size, where the listing has one.
 fn path_table_in(
     root: &Path,
+    dir: &str,
     name: &str,
     sizes: &BTreeMap<PathBuf, u64>,
 ) -> (Option<PathBuf>, u64) {
-    let path = root.join(PATHS_DIR).join(name);
+    let path = root.join(dir).join(name);
     match sizes.get(&path) {
         Some(&bytes) => (Some(path), bytes),
         None => (None, 0),

@@ -10,7 +10,7 @@ use arrow_array::{Array, ArrayRef, PrimitiveArray, RecordBatch, UInt16Array};
 use arrow_buffer::{NullBuffer, ScalarBuffer};
 
 use crate::error::{Error, Result};
-use crate::paths::{PathIndex, PathStep};
+use crate::paths::{PathIndex, PathStep, PathTables};
 use crate::quant::{dequantize_normal, quantize_normal};
 use crate::schema::Table;
 
@@ -549,14 +549,14 @@ impl ChunkBuilder {
         self.indexing = true;
     }
 
-    /// The path table of the part started by [`ChunkBuilder::start_part`], if one was
-    /// started; indexing stops until the next start.
-    pub fn take_paths(&mut self) -> Result<Option<RecordBatch>> {
+    /// The path tables of the part started by [`ChunkBuilder::start_part`] (the steps and
+    /// the detector sums), if one was started; indexing stops until the next start.
+    pub fn take_paths(&mut self) -> Result<Option<PathTables>> {
         if !self.indexing {
             return Ok(None);
         }
         self.indexing = false;
-        self.paths.batch().map(Some)
+        self.paths.tables().map(Some)
     }
 
     /// Rays pushed since the last [`ChunkBuilder::finish`].
@@ -705,6 +705,15 @@ impl ChunkBuilder {
         } else {
             None
         };
+        if let Some(key) = path {
+            for h in &ray.hits {
+                // The colour at the hit's vertex: the last change at or before it.
+                let colour = ray.colours.iter().rev().find(|c| c.seg <= h.seg);
+                let colour = colour.map(|c| c.channels.as_slice());
+                self.paths
+                    .add_hit(key, h.detector, h.flux, colour, self.channels);
+            }
+        }
         self.ray.path.push(path);
         Ok(())
     }

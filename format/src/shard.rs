@@ -387,6 +387,7 @@ pub fn merge(shards: &[PathBuf], out: &Path) -> Result<MergeSummary> {
         .map(|t| t.name())
         .collect();
     dirs.push(crate::paths::PATHS_DIR);
+    dirs.push(crate::paths::PATH_FLUX_DIR);
     // Each shard's files, listed once (an object store answers a listing for a thousand
     // objects, where asking for each would take a request apiece).
     let mut present = std::collections::HashSet::new();

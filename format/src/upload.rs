@@ -56,6 +56,7 @@ pub fn upload(local: &Path, to: &Path) -> Result<Uploaded> {
         Table::Hits.name(),
         Table::Polarization.name(),
         crate::paths::PATHS_DIR,
+        crate::paths::PATH_FLUX_DIR,
         crate::shard::DETECTOR_PARTS_DIR,
         crate::files::DETECTOR_RESULTS_DIR,
     ];
@@ -97,7 +98,7 @@ pub fn upload(local: &Path, to: &Path) -> Result<Uploaded> {
         ]
         .map(|t| t.name())
         .into_iter()
-        .chain([crate::paths::PATHS_DIR, grids]);
+        .chain([crate::paths::PATH_FLUX_DIR, crate::paths::PATHS_DIR, grids]);
         for dir in others.chain([rays]) {
             if let Some((rel, b)) = file(Path::new(dir).join(name))? {
                 put(&rel, b)?;

@@ -20,7 +20,7 @@ use crate::error::{Error, Result};
 pub use crate::files::{DETECTOR_RESULTS_DIR, parse_part_file_name, part_file_name};
 use crate::files::{sync_dir, tmp_name};
 use crate::manifest::{Manifest, RunInfo};
-use crate::paths::PATHS_DIR;
+use crate::paths::{PATH_FLUX_DIR, PATHS_DIR, PathTables};
 use crate::record::ChunkBatches;
 use crate::schema::{Table, detector_results_properties, writer_properties};
 use crate::store::list_names;
@@ -244,7 +244,10 @@ fn remove_leftovers(root: &Path) -> Result<Vec<PathBuf>> {
         .iter()
         .chain(&Table::OPTIONAL)
         .map(|t| (root.join(t.name()), true))
-        .chain(std::iter::once((root.join(PATHS_DIR), true)));
+        .chain([
+            (root.join(PATHS_DIR), true),
+            (root.join(PATH_FLUX_DIR), true),
+        ]);
     for (dir, parts) in dirs.chain(std::iter::once((root.join(DETECTOR_RESULTS_DIR), false))) {
         for name in list_names(&dir)? {
             let stale = (name.starts_with('.') && name.ends_with(".tmp"))
@@ -325,10 +328,10 @@ pub struct PartWriter {
     chunks: usize,
     dirs: Vec<PathBuf>,
     spares: Spares,
-    /// The map's directory and the part's file name, for its path table.
+    /// The map's directory and the part's file name, for its path tables.
     root: PathBuf,
     name: String,
-    paths: Option<RecordBatch>,
+    paths: Option<PathTables>,
 }
 
 impl PartWriter {
@@ -387,10 +390,10 @@ impl PartWriter {
         })
     }
 
-    /// The part's path table ([`crate::paths`]), written when the part is committed, before
-    /// its `rays` file.
-    pub fn set_paths(&mut self, batch: RecordBatch) {
-        self.paths = Some(batch);
+    /// The part's path tables ([`crate::paths`]: the steps and the detector sums), written
+    /// when the part is committed, before its `rays` file.
+    pub fn set_paths(&mut self, tables: PathTables) {
+        self.paths = Some(tables);
     }
 
     /// Write one chunk: a row group in each table (none in a table where the chunk has no
@@ -439,15 +442,19 @@ impl PartWriter {
             }
         }
         let mut dirs = self.dirs;
-        if let Some(batch) = self.paths.filter(|_| !empty) {
+        if let Some(tables) = self.paths.filter(|_| !empty) {
             // Written whole before any rename, and renamed before `rays`: a committed part of
-            // 1.3 always has its table, an uncommitted one's is a leftover.
-            let dir = self.root.join(PATHS_DIR);
-            std::fs::create_dir_all(&dir).map_err(|e| Error::io(&dir, e))?;
-            let tmp = dir.join(tmp_name(&self.name));
-            write_table_file(&tmp, &batch, crate::schema::table_properties(PATHS_DIR))?;
-            renames.insert(0, (tmp, dir.join(&self.name)));
-            dirs.push(dir);
+            // 1.3 always has its table (and of 1.7 its flux table), an uncommitted one's are
+            // leftovers. The flux table goes first: a part with steps but no flux table is
+            // one of a writer before 1.7, whose flux comes from `hits`.
+            for (table, batch) in [(PATHS_DIR, &tables.steps), (PATH_FLUX_DIR, &tables.flux)] {
+                let dir = self.root.join(table);
+                std::fs::create_dir_all(&dir).map_err(|e| Error::io(&dir, e))?;
+                let tmp = dir.join(tmp_name(&self.name));
+                write_table_file(&tmp, batch, crate::schema::table_properties(table))?;
+                renames.insert(0, (tmp, dir.join(&self.name)));
+                dirs.push(dir);
+            }
         }
         for (tmp, path) in renames {
             std::fs::rename(&tmp, &path).map_err(|e| Error::io(&path, e))?;

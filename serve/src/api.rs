@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use hyper::Response;
 use raymap_format::Event;
-use raymap_format::detector::{Region, detector_grid};
+use raymap_format::detector::{DetectorGrid, Region, detector_grid};
 use raymap_format::report;
 use raymap_sql::Selector;
 use raymap_sql::datafusion::arrow::array::RecordBatch;
@@ -63,43 +63,56 @@ pub async fn maps(state: Arc<State>) -> Answer {
     })))
 }
 
+/// Detector `name`'s accumulated grid, kept with the opened map (read once per map state).
+fn kept_grid(s: &Selector, name: &str) -> Result<Arc<DetectorGrid>> {
+    s.kept(&format!("detector grid {name}"), || {
+        detector_grid(s.map(), name).map_err(Error::from)
+    })
+}
+
 pub async fn scene(state: Arc<State>, q: Query) -> Answer {
     let name = q.get("map").map(str::to_string);
     let v = state
         .work(move |st| {
             let s = st.maps.get(name.as_deref())?;
-            let map = s.map();
-            let manifest = map.manifest();
-            let facets = raymap_format::geometry::read_geometry(map.root())?;
-            let (lo, hi) = SceneGeometry::new(manifest, facets).bounds();
-            let mut detectors = Vec::new();
-            for d in &manifest.scene.detectors {
-                let g = detector_grid(map, &d.name)?;
-                detectors.push(json!({
-                    "name": d.name,
-                    "resolution": g.resolution,
-                    "size_mm": g.size_mm,
-                    "flux_w": g.totals().flux_w,
-                }));
-            }
-            Ok(json!({
-                "map": name.as_deref().or(st.maps.default_name()),
-                "scene": manifest.scene,
-                "runs": manifest.runs,
-                "format_version": manifest.version,
-                "rays_saved": map.ray_count(),
-                "segments": map.row_count(raymap_format::Table::Segments),
-                "parts": map.parts().len(),
-                "bounds": { "min": lo.to_array(), "max": hi.to_array() },
-                "detectors": detectors,
-                // What the viewer colours rays by until the user chooses.
-                "colour_by_default": ColourBy::telling_apart(manifest).name(),
-                "events": Event::ALL.iter().map(|e| e.name()).collect::<Vec<_>>(),
-                "keywords": KEYWORDS,
-            }))
+            let answer = s.kept("scene", || scene_answer(st, &s, name.as_deref()))?;
+            Ok((*answer).clone())
         })
         .await?;
     Ok(reply::json(&v))
+}
+
+/// What `/api/scene` answers for map `name` (the default map when `None`).
+fn scene_answer(st: &State, s: &Selector, name: Option<&str>) -> Result<Value> {
+    let map = s.map();
+    let manifest = map.manifest();
+    let facets = raymap_format::geometry::read_geometry(map.root())?;
+    let (lo, hi) = SceneGeometry::new(manifest, facets).bounds();
+    let mut detectors = Vec::new();
+    for d in &manifest.scene.detectors {
+        let g = kept_grid(s, &d.name)?;
+        detectors.push(json!({
+            "name": d.name,
+            "resolution": g.resolution,
+            "size_mm": g.size_mm,
+            "flux_w": g.totals().flux_w,
+        }));
+    }
+    Ok(json!({
+        "map": name.or(st.maps.default_name()),
+        "scene": manifest.scene,
+        "runs": manifest.runs,
+        "format_version": manifest.version,
+        "rays_saved": map.ray_count(),
+        "segments": map.row_count(raymap_format::Table::Segments),
+        "parts": map.parts().len(),
+        "bounds": { "min": lo.to_array(), "max": hi.to_array() },
+        "detectors": detectors,
+        // What the viewer colours rays by until the user chooses.
+        "colour_by_default": ColourBy::telling_apart(manifest).name(),
+        "events": Event::ALL.iter().map(|e| e.name()).collect::<Vec<_>>(),
+        "keywords": KEYWORDS,
+    }))
 }
 
 pub async fn geometry(state: Arc<State>, q: Query) -> Answer {
@@ -225,8 +238,17 @@ fn count_lines(
     send: &dyn Fn(Value) -> bool,
 ) -> Result<()> {
     let map = s.map();
-    let n = match node {
-        Some(node) => {
+    // A tree the path index decides whole: count and flux from the path tables.
+    let indexed = match node {
+        Some(node) => raymap_sql::on_paths::answer(s, node, r.flux)?,
+        None => None,
+    };
+    if let (Some(node), Some(a)) = (node, &indexed) {
+        s.keep_count(node, a.rays);
+    }
+    let n = match (node, &indexed) {
+        (_, Some(a)) => a.rays,
+        (Some(node), None) => {
             let counted = s.count_with_progress(node, |done, of| {
                 send(json!({ "progress": { "rows_scanned": done, "rows_to_scan": of } }))
             })?;
@@ -241,12 +263,13 @@ fn count_lines(
                 }
             }
         }
-        None => map.ray_count(),
+        (None, None) => map.ray_count(),
     };
     if !send(json!({
         "rays": n,
         "rays_saved": map.ray_count(),
         "seconds": start.elapsed().as_secs_f64(),
+        "plan": indexed.as_ref().map_or("criterion plan (rays, segments, hits)".to_string(), |a| a.explain()),
     })) {
         return Ok(());
     }
@@ -262,21 +285,25 @@ fn count_lines(
     }
     if r.flux {
         let mut flux = Vec::new();
-        for d in &map.manifest().scene.detectors {
-            let total = detector_grid(map, &d.name)?.totals().flux_w;
-            let selected = match text {
-                Some(c) => {
-                    raymap_sql::detector::selected_grid(s, &d.name, c)?
-                        .totals()
-                        .flux_w
+        let from_index = indexed.as_ref().and_then(|a| a.flux.as_ref());
+        for (i, d) in map.manifest().scene.detectors.iter().enumerate() {
+            let totals = kept_grid(s, &d.name)?.totals();
+            let total = totals.flux_w;
+            let (selected, error, from) = match (text, from_index) {
+                (_, Some(f)) => (f[i].0, f[i].1, "path flux tables"),
+                (Some(c), None) => {
+                    let t = raymap_sql::detector::selected_grid(s, &d.name, c)?.totals();
+                    (t.flux_w, t.flux_std_error_w, "hits")
                 }
-                None => total,
+                (None, None) => (total, totals.flux_std_error_w, "detector results"),
             };
             flux.push(json!({
                 "detector": d.name,
                 "flux_w": selected,
+                "flux_std_error_w": error,
                 "detector_flux_w": total,
                 "share": if total > 0.0 { selected / total } else { 0.0 },
+                "from": from,
             }));
         }
         if !send(json!({ "flux": flux })) {
@@ -557,7 +584,7 @@ pub async fn detector(state: Arc<State>, r: DetectorRequest) -> Answer {
             let text = criterion_text(&r.criterion);
             let g = match text {
                 Some(c) => raymap_sql::detector::selected_grid(&s, &r.name, c)?,
-                None => detector_grid(s.map(), &r.name)?,
+                None => (*kept_grid(&s, &r.name)?).clone(),
             };
             let named: Vec<(&str, Region)> =
                 r.regions.iter().map(String::as_str).zip(regions).collect();

@@ -371,6 +371,40 @@ impl PerRaySelection {
         state: &dyn Session,
         context: Arc<TaskContext>,
     ) -> DfResult<Option<u64>> {
+        if self
+            .tables
+            .index
+            .as_ref()
+            .is_none_or(|c| !c.unindexed.is_empty())
+        {
+            return Ok(None);
+        }
+        Ok(self.selected_paths(state, context).await?.map(|p| p.rays()))
+    }
+
+    /// The selection of a tree that the path index decides whole for every ray that has a
+    /// path key (every leaf a function of the path), whether or not every ray has one:
+    /// `None` where the map has no path index or a leaf is not a function of the path.
+    /// Its [`PerRaySelection::selected_paths`] leaves the rays without a key to the caller.
+    pub fn for_indexed_rays(node: &Node, tables: &MapTables) -> Option<PerRaySelection> {
+        tables.index.as_ref()?;
+        let layout = Layout::new(node, tables.ray_faces, IndexUse::Whole);
+        layout.on_paths.then(|| PerRaySelection {
+            layout,
+            tables: tables.clone(),
+            schema: selection_schema(),
+            text: format!("{node:?}"),
+            within: None,
+        })
+    }
+
+    /// Where the whole tree is decided on the paths: which paths of each part it selects,
+    /// from the path tables alone. `None` where the tree is not decided so.
+    pub async fn selected_paths(
+        &self,
+        state: &dyn Session,
+        context: Arc<TaskContext>,
+    ) -> DfResult<Option<SelectedPaths>> {
         let (true, Some((_, rows)), Some(automata)) = (
             self.layout.on_paths,
             self.layout.counted.first(),
@@ -398,20 +432,21 @@ impl PerRaySelection {
             values: Arc::new(tokio::sync::OnceCell::new()),
         };
         let values = side.values(&context).await?;
-        Ok(Some(
-            values
+        Ok(Some(SelectedPaths {
+            parts: values
                 .parts
-                .values()
-                .map(|p| {
-                    p.selected
-                        .iter()
-                        .zip(&p.rays)
-                        .filter(|(s, _)| **s == 1)
-                        .map(|(_, n)| n)
-                        .sum::<u64>()
+                .iter()
+                .map(|(&k, p)| {
+                    (
+                        k,
+                        PartPaths {
+                            selected: p.selected.iter().map(|&s| s == 1).collect(),
+                            rays: p.rays.clone(),
+                        },
+                    )
                 })
-                .sum(),
-        ))
+                .collect(),
+        }))
     }
 
     /// Whether the path index decides the tree's `segments` leaves.
@@ -421,6 +456,56 @@ impl PerRaySelection {
 
     fn index(&self) -> Option<&Arc<IndexCoverage>> {
         self.tables.index.as_ref().filter(|_| self.layout.indexed)
+    }
+}
+
+/// The paths a tree decided on the path tables selects, by part.
+#[derive(Debug, Clone, Default)]
+pub struct SelectedPaths {
+    /// By part key (`run << 24 | part`, the key's bits above the local id).
+    pub parts: HashMap<u64, PartPaths>,
+}
+
+/// One part's paths, by local id (a key's low 24 bits).
+#[derive(Debug, Clone, Default)]
+pub struct PartPaths {
+    /// Whether the tree selects the path (false where the table has no such path).
+    pub selected: Vec<bool>,
+    /// The table's ray count of each path.
+    pub rays: Vec<u64>,
+}
+
+impl SelectedPaths {
+    /// The rays of the selected paths, as the path tables count them.
+    pub fn rays(&self) -> u64 {
+        self.parts
+            .values()
+            .map(|p| {
+                p.selected
+                    .iter()
+                    .zip(&p.rays)
+                    .filter(|(s, _)| **s)
+                    .map(|(_, n)| n)
+                    .sum::<u64>()
+            })
+            .sum()
+    }
+
+    /// How many paths are selected.
+    pub fn paths(&self) -> u64 {
+        self.parts
+            .values()
+            .map(|p| p.selected.iter().filter(|s| **s).count() as u64)
+            .sum()
+    }
+
+    /// Whether the path with this key is selected.
+    pub fn contains(&self, key: u64) -> bool {
+        self.parts
+            .get(&(key >> 24))
+            .and_then(|p| p.selected.get((key & 0xFF_FFFF) as usize))
+            .copied()
+            .unwrap_or(false)
     }
 }
 

@@ -13,6 +13,8 @@
 //!   scene dictionary (sources, objects, faces, media, surfaces, detectors, wavelengths, runs,
 //!   events) in a DataFusion session, with the helpers of [`udf`] and `select_rays`;
 //! - [`select`]: [`Selector`], a map opened for queries;
+//! - [`on_paths`]: a criterion's count and flux from the path index alone, where it decides
+//!   the whole tree;
 //! - [`rays`]: the selected rays rebuilt in id order; [`paths`]: their light paths, ranked;
 //!   [`detector`]: a detector's grid from the saved hits of a selection.
 //!
@@ -34,6 +36,7 @@ pub mod detector;
 pub mod error;
 pub mod evaluate;
 pub mod leaves;
+pub mod on_paths;
 pub mod paths;
 pub mod rays;
 pub mod register;

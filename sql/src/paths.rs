@@ -74,12 +74,28 @@ pub enum DetectorChosen {
     NoDetector,
 }
 
+/// Where a path table's flux comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub enum FluxFrom {
+    /// The parts' path flux tables (format 1.7): no hit is read for the indexed rays.
+    #[serde(rename = "path flux tables")]
+    PathFluxTables,
+    /// The saved hits of the selected rays.
+    #[serde(rename = "hits")]
+    Hits,
+    /// No detector: ranked by ray count.
+    #[serde(rename = "no detector")]
+    NoDetector,
+}
+
 /// The path table of a selection.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct PathList {
     pub detector: Option<String>,
     /// Why that detector (or why none).
     pub detector_chosen: DetectorChosen,
+    /// Where the flux came from.
+    pub flux_from: FluxFrom,
     /// The detector's accumulated flux, the whole that shares are of (W).
     pub detector_flux_w: f64,
     pub selected_rays: u64,
@@ -116,10 +132,27 @@ pub fn path_list(selector: &Selector, q: &PathQuery<'_>) -> Result<PathList> {
     };
     // Saved hits scaled to an estimate over every traced ray, as `detector --where` does.
     let sample = SavedSample::new(manifest);
+    // Flux from the path flux tables (1.7) where every listed path's rays are all selected
+    // or none (no criterion, or one the index decides per path); else from `hits`.
+    let whole_paths = match q.criterion {
+        None => true,
+        Some(node) => crate::on_paths::decides_per_path(selector, node),
+    };
+    let path_flux = match det_id {
+        Some(d) if whole_paths && !q.decode => {
+            crate::on_paths::path_flux_by_key(selector.map(), d)?
+        }
+        _ => None,
+    };
+    let flux_from = match (&detector, &path_flux) {
+        (None, _) => FluxFrom::NoDetector,
+        (Some(_), Some(_)) => FluxFrom::PathFluxTables,
+        (Some(_), None) => FluxFrom::Hits,
+    };
     let (groups, selected) = if q.decode {
         tally_by_decoding(selector, q.criterion, det_id, &sample)?
     } else {
-        tally_from_index(selector, q.criterion, det_id, &sample)?
+        tally_from_index(selector, q.criterion, det_id, &sample, path_flux.as_ref())?
     };
     let mut list: Vec<(Vec<Step>, Tally)> = groups.into_iter().collect();
     list.sort_by(|x, y| {
@@ -158,6 +191,7 @@ pub fn path_list(selector: &Selector, q: &PathQuery<'_>) -> Result<PathList> {
     Ok(PathList {
         detector,
         detector_chosen,
+        flux_from,
         detector_flux_w: det_total,
         selected_rays: selected,
         distinct_paths: distinct,
@@ -214,6 +248,7 @@ fn tally_from_index(
     criterion: Option<&Node>,
     det: Option<u16>,
     sample: &SavedSample,
+    path_flux: Option<&HashMap<u64, f64>>,
 ) -> Result<(Groups, u64)> {
     let map = selector.map();
     let chosen: Option<Chosen> = match criterion {
@@ -232,7 +267,7 @@ fn tally_from_index(
                 scope.spawn(move || {
                     (t..parts)
                         .step_by(threads)
-                        .map(|pi| (pi, tally_part(map, pi, chosen, det, sample)))
+                        .map(|pi| (pi, tally_part(map, pi, chosen, det, sample, path_flux)))
                         .collect::<Vec<_>>()
                 })
             })
@@ -325,13 +360,16 @@ impl Chosen {
 }
 
 /// The tally of part `pi`'s selected rays (`chosen`; all when `None`): the table's paths,
-/// the rebuilt rays' groups, and the number selected.
+/// the rebuilt rays' groups, and the number selected. With `path_flux` (each path key's
+/// flux onto `det`, where every path's rays are all selected or none) the indexed rays'
+/// flux is their path's, and no hit is read.
 fn tally_part(
     map: &RayMap,
     pi: usize,
     chosen: Option<&Chosen>,
     det: Option<u16>,
     sample: &SavedSample,
+    path_flux: Option<&HashMap<u64, f64>>,
 ) -> Result<PartTally> {
     let wanted = |id: u64| chosen.is_none_or(|c| c.contains(pi, id));
     let mut groups = Groups::new();
@@ -393,8 +431,16 @@ fn tally_part(
             }
         }
     }
-    // Detector flux, hit ray by hit ray.
-    if let Some(d) = det {
+    // Detector flux: the path's own where the tables have it, else hit ray by hit ray.
+    if let (Some(flux), Some(key), Some((first, _))) = (path_flux, part_key, part.ray_span()) {
+        let w = sample.weight(first);
+        for (l, t) in tally.iter_mut().enumerate() {
+            if t.rays > 0 {
+                let f = flux.get(&(key << 24 | l as u64)).copied().unwrap_or(0.0);
+                t.detector_w += f * w;
+            }
+        }
+    } else if let Some(d) = det {
         for (hit_id, f) in detector_flux(map, pi, d)? {
             if !wanted(hit_id) {
                 continue;

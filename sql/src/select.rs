@@ -26,7 +26,12 @@ pub struct Selector {
     /// (a server opens a new selector when a map is appended to), so a second count of the
     /// same criterion (the viewer's live count, then its rays) is free.
     counts: std::sync::Mutex<std::collections::HashMap<String, u64>>,
+    /// Other answers kept for the selector's life, by key ([`Selector::kept`]).
+    kept: std::sync::Mutex<std::collections::HashMap<String, Kept>>,
 }
+
+/// An answer kept by [`Selector::kept`].
+type Kept = Arc<dyn std::any::Any + Send + Sync>;
 
 /// The most whole counts a selector keeps; past it they are forgotten and made again.
 const COUNTS_KEPT: usize = 1024;
@@ -58,6 +63,7 @@ impl Selector {
             tables,
             runtime,
             counts: Default::default(),
+            kept: Default::default(),
         })
     }
 
@@ -96,6 +102,56 @@ impl Selector {
             let state = self.ctx.state();
             selection.count_on_paths(&state, self.ctx.task_ctx()).await
         })?)
+    }
+
+    /// The paths the index selects for a tree it decides whole for the rays that have a
+    /// path key ([`crate::evaluate::PerRaySelection::for_indexed_rays`]); the rays without
+    /// one are left to the caller. `None` where the tree is not decided so (or the `joins`
+    /// plan is asked for).
+    pub fn selected_paths(&self, node: &Node) -> Result<Option<crate::evaluate::SelectedPaths>> {
+        if self.tables.plan == crate::tables::CriterionPlan::Joins {
+            return Ok(None);
+        }
+        let Some(selection) =
+            crate::evaluate::PerRaySelection::for_indexed_rays(node, &self.tables)
+        else {
+            return Ok(None);
+        };
+        Ok(self.runtime.block_on(async {
+            let state = self.ctx.state();
+            selection.selected_paths(&state, self.ctx.task_ctx()).await
+        })?)
+    }
+
+    /// The answer kept under `key`, made by `make` the first time: for what does not change
+    /// while the map is unchanged (a server's detector totals and scene answer; a server
+    /// opens a new selector when the map is appended to, which drops them). An error is not
+    /// kept.
+    pub fn kept<T: Send + Sync + 'static, E>(
+        &self,
+        key: &str,
+        make: impl FnOnce() -> std::result::Result<T, E>,
+    ) -> std::result::Result<Arc<T>, E> {
+        let lock = || self.kept.lock().unwrap_or_else(|p| p.into_inner());
+        if let Some(v) = lock().get(key).cloned()
+            && let Ok(v) = v.downcast::<T>()
+        {
+            return Ok(v);
+        }
+        let v = Arc::new(make()?);
+        lock().insert(key.to_string(), Arc::clone(&v) as Kept);
+        Ok(v)
+    }
+
+    /// The tables criteria compile against.
+    pub fn tables(&self) -> &MapTables {
+        &self.tables
+    }
+
+    /// Keep `n` as the whole count of `node`, made elsewhere (from the path index), so that
+    /// a later count of the same tree is free.
+    pub fn keep_count(&self, node: &Node, n: u64) {
+        self.remember_count(format!("{node:?}"), n);
     }
 
     /// Ids of the selected rays, ascending (the first `limit` of them).

@@ -225,3 +225,190 @@ fn criteria_on_the_lens_index_read_no_segments_and_select_the_same_rays() {
         assert_eq!(n as usize, a.len(), "{sql}");
     }
 }
+
+/// Format 1.7: each part's path flux table holds, per path and detector, the number of its
+/// rays' saved hits, their flux and its square, and per colour channel the same weighted by
+/// the ray's stored colour at the hit, exactly as the part's own rays give them (summed
+/// here from the decoded rays); `verify` finds a table that disagrees with its hits.
+#[test]
+fn the_path_flux_tables_hold_each_paths_hits() {
+    use raymap_format::paths::DetectorSums;
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = traced_lens(dir.path());
+    let map = RayMap::open(&out).expect("open");
+    let channels = map.manifest().runs[0].colour.channels();
+    assert!(channels > 1, "the lens example is spectral");
+    let mut rays_on_flux_paths = 0;
+    for (pi, part) in map.parts().iter().enumerate() {
+        let keys = part.path_keys().expect("keys");
+        let mut expected: std::collections::BTreeMap<(u64, u16), DetectorSums> = Default::default();
+        for c in map.chunks().iter().filter(|c| c.part == pi) {
+            for r in map.chunk_rays(c).expect("rays") {
+                let key = keys.keys[keys.position(r.id).expect("ray in part")];
+                assert_ne!(
+                    key,
+                    raymap_format::reader::NO_KEY,
+                    "every lens ray is indexed"
+                );
+                for h in &r.hits {
+                    let e = expected.entry((key, h.detector)).or_insert(DetectorSums {
+                        detector: h.detector,
+                        hits: 0,
+                        flux: 0.0,
+                        flux_sq: 0.0,
+                        channel_flux: vec![0.0; channels],
+                        channel_flux_sq: vec![0.0; channels],
+                    });
+                    let w = f64::from(h.flux);
+                    e.hits += 1;
+                    e.flux += w;
+                    e.flux_sq += w * w;
+                    let colour = r
+                        .colours
+                        .iter()
+                        .rev()
+                        .find(|c| c.seg <= h.seg)
+                        .expect("a colour from seg 0");
+                    for (k, &q) in colour.channels.iter().enumerate() {
+                        let ck = f64::from(q) / 65535.0;
+                        e.channel_flux[k] += w * ck;
+                        e.channel_flux_sq[k] += w * w * ck;
+                    }
+                }
+            }
+        }
+        let file = part
+            .path_flux
+            .clone()
+            .expect("a 1.7 part has its path flux table");
+        let rows = raymap_format::reader::read_path_flux(&file).expect("read");
+        assert_eq!(rows.len(), expected.len(), "{}", file.display());
+        for r in &rows {
+            let e = &expected[&(r.key, r.sums.detector)];
+            assert_eq!(r.sums.hits, e.hits, "path {}", r.key);
+            let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1e-300);
+            assert!(
+                close(r.sums.flux, e.flux) && close(r.sums.flux_sq, e.flux_sq),
+                "path {}: {:?} against {e:?}",
+                r.key,
+                r.sums
+            );
+            for k in 0..channels {
+                assert!(
+                    close(r.sums.channel_flux[k], e.channel_flux[k])
+                        && close(r.sums.channel_flux_sq[k], e.channel_flux_sq[k]),
+                    "path {} channel {k}: {:?} against {e:?}",
+                    r.key,
+                    r.sums
+                );
+            }
+            // The channels add up to the whole, within the colours' quantization.
+            let sum: f64 = r.sums.channel_flux.iter().sum();
+            assert!(
+                (sum - r.sums.flux).abs() <= r.sums.flux * channels as f64 * 0.5 / 65535.0,
+                "path {}",
+                r.key
+            );
+            rays_on_flux_paths += 1;
+        }
+    }
+    assert!(rays_on_flux_paths > 10, "{rays_on_flux_paths} rows");
+    assert!(RayMap::open(&out).expect("open").verify().0.is_empty());
+
+    // One path's flux changed in its table (the file rewritten whole, a valid Parquet
+    // file): verify names the file and the path.
+    let file = map.parts()[2].path_flux.clone().expect("table");
+    let f = std::fs::File::open(&file).expect("open");
+    let batches: Vec<arrow_array::RecordBatch> =
+        parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(f)
+            .expect("reader")
+            .build()
+            .expect("reader")
+            .map(|b| b.expect("batch"))
+            .collect();
+    let b = &batches[0];
+    let flux = b
+        .column_by_name("flux")
+        .expect("flux")
+        .as_primitive::<arrow_array::types::Float64Type>();
+    let mut values: Vec<f64> = flux.values().to_vec();
+    values[0] *= 1.5;
+    let mut columns = b.columns().to_vec();
+    columns[b.schema().index_of("flux").expect("flux")] =
+        std::sync::Arc::new(arrow_array::Float64Array::from(values));
+    let changed = arrow_array::RecordBatch::try_new(b.schema(), columns).expect("batch");
+    let mut w = parquet::arrow::ArrowWriter::try_new(
+        std::fs::File::create(&file).expect("create"),
+        b.schema(),
+        None,
+    )
+    .expect("writer");
+    w.write(&changed).expect("write");
+    w.close().expect("close");
+    let (problems, _) = RayMap::open(&out).expect("open").verify();
+    assert_eq!(problems.len(), 1, "{problems:?}");
+    let text = problems[0].to_string();
+    assert!(
+        text.contains(&file.display().to_string()) && text.contains("the part's hits give"),
+        "{text}"
+    );
+}
+
+/// The viewer's live line on the lens: a criterion the index decides whole is counted and
+/// its flux summed from the path tables (the answer says so), equal to what the ray by ray
+/// plan and `detector --where` give; one the index does not decide gets no such answer.
+#[test]
+fn count_and_flux_of_whole_tree_criteria_come_from_the_path_tables() {
+    use raymap_sql::{QueryOptions, Selector};
+    let dir = tempfile::tempdir().expect("tmp");
+    let out = traced_lens(dir.path());
+    let s = Selector::new(RayMap::open(&out).expect("open"), QueryOptions::default())
+        .expect("selector");
+    for text in [
+        "refraction(lens1) >= 2 and not tir(lens2)",
+        "path(emitted, any*, specular(lens*), any*, specular(lens*), any*, detected(sensor))",
+        "(specular(lens1) or specular(lens3)) and not crossed(housing)",
+    ] {
+        let node = s.bind(text).expect("bind");
+        let a = raymap_sql::on_paths::answer(&s, &node, true)
+            .expect("answer")
+            .expect("decided on the paths");
+        assert!(
+            a.explain().contains("flux from the path flux tables"),
+            "{}",
+            a.explain()
+        );
+        assert_eq!(
+            a.rays,
+            s.select(&node, None).expect("select").len() as u64,
+            "{text}"
+        );
+        let grid = raymap_sql::detector::selected_grid(&s, "sensor", text)
+            .expect("grid")
+            .totals();
+        let (f, e) = a.flux.as_ref().expect("flux")[0];
+        assert!(grid.flux_w > 0.0, "{text}");
+        assert!(
+            (f - grid.flux_w).abs() <= 1e-12 * grid.flux_w,
+            "{text}: {f} W against {} W",
+            grid.flux_w
+        );
+        assert!(
+            (e - grid.flux_std_error_w).abs() <= 1e-9 * grid.flux_std_error_w,
+            "{text}: {e} W against {} W",
+            grid.flux_std_error_w
+        );
+    }
+    for text in [
+        "detected(sensor)",
+        "source(white_beam) and refraction(lens1)",
+    ] {
+        let node = s.bind(text).expect("bind");
+        assert!(
+            raymap_sql::on_paths::answer(&s, &node, true)
+                .expect("answer")
+                .is_none(),
+            "{text}"
+        );
+    }
+}
