@@ -106,7 +106,7 @@ fn every_endpoint_answers_what_the_cli_prints() {
         let det = cli_json(&["detector", m, "sensor", "--where", c, "--format", "json"]);
         // From the path flux tables where the index decides the whole tree (summed path by
         // path, so equal but for the order of the sum), from the hits otherwise.
-        let per_path = !c.starts_with("detected(");
+        let per_path = !c.starts_with("detected(sensor,");
         let (f, d) = (
             n["flux"][0]["flux_w"].as_f64().expect("flux"),
             det["totals"]["flux_w"].as_f64().expect("flux"),
@@ -973,7 +973,7 @@ fn the_flux_line_of_an_importance_sampled_map_sums_the_rays_weights() {
         let det = cli_json(&["detector", m, "sensor", "--where", c, "--format", "json"]);
         // From the path flux tables where the index decides the whole tree (summed path by
         // path, so equal but for the order of the sum), from the hits otherwise.
-        let per_path = !c.starts_with("detected(");
+        let per_path = !c.starts_with("detected(sensor,");
         let (f, d) = (
             n["flux"][0]["flux_w"].as_f64().expect("flux"),
             det["totals"]["flux_w"].as_f64().expect("flux"),

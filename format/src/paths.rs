@@ -91,7 +91,8 @@ pub fn paths_schema() -> SchemaRef {
 }
 
 /// Schema of a part's path flux table (format 1.7): one row per (path, detector) that the
-/// path's rays registered on, sorted by `path`, then `detector`. `flux` and `flux_sq` are
+/// path's rays registered on, sorted by `path`, then `detector`. `rays` of the path's rays
+/// registered there, each between `min_hits` and `max_hits` times. `flux` and `flux_sq` are
 /// the sums over those rays' saved hits of the hit flux `w` (as `hits.flux` stores it) and
 /// of `w^2`; `channel_flux[k]` and `channel_flux_sq[k]` the same with the stored colour
 /// channel `c_k` of the hit (`w c_k`, `w^2 c_k`), as `detector_results` keeps its channels.
@@ -102,6 +103,9 @@ pub fn path_flux_schema() -> SchemaRef {
         Field::new("path", UInt64, false),
         Field::new("detector", UInt16, false),
         Field::new("hits", UInt64, false),
+        Field::new("rays", UInt64, false),
+        Field::new("min_hits", UInt32, false),
+        Field::new("max_hits", UInt32, false),
         Field::new("flux", Float64, false),
         Field::new("flux_sq", Float64, false),
         Field::new("channel_flux", List(item()), false),
@@ -114,6 +118,10 @@ pub fn path_flux_schema() -> SchemaRef {
 pub struct DetectorSums {
     pub detector: u16,
     pub hits: u64,
+    /// Rays of the path with a hit there, and the fewest and most hits one of them has.
+    pub rays: u64,
+    pub min_hits: u32,
+    pub max_hits: u32,
     /// Sum of the hits' flux `w` (W).
     pub flux: f64,
     /// Sum of `w^2`.
@@ -128,6 +136,9 @@ impl DetectorSums {
         DetectorSums {
             detector,
             hits: 0,
+            rays: 0,
+            min_hits: u32::MAX,
+            max_hits: 0,
             flux: 0.0,
             flux_sq: 0.0,
             channel_flux: vec![0.0; channels],
@@ -266,6 +277,19 @@ impl PathIndex {
         }
     }
 
+    /// Count a ray on path `key` that registered `hits` times on `detector` (after its
+    /// hits were added with [`PathIndex::add_hit`]).
+    pub fn count_ray(&mut self, key: u64, detector: u16, hits: u32) {
+        let Some(sums) = self.flux.get_mut((key & 0xFF_FFFF) as usize) else {
+            return;
+        };
+        if let Some(s) = sums.iter_mut().find(|s| s.detector == detector) {
+            s.rays += 1;
+            s.min_hits = s.min_hits.min(hits);
+            s.max_hits = s.max_hits.max(hits);
+        }
+    }
+
     /// The most paths this part's table takes.
     pub fn cap(&self) -> usize {
         self.cap
@@ -322,6 +346,7 @@ impl PathIndex {
         let mut path = Vec::new();
         let mut detector = Vec::new();
         let mut hits = Vec::new();
+        let (mut rays, mut min_hits, mut max_hits) = (Vec::new(), Vec::new(), Vec::new());
         let mut flux = Vec::new();
         let mut flux_sq = Vec::new();
         let (mut ch, mut ch_sq, mut offsets) = (Vec::new(), Vec::new(), vec![0i32]);
@@ -334,6 +359,9 @@ impl PathIndex {
                 path.push(key);
                 detector.push(s.detector);
                 hits.push(s.hits);
+                rays.push(s.rays);
+                min_hits.push(s.min_hits);
+                max_hits.push(s.max_hits);
                 flux.push(s.flux);
                 flux_sq.push(s.flux_sq);
                 ch.extend_from_slice(&s.channel_flux);
@@ -361,10 +389,13 @@ impl PathIndex {
             Arc::new(UInt64Array::from(path)),
             Arc::new(UInt16Array::from(detector)),
             Arc::new(UInt64Array::from(hits)),
+            Arc::new(UInt64Array::from(rays)),
+            Arc::new(UInt32Array::from(min_hits)),
+            Arc::new(UInt32Array::from(max_hits)),
             Arc::new(Float64Array::from(flux)),
             Arc::new(Float64Array::from(flux_sq)),
-            list(ch, 5)?,
-            list(ch_sq, 6)?,
+            list(ch, 8)?,
+            list(ch_sq, 9)?,
         ];
         RecordBatch::try_new(Arc::clone(&schema), columns)
             .map_err(|e| Error::invalid(format!("internal: path flux table: {e}")))

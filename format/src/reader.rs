@@ -759,7 +759,7 @@ impl RayMap {
                 Some(_) => Some(part.path_keys()?),
                 None => None,
             };
-            let mut sums: BTreeMap<(u64, u16), (u64, f64)> = BTreeMap::new();
+            let mut sums: BTreeMap<(u64, u16), FluxCheck> = BTreeMap::new();
             for c in self.chunks.iter().filter(|c| c.part == pi) {
                 let decoded = self.chunk_rays(c)?;
                 if let Some(k) = &keys {
@@ -770,10 +770,23 @@ impl RayMap {
                         if key == NO_KEY {
                             continue;
                         }
-                        for h in &r.hits {
-                            let e = sums.entry((key, h.detector)).or_default();
-                            e.0 += 1;
-                            e.1 += f64::from(h.flux);
+                        for (i, h) in r.hits.iter().enumerate() {
+                            let e = sums.entry((key, h.detector)).or_insert(FluxCheck {
+                                hits: 0,
+                                flux: 0.0,
+                                rays: 0,
+                                min_hits: u32::MAX,
+                                max_hits: 0,
+                            });
+                            e.hits += 1;
+                            e.flux += f64::from(h.flux);
+                            if r.hits[..i].iter().all(|x| x.detector != h.detector) {
+                                let n = r.hits.iter().filter(|x| x.detector == h.detector).count();
+                                let n = u32::try_from(n).unwrap_or(u32::MAX);
+                                e.rays += 1;
+                                e.min_hits = e.min_hits.min(n);
+                                e.max_hits = e.max_hits.max(n);
+                            }
                         }
                     }
                 }
@@ -822,27 +835,65 @@ impl RayMap {
     }
 }
 
+/// One (path, detector)'s hits as `verify` adds them up: saved hits and their flux, rays
+/// with a hit there and the fewest and most hits of one.
+#[derive(Debug, Clone, Copy)]
+struct FluxCheck {
+    hits: u64,
+    flux: f64,
+    rays: u64,
+    min_hits: u32,
+    max_hits: u32,
+}
+
 /// That a part's path flux table holds, per (path, detector), the hits of the part's rays
 /// on that path and their flux, as `sums` adds them up from the part's `hits`.
 fn check_path_flux(
     table: &[PathFlux],
-    sums: &BTreeMap<(u64, u16), (u64, f64)>,
+    sums: &BTreeMap<(u64, u16), FluxCheck>,
     path: &Path,
 ) -> Result<()> {
-    let listed: BTreeMap<(u64, u16), (u64, f64)> = table
+    let listed: BTreeMap<(u64, u16), FluxCheck> = table
         .iter()
-        .map(|r| ((r.key, r.sums.detector), (r.sums.hits, r.sums.flux)))
+        .map(|r| {
+            let s = &r.sums;
+            let check = FluxCheck {
+                hits: s.hits,
+                flux: s.flux,
+                rays: s.rays,
+                min_hits: s.min_hits,
+                max_hits: s.max_hits,
+            };
+            ((r.key, s.detector), check)
+        })
         .collect();
-    for (k, &(n, f)) in sums.iter() {
-        let (tn, tf) = listed.get(k).copied().unwrap_or((0, 0.0));
+    for (k, want) in sums.iter() {
+        let got = listed.get(k).copied().unwrap_or(FluxCheck {
+            hits: 0,
+            flux: 0.0,
+            rays: 0,
+            min_hits: 0,
+            max_hits: 0,
+        });
         // The writer adds the same f32 values in the same order: equal but for a
         // reader's rounding, which f64 sums of at most 2^24 terms keep far below 1e-9.
-        if tn != n || (tf - f).abs() > 1e-9 * f.abs().max(f64::MIN_POSITIVE) {
+        let (f, tf) = (want.flux, got.flux);
+        let counts = |c: &FluxCheck| (c.hits, c.rays, c.min_hits, c.max_hits);
+        if counts(&got) != counts(want) || (tf - f).abs() > 1e-9 * f.abs().max(f64::MIN_POSITIVE) {
             return Err(Error::corrupt(
                 path,
                 format!(
-                    "path {} on detector {}: the table says {tn} hits, {tf} W; the part's hits give {n}, {f} W",
-                    k.0, k.1
+                    "path {} on detector {}: the table says {} hits of {} rays ({} to {} each), {tf} W; the part's hits give {} of {} ({} to {}), {f} W",
+                    k.0,
+                    k.1,
+                    got.hits,
+                    got.rays,
+                    got.min_hits,
+                    got.max_hits,
+                    want.hits,
+                    want.rays,
+                    want.min_hits,
+                    want.max_hits
                 ),
             ));
         }
@@ -996,6 +1047,9 @@ fn path_flux_of(path: &Path, file: Source) -> Result<Vec<PathFlux>> {
         let key = column::<UInt64Array>(&batch, "path", path)?;
         let detector = column::<UInt16Array>(&batch, "detector", path)?;
         let hits = column::<UInt64Array>(&batch, "hits", path)?;
+        let rays = column::<UInt64Array>(&batch, "rays", path)?;
+        let min_hits = column::<UInt32Array>(&batch, "min_hits", path)?;
+        let max_hits = column::<UInt32Array>(&batch, "max_hits", path)?;
         let flux = column::<Float64Array>(&batch, "flux", path)?;
         let flux_sq = column::<Float64Array>(&batch, "flux_sq", path)?;
         let ch = column::<ListArray>(&batch, "channel_flux", path)?;
@@ -1026,6 +1080,9 @@ fn path_flux_of(path: &Path, file: Source) -> Result<Vec<PathFlux>> {
                 sums: DetectorSums {
                     detector: detector.value(i),
                     hits: hits.value(i),
+                    rays: rays.value(i),
+                    min_hits: min_hits.value(i),
+                    max_hits: max_hits.value(i),
                     flux: flux.value(i),
                     flux_sq: flux_sq.value(i),
                     channel_flux: c,

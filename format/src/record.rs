@@ -713,6 +713,17 @@ impl ChunkBuilder {
                 self.paths
                     .add_hit(key, h.detector, h.flux, colour, self.channels);
             }
+            // Each detector once: how many times the ray registered there.
+            for (i, h) in ray.hits.iter().enumerate() {
+                if ray.hits[..i].iter().all(|e| e.detector != h.detector) {
+                    let n = ray.hits[i..]
+                        .iter()
+                        .filter(|e| e.detector == h.detector)
+                        .count();
+                    self.paths
+                        .count_ray(key, h.detector, u32::try_from(n).unwrap_or(u32::MAX));
+                }
+            }
         }
         self.ray.path.push(path);
         Ok(())

@@ -68,6 +68,11 @@ enum Slot {
     },
     /// Automaton `k` of counted input `input` (`segments`): accepted or not.
     Automaton { input: usize, k: usize },
+    /// A detector leaf without a region, decided per path from the path flux tables (format
+    /// 1.7: how many of the path's rays registered there, and between how many times each)
+    /// where they settle it; only in the layouts of
+    /// [`PerRaySelection::for_indexed_rays`] with hits.
+    PathHits { detector: u16, count: Count },
 }
 
 /// A path expression in a counted input: which of the input's row tests are its atoms.
@@ -126,6 +131,8 @@ struct Layout {
     /// no detector leaf): the whole tree is decided once per unique path, every leaf on
     /// the path tables, and the walk reads only `rays.ray_id` and `rays.path`.
     on_paths: bool,
+    /// Detector leaves without a region become [`Slot::PathHits`] (a tree on the paths).
+    hits_on_paths: bool,
 }
 
 impl Layout {
@@ -141,6 +148,7 @@ impl Layout {
             driven: false,
             indexed: false,
             on_paths: false,
+            hits_on_paths: false,
         };
         let mut seen: Vec<Leaf> = Vec::new();
         // Only where `segments` would be read: a tree that the summary decides alone reads
@@ -182,6 +190,33 @@ impl Layout {
         layout
     }
 
+    /// The layout of a tree decided whole on the path tables, detector leaves without a
+    /// region included (as [`Slot::PathHits`]): `None` where a leaf is not a function of the
+    /// path (a source, a region, a triangle).
+    fn on_paths_with_hits(node: &Node, faces: bool) -> Option<Layout> {
+        let fits = |l: &Leaf| match l {
+            Leaf::Source(_) => false,
+            Leaf::Hits { region, .. } => region.is_none(),
+            _ => path_decides(l) || input_of(l, faces) == Input::Rays,
+        };
+        if !node.leaves().iter().all(|l| fits(l)) {
+            return None;
+        }
+        let mut layout = Layout {
+            tree: Tree::Const(false),
+            slots: Vec::new(),
+            summary: Vec::new(),
+            counted: Vec::new(),
+            automata: Vec::new(),
+            driven: false,
+            indexed: true,
+            on_paths: true,
+            hits_on_paths: true,
+        };
+        layout.tree = layout.build(node, faces, true, &mut Vec::new());
+        Some(layout)
+    }
+
     /// `paths`: every leaf is counted on `segments` (decided on the path tables), summary
     /// leaves included.
     fn build(&mut self, node: &Node, faces: bool, paths: bool, seen: &mut Vec<Leaf>) -> Tree {
@@ -198,6 +233,21 @@ impl Layout {
             Node::Leaf(leaf) => {
                 if let Some(i) = seen.iter().position(|l| l == leaf) {
                     return Tree::Leaf(i);
+                }
+                if let (
+                    true,
+                    true,
+                    Leaf::Hits {
+                        detector, count, ..
+                    },
+                ) = (paths, self.hits_on_paths, leaf)
+                {
+                    seen.push(leaf.clone());
+                    self.slots.push(Slot::PathHits {
+                        detector: *detector,
+                        count: *count,
+                    });
+                    return Tree::Leaf(self.slots.len() - 1);
                 }
                 let input = match input_of(leaf, faces) {
                     Input::Rays if paths => Input::Segments,
@@ -379,17 +429,39 @@ impl PerRaySelection {
         {
             return Ok(None);
         }
-        Ok(self.selected_paths(state, context).await?.map(|p| p.rays()))
+        Ok(self
+            .selected_paths(state, context)
+            .await?
+            .filter(|p| p.undecided == 0)
+            .map(|p| p.rays()))
     }
 
     /// The selection of a tree that the path index decides whole for every ray that has a
     /// path key (every leaf a function of the path), whether or not every ray has one:
     /// `None` where the map has no path index or a leaf is not a function of the path.
     /// Its [`PerRaySelection::selected_paths`] leaves the rays without a key to the caller.
-    pub fn for_indexed_rays(node: &Node, tables: &MapTables) -> Option<PerRaySelection> {
-        tables.index.as_ref()?;
-        let layout = Layout::new(node, tables.ray_faces, IndexUse::Whole);
-        layout.on_paths.then(|| PerRaySelection {
+    /// With `hits`, detector leaves without a region join (decided per path from the path
+    /// flux tables, where every indexed part has one, and where each path's hits settle
+    /// them: [`SelectedPaths::undecided`] counts the paths they do not).
+    pub fn for_indexed_rays(
+        node: &Node,
+        tables: &MapTables,
+        hits: bool,
+    ) -> Option<PerRaySelection> {
+        let cover = tables.index.as_ref()?;
+        let plain = Layout::new(node, tables.ray_faces, IndexUse::Whole);
+        let flux_tables = cover
+            .parts
+            .iter()
+            .all(|p| p.paths.is_none() || p.path_flux.is_some());
+        let layout = if plain.on_paths {
+            plain
+        } else if hits && flux_tables {
+            Layout::on_paths_with_hits(node, tables.ray_faces)?
+        } else {
+            return None;
+        };
+        Some(PerRaySelection {
             layout,
             tables: tables.clone(),
             schema: selection_schema(),
@@ -405,12 +477,35 @@ impl PerRaySelection {
         state: &dyn Session,
         context: Arc<TaskContext>,
     ) -> DfResult<Option<SelectedPaths>> {
-        let (true, Some((_, rows)), Some(automata)) = (
-            self.layout.on_paths,
-            self.layout.counted.first(),
-            self.layout.automata.first(),
-        ) else {
+        if !self.layout.on_paths {
             return Ok(None);
+        }
+        // A tree of detector leaves alone tests no step: the tables are read for their
+        // paths and ray counts.
+        let (rows, automata) = match (self.layout.counted.first(), self.layout.automata.first()) {
+            (Some((_, rows)), Some(automata)) => (rows.clone(), automata.clone()),
+            _ => (Vec::new(), Vec::new()),
+        };
+        let rows = &rows;
+        let hits = if self
+            .layout
+            .slots
+            .iter()
+            .any(|s| matches!(s, Slot::PathHits { .. }))
+        {
+            let parts = self
+                .tables
+                .index
+                .as_ref()
+                .map(|c| c.parts.clone())
+                .unwrap_or_default();
+            let read = SpawnedTask::spawn_blocking(move || path_hits_of(&parts))
+                .join()
+                .await
+                .map_err(|e| DataFusionError::External(Box::new(e)))??;
+            Some(Arc::new(read))
+        } else {
+            None
         };
         let (plan, tests) = scan_partitioned(
             state,
@@ -424,15 +519,21 @@ impl PerRaySelection {
         let side = PathSide {
             plan,
             tests,
-            automata: automata.clone(),
+            automata,
             tree: Some(Arc::new((
                 self.layout.tree.clone(),
                 self.layout.slots.clone(),
             ))),
+            hits,
             values: Arc::new(tokio::sync::OnceCell::new()),
         };
         let values = side.values(&context).await?;
         Ok(Some(SelectedPaths {
+            undecided: values
+                .parts
+                .values()
+                .map(|p| p.selected.iter().filter(|&&s| s == 3).count() as u64)
+                .sum(),
             parts: values
                 .parts
                 .iter()
@@ -464,6 +565,26 @@ impl PerRaySelection {
 pub struct SelectedPaths {
     /// By part key (`run << 24 | part`, the key's bits above the local id).
     pub parts: HashMap<u64, PartPaths>,
+    /// Paths whose rays the tree does not settle together (a detector leaf on a path some
+    /// of whose rays registered there and some not): the selection is not decided per path
+    /// where this is not 0.
+    pub undecided: u64,
+}
+
+/// The path flux tables' hit counts of `parts`, by path key.
+fn path_hits_of(parts: &[raymap_format::Part]) -> DfResult<PathHits> {
+    let mut out = PathHits::new();
+    for p in parts {
+        if let Some(rows) = p.path_flux_table() {
+            for r in rows.map_err(|e| DataFusionError::External(Box::new(e)))? {
+                let s = &r.sums;
+                out.entry(r.key)
+                    .or_default()
+                    .push((s.detector, s.rays, s.min_hits, s.max_hits));
+            }
+        }
+    }
+    Ok(out)
 }
 
 /// One part's paths, by local id (a key's low 24 bits).
@@ -707,6 +828,7 @@ impl TableProvider for PerRaySelection {
                         tree: self.layout.on_paths.then(|| {
                             Arc::new((self.layout.tree.clone(), self.layout.slots.clone()))
                         }),
+                        hits: None,
                         values: Arc::new(tokio::sync::OnceCell::new()),
                     };
                     let child = plan
@@ -778,7 +900,75 @@ struct PathSide {
     automata: Vec<AutomatonRun>,
     /// The whole tree and its slots, where the layout is decided on the paths.
     tree: Option<Arc<(Tree, Vec<Slot>)>>,
+    /// What each path's rays registered, for [`Slot::PathHits`].
+    hits: Option<Arc<PathHits>>,
     values: Arc<tokio::sync::OnceCell<Arc<PathValues>>>,
+}
+
+/// Per path key: for each detector its rays registered on, how many of them did and the
+/// fewest and most times one did (from the path flux tables).
+type PathHits = HashMap<u64, Vec<(u16, u64, u32, u32)>>;
+
+/// The value of a detector leaf (`count` hits on `detector`) for every ray of a path of
+/// `rays` rays, where the path's hit counts settle it: each ray has 0 hits (if fewer than
+/// all registered) or between the fewest and the most. `None` where they do not.
+fn path_hits_value(
+    hits: Option<&PathHits>,
+    key: u64,
+    rays: u64,
+    detector: u16,
+    count: Count,
+) -> Option<bool> {
+    let row = hits?
+        .get(&key)
+        .and_then(|v| v.iter().find(|h| h.0 == detector));
+    let Some(&(_, hit_rays, fewest, most)) = row else {
+        return Some(count.holds(0));
+    };
+    // Counts are an interval: true on both ends is true between.
+    let some_without = hit_rays < rays;
+    let zero = count.holds(0);
+    let inside = count.holds(u64::from(fewest)) && count.holds(u64::from(most));
+    let outside = u64::from(most) < u64::from(count.min) || count.max.is_some_and(|m| fewest > m);
+    if inside && (!some_without || zero) {
+        Some(true)
+    } else if outside && (!some_without || !zero) {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+/// A tree's value on one path where every leaf's is known (`leaf(slot)`), in Kleene's
+/// logic: `None` where an unknown leaf decides it.
+fn eval_path_known(tree: &Tree, leaf: &impl Fn(usize) -> Option<bool>) -> Option<bool> {
+    match tree {
+        Tree::Const(b) => Some(*b),
+        Tree::Leaf(i) => leaf(*i),
+        Tree::Not(a) => eval_path_known(a, leaf).map(|v| !v),
+        Tree::And(args) => {
+            let mut all = Some(true);
+            for a in args {
+                match eval_path_known(a, leaf) {
+                    Some(false) => return Some(false),
+                    None => all = None,
+                    Some(true) => {}
+                }
+            }
+            all
+        }
+        Tree::Or(args) => {
+            let mut any = Some(false);
+            for a in args {
+                match eval_path_known(a, leaf) {
+                    Some(true) => return Some(true),
+                    None => any = None,
+                    Some(false) => {}
+                }
+            }
+            any
+        }
+    }
 }
 
 /// Each unique path's count per row test, by part.
@@ -800,21 +990,11 @@ struct PartValues {
     /// Whether the table has path `local`.
     present: Vec<bool>,
     /// Whether the tree selects path `local` (layouts decided on the paths): 1 yes, 0 no,
-    /// 2 no such path.
+    /// 2 no such path, 3 not settled by the path (a detector leaf whose hits differ between
+    /// the path's rays).
     selected: Vec<u8>,
     /// The table's ray count of path `local`, where the scan read `rays`.
     rays: Vec<u64>,
-}
-
-/// A tree's value on one path: `leaf(slot)` gives each leaf's.
-fn eval_path(tree: &Tree, leaf: &impl Fn(usize) -> bool) -> bool {
-    match tree {
-        Tree::Const(b) => *b,
-        Tree::Leaf(i) => leaf(*i),
-        Tree::Not(a) => !eval_path(a, leaf),
-        Tree::And(args) => args.iter().all(|a| eval_path(a, leaf)),
-        Tree::Or(args) => args.iter().any(|a| eval_path(a, leaf)),
-    }
 }
 
 impl PathSide {
@@ -891,21 +1071,30 @@ impl PathSide {
                 }
                 if let Some(t) = &self.tree {
                     let (tree, slots) = t.as_ref();
-                    for pv in out.parts.values_mut() {
+                    let hits = self.hits.as_deref();
+                    for (&part, pv) in out.parts.iter_mut() {
                         pv.selected = (0..pv.present.len())
                             .map(|local| {
                                 if !pv.present[local] {
                                     return 2;
                                 }
-                                u8::from(eval_path(tree, &|i| match &slots[i] {
+                                let key = part << 24 | local as u64;
+                                let rays = pv.rays.get(local).copied().unwrap_or(0);
+                                let value = eval_path_known(tree, &|i| match &slots[i] {
                                     Slot::Counted { row, count, .. } => {
-                                        count.holds(u64::from(pv.counts[local * tests + row]))
+                                        Some(count.holds(u64::from(pv.counts[local * tests + row])))
                                     }
-                                    Slot::Automaton { k, .. } => self.automata[*k]
-                                        .automaton
-                                        .accepts(pv.states[local * automata + k]),
-                                    Slot::Summary(_) => false,
-                                }))
+                                    Slot::Automaton { k, .. } => Some(
+                                        self.automata[*k]
+                                            .automaton
+                                            .accepts(pv.states[local * automata + k]),
+                                    ),
+                                    Slot::Summary(_) => Some(false),
+                                    Slot::PathHits { detector, count } => {
+                                        path_hits_value(hits, key, rays, *detector, *count)
+                                    }
+                                });
+                                value.map_or(3, u8::from)
                             })
                             .collect();
                     }
@@ -1803,6 +1992,11 @@ impl Walk {
                         .iter()
                         .map(|&s| Some(a.accepts(s)))
                         .collect()
+                }
+                Slot::PathHits { .. } => {
+                    return internal_err!(
+                        "per-ray evaluator: a detector leaf of a tree decided on the paths"
+                    );
                 }
             },
             Tree::Not(a) => not(&self.eval(a, summary, n)?)?,

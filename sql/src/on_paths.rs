@@ -54,17 +54,23 @@ impl PathAnswer {
     }
 }
 
-/// Whether the path index decides `node` whole for every ray with a path key (each path's
-/// rays are then all selected or none).
+/// Whether the path index decides `node` whole for every ray with a path key, whatever the
+/// rays hold (each path's rays are then all selected or none): every leaf a function of the
+/// path, detector leaves not (they may be settled per path by the rays' hits: [`answer`]).
 pub fn decides_per_path(selector: &Selector, node: &Node) -> bool {
     selector.tables().plan != crate::tables::CriterionPlan::Joins
-        && crate::evaluate::PerRaySelection::for_indexed_rays(node, selector.tables()).is_some()
+        && crate::evaluate::PerRaySelection::for_indexed_rays(node, selector.tables(), false)
+            .is_some()
 }
 
-/// Whether [`answer`] answers `node` (without running it): the index decides the whole
-/// tree, and the chunks with rays without a path key hold at most half the map's rays.
+/// Whether [`answer`] may answer `node` (without running it): the index decides the whole
+/// tree (detector leaves without a region included, where the path flux tables settle them
+/// path by path, which only running it tells), and the chunks with rays without a path key
+/// hold at most half the map's rays.
 pub fn applies(selector: &Selector, node: &Node) -> bool {
-    decides_per_path(selector, node)
+    selector.tables().plan != crate::tables::CriterionPlan::Joins
+        && crate::evaluate::PerRaySelection::for_indexed_rays(node, selector.tables(), true)
+            .is_some()
         && selector
             .tables()
             .index
@@ -81,9 +87,9 @@ pub fn has_path_flux(map: &RayMap) -> bool {
 }
 
 /// The count of `node` (and with `flux`, its flux onto every detector) from the path index,
-/// or `None` where the index does not decide the whole tree, or where the rays without a
-/// path key are so many (their chunks more than half the map) that reading every ray costs
-/// no more.
+/// or `None` where the index does not decide the whole tree (a detector leaf whose hits
+/// differ between the rays of a path included), or where the rays without a path key are
+/// so many (their chunks more than half the map) that reading every ray costs no more.
 pub fn answer(selector: &Selector, node: &Node, flux: bool) -> Result<Option<PathAnswer>> {
     let Some(cover) = selector
         .tables()
@@ -93,7 +99,10 @@ pub fn answer(selector: &Selector, node: &Node, flux: bool) -> Result<Option<Pat
     else {
         return Ok(None);
     };
-    let Some(selected) = selector.selected_paths(node)? else {
+    let Some(selected) = selector
+        .selected_paths(node, true)?
+        .filter(|s| s.undecided == 0)
+    else {
         return Ok(None);
     };
     let map = selector.map();

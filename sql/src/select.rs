@@ -105,15 +105,19 @@ impl Selector {
     }
 
     /// The paths the index selects for a tree it decides whole for the rays that have a
-    /// path key ([`crate::evaluate::PerRaySelection::for_indexed_rays`]); the rays without
-    /// one are left to the caller. `None` where the tree is not decided so (or the `joins`
+    /// path key ([`crate::evaluate::PerRaySelection::for_indexed_rays`], with `hits` its
+    /// detector leaves too); the rays without one are left to the caller. `None` where the tree is not decided so (or the `joins`
     /// plan is asked for).
-    pub fn selected_paths(&self, node: &Node) -> Result<Option<crate::evaluate::SelectedPaths>> {
+    pub fn selected_paths(
+        &self,
+        node: &Node,
+        hits: bool,
+    ) -> Result<Option<crate::evaluate::SelectedPaths>> {
         if self.tables.plan == crate::tables::CriterionPlan::Joins {
             return Ok(None);
         }
         let Some(selection) =
-            crate::evaluate::PerRaySelection::for_indexed_rays(node, &self.tables)
+            crate::evaluate::PerRaySelection::for_indexed_rays(node, &self.tables, hits)
         else {
             return Ok(None);
         };

@@ -8,7 +8,7 @@ mod common;
 use proptest::prelude::*;
 use raymap_format::detector::SelectedGrid;
 use raymap_sql::criteria::reference;
-use raymap_sql::on_paths::{answer, decides_per_path};
+use raymap_sql::on_paths::{answer, applies, decides_per_path};
 use raymap_sql::{QueryOptions, Selector};
 
 proptest! {
@@ -52,6 +52,10 @@ proptest! {
             "refraction(lens) >= 1",
             "specular(barrel) or not tir(guide.top)",
             "path(emitted, any*, specular, any*) and not crossed(lens)",
+            // Detector leaves, settled per path where the path's rays all registered alike.
+            "detected(sensor)",
+            "detected(eye) >= 2 or refraction(lens)",
+            "not detected(sensor) and detected(eye) = 0",
         ];
         for text in fixed.iter().map(|t| t.to_string()).chain(criteria.iter().cloned()) {
             let text = &text;
@@ -62,16 +66,17 @@ proptest! {
             };
             let got = answer(&selector, &node, true).expect("answer");
             let expected = reference::select(&map, &node).expect("reference");
-            // Where the index decides the tree and most rays have a key, it answers.
-            prop_assert_eq!(
-                got.is_some(),
-                decides_per_path(&selector, &node) && spares,
-                "{}", text
-            );
-            prop_assert!(
-                got.is_some() || !spares || !fixed.contains(&text.as_str()),
-                "{} is decided per path", text
-            );
+            // Where the index decides the tree and most rays have a key, it answers; where
+            // it answers, it may (a detector leaf, where each path's hits settle it).
+            if decides_per_path(&selector, &node) && spares {
+                prop_assert!(got.is_some(), "{}", text);
+            }
+            if got.is_some() {
+                prop_assert!(applies(&selector, &node) && spares, "{}", text);
+            }
+            if fixed[..3].contains(&text.as_str()) {
+                prop_assert!(got.is_some() || !spares, "{} is decided per path", text);
+            }
             let Some(got) = got else { continue };
             prop_assert_eq!(got.rays, expected.len() as u64, "count of {}", text);
             let flux = got.flux.as_ref().expect("every indexed part has its flux table");

@@ -254,6 +254,9 @@ fn the_path_flux_tables_hold_each_paths_hits() {
                     let e = expected.entry((key, h.detector)).or_insert(DetectorSums {
                         detector: h.detector,
                         hits: 0,
+                        rays: 0,
+                        min_hits: u32::MAX,
+                        max_hits: 0,
                         flux: 0.0,
                         flux_sq: 0.0,
                         channel_flux: vec![0.0; channels],
@@ -275,6 +278,16 @@ fn the_path_flux_tables_hold_each_paths_hits() {
                         e.channel_flux_sq[k] += w * w * ck;
                     }
                 }
+                let mut detectors: Vec<u16> = r.hits.iter().map(|h| h.detector).collect();
+                detectors.sort_unstable();
+                detectors.dedup();
+                for d in detectors {
+                    let n = r.hits.iter().filter(|h| h.detector == d).count() as u32;
+                    let e = expected.get_mut(&(key, d)).expect("added above");
+                    e.rays += 1;
+                    e.min_hits = e.min_hits.min(n);
+                    e.max_hits = e.max_hits.max(n);
+                }
             }
         }
         let file = part
@@ -285,7 +298,12 @@ fn the_path_flux_tables_hold_each_paths_hits() {
         assert_eq!(rows.len(), expected.len(), "{}", file.display());
         for r in &rows {
             let e = &expected[&(r.key, r.sums.detector)];
-            assert_eq!(r.sums.hits, e.hits, "path {}", r.key);
+            assert_eq!(
+                (r.sums.hits, r.sums.rays, r.sums.min_hits, r.sums.max_hits),
+                (e.hits, e.rays, e.min_hits, e.max_hits),
+                "path {}",
+                r.key
+            );
             let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1e-300);
             assert!(
                 close(r.sums.flux, e.flux) && close(r.sums.flux_sq, e.flux_sq),
@@ -368,6 +386,10 @@ fn count_and_flux_of_whole_tree_criteria_come_from_the_path_tables() {
         "refraction(lens1) >= 2 and not tir(lens2)",
         "path(emitted, any*, specular(lens*), any*, specular(lens*), any*, detected(sensor))",
         "(specular(lens1) or specular(lens3)) and not crossed(housing)",
+        // A detector leaf: on the lens every ray of a path that ends on the sensor
+        // registered there once, so the path flux tables settle it path by path.
+        "detected(sensor)",
+        "not detected(sensor) or specular(lens1)",
     ] {
         let node = s.bind(text).expect("bind");
         let a = raymap_sql::on_paths::answer(&s, &node, true)
@@ -399,9 +421,10 @@ fn count_and_flux_of_whole_tree_criteria_come_from_the_path_tables() {
             grid.flux_std_error_w
         );
     }
+    // Not functions of the path: a source, a region of the detector.
     for text in [
-        "detected(sensor)",
         "source(white_beam) and refraction(lens1)",
+        "detected(sensor, rect(0.4, 0.4, 0.6, 0.6))",
     ] {
         let node = s.bind(text).expect("bind");
         assert!(
