@@ -288,6 +288,7 @@ fn every_page_of_every_table_carries_its_crc() {
         "colours",
         "hits",
         "paths",
+        "path_flux",
         "detector_results",
         "detector_parts",
         "geometry.parquet",
@@ -310,6 +311,7 @@ fn read_that_page(root: &Path, file: &Path, page: &PageAt) -> Result<(), String>
         "geometry.parquet" => raymap_format::geometry::read_geometry(root).map(|_| ()),
         "detector_parts" => raymap_format::shard::read_part_cells(file).map(|_| ()),
         "paths" => raymap_format::reader::read_path_table(file).map(|_| ()),
+        "path_flux" => raymap_format::reader::read_path_flux(file).map(|_| ()),
         table => {
             let t = Table::from_name(table).expect("a table directory");
             let part = map
