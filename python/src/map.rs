@@ -170,7 +170,11 @@ impl RayMap {
     fn count(&self, py: Python<'_>, criterion: String, limit: Option<usize>) -> PyResult<u64> {
         self.run(py, move |s| {
             let node = s.bind(&criterion).map_err(error::sql)?;
-            s.count(&node, limit).map_err(error::sql)
+            match limit {
+                // From the path index where it decides the tree.
+                None => raymap_sql::on_paths::count(s, &node).map_err(error::sql),
+                Some(_) => s.count(&node, limit).map_err(error::sql),
+            }
         })
     }
 

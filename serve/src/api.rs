@@ -399,7 +399,7 @@ pub async fn trajectories(state: Arc<State>, r: TrajectoriesRequest) -> Answer {
             let text = criterion_text(&r.criterion);
             let node = bind(&s, text)?;
             let n = match &node {
-                Some(node) => s.count(node, None)?,
+                Some(node) => raymap_sql::on_paths::count(&s, node)?,
                 None => s.map().ray_count(),
             };
             let sample = raymap_sql::sample::sample(&s, node.as_ref(), n, limit)?;

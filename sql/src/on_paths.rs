@@ -78,6 +78,18 @@ pub fn applies(selector: &Selector, node: &Node) -> bool {
             .is_some_and(|c| c.spares_most())
 }
 
+/// The whole count of `node`: from the path index where [`answer`] gives it (and kept in
+/// the selector, so that a second count of the tree is free), else [`Selector::count`].
+pub fn count(selector: &Selector, node: &Node) -> Result<u64> {
+    if applies(selector, node)
+        && let Some(a) = answer(selector, node, false)?
+    {
+        selector.keep_count(node, a.rays);
+        return Ok(a.rays);
+    }
+    selector.count(node, None)
+}
+
 /// Whether each part with a path table also has its path flux table (format 1.7).
 pub fn has_path_flux(map: &RayMap) -> bool {
     map.parts()

@@ -68,7 +68,7 @@ impl Sample {
 /// [`sample`] of the selection of `criterion`, counted first (every saved ray when `None`).
 pub fn draw(selector: &Selector, criterion: Option<&Node>, limit: usize) -> Result<Sample> {
     let selected = match criterion {
-        Some(node) => selector.count(node, None)?,
+        Some(node) => crate::on_paths::count(selector, node)?,
         None => selector.map().ray_count(),
     };
     sample(selector, criterion, selected, limit)
