@@ -81,6 +81,9 @@ pub fn applies(selector: &Selector, node: &Node) -> bool {
 /// The whole count of `node`: from the path index where [`answer`] gives it (and kept in
 /// the selector, so that a second count of the tree is free), else [`Selector::count`].
 pub fn count(selector: &Selector, node: &Node) -> Result<u64> {
+    if let Some(n) = selector.known_count(node) {
+        return Ok(n);
+    }
     if applies(selector, node)
         && let Some(a) = answer(selector, node, false)?
     {

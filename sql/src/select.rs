@@ -152,6 +152,12 @@ impl Selector {
         &self.tables
     }
 
+    /// The whole count of `node` where one was made and kept.
+    pub fn known_count(&self, node: &Node) -> Option<u64> {
+        let key = format!("{node:?}");
+        self.counts.lock().ok().and_then(|c| c.get(&key).copied())
+    }
+
     /// Keep `n` as the whole count of `node`, made elsewhere (from the path index), so that
     /// a later count of the same tree is free.
     pub fn keep_count(&self, node: &Node, n: u64) {
