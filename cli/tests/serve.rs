@@ -47,6 +47,30 @@ fn counted(s: &Server, body: Value) -> Value {
     out
 }
 
+/// A count's flux line `n` against `raymap detector sensor --where c` on map `m`: from the
+/// path flux tables where the index decides the criterion whole (summed path by path, so
+/// equal but for the order of the sum), from the hits otherwise (a detector region).
+fn flux_line_is_detector_wheres(n: &Value, m: &str, c: &str) {
+    let det = cli_json(&["detector", m, "sensor", "--where", c, "--format", "json"]);
+    let per_path = !c.starts_with("detected(sensor,");
+    let (f, d) = (
+        n["flux"][0]["flux_w"].as_f64().expect("flux"),
+        det["totals"]["flux_w"].as_f64().expect("flux"),
+    );
+    assert!(
+        (f - d).abs() <= 1e-12 * d.abs(),
+        "{c}: {f} W, `detector --where` {d} W"
+    );
+    let from = if per_path { "path flux tables" } else { "hits" };
+    assert_eq!(n["flux"][0]["from"], from, "{c}");
+    assert_eq!(
+        n["plan"].as_str().expect("plan").starts_with("path index"),
+        per_path,
+        "{c}: {}",
+        n["plan"]
+    );
+}
+
 #[test]
 fn every_endpoint_answers_what_the_cli_prints() {
     let dir = tempfile::tempdir().expect("tmp");
@@ -103,26 +127,7 @@ fn every_endpoint_answers_what_the_cli_prints() {
             json!(ids.iter().take(25).collect::<Vec<_>>()),
             "{c}"
         );
-        let det = cli_json(&["detector", m, "sensor", "--where", c, "--format", "json"]);
-        // From the path flux tables where the index decides the whole tree (summed path by
-        // path, so equal but for the order of the sum), from the hits otherwise.
-        let per_path = !c.starts_with("detected(sensor,");
-        let (f, d) = (
-            n["flux"][0]["flux_w"].as_f64().expect("flux"),
-            det["totals"]["flux_w"].as_f64().expect("flux"),
-        );
-        assert!(
-            (f - d).abs() <= 1e-12 * d.abs(),
-            "{c}: {f} W, `detector --where` {d} W"
-        );
-        let from = if per_path { "path flux tables" } else { "hits" };
-        assert_eq!(n["flux"][0]["from"], from, "{c}");
-        assert_eq!(
-            n["plan"].as_str().expect("plan").starts_with("path index"),
-            per_path,
-            "{c}: {}",
-            n["plan"]
-        );
+        flux_line_is_detector_wheres(&n, m, c);
         let share = n["flux"][0]["share"].as_f64().expect("share");
         assert!((0.0..=1.0).contains(&share), "{share}");
     }
@@ -970,26 +975,7 @@ fn the_flux_line_of_an_importance_sampled_map_sums_the_rays_weights() {
         }
         let flux = n["flux"][0]["flux_w"].as_f64().expect("flux");
         assert!((flux - sum).abs() <= 1e-6 * sum, "{c}: {flux} vs {sum}");
-        let det = cli_json(&["detector", m, "sensor", "--where", c, "--format", "json"]);
-        // From the path flux tables where the index decides the whole tree (summed path by
-        // path, so equal but for the order of the sum), from the hits otherwise.
-        let per_path = !c.starts_with("detected(sensor,");
-        let (f, d) = (
-            n["flux"][0]["flux_w"].as_f64().expect("flux"),
-            det["totals"]["flux_w"].as_f64().expect("flux"),
-        );
-        assert!(
-            (f - d).abs() <= 1e-12 * d.abs(),
-            "{c}: {f} W, `detector --where` {d} W"
-        );
-        let from = if per_path { "path flux tables" } else { "hits" };
-        assert_eq!(n["flux"][0]["from"], from, "{c}");
-        assert_eq!(
-            n["plan"].as_str().expect("plan").starts_with("path index"),
-            per_path,
-            "{c}: {}",
-            n["plan"]
-        );
+        flux_line_is_detector_wheres(&n, m, c);
         // A count would not give this flux: the ghost's rays carry (R / q)^2 of theirs, the
         // scattered rays weights that differ by orders of magnitude.
         let unweighted: f64 = weights.len() as f64;

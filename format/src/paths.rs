@@ -132,7 +132,8 @@ pub struct DetectorSums {
 }
 
 impl DetectorSums {
-    fn new(detector: u16, channels: usize) -> DetectorSums {
+    /// Nothing registered yet on `detector`, with `channels` colour channels.
+    pub fn new(detector: u16, channels: usize) -> DetectorSums {
         DetectorSums {
             detector,
             hits: 0,

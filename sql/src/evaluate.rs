@@ -946,27 +946,18 @@ fn eval_path_known(tree: &Tree, leaf: &impl Fn(usize) -> Option<bool>) -> Option
         Tree::Const(b) => Some(*b),
         Tree::Leaf(i) => leaf(*i),
         Tree::Not(a) => eval_path_known(a, leaf).map(|v| !v),
-        Tree::And(args) => {
-            let mut all = Some(true);
+        Tree::And(args) | Tree::Or(args) => {
+            // One argument of this value decides; else unknown if one is unknown.
+            let decides = matches!(tree, Tree::Or(_));
+            let mut out = Some(!decides);
             for a in args {
                 match eval_path_known(a, leaf) {
-                    Some(false) => return Some(false),
-                    None => all = None,
-                    Some(true) => {}
+                    Some(v) if v == decides => return Some(decides),
+                    None => out = None,
+                    Some(_) => {}
                 }
             }
-            all
-        }
-        Tree::Or(args) => {
-            let mut any = Some(false);
-            for a in args {
-                match eval_path_known(a, leaf) {
-                    Some(true) => return Some(true),
-                    None => any = None,
-                    Some(false) => {}
-                }
-            }
-            any
+            out
         }
     }
 }

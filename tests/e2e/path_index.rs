@@ -251,17 +251,9 @@ fn the_path_flux_tables_hold_each_paths_hits() {
                     "every lens ray is indexed"
                 );
                 for h in &r.hits {
-                    let e = expected.entry((key, h.detector)).or_insert(DetectorSums {
-                        detector: h.detector,
-                        hits: 0,
-                        rays: 0,
-                        min_hits: u32::MAX,
-                        max_hits: 0,
-                        flux: 0.0,
-                        flux_sq: 0.0,
-                        channel_flux: vec![0.0; channels],
-                        channel_flux_sq: vec![0.0; channels],
-                    });
+                    let e = expected
+                        .entry((key, h.detector))
+                        .or_insert_with(|| DetectorSums::new(h.detector, channels));
                     let w = f64::from(h.flux);
                     e.hits += 1;
                     e.flux += w;
