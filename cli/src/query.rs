@@ -351,7 +351,7 @@ fn select_on(s: &Selector, a: &SelectArgs) -> Result<()> {
                 .as_ref()
                 .map_or(0, |c| c.rays_in_unindexed_chunks());
             outln!(
-                "count: the path index decides the whole tree; the count is the sum of the selected paths' ray counts in the path tables (paths.rays), and no ray is read but those of the chunks with rays without a path key ({unindexed} rays), decided ray by ray. Selecting the ids runs:"
+                "count: the path index decides the whole tree (detector leaves where each path's rays registered alike, which the count finds out; else the plan below counts); the count is the sum of the selected paths' ray counts in the path tables (paths.rays), and no ray is read but those of the chunks with rays without a path key ({unindexed} rays), decided ray by ray. Selecting the ids runs:"
             );
         }
         outln!("{}", s.explain(plan)?.trim_end());
@@ -361,13 +361,9 @@ fn select_on(s: &Selector, a: &SelectArgs) -> Result<()> {
     if counting {
         // From the path tables where they decide the tree; otherwise counted as the ids
         // stream by: constant memory however many rays are selected.
-        let n = match on_paths
-            .then(|| raymap_sql::on_paths::answer(s, &node, false))
-            .transpose()?
-            .flatten()
-        {
-            Some(answer) => answer.rays,
-            None => s.count(&node, a.limit)?,
+        let n = match a.limit {
+            None => raymap_sql::on_paths::count(s, &node)?,
+            Some(_) => s.count(&node, a.limit)?,
         };
         let total = say_selected(s, n, start);
         if a.json {

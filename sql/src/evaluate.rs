@@ -138,8 +138,9 @@ struct Layout {
 impl Layout {
     /// `index`: whether the map has a path index that the options allow, and whether it
     /// has every ray.
-    fn new(node: &Node, faces: bool, index: IndexUse) -> Layout {
-        let mut layout = Layout {
+    /// No leaf, nothing decided yet.
+    fn empty() -> Layout {
+        Layout {
             tree: Tree::Const(false),
             slots: Vec::new(),
             summary: Vec::new(),
@@ -149,7 +150,24 @@ impl Layout {
             indexed: false,
             on_paths: false,
             hits_on_paths: false,
-        };
+        }
+    }
+
+    /// Whether `leaf` is a function of a ray's path, so that a tree of such leaves is
+    /// decided once per unique path; with `hits`, detector leaves without a region count
+    /// (settled per path from the path flux tables, where they can be).
+    fn of_the_path(leaf: &Leaf, faces: bool, hits: bool) -> bool {
+        match leaf {
+            Leaf::Source(_) => false,
+            Leaf::Hits { region, .. } => hits && region.is_none(),
+            // Summary leaves (events anywhere, objects, faces, vertex count) are functions
+            // of the path too.
+            _ => path_decides(leaf) || input_of(leaf, faces) == Input::Rays,
+        }
+    }
+
+    fn new(node: &Node, faces: bool, index: IndexUse) -> Layout {
+        let mut layout = Layout::empty();
         let mut seen: Vec<Leaf> = Vec::new();
         // Only where `segments` would be read: a tree that the summary decides alone reads
         // `rays` either way, and its summary columns cost less than `rays.path`.
@@ -158,14 +176,10 @@ impl Layout {
                 .leaves()
                 .iter()
                 .any(|l| input_of(l, faces) == Input::Segments)
-            && node.leaves().iter().all(|l| {
-                !matches!(l, Leaf::Source(_) | Leaf::Hits { .. })
-                    && (path_decides(l) || {
-                        // Summary leaves (events anywhere, objects, faces, vertex count) are
-                        // functions of the path too.
-                        input_of(l, faces) == Input::Rays
-                    })
-            })
+            && node
+                .leaves()
+                .iter()
+                .all(|l| Layout::of_the_path(l, faces, false))
         {
             layout.on_paths = true;
             layout.tree = layout.build(node, faces, true, &mut seen);
@@ -194,24 +208,18 @@ impl Layout {
     /// region included (as [`Slot::PathHits`]): `None` where a leaf is not a function of the
     /// path (a source, a region, a triangle).
     fn on_paths_with_hits(node: &Node, faces: bool) -> Option<Layout> {
-        let fits = |l: &Leaf| match l {
-            Leaf::Source(_) => false,
-            Leaf::Hits { region, .. } => region.is_none(),
-            _ => path_decides(l) || input_of(l, faces) == Input::Rays,
-        };
-        if !node.leaves().iter().all(|l| fits(l)) {
+        if !node
+            .leaves()
+            .iter()
+            .all(|l| Layout::of_the_path(l, faces, true))
+        {
             return None;
         }
         let mut layout = Layout {
-            tree: Tree::Const(false),
-            slots: Vec::new(),
-            summary: Vec::new(),
-            counted: Vec::new(),
-            automata: Vec::new(),
-            driven: false,
             indexed: true,
             on_paths: true,
             hits_on_paths: true,
+            ..Layout::empty()
         };
         layout.tree = layout.build(node, faces, true, &mut Vec::new());
         Some(layout)
@@ -450,13 +458,9 @@ impl PerRaySelection {
     ) -> Option<PerRaySelection> {
         let cover = tables.index.as_ref()?;
         let plain = Layout::new(node, tables.ray_faces, IndexUse::Whole);
-        let flux_tables = cover
-            .parts
-            .iter()
-            .all(|p| p.paths.is_none() || p.path_flux.is_some());
         let layout = if plain.on_paths {
             plain
-        } else if hits && flux_tables {
+        } else if hits && cover.has_path_flux() {
             Layout::on_paths_with_hits(node, tables.ray_faces)?
         } else {
             return None;
@@ -493,13 +497,8 @@ impl PerRaySelection {
             .iter()
             .any(|s| matches!(s, Slot::PathHits { .. }))
         {
-            let parts = self
-                .tables
-                .index
-                .as_ref()
-                .map(|c| c.parts.clone())
-                .unwrap_or_default();
-            let read = SpawnedTask::spawn_blocking(move || path_hits_of(&parts))
+            let cover = self.tables.index.clone().unwrap_or_default();
+            let read = SpawnedTask::spawn_blocking(move || path_hits_of(&cover))
                 .join()
                 .await
                 .map_err(|e| DataFusionError::External(Box::new(e)))??;
@@ -571,18 +570,17 @@ pub struct SelectedPaths {
     pub undecided: u64,
 }
 
-/// The path flux tables' hit counts of `parts`, by path key.
-fn path_hits_of(parts: &[raymap_format::Part]) -> DfResult<PathHits> {
+/// The path flux tables' hit counts of the covered parts, by path key.
+fn path_hits_of(cover: &IndexCoverage) -> DfResult<PathHits> {
+    let tables = cover
+        .path_flux()
+        .map_err(|e| DataFusionError::External(Box::new(e)))?;
     let mut out = PathHits::new();
-    for p in parts {
-        if let Some(rows) = p.path_flux_table() {
-            for r in rows.map_err(|e| DataFusionError::External(Box::new(e)))? {
-                let s = &r.sums;
-                out.entry(r.key)
-                    .or_default()
-                    .push((s.detector, s.rays, s.min_hits, s.max_hits));
-            }
-        }
+    for r in tables.iter().flatten() {
+        let s = &r.sums;
+        out.entry(r.key)
+            .or_default()
+            .push((s.detector, s.rays, s.min_hits, s.max_hits));
     }
     Ok(out)
 }

@@ -15,6 +15,7 @@ use crate::criteria::Node;
 use crate::error::{Error, Result};
 use crate::evaluate::SelectedPaths;
 use crate::select::{Selector, ray_ids};
+use crate::tables::IndexCoverage;
 use arrow_array::cast::AsArray;
 use arrow_array::types::{Float32Type, UInt16Type, UInt64Type};
 use datafusion::parquet::arrow::ProjectionMask;
@@ -84,21 +85,11 @@ pub fn count(selector: &Selector, node: &Node) -> Result<u64> {
     if let Some(n) = selector.known_count(node) {
         return Ok(n);
     }
-    if applies(selector, node)
-        && let Some(a) = answer(selector, node, false)?
-    {
+    if let Some(a) = answer(selector, node, false)? {
         selector.keep_count(node, a.rays);
         return Ok(a.rays);
     }
     selector.count(node, None)
-}
-
-/// Whether each part with a path table also has its path flux table (format 1.7).
-pub fn has_path_flux(map: &RayMap) -> bool {
-    map.parts()
-        .iter()
-        .filter(|p| p.paths.is_some())
-        .all(|p| p.path_flux.is_some())
 }
 
 /// The count of `node` (and with `flux`, its flux onto every detector) from the path index,
@@ -145,8 +136,8 @@ pub fn answer(selector: &Selector, node: &Node, flux: bool) -> Result<Option<Pat
             }
         }
     }
-    let flux = if flux && has_path_flux(map) {
-        Some(flux_of(map, &selected, &unindexed)?)
+    let flux = if flux && cover.has_path_flux() {
+        Some(flux_of(map, &cover, &selected, &unindexed)?)
     } else {
         None
     };
@@ -162,23 +153,24 @@ pub fn answer(selector: &Selector, node: &Node, flux: bool) -> Result<Option<Pat
 /// Per detector: the flux of the selected paths' rows in the path flux tables and of the
 /// selected rays without a key (`unindexed`, ascending) from their hits, with the standard
 /// error. Parts are summed in part order, so the sums do not depend on the thread count.
-fn flux_of(map: &RayMap, selected: &SelectedPaths, unindexed: &[u64]) -> Result<Vec<(f64, f64)>> {
+fn flux_of(
+    map: &RayMap,
+    cover: &IndexCoverage,
+    selected: &SelectedPaths,
+    unindexed: &[u64],
+) -> Result<Vec<(f64, f64)>> {
     let detectors = map.manifest().scene.detectors.len();
     let mut totals: Vec<SelectedTotal> = (0..detectors)
         .map(|_| SelectedTotal::new(map.manifest()))
         .collect();
-    for part in map.parts() {
+    let tables = cover.path_flux()?;
+    for (part, rows) in cover.parts.iter().zip(tables.iter()) {
         let Some((first, last)) = part.ray_span() else {
             continue;
         };
-        if let Some(rows) = part.path_flux_table() {
-            for r in rows? {
-                if !selected.contains(r.key) {
-                    continue;
-                }
-                if let Some(t) = totals.get_mut(usize::from(r.sums.detector)) {
-                    t.add(first, r.sums.flux, r.sums.flux_sq);
-                }
+        for r in rows.iter().filter(|r| selected.contains(r.key)) {
+            if let Some(t) = totals.get_mut(usize::from(r.sums.detector)) {
+                t.add(first, r.sums.flux, r.sums.flux_sq);
             }
         }
         let from = unindexed.partition_point(|&id| id < first);
@@ -242,19 +234,21 @@ fn part_hits(part: &raymap_format::Part, ids: &[u64]) -> Result<Vec<(u64, u16, f
 }
 
 /// Per path key: its rays' flux onto detector `det` (unscaled sums of the saved hits' `w`),
-/// for `raymap paths`. `None` where a part with a path table lacks its path flux table.
-pub fn path_flux_by_key(map: &RayMap, det: u16) -> Result<Option<HashMap<u64, f64>>> {
-    if !has_path_flux(map) {
+/// for `raymap paths`. `None` without a path index, or where a part with a path table lacks
+/// its path flux table.
+pub fn path_flux_by_key(selector: &Selector, det: u16) -> Result<Option<HashMap<u64, f64>>> {
+    let Some(cover) = selector
+        .tables()
+        .index
+        .as_ref()
+        .filter(|c| c.has_path_flux())
+    else {
         return Ok(None);
-    }
+    };
     let mut out = HashMap::new();
-    for part in map.parts() {
-        if let Some(rows) = part.path_flux_table() {
-            for r in rows? {
-                if r.sums.detector == det {
-                    *out.entry(r.key).or_insert(0.0) += r.sums.flux;
-                }
-            }
+    for r in cover.path_flux()?.iter().flatten() {
+        if r.sums.detector == det {
+            *out.entry(r.key).or_insert(0.0) += r.sums.flux;
         }
     }
     Ok(Some(out))

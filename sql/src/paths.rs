@@ -139,9 +139,7 @@ pub fn path_list(selector: &Selector, q: &PathQuery<'_>) -> Result<PathList> {
         Some(node) => crate::on_paths::decides_per_path(selector, node),
     };
     let path_flux = match det_id {
-        Some(d) if whole_paths && !q.decode => {
-            crate::on_paths::path_flux_by_key(selector.map(), d)?
-        }
+        Some(d) if whole_paths && !q.decode => crate::on_paths::path_flux_by_key(selector, d)?,
         _ => None,
     };
     let flux_from = match (&detector, &path_flux) {

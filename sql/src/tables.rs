@@ -134,9 +134,36 @@ pub struct IndexCoverage {
     pub unindexed: Vec<(u64, u64)>,
     /// Rays in the map.
     pub rays: u64,
+    /// The parts' path flux tables, read once ([`IndexCoverage::path_flux`]).
+    path_flux: std::sync::OnceLock<Arc<Vec<Vec<raymap_format::reader::PathFlux>>>>,
 }
 
 impl IndexCoverage {
+    /// Whether every part with a path table has its path flux table too (format 1.7).
+    pub fn has_path_flux(&self) -> bool {
+        self.parts
+            .iter()
+            .all(|p| p.paths.is_none() || p.path_flux.is_some())
+    }
+
+    /// Each part's path flux table (empty for a part without one), in [`IndexCoverage::parts`]
+    /// order: read once for the coverage's life (the map it covers does not change), by the
+    /// first question that needs it; an error is not kept.
+    pub fn path_flux(
+        &self,
+    ) -> raymap_format::Result<Arc<Vec<Vec<raymap_format::reader::PathFlux>>>> {
+        if let Some(t) = self.path_flux.get() {
+            return Ok(Arc::clone(t));
+        }
+        let mut all = Vec::with_capacity(self.parts.len());
+        for p in &self.parts {
+            all.push(p.path_flux_table().transpose()?.unwrap_or_default());
+        }
+        let all = Arc::new(all);
+        let _ = self.path_flux.set(Arc::clone(&all));
+        Ok(all)
+    }
+
     fn of(map: &RayMap) -> Option<IndexCoverage> {
         let mut cover = IndexCoverage {
             parts: map.parts().to_vec(),
