@@ -455,11 +455,7 @@ impl RayMap {
                     .ok_or_else(|| {
                         arrow_schema::ArrowError::SchemaError("ray_id is not UInt64".into())
                     })?;
-                Ok(ids
-                    .values()
-                    .iter()
-                    .map(|i| Some(keep.binary_search(i).is_ok()))
-                    .collect::<arrow_array::BooleanArray>())
+                Ok(kept_rows(ids.values(), &keep))
             });
             b = b.with_row_filter(RowFilter::new(vec![Box::new(predicate)]));
         }
@@ -666,11 +662,7 @@ impl RayMap {
                 .column_by_name("ray_id")
                 .and_then(|c| c.as_any().downcast_ref::<UInt64Array>())
                 .ok_or_else(|| Error::corrupt(path, "no UInt64 ray_id column"))?;
-            let mask: arrow_array::BooleanArray = column
-                .values()
-                .iter()
-                .map(|i| Some(ids.binary_search(i).is_ok()))
-                .collect();
+            let mask = kept_rows(column.values(), ids);
             arrow_select::filter::filter_record_batch(batch, &mask)
                 .map_err(|e| Error::corrupt(path, e.to_string()))
         };
@@ -1489,4 +1481,65 @@ fn with_missing_columns(
         })
         .collect();
     RecordBatch::try_new(schema, columns)
+}
+
+/// The rows of `ids` (a table's `ray_id` column) whose id is in `keep` (sorted ascending).
+/// A table's rows come in id order, so the two lists are merged in one pass; where the
+/// order breaks, the place in `keep` is found again by bisection, so any order is right.
+/// (The mask was built from an iterator of `Option<bool>` before: 10 % of the CPU of reading
+/// a 50 M-ray map's ghost paths, ten rays from each of 2,554 chunks.)
+pub(crate) fn kept_rows(ids: &[u64], keep: &[u64]) -> arrow_array::BooleanArray {
+    let mut j = 0;
+    let mut last = 0;
+    let bits = arrow_buffer::BooleanBuffer::collect_bool(ids.len(), |i| {
+        let id = ids[i];
+        if id < last {
+            j = keep.partition_point(|&k| k < id);
+        }
+        last = id;
+        while j < keep.len() && keep[j] < id {
+            j += 1;
+        }
+        j < keep.len() && keep[j] == id
+    });
+    arrow_array::BooleanArray::new(bits, None)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::kept_rows;
+
+    /// The merged mask equals the naive one for rows in id order (several rows per ray, as
+    /// in `segments`), out of order, and at the ends of the id range.
+    #[test]
+    fn kept_rows_are_the_rows_of_the_kept_ids() {
+        let mut state = 7u64;
+        let mut next = |n: u64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 33) % n
+        };
+        for case in 0..40 {
+            let mut ids: Vec<u64> = (0..500).map(|_| next(300)).collect();
+            if case % 2 == 0 {
+                ids.sort_unstable();
+            }
+            ids.push(0);
+            ids.push(u64::MAX);
+            let mut keep: Vec<u64> = (0..next(60)).map(|_| next(300)).collect();
+            if case % 3 == 0 {
+                keep.push(u64::MAX);
+            }
+            keep.sort_unstable();
+            keep.dedup();
+            let mask = kept_rows(&ids, &keep);
+            assert_eq!(mask.len(), ids.len());
+            let wrong = (0..ids.len())
+                .filter(|&i| mask.value(i) != keep.binary_search(&ids[i]).is_ok())
+                .count();
+            assert_eq!(wrong, 0, "case {case}: {wrong} rows wrong");
+            assert_eq!(mask.null_count(), 0);
+        }
+    }
 }
