@@ -225,7 +225,7 @@ fn every_endpoint_answers_what_the_cli_prints() {
 }
 
 /// Trajectories: the selected ids in order, each ray's vertices as the map holds them, and an
-/// even sample of the selection when it is larger than the limit.
+/// sample of the selection when it is larger than the limit.
 fn trajectories_are_the_maps_vertices(s: &Server, m: &str) {
     // A common selection (whole chunks decoded) and the sparse ghost paths (only their
     // rows decoded).
@@ -235,7 +235,7 @@ fn trajectories_are_the_maps_vertices(s: &Server, m: &str) {
     let c = CRITERIA[1];
     let ids = select_ids(m, c);
     // Sampled by whole chunks: 7 of the selection need the first chunk of the one run
-    // only; its selected rays, thinned evenly by id. The header says so.
+    // only; its first selected rays by id. The header says so.
     let limit = 7;
     let r = s.post(
         "/api/trajectories",
@@ -245,10 +245,12 @@ fn trajectories_are_the_maps_vertices(s: &Server, m: &str) {
     let scene = s.get("/api/scene").json();
     let chunk_rays = scene["runs"][0]["chunk_rays"].as_u64().expect("chunk_rays");
     let in_first: Vec<u64> = ids.iter().copied().filter(|&i| i < chunk_rays).collect();
-    let want: Vec<u64> = (0..limit)
-        .map(|k| in_first[k * in_first.len() / limit])
-        .collect();
-    assert_eq!(u64s(&arrays["ray_id"]), want);
+    assert!(
+        in_first.len() > limit,
+        "a weak test: {} rays",
+        in_first.len()
+    );
+    assert_eq!(u64s(&arrays["ray_id"]), in_first[..limit]);
     assert_eq!(meta["rays_shown"], limit);
     assert_eq!(meta["rays_selected"], ids.len());
     assert_eq!(meta["sample"]["chunks_read"], 1, "{meta}");

@@ -387,8 +387,9 @@ fn colouring(s: Option<&str>) -> Result<Colouring> {
 }
 
 /// The selection's trajectories for drawing. When it holds more rays than the limit, a
-/// sample of whole chunks is sent (the same share of every run's first chunks, thinned
-/// evenly; [`raymap_sql::sample`]), read from those chunks only; the header says so.
+/// sample of whole chunks is sent (the same share of every run's first chunks, each run's
+/// first selected rays there; [`raymap_sql::sample`]), read from those chunks only; the
+/// header says so.
 pub async fn trajectories(state: Arc<State>, r: TrajectoriesRequest) -> Answer {
     let colour = colouring(r.colour_by.as_deref())?;
     let asked = r.limit.unwrap_or(DEFAULT_TRAJECTORIES);

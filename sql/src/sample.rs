@@ -6,7 +6,7 @@
 //! instead of all of them. The sample takes the same share of every run's saved rays (its
 //! first chunks), so that a map of several runs (scenes appended with other sources or seeds)
 //! is sampled in proportion to each run's rays, finds the selected rays there (the criterion
-//! evaluated on those row groups only), and thins them evenly by id to the limit.
+//! evaluated on those row groups only), and keeps each run's first ones by id, up to the limit.
 
 use crate::criteria::Node;
 use crate::error::Result;
@@ -29,7 +29,7 @@ pub struct Sample {
     /// Chunks read, and the map's chunks.
     pub chunks_read: usize,
     pub chunks: usize,
-    /// Selected rays in the chunks read; the sample is an even thinning of them by id.
+    /// Selected rays in the chunks read; the sample is the first of them by id, run by run.
     pub selected_in_chunks_read: u64,
 }
 
@@ -54,7 +54,7 @@ impl Sample {
         }
         format!(
             "a sample of whole chunks: of the {} selected rays in the first {:.4}% of every \
-             run's saved rays ({} of {} chunks), {} taken evenly by id (the rays of a chunk \
+             run's saved rays ({} of {} chunks), the first {} by id (the rays of a chunk \
              are independent draws, as good a sample as any)",
             self.selected_in_chunks_read,
             100.0 * self.fraction_of_each_run,
@@ -138,9 +138,11 @@ pub fn sample(
         let short = quotas.iter().zip(&per_run).any(|(&q, ids)| q > ids.len());
         if (ids.len() >= limit && !short) || fraction >= 1.0 {
             let mut shown = Vec::with_capacity(limit);
+            // Each run's first selected rays by id: as fair as any other choice that does
+            // not look at the rays (a run's rays are independent draws in id order), and
+            // they lie in the fewest chunks, which is what drawing them decodes.
             for (&q, ids) in quotas.iter().zip(&per_run) {
-                let q = q.min(ids.len());
-                shown.extend((0..q).map(|k| ids[k * ids.len() / q]));
+                shown.extend_from_slice(&ids[..q.min(ids.len())]);
             }
             return Ok(Sample {
                 ids: shown,
