@@ -310,8 +310,9 @@ enum Command {
         query: query::OpenArgs,
     },
     /// Write a scene from a Zemax sequential lens file (.zmx, ASCII or UTF-16): the
-    /// elements as solid lenses with their surfaces, apertures and glasses, the first field
-    /// as the source, a detector at the image surface (docs/import.md).
+    /// elements as solid lenses with their surfaces, apertures, glasses and coatings, its
+    /// mirrors, every field as a source aimed at the entrance pupil, a detector at the image
+    /// surface (docs/import.md).
     Import {
         /// The lens file.
         lens: PathBuf,

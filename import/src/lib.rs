@@ -1,6 +1,7 @@
 //! Scenes from lens design files: a Zemax sequential lens file (`.zmx`, ASCII or UTF-16)
 //! becomes a raymap scene (TOML) of solid lens elements, with the file's glasses,
-//! wavelengths, first field and image surface (`docs/import.md` maps every keyword).
+//! wavelengths, fields, coatings, mirrors and image surface (`docs/import.md` maps every
+//! keyword).
 //!
 //! - [`zmx`]: the lens file read into a [`zmx::Lens`], every line accounted for: used,
 //!   known to be irrelevant to the geometry, or reported as a [`Note`] with its line;

@@ -8,9 +8,10 @@
 //! - Coordinate breaks move and turn every later surface (decentre x, y, then tilts about x,
 //!   y, z; order 1 reverses that) in the optical design convention: the tilts about x and
 //!   y are left-handed rotations of the local frame, about z right-handed.
-//! - The first field is the source: a collimated beam of the entrance pupil's diameter for
-//!   an object at infinity (aimed at the first vertex), else a cone from the object point
-//!   that fills the first surface. Wavelengths and weights become the spectrum.
+//! - Every field (or those of `--fields`) is a source: a collimated beam a little wider than
+//!   the entrance pupil for an object at infinity, else a cone from the object point that
+//!   overfills the pupil, each aimed at the pupil by its real chief ray through the stop's
+//!   centre (`crate::pupil`, `crate::chief`). Wavelengths and weights become the spectrum.
 //! - A detector lies at the image surface, 1.2 times the image surface's diameter.
 //! - `--housing`: a black tube around the elements and black lens edges.
 
