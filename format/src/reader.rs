@@ -1508,6 +1508,7 @@ pub(crate) fn kept_rows(ids: &[u64], keep: &[u64]) -> arrow_array::BooleanArray 
 #[cfg(test)]
 mod tests {
     use super::kept_rows;
+    use arrow_array::Array;
 
     /// The merged mask equals the naive one for rows in id order (several rows per ray, as
     /// in `segments`), out of order, and at the ends of the id range.
