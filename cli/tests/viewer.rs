@@ -27,11 +27,15 @@ fn need(program: &str, why: &str) {
     );
 }
 
-/// Run `cmd` for at most `limit`, killed beyond it; its output, and whether it succeeded.
+/// Run `cmd` for at most `limit`, killed beyond it with every process it started (node's
+/// test runner runs each file in a child process, which starts Chromium: killing node alone
+/// left them drawing, and slowed every later test); its output, and whether it succeeded.
 fn bounded(mut cmd: Command, limit: Duration) -> (bool, String) {
+    use std::os::unix::process::CommandExt;
     let out = tempfile::NamedTempFile::new().expect("tmp");
     let f = out.reopen().expect("reopen");
     let mut child = cmd
+        .process_group(0)
         .stdout(f.try_clone().expect("clone"))
         .stderr(f)
         .spawn()
@@ -42,6 +46,10 @@ fn bounded(mut cmd: Command, limit: Duration) -> (bool, String) {
             break status.success();
         }
         if start.elapsed() > limit {
+            // The process group that `process_group(0)` made, led by the child.
+            let _ = Command::new("kill")
+                .args(["-KILL", "--", &format!("-{}", child.id())])
+                .status();
             let _ = child.kill();
             let _ = child.wait();
             break false;
@@ -56,6 +64,12 @@ fn bounded(mut cmd: Command, limit: Duration) -> (bool, String) {
 /// (started with `--scene scene` where one is given, passed on as RAYMAP_SCENE), for at most
 /// `limit`.
 fn in_chromium(map: &Path, scene: Option<&Path>, files: &[&str], limit: Duration) {
+    // One browser at a time: software WebGL takes every core, and two side by side took
+    // the scale test past its bound (its frames 2-4x slower than at stop 47).
+    static ONE_BROWSER: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _alone = ONE_BROWSER
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
     need("node", "the browser tests run on Node's test runner");
     let chromium = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".into());
     assert!(
@@ -123,12 +137,13 @@ fn the_keypad_in_headless_chromium() {
 fn the_viewer_at_200000_rays() {
     let dir = tempfile::tempdir().expect("tmp");
     let map = traced_lens(dir.path(), "200000");
-    // Software WebGL draws 200,000 rays in seconds a frame: a longer bound.
+    // Software WebGL draws 200,000 rays in seconds a frame (5-18 s on 2 cores, as the
+    // machine's speed drifts): a longer bound.
     in_chromium(
         &map,
         None,
         &["test/scale.test.mjs"],
-        Duration::from_secs(600),
+        Duration::from_secs(900),
     );
 }
 

@@ -93,11 +93,16 @@ function distance(p, s) {
 async function clickLoneRay(limit) {
   const { page } = session;
   const { segs, w, h } = await projectedSegments({ criterion: '', limit });
+  // Points along every segment, not only its middle: which rays the sample holds decides
+  // where one stands alone.
   let pick = null;
   for (const s of segs) {
-    const p = [(s.a[0] + s.b[0]) / 2, (s.a[1] + s.b[1]) / 2];
-    if (p[0] < 20 || p[1] < 20 || p[0] > w - 20 || p[1] > h - 20) continue;
-    if (segs.every((o) => o.ray === s.ray || distance(p, o) > 15)) { pick = { p, ray: s.ray }; break; }
+    for (const t of [0.5, 0.3, 0.7, 0.1, 0.9]) {
+      const p = [s.a[0] + t * (s.b[0] - s.a[0]), s.a[1] + t * (s.b[1] - s.a[1])];
+      if (p[0] < 20 || p[1] < 20 || p[0] > w - 20 || p[1] > h - 20) continue;
+      if (segs.every((o) => o.ray === s.ray || distance(p, o) > 15)) { pick = { p, ray: s.ray }; break; }
+    }
+    if (pick) break;
   }
   assert.ok(pick, 'some ray stands alone somewhere in the view');
   const box = await page.locator('#view canvas').boundingBox();
